@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(floorwatch VERSION 0.1.0 LANGUAGES C CXX)
+
+# Debian's PCL is built with the distribution's default flags for x86-64
+# (no -march, no extra SSE/AVX); Eigen's alignment assumptions must match it
+# or SupervoxelClustering::extract() crashes. So: C++17, -O2, no -march.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
+add_compile_options(-fstack-protector-strong -Wformat -Werror=format-security)
+
+set(FLOORWATCH_SANITIZE "" CACHE STRING
+    "Sanitizers: empty, 'address;undefined' or 'thread'")
+if(FLOORWATCH_SANITIZE)
+  string(REPLACE ";" "," _fw_san "${FLOORWATCH_SANITIZE}")
+  add_compile_options(-fsanitize=${_fw_san} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${_fw_san})
+endif()
+option(FLOORWATCH_WERROR "Treat warnings in project code as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(FloorwatchHelpers)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(absl REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(gRPC REQUIRED)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search filters sample_consensus segmentation features octree)
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_library(LIBSVM_LIBRARY NAMES svm REQUIRED)
+find_path(LIBSVM_INCLUDE_DIR NAMES libsvm/svm.h REQUIRED)
+add_library(floorwatch_libsvm INTERFACE)
+target_link_libraries(floorwatch_libsvm INTERFACE ${LIBSVM_LIBRARY})
+target_include_directories(floorwatch_libsvm SYSTEM INTERFACE ${LIBSVM_INCLUDE_DIR})
+
+# PCL as one imported-style interface target with its include dirs as SYSTEM
+# so its headers' warnings do not drown ours.
+add_library(floorwatch_pcl INTERFACE)
+target_include_directories(floorwatch_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+target_link_libraries(floorwatch_pcl INTERFACE ${PCL_LIBRARIES})
+target_compile_definitions(floorwatch_pcl INTERFACE ${PCL_DEFINITIONS})
+
+execute_process(COMMAND git rev-parse --short HEAD
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  OUTPUT_VARIABLE FLOORWATCH_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+  ERROR_QUIET)
+if(NOT FLOORWATCH_GIT_REVISION)
+  set(FLOORWATCH_GIT_REVISION "unknown")
+endif()
+
+enable_testing()
+
+add_subdirectory(proto)
+add_subdirectory(core)
+add_subdirectory(server)
+add_subdirectory(client)
+add_subdirectory(tests)

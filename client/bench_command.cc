@@ -1,0 +1,17 @@
+// floorwatch bench: placeholder until its issue lands.
+#include <iostream>
+
+#include "client/commands.h"
+
+namespace floorwatch::cli {
+
+void RegisterBenchCommand(CLI::App& app, int* exit_code) {
+  auto* sub = app.add_subcommand("bench", "(not built yet)");
+  sub->allow_extras();
+  sub->callback([exit_code] {
+    std::cerr << "floorwatch bench: not available in this build yet\n";
+    *exit_code = 2;
+  });
+}
+
+}  // namespace floorwatch::cli

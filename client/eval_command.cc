@@ -1,0 +1,17 @@
+// floorwatch eval: placeholder until its issue lands.
+#include <iostream>
+
+#include "client/commands.h"
+
+namespace floorwatch::cli {
+
+void RegisterEvalCommand(CLI::App& app, int* exit_code) {
+  auto* sub = app.add_subcommand("eval", "(not built yet)");
+  sub->allow_extras();
+  sub->callback([exit_code] {
+    std::cerr << "floorwatch eval: not available in this build yet\n";
+    *exit_code = 2;
+  });
+}
+
+}  // namespace floorwatch::cli

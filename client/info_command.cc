@@ -1,0 +1,92 @@
+// floorwatch info DATASET...: reads every sequence of the datasets and
+// prints what it holds, frame by frame: points with a return, and, where a
+// pose is given, the height of the floor in the map frame (which should be
+// 0 m). A quick check that data is readable and its poses are right.
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include "absl/strings/str_format.h"
+#include "client/commands.h"
+#include "core/geometry/types.h"
+#include "core/io/sequence.h"
+
+namespace floorwatch::cli {
+namespace {
+
+// Height (map z) of the most populated 1 cm bin between -0.5 and 0.5 m:
+// the floor, in a frame that sees the floor. NaN when too few points.
+double FloorPeakHeight(const PointCloud& map_cloud) {
+  constexpr int kBins = 100;
+  int hist[kBins] = {0};
+  int total = 0;
+  for (const auto& p : map_cloud.points) {
+    if (!IsFinite(p) || p.z() < -0.5f || p.z() >= 0.5f) continue;
+    ++hist[std::min(kBins - 1, static_cast<int>((p.z() + 0.5f) * 100.0f))];
+    ++total;
+  }
+  const int best = static_cast<int>(std::max_element(hist, hist + kBins) - hist);
+  if (total < 100 || hist[best] < 50) return std::numeric_limits<double>::quiet_NaN();
+  return -0.5 + (best + 0.5) / 100.0;
+}
+
+int RunInfo(const std::vector<std::string>& paths) {
+  int failures = 0;
+  for (const std::string& path : paths) {
+    auto dirs = FindSequences(path);
+    if (!dirs.ok()) {
+      std::cerr << "floorwatch info: " << dirs.status().message() << "\n";
+      ++failures;
+      continue;
+    }
+    for (const std::string& dir : *dirs) {
+      auto seq = Sequence::Open(dir);
+      if (!seq.ok()) {
+        std::cerr << "floorwatch info: " << seq.status().message() << "\n";
+        ++failures;
+        continue;
+      }
+      const SequenceInfo& info = seq->info();
+      std::cout << absl::StrFormat(
+          "%s: '%s' %s, %d frames, camera %dx%d fx=%.1f fy=%.1f, %d poses, %d people, map %s\n",
+          dir, info.name, SequenceKindName(info.kind), seq->size(), info.camera.width,
+          info.camera.height, info.camera.fx, info.camera.fy, seq->poses().size(),
+          seq->people().size(),
+          seq->map() ? absl::StrFormat("%dx%d @ %.3f m", seq->map()->width, seq->map()->height,
+                                       seq->map()->resolution)
+                     : std::string("none"));
+      for (size_t i = 0; i < seq->size(); ++i) {
+        auto frame = seq->LoadFrame(i);
+        if (!frame.ok()) {
+          std::cerr << "  " << frame.status().message() << "\n";
+          ++failures;
+          continue;
+        }
+        const PointCloud cloud = FrameCloud(*frame);
+        const size_t valid = std::count_if(cloud.points.begin(), cloud.points.end(),
+                                           [](const Eigen::Vector3f& p) { return IsFinite(p); });
+        std::string floor = "no pose";
+        if (frame->T_map_camera) {
+          const double h = FloorPeakHeight(TransformCloud(cloud, *frame->T_map_camera));
+          floor = std::isnan(h) ? std::string("floor not in view")
+                                : absl::StrFormat("floor at z = %+.3f m", h);
+        }
+        std::cout << absl::StrFormat("  %10.3f  %-28s %dx%d, %7d points, %s\n", frame->timestamp,
+                                     seq->frames()[i].path, cloud.width, cloud.height, valid,
+                                     floor);
+      }
+    }
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+void RegisterInfoCommand(CLI::App& app, int* exit_code) {
+  auto* sub = app.add_subcommand("info", "Read sequences and print what they hold, frame by frame");
+  auto paths = std::make_shared<std::vector<std::string>>();
+  sub->add_option("datasets", *paths, "Sequence or dataset folders")->required();
+  sub->callback([paths, exit_code] { *exit_code = RunInfo(*paths); });
+}
+
+}  // namespace floorwatch::cli

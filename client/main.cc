@@ -1,0 +1,27 @@
+// floorwatch: the command-line program — simulate data, detect, benchmark,
+// train, evaluate, and talk to a floorwatch-server.
+#include <clocale>
+#include <iostream>
+
+#include "client/commands.h"
+
+int main(int argc, char** argv) {
+  std::setlocale(LC_NUMERIC, "C");
+  CLI::App app{"floorwatch: fallen-person detection from a robot's depth sensor"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("floorwatch ") + FLOORWATCH_VERSION);
+  int exit_code = 0;
+  floorwatch::cli::RegisterInfoCommand(app, &exit_code);
+  floorwatch::cli::RegisterSimCommand(app, &exit_code);
+  floorwatch::cli::RegisterDetectCommand(app, &exit_code);
+  floorwatch::cli::RegisterBenchCommand(app, &exit_code);
+  floorwatch::cli::RegisterTrainCommand(app, &exit_code);
+  floorwatch::cli::RegisterEvalCommand(app, &exit_code);
+  floorwatch::cli::RegisterServiceCommands(app, &exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return exit_code;
+}

@@ -1,0 +1,17 @@
+// floorwatch train: placeholder until its issue lands.
+#include <iostream>
+
+#include "client/commands.h"
+
+namespace floorwatch::cli {
+
+void RegisterTrainCommand(CLI::App& app, int* exit_code) {
+  auto* sub = app.add_subcommand("train", "(not built yet)");
+  sub->allow_extras();
+  sub->callback([exit_code] {
+    std::cerr << "floorwatch train: not available in this build yet\n";
+    *exit_code = 2;
+  });
+}
+
+}  // namespace floorwatch::cli

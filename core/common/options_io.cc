@@ -1,0 +1,149 @@
+#include "core/common/options_io.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <google/protobuf/util/json_util.h>
+#include <yaml-cpp/yaml.h>
+
+#include "absl/strings/str_cat.h"
+
+namespace floorwatch {
+namespace {
+
+void AppendJsonString(const std::string& s, std::string* out) {
+  out->push_back('"');
+  for (char c : s) {
+    switch (c) {
+      case '"': out->append("\\\""); break;
+      case '\\': out->append("\\\\"); break;
+      case '\n': out->append("\\n"); break;
+      case '\t': out->append("\\t"); break;
+      case '\r': out->append("\\r"); break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+          out->append(buf);
+        } else {
+          out->push_back(c);
+        }
+    }
+  }
+  out->push_back('"');
+}
+
+bool LooksLikeNumber(const std::string& s) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return end != nullptr && *end == '\0' && s.find_first_of("xXnN") == std::string::npos;
+}
+
+void ToJson(const YAML::Node& node, std::string* out) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: {
+      out->push_back('{');
+      bool first = true;
+      for (const auto& kv : node) {
+        if (!first) out->push_back(',');
+        first = false;
+        AppendJsonString(kv.first.as<std::string>(), out);
+        out->push_back(':');
+        ToJson(kv.second, out);
+      }
+      out->push_back('}');
+      break;
+    }
+    case YAML::NodeType::Sequence: {
+      out->push_back('[');
+      bool first = true;
+      for (const auto& item : node) {
+        if (!first) out->push_back(',');
+        first = false;
+        ToJson(item, out);
+      }
+      out->push_back(']');
+      break;
+    }
+    case YAML::NodeType::Scalar: {
+      const std::string s = node.Scalar();
+      if (node.Tag() != "!" && (s == "true" || s == "false")) {
+        out->append(s);
+      } else if (node.Tag() != "!" && LooksLikeNumber(s)) {
+        out->append(s);
+      } else {
+        AppendJsonString(s, out);
+      }
+      break;
+    }
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined:
+      out->append("null");
+      break;
+  }
+}
+
+}  // namespace
+
+std::string YamlToJson(const YAML::Node& node) {
+  std::string out;
+  ToJson(node, &out);
+  return out;
+}
+
+absl::Status MergeOptionsFromYamlNode(const YAML::Node& node, google::protobuf::Message* message,
+                                      const std::string& source) {
+  if (!node || node.IsNull()) return absl::OkStatus();
+  if (!node.IsMap()) {
+    return absl::InvalidArgumentError(absl::StrCat(source, ": options must be a YAML mapping"));
+  }
+  std::string json;
+  try {
+    json = YamlToJson(node);
+  } catch (const YAML::Exception& e) {
+    return absl::InvalidArgumentError(absl::StrCat(source, ": ", e.what()));
+  }
+  std::unique_ptr<google::protobuf::Message> parsed(message->New());
+  google::protobuf::util::JsonParseOptions opts;
+  opts.ignore_unknown_fields = false;
+  const auto status = google::protobuf::util::JsonStringToMessage(json, parsed.get(), opts);
+  if (!status.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(source, ": invalid options: ", std::string(status.message())));
+  }
+  message->MergeFrom(*parsed);
+  return absl::OkStatus();
+}
+
+absl::Status MergeOptionsFromYaml(const std::string& yaml_text, google::protobuf::Message* message,
+                                  const std::string& source) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    return absl::InvalidArgumentError(absl::StrCat(source, ": YAML error at line ", e.mark.line + 1,
+                                                   ": ", e.msg));
+  }
+  return MergeOptionsFromYamlNode(node, message, source);
+}
+
+absl::Status MergeOptionsFromYamlFile(const std::string& path, google::protobuf::Message* message) {
+  std::ifstream in(path);
+  if (!in) return absl::NotFoundError(absl::StrCat(path, ": cannot open options file"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return MergeOptionsFromYaml(ss.str(), message, path);
+}
+
+std::string OptionsToJson(const google::protobuf::Message& message) {
+  std::string out;
+  google::protobuf::util::JsonPrintOptions opts;
+  opts.always_print_primitive_fields = true;
+  opts.preserve_proto_field_names = true;
+  opts.add_whitespace = true;
+  (void)google::protobuf::util::MessageToJsonString(message, &out, opts);
+  return out;
+}
+
+}  // namespace floorwatch

@@ -1,0 +1,46 @@
+// Loading option messages (proto/floorwatch/v1/options.proto) from YAML.
+//
+// The YAML document is converted to JSON and parsed with protobuf's JSON
+// parser, which rejects unknown fields: a misspelt key is an error, never a
+// silently ignored setting (see the Cartographer options style).
+//
+//   floorwatch::v1::DetectorOptions opts;   // the paper's defaults
+//   FW_RETURN_IF_ERROR(MergeOptionsFromYamlFile("detector.yaml", &opts));
+#ifndef FLOORWATCH_CORE_COMMON_OPTIONS_IO_H_
+#define FLOORWATCH_CORE_COMMON_OPTIONS_IO_H_
+
+#include <string>
+
+#include <google/protobuf/message.h>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+
+namespace YAML {
+class Node;
+}
+
+namespace floorwatch {
+
+// Merges the fields present in `yaml_text` into `message` (fields absent
+// keep their current value). INVALID_ARGUMENT on a YAML syntax error, an
+// unknown key or a value of the wrong type; `source` names the input in the
+// message.
+absl::Status MergeOptionsFromYaml(const std::string& yaml_text, google::protobuf::Message* message,
+                                  const std::string& source = "options");
+absl::Status MergeOptionsFromYamlNode(const YAML::Node& node, google::protobuf::Message* message,
+                                      const std::string& source = "options");
+// As above from a file: NOT_FOUND when it cannot be read.
+absl::Status MergeOptionsFromYamlFile(const std::string& path, google::protobuf::Message* message);
+
+// The message as YAML-compatible JSON, every field with its value (defaults
+// included), for printing the effective configuration.
+std::string OptionsToJson(const google::protobuf::Message& message);
+
+// Converts a YAML node to JSON text (maps, sequences, scalars: numbers and
+// booleans are emitted bare, other scalars quoted).
+std::string YamlToJson(const YAML::Node& node);
+
+}  // namespace floorwatch
+
+#endif  // FLOORWATCH_CORE_COMMON_OPTIONS_IO_H_

@@ -1,0 +1,100 @@
+#include "core/classify/model_set.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "absl/strings/str_cat.h"
+#include "core/features/feature_defs.h"
+
+namespace floorwatch {
+namespace {
+
+namespace fs = std::filesystem;
+
+absl::Status CheckDims(const SvmClassifier& svm, int expected, const std::string& what) {
+  if (svm.dimensions() != expected) {
+    return absl::FailedPreconditionError(absl::StrCat(what, " has ", svm.dimensions(),
+                                                      " features, this build expects ", expected));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<ModelSet> LoadModelSet(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return absl::NotFoundError(absl::StrCat(dir, ": no models folder"));
+  ModelSet set;
+  set.source = dir;
+  const std::string meta_path = dir + "/metadata.yaml";
+  if (fs::exists(meta_path, ec)) {
+    std::ifstream in(meta_path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    set.metadata_yaml = ss.str();
+    try {
+      const YAML::Node meta = YAML::Load(set.metadata_yaml);
+      if (meta.IsMap()) {
+        if (meta["feature_version"]) set.feature_version = meta["feature_version"].as<int>();
+        if (meta["patch_threshold"]) set.patch_threshold = meta["patch_threshold"].as<double>();
+        if (meta["cluster_threshold"]) set.cluster_threshold = meta["cluster_threshold"].as<double>();
+      }
+    } catch (const YAML::Exception& e) {
+      return absl::DataLossError(absl::StrCat(meta_path, ": ", e.what()));
+    }
+    if (set.feature_version != 0 && set.feature_version != kFeatureVersion) {
+      return absl::FailedPreconditionError(
+          absl::StrCat(meta_path, ": models use feature_version ", set.feature_version,
+                       ", this build computes version ", kFeatureVersion, "; retrain them"));
+    }
+  }
+  auto patch = SvmClassifier::Load(dir + "/patch.svm", dir + "/patch.scale");
+  if (!patch.ok()) return patch.status();
+  if (absl::Status s = CheckDims(*patch, kPatchFeatureCount, dir + "/patch.svm"); !s.ok()) return s;
+  set.patch = std::make_shared<const SvmClassifier>(*std::move(patch));
+  if (fs::exists(dir + "/cluster.svm", ec)) {
+    auto cluster = SvmClassifier::Load(dir + "/cluster.svm", dir + "/cluster.scale");
+    if (!cluster.ok()) return cluster.status();
+    if (absl::Status s = CheckDims(*cluster, kClusterFeatureCount, dir + "/cluster.svm"); !s.ok()) {
+      return s;
+    }
+    set.cluster = std::make_shared<const SvmClassifier>(*std::move(cluster));
+  }
+  return set;
+}
+
+absl::Status SaveModelSet(const ModelSet& models, const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return absl::InternalError(absl::StrCat(dir, ": cannot create: ", ec.message()));
+  if (models.has_patch()) {
+    if (absl::Status s = models.patch->Save(dir + "/patch.svm", dir + "/patch.scale"); !s.ok()) return s;
+  }
+  if (models.has_cluster()) {
+    if (absl::Status s = models.cluster->Save(dir + "/cluster.svm", dir + "/cluster.scale"); !s.ok()) {
+      return s;
+    }
+  }
+  std::string meta = models.metadata_yaml;
+  bool has_version = false;
+  try {
+    const YAML::Node node = meta.empty() ? YAML::Node() : YAML::Load(meta);
+    has_version = node.IsMap() && node["feature_version"];
+  } catch (const YAML::Exception& e) {
+    return absl::InvalidArgumentError(absl::StrCat("metadata_yaml: ", e.what()));
+  }
+  if (!has_version) {
+    if (!meta.empty() && meta.back() != '\n') meta.push_back('\n');
+    absl::StrAppend(&meta, "feature_version: ", kFeatureVersion, "\n");
+  }
+  std::ofstream out(dir + "/metadata.yaml", std::ios::binary | std::ios::trunc);
+  out << meta;
+  out.close();
+  if (!out) return absl::InternalError(absl::StrCat(dir, "/metadata.yaml: write failed"));
+  return absl::OkStatus();
+}
+
+}  // namespace floorwatch

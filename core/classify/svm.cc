@@ -1,0 +1,423 @@
+#include "core/classify/svm.h"
+
+#include <libsvm/svm.h>
+
+#include <algorithm>
+#include <clocale>
+#include <cstdlib>
+#include <limits>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+
+namespace floorwatch {
+namespace {
+
+void SilentPrint(const char*) {}
+
+void SilenceLibsvmOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] { svm_set_print_string_function(&SilentPrint); });
+}
+
+// Serialises locale changes: setlocale is process-wide.
+std::mutex& LocaleMutex() {
+  static std::mutex m;
+  return m;
+}
+
+class CNumericLocale {
+ public:
+  CNumericLocale() : lock_(LocaleMutex()) {
+    const char* old = std::setlocale(LC_NUMERIC, nullptr);
+    old_ = old ? old : "C";
+    std::setlocale(LC_NUMERIC, "C");
+  }
+  ~CNumericLocale() { std::setlocale(LC_NUMERIC, old_.c_str()); }
+
+ private:
+  std::lock_guard<std::mutex> lock_;
+  std::string old_;
+};
+
+absl::Status ValidateTrainingSet(const std::vector<std::vector<float>>& features,
+                                 const std::vector<int>& labels) {
+  if (features.empty()) return absl::InvalidArgumentError("svm: no training samples");
+  if (features.size() != labels.size()) {
+    return absl::InvalidArgumentError(absl::StrCat("svm: ", features.size(), " samples but ",
+                                                   labels.size(), " labels"));
+  }
+  const size_t dims = features[0].size();
+  if (dims == 0) return absl::InvalidArgumentError("svm: zero-length feature vectors");
+  bool pos = false, neg = false;
+  for (size_t i = 0; i < features.size(); ++i) {
+    if (features[i].size() != dims) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("svm: sample ", i, " has ", features[i].size(), " features, expected ", dims));
+    }
+    for (float v : features[i]) {
+      if (!std::isfinite(v)) {
+        return absl::InvalidArgumentError(absl::StrCat("svm: sample ", i, " has a non-finite feature"));
+      }
+    }
+    if (labels[i] == 1) {
+      pos = true;
+    } else if (labels[i] == -1) {
+      neg = true;
+    } else {
+      return absl::InvalidArgumentError(
+          absl::StrCat("svm: label of sample ", i, " is ", labels[i], ", expected +1 or -1"));
+    }
+  }
+  if (!pos || !neg) return absl::InvalidArgumentError("svm: training needs both classes (+1 and -1)");
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- scaling
+
+absl::StatusOr<FeatureScaling> FeatureScaling::Fit(const std::vector<std::vector<float>>& features) {
+  if (features.empty()) return absl::InvalidArgumentError("scaling: no samples");
+  const size_t dims = features[0].size();
+  FeatureScaling s;
+  s.min_.assign(dims, std::numeric_limits<double>::infinity());
+  s.max_.assign(dims, -std::numeric_limits<double>::infinity());
+  for (size_t i = 0; i < features.size(); ++i) {
+    if (features[i].size() != dims) {
+      return absl::InvalidArgumentError(absl::StrCat("scaling: sample ", i, " has ",
+                                                     features[i].size(), " features, expected ", dims));
+    }
+    for (size_t j = 0; j < dims; ++j) {
+      const double v = features[i][j];
+      if (!std::isfinite(v)) {
+        return absl::InvalidArgumentError(absl::StrCat("scaling: sample ", i, " feature ", j, " not finite"));
+      }
+      s.min_[j] = std::min(s.min_[j], v);
+      s.max_[j] = std::max(s.max_[j], v);
+    }
+  }
+  return s;
+}
+
+void FeatureScaling::Apply(const float* x, double* out) const {
+  for (size_t j = 0; j < min_.size(); ++j) {
+    const double range = max_[j] - min_[j];
+    out[j] = range > 0 ? -1.0 + 2.0 * (static_cast<double>(x[j]) - min_[j]) / range : 0.0;
+  }
+}
+
+absl::Status FeatureScaling::Save(const std::string& path) const {
+  std::string text = "floorwatch-scale v1\n";
+  {
+    CNumericLocale c_locale;
+    absl::StrAppend(&text, min_.size(), "\n");
+    for (size_t j = 0; j < min_.size(); ++j) {
+      absl::StrAppendFormat(&text, "%.17g %.17g\n", min_[j], max_[j]);
+    }
+  }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) return absl::InternalError(absl::StrCat(path, ": cannot open for writing"));
+  out << text;
+  out.close();
+  if (!out) return absl::InternalError(absl::StrCat(path, ": write failed"));
+  return absl::OkStatus();
+}
+
+absl::StatusOr<FeatureScaling> FeatureScaling::Load(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return absl::NotFoundError(absl::StrCat(path, ": cannot open scaling file"));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::istringstream lines(buffer.str());
+  lines.imbue(std::locale::classic());
+  std::string magic1, magic2;
+  lines >> magic1 >> magic2;
+  if (magic1 != "floorwatch-scale" || magic2 != "v1") {
+    return absl::DataLossError(absl::StrCat(path, ": not a floorwatch-scale v1 file"));
+  }
+  long dims = -1;
+  lines >> dims;
+  if (!lines || dims <= 0 || dims > 100000) {
+    return absl::DataLossError(absl::StrCat(path, ": bad dimension count"));
+  }
+  FeatureScaling s;
+  s.min_.resize(dims);
+  s.max_.resize(dims);
+  for (long j = 0; j < dims; ++j) {
+    lines >> s.min_[j] >> s.max_[j];
+    if (!lines || !std::isfinite(s.min_[j]) || !std::isfinite(s.max_[j]) || s.max_[j] < s.min_[j]) {
+      return absl::DataLossError(absl::StrCat(path, ": bad min/max on line ", j + 3));
+    }
+  }
+  return s;
+}
+
+// ---------------------------------------------------------------- metrics
+
+void CvMetrics::Finish() {
+  const int total = tp + fp + fn + tn;
+  accuracy = total > 0 ? static_cast<double>(tp + tn) / total : 0.0;
+  precision = tp + fp > 0 ? static_cast<double>(tp) / (tp + fp) : 0.0;
+  recall = tp + fn > 0 ? static_cast<double>(tp) / (tp + fn) : 0.0;
+  const double b2 = 0.25;
+  f05 = precision + recall > 0 ? (1 + b2) * precision * recall / (b2 * precision + recall) : 0.0;
+}
+
+CvMetrics ScoreDecisions(const std::vector<double>& decisions, const std::vector<int>& labels,
+                         double threshold) {
+  CvMetrics m;
+  const size_t n = std::min(decisions.size(), labels.size());
+  for (size_t i = 0; i < n; ++i) {
+    const bool predicted = decisions[i] >= threshold;
+    const bool actual = labels[i] == 1;
+    if (predicted && actual) ++m.tp;
+    else if (predicted) ++m.fp;
+    else if (actual) ++m.fn;
+    else ++m.tn;
+  }
+  m.Finish();
+  return m;
+}
+
+// ---------------------------------------------------------------- classifier
+
+struct SvmClassifier::Storage {
+  std::vector<svm_node> nodes;
+  std::vector<svm_node*> rows;
+  std::vector<double> y;
+};
+
+SvmClassifier::SvmClassifier() = default;
+
+SvmClassifier::~SvmClassifier() {
+  if (model_ != nullptr) svm_free_and_destroy_model(&model_);
+}
+
+SvmClassifier::SvmClassifier(SvmClassifier&& o) noexcept
+    : model_(o.model_),
+      storage_(std::move(o.storage_)),
+      scaling_(std::move(o.scaling_)),
+      sign_(o.sign_),
+      C_(o.C_),
+      gamma_(o.gamma_) {
+  o.model_ = nullptr;
+}
+
+SvmClassifier& SvmClassifier::operator=(SvmClassifier&& o) noexcept {
+  if (this != &o) {
+    if (model_ != nullptr) svm_free_and_destroy_model(&model_);
+    model_ = o.model_;
+    o.model_ = nullptr;
+    storage_ = std::move(o.storage_);
+    scaling_ = std::move(o.scaling_);
+    sign_ = o.sign_;
+    C_ = o.C_;
+    gamma_ = o.gamma_;
+  }
+  return *this;
+}
+
+int SvmClassifier::num_support_vectors() const { return model_ ? model_->l : 0; }
+
+absl::StatusOr<SvmClassifier> SvmClassifier::Train(const std::vector<std::vector<float>>& features,
+                                                   const std::vector<int>& labels, double C,
+                                                   double gamma) {
+  SilenceLibsvmOnce();
+  if (!(C > 0) || !std::isfinite(C)) return absl::InvalidArgumentError(absl::StrCat("svm: C must be > 0, got ", C));
+  if (!(gamma > 0) || !std::isfinite(gamma)) {
+    return absl::InvalidArgumentError(absl::StrCat("svm: gamma must be > 0, got ", gamma));
+  }
+  if (absl::Status s = ValidateTrainingSet(features, labels); !s.ok()) return s;
+  auto scaling = FeatureScaling::Fit(features);
+  if (!scaling.ok()) return scaling.status();
+
+  const int dims = scaling->dimensions();
+  auto storage = std::make_shared<Storage>();
+  storage->nodes.resize(features.size() * (dims + 1));
+  storage->rows.resize(features.size());
+  storage->y.resize(features.size());
+  std::vector<double> scaled(dims);
+  for (size_t i = 0; i < features.size(); ++i) {
+    scaling->Apply(features[i].data(), scaled.data());
+    svm_node* row = &storage->nodes[i * (dims + 1)];
+    for (int j = 0; j < dims; ++j) row[j] = svm_node{j + 1, scaled[j]};
+    row[dims] = svm_node{-1, 0.0};
+    storage->rows[i] = row;
+    storage->y[i] = labels[i];
+  }
+  svm_problem prob;
+  prob.l = static_cast<int>(features.size());
+  prob.y = storage->y.data();
+  prob.x = storage->rows.data();
+
+  svm_parameter param{};
+  param.svm_type = C_SVC;
+  param.kernel_type = RBF;
+  param.degree = 3;
+  param.gamma = gamma;
+  param.coef0 = 0;
+  param.cache_size = 100;
+  param.eps = 1e-3;
+  param.C = C;
+  param.nr_weight = 0;
+  param.weight_label = nullptr;
+  param.weight = nullptr;
+  param.nu = 0.5;
+  param.p = 0.1;
+  param.shrinking = 1;
+  param.probability = 0;
+  if (const char* err = svm_check_parameter(&prob, &param)) {
+    return absl::InvalidArgumentError(absl::StrCat("svm: ", err));
+  }
+  SvmClassifier out;
+  out.model_ = svm_train(&prob, &param);
+  if (out.model_ == nullptr) return absl::InternalError("svm: svm_train returned no model");
+  out.storage_ = std::move(storage);
+  out.scaling_ = *std::move(scaling);
+  out.sign_ = (out.model_->label != nullptr && out.model_->label[0] == 1) ? 1.0 : -1.0;
+  out.C_ = C;
+  out.gamma_ = gamma;
+  return out;
+}
+
+double SvmClassifier::DecisionValue(const float* x, int n) const {
+  if (model_ == nullptr) return 0.0;
+  const int dims = scaling_.dimensions();
+  if (n != dims) {  // programmer error: wrong feature layout
+    std::fprintf(stderr, "SvmClassifier: feature vector of %d for a model of %d\n", n, dims);
+    std::abort();
+  }
+  constexpr int kStack = 64;
+  svm_node stack_nodes[kStack + 1];
+  double stack_scaled[kStack];
+  std::vector<svm_node> heap_nodes;
+  std::vector<double> heap_scaled;
+  svm_node* nodes = stack_nodes;
+  double* scaled = stack_scaled;
+  if (dims > kStack) {
+    heap_nodes.resize(dims + 1);
+    heap_scaled.resize(dims);
+    nodes = heap_nodes.data();
+    scaled = heap_scaled.data();
+  }
+  scaling_.Apply(x, scaled);
+  for (int j = 0; j < dims; ++j) nodes[j] = svm_node{j + 1, scaled[j]};
+  nodes[dims] = svm_node{-1, 0.0};
+  double dec = 0.0;
+  svm_predict_values(model_, nodes, &dec);
+  return sign_ * dec;
+}
+
+double SvmClassifier::DecisionValue(const std::vector<float>& x) const {
+  return DecisionValue(x.data(), static_cast<int>(x.size()));
+}
+
+std::vector<double> SvmClassifier::DecisionValues(const std::vector<std::vector<float>>& features) const {
+  std::vector<double> out;
+  out.reserve(features.size());
+  for (const auto& f : features) out.push_back(DecisionValue(f));
+  return out;
+}
+
+absl::Status SvmClassifier::Save(const std::string& model_path, const std::string& scale_path) const {
+  if (model_ == nullptr) return absl::FailedPreconditionError("svm: cannot save an untrained model");
+  {
+    CNumericLocale c_locale;
+    if (svm_save_model(model_path.c_str(), model_) != 0) {
+      return absl::InternalError(absl::StrCat(model_path, ": cannot write libsvm model"));
+    }
+  }
+  return scaling_.Save(scale_path);
+}
+
+absl::StatusOr<SvmClassifier> SvmClassifier::Load(const std::string& model_path,
+                                                  const std::string& scale_path) {
+  SilenceLibsvmOnce();
+  {
+    std::ifstream probe(model_path);
+    if (!probe) return absl::NotFoundError(absl::StrCat(model_path, ": cannot open libsvm model"));
+  }
+  auto scaling = FeatureScaling::Load(scale_path);
+  if (!scaling.ok()) return scaling.status();
+  SvmClassifier out;
+  {
+    CNumericLocale c_locale;
+    out.model_ = svm_load_model(model_path.c_str());
+  }
+  if (out.model_ == nullptr) return absl::DataLossError(absl::StrCat(model_path, ": not a libsvm model"));
+  const svm_model* m = out.model_;
+  if (m->param.svm_type != C_SVC || m->param.kernel_type != RBF || m->nr_class != 2 ||
+      m->label == nullptr) {
+    return absl::FailedPreconditionError(
+        absl::StrCat(model_path, ": expected a 2-class RBF C-SVC model"));
+  }
+  int max_index = 0;
+  for (int i = 0; i < m->l; ++i) {
+    for (const svm_node* p = m->SV[i]; p->index != -1; ++p) max_index = std::max(max_index, p->index);
+  }
+  if (max_index > scaling->dimensions()) {
+    return absl::FailedPreconditionError(absl::StrCat(model_path, ": uses feature ", max_index,
+                                                      " but ", scale_path, " has ",
+                                                      scaling->dimensions()));
+  }
+  out.scaling_ = *std::move(scaling);
+  out.sign_ = m->label[0] == 1 ? 1.0 : -1.0;
+  out.C_ = m->param.C;  // not stored by libsvm (0 after load)
+  out.gamma_ = m->param.gamma;
+  return out;
+}
+
+// ---------------------------------------------------------------- CV
+
+absl::StatusOr<CvMetrics> CrossValidate(const std::vector<std::vector<float>>& features,
+                                        const std::vector<int>& labels, double C, double gamma,
+                                        int folds, uint64_t seed) {
+  if (absl::Status s = ValidateTrainingSet(features, labels); !s.ok()) return s;
+  if (folds < 2) return absl::InvalidArgumentError(absl::StrCat("cv: folds must be >= 2, got ", folds));
+  std::vector<size_t> pos, neg;
+  for (size_t i = 0; i < labels.size(); ++i) (labels[i] == 1 ? pos : neg).push_back(i);
+  if (static_cast<int>(pos.size()) < folds || static_cast<int>(neg.size()) < folds) {
+    return absl::InvalidArgumentError(absl::StrCat("cv: ", pos.size(), " positives and ", neg.size(),
+                                                   " negatives cannot fill ", folds, " folds"));
+  }
+  std::mt19937_64 rng(seed);
+  std::shuffle(pos.begin(), pos.end(), rng);
+  std::shuffle(neg.begin(), neg.end(), rng);
+  std::vector<int> fold_of(labels.size());
+  for (size_t k = 0; k < pos.size(); ++k) fold_of[pos[k]] = static_cast<int>(k % folds);
+  for (size_t k = 0; k < neg.size(); ++k) fold_of[neg[k]] = static_cast<int>(k % folds);
+
+  CvMetrics total;
+  for (int f = 0; f < folds; ++f) {
+    std::vector<std::vector<float>> train_x, test_x;
+    std::vector<int> train_y, test_y;
+    for (size_t i = 0; i < labels.size(); ++i) {
+      if (fold_of[i] == f) {
+        test_x.push_back(features[i]);
+        test_y.push_back(labels[i]);
+      } else {
+        train_x.push_back(features[i]);
+        train_y.push_back(labels[i]);
+      }
+    }
+    auto model = SvmClassifier::Train(train_x, train_y, C, gamma);
+    if (!model.ok()) return model.status();
+    const CvMetrics m = ScoreDecisions(model->DecisionValues(test_x), test_y);
+    total.tp += m.tp;
+    total.fp += m.fp;
+    total.fn += m.fn;
+    total.tn += m.tn;
+  }
+  total.Finish();
+  return total;
+}
+
+}  // namespace floorwatch

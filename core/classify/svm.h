@@ -1,0 +1,144 @@
+// A binary RBF support-vector classifier on top of libsvm, with its feature
+// scaling, as used for the patch SVM and the cluster SVM of §III-A.
+//
+//   std::vector<std::vector<float>> x = ...;  // one feature vector per sample
+//   std::vector<int> y = ...;                 // +1 = person, -1 = not a person
+//   FW_ASSIGN_OR_RETURN(SvmClassifier svm, SvmClassifier::Train(x, y, 62.5, 0.51));
+//   double d = svm.DecisionValue(x[0]);       // > 0: class +1
+//   FW_RETURN_IF_ERROR(svm.Save("patch.svm", "patch.scale"));
+//   FW_ASSIGN_OR_RETURN(CvMetrics cv, CrossValidate(x, y, 62.5, 0.51, 10, 42));
+//
+// Conventions:
+//  * labels are +1 (person) and -1 (not a person); Train needs both classes.
+//  * features are scaled per dimension from the training set's [min, max] to
+//    [-1, 1] (svm-scale's default); a dimension constant in training maps to
+//    0. The scaling is saved beside the model (FeatureScaling::Save) and
+//    applied by DecisionValue, so callers always pass raw features.
+//  * C-SVC, RBF kernel exp(-gamma |u - v|^2), no probability estimates (-b 0).
+//  * DecisionValue is libsvm's svm_predict_values value with its sign fixed
+//    by model->label[0], so positive always means class +1 whatever label
+//    order libsvm stored. Its magnitude is the (unnormalised) distance to the
+//    hyperplane the paper's cluster histogram bins.
+//  * Files: the model in libsvm's own text format, the scaling in a small
+//    text format ("floorwatch-scale v1", then one "min max" line per
+//    dimension). Both are written and read with C numerics (LC_NUMERIC "C"
+//    set around the I/O under a process-wide mutex), so a comma-decimal
+//    locale cannot corrupt them.
+//  * libsvm's training chatter is silenced (once per process).
+//
+// Thread-safety: a trained/loaded SvmClassifier is immutable and may be used
+// for prediction from several threads. Train/CrossValidate are reentrant.
+#ifndef FLOORWATCH_CORE_CLASSIFY_SVM_H_
+#define FLOORWATCH_CORE_CLASSIFY_SVM_H_
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+
+struct svm_model;
+struct svm_node;
+
+namespace floorwatch {
+
+// Per-dimension min/max scaling to [-1, 1].
+class FeatureScaling {
+ public:
+  FeatureScaling() = default;
+  // INVALID_ARGUMENT on no samples, ragged vectors or non-finite values.
+  static absl::StatusOr<FeatureScaling> Fit(const std::vector<std::vector<float>>& features);
+  // Scales one vector; the size must be dimensions() (checked by callers).
+  void Apply(const float* x, double* out) const;
+  int dimensions() const { return static_cast<int>(min_.size()); }
+  const std::vector<double>& min() const { return min_; }
+  const std::vector<double>& max() const { return max_; }
+
+  // Text file I/O; INTERNAL / NOT_FOUND / DATA_LOSS naming the path.
+  absl::Status Save(const std::string& path) const;
+  static absl::StatusOr<FeatureScaling> Load(const std::string& path);
+
+ private:
+  std::vector<double> min_;
+  std::vector<double> max_;
+};
+
+// Binary classification figures; precision/recall/F0.5 are for class +1 and
+// 0 when undefined (no predicted / no actual positives).
+struct CvMetrics {
+  int tp = 0, fp = 0, fn = 0, tn = 0;
+  double accuracy = 0, precision = 0, recall = 0, f05 = 0;
+  // Fills the ratios from the counts.
+  void Finish();
+};
+
+class SvmClassifier {
+ public:
+  SvmClassifier();  // untrained; DecisionValue returns 0
+  ~SvmClassifier();
+  SvmClassifier(SvmClassifier&&) noexcept;
+  SvmClassifier& operator=(SvmClassifier&&) noexcept;
+  SvmClassifier(const SvmClassifier&) = delete;
+  SvmClassifier& operator=(const SvmClassifier&) = delete;
+
+  // Trains a C-SVC with an RBF kernel. INVALID_ARGUMENT on empty/ragged/
+  // non-finite input, labels other than +1/-1, a single class, C <= 0 or
+  // gamma <= 0.
+  static absl::StatusOr<SvmClassifier> Train(const std::vector<std::vector<float>>& features,
+                                             const std::vector<int>& labels, double C,
+                                             double gamma);
+
+  // Signed decision value, positive = class +1. `x` must have dimensions()
+  // entries (aborts otherwise: a programmer error). 0 when not trained.
+  double DecisionValue(const std::vector<float>& x) const;
+  double DecisionValue(const float* x, int n) const;
+  std::vector<double> DecisionValues(const std::vector<std::vector<float>>& features) const;
+  // +1 / -1 by DecisionValue >= threshold.
+  int Predict(const std::vector<float>& x, double threshold = 0.0) const {
+    return DecisionValue(x) >= threshold ? 1 : -1;
+  }
+
+  bool trained() const { return model_ != nullptr; }
+  int dimensions() const { return scaling_.dimensions(); }
+  int num_support_vectors() const;
+  double C() const { return C_; }
+  double gamma() const { return gamma_; }
+  const FeatureScaling& scaling() const { return scaling_; }
+
+  // Writes the libsvm model file and the scaling file. FAILED_PRECONDITION
+  // when untrained, INTERNAL when a file cannot be written.
+  absl::Status Save(const std::string& model_path, const std::string& scale_path) const;
+  // NOT_FOUND when a file is missing, DATA_LOSS when unreadable, and
+  // FAILED_PRECONDITION when the model is not a 2-class RBF C-SVC or its
+  // dimensions disagree with the scaling.
+  static absl::StatusOr<SvmClassifier> Load(const std::string& model_path,
+                                            const std::string& scale_path);
+
+ private:
+  struct Storage;  // the training nodes a freshly trained model points into
+  svm_model* model_ = nullptr;
+  std::shared_ptr<Storage> storage_;
+  FeatureScaling scaling_;
+  double sign_ = 1.0;  // +1 when model->label[0] == +1, else -1
+  double C_ = 0, gamma_ = 0;
+};
+
+// k-fold cross-validation of Train(C, gamma): samples are shuffled with
+// std::mt19937(seed) and dealt into `folds` stratified folds (each class
+// spread evenly), each fold scored by a model trained on the others (with its
+// own scaling fitted on the training part). Deterministic for a given seed.
+// INVALID_ARGUMENT as Train, or when folds < 2 or a class has fewer samples
+// than folds.
+absl::StatusOr<CvMetrics> CrossValidate(const std::vector<std::vector<float>>& features,
+                                        const std::vector<int>& labels, double C, double gamma,
+                                        int folds, uint64_t seed);
+
+// Scores already-computed decision values against +1/-1 labels.
+CvMetrics ScoreDecisions(const std::vector<double>& decisions, const std::vector<int>& labels,
+                         double threshold = 0.0);
+
+}  // namespace floorwatch
+
+#endif  // FLOORWATCH_CORE_CLASSIFY_SVM_H_

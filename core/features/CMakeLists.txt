@@ -1,0 +1,4 @@
+floorwatch_cc_library(
+  NAME features
+  HDRS feature_defs.h
+)

@@ -1,0 +1,19 @@
+// Feature-vector layout constants shared by the feature extractors
+// (core/features) and the classifiers/model files (core/classify).
+//
+// kFeatureVersion is written into models/<name>/metadata.yaml by training and
+// checked on load: a model trained on another feature definition is refused.
+// Bump it whenever a formula, an order or a unit in patch_features.h or
+// cluster_features.h changes.
+#ifndef FLOORWATCH_CORE_FEATURES_FEATURE_DEFS_H_
+#define FLOORWATCH_CORE_FEATURES_FEATURE_DEFS_H_
+
+namespace floorwatch {
+
+inline constexpr int kFeatureVersion = 1;
+inline constexpr int kPatchFeatureCount = 16;   // Table I of the paper
+inline constexpr int kClusterFeatureCount = 9;  // Table II of the paper
+
+}  // namespace floorwatch
+
+#endif  // FLOORWATCH_CORE_FEATURES_FEATURE_DEFS_H_

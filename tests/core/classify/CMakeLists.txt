@@ -1,0 +1,5 @@
+floorwatch_cc_test(
+  NAME svm_test
+  SRCS svm_test.cc
+  DEPS floorwatch::classify
+)

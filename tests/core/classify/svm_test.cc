@@ -1,0 +1,200 @@
+#include "core/classify/svm.h"
+
+#include <clocale>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/classify/model_set.h"
+#include "core/features/feature_defs.h"
+
+namespace floorwatch {
+namespace {
+
+class ScopedDir {
+ public:
+  ScopedDir() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "fw-svm-XXXXXX").string();
+    path_ = ::mkdtemp(tmpl.data());
+  }
+  ~ScopedDir() { std::filesystem::remove_all(path_); }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// Two Gaussian blobs in `dims` dimensions, centred at +-2 on feature 0 (and
+// with feature 1 on a very different scale, so scaling matters).
+void MakeBlobs(int n, int dims, uint32_t seed, std::vector<std::vector<float>>* x,
+               std::vector<int>* y) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> noise(0.0f, 0.5f);
+  for (int i = 0; i < n; ++i) {
+    const int label = i % 2 == 0 ? 1 : -1;
+    std::vector<float> f(dims);
+    for (int j = 0; j < dims; ++j) f[j] = noise(rng);
+    f[0] += 2.0f * label;
+    if (dims > 1) f[1] = 1000.0f * f[1];
+    x->push_back(f);
+    y->push_back(label);
+  }
+}
+
+TEST(SvmClassifierTest, SeparatesToyBlobsWithPositiveMeaningClassPlusOne) {
+  std::vector<std::vector<float>> x;
+  std::vector<int> y;
+  MakeBlobs(200, 4, 1, &x, &y);
+  auto svm = SvmClassifier::Train(x, y, 62.5, 0.51);
+  ASSERT_TRUE(svm.ok()) << svm.status();
+  const CvMetrics m = ScoreDecisions(svm->DecisionValues(x), y);
+  EXPECT_GE(m.accuracy, 0.98);
+  EXPECT_GT(svm->DecisionValue({3.0f, 0.0f, 0.0f, 0.0f}), 0.0);
+  EXPECT_LT(svm->DecisionValue({-3.0f, 0.0f, 0.0f, 0.0f}), 0.0);
+}
+
+TEST(SvmClassifierTest, SignDoesNotDependOnWhichLabelComesFirst) {
+  std::vector<std::vector<float>> x;
+  std::vector<int> y;
+  MakeBlobs(100, 3, 2, &x, &y);
+  // Put a negative first so libsvm stores label[0] = -1.
+  std::swap(x[0], x[1]);
+  std::swap(y[0], y[1]);
+  ASSERT_EQ(y[0], -1);
+  auto svm = SvmClassifier::Train(x, y, 10, 0.5);
+  ASSERT_TRUE(svm.ok());
+  EXPECT_GT(svm->DecisionValue({3.0f, 0.0f, 0.0f}), 0.0);
+  EXPECT_LT(svm->DecisionValue({-3.0f, 0.0f, 0.0f}), 0.0);
+}
+
+TEST(SvmClassifierTest, SaveAndLoadGiveTheSameDecisionValuesUnderACommaLocale) {
+  std::vector<std::vector<float>> x;
+  std::vector<int> y;
+  MakeBlobs(120, 5, 3, &x, &y);
+  auto svm = SvmClassifier::Train(x, y, 62.5, 0.51);
+  ASSERT_TRUE(svm.ok());
+  ScopedDir dir;
+  // A comma-decimal locale when one is installed; otherwise this still tests
+  // the round trip.
+  const char* had = std::setlocale(LC_NUMERIC, "de_DE.UTF-8");
+  ASSERT_TRUE(svm->Save(dir.file("m.svm"), dir.file("m.scale")).ok());
+  auto loaded = SvmClassifier::Load(dir.file("m.svm"), dir.file("m.scale"));
+  std::setlocale(LC_NUMERIC, "C");
+  (void)had;
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  EXPECT_EQ(loaded->dimensions(), 5);
+  for (size_t i = 0; i < x.size(); i += 7) {
+    EXPECT_NEAR(loaded->DecisionValue(x[i]), svm->DecisionValue(x[i]), 1e-6);  // libsvm writes SVs with 8 digits
+  }
+}
+
+TEST(SvmClassifierTest, RejectsBadTrainingInput) {
+  std::vector<std::vector<float>> x = {{1, 2}, {3, 4}};
+  EXPECT_EQ(SvmClassifier::Train(x, {1, 1}, 1, 1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(SvmClassifier::Train(x, {1, 0}, 1, 1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(SvmClassifier::Train(x, {1, -1}, 0, 1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(SvmClassifier::Train({{1, 2}, {3}}, {1, -1}, 1, 1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(SvmClassifier::Train({{1, NAN}, {3, 4}}, {1, -1}, 1, 1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+TEST(SvmClassifierTest, LoadReportsMissingAndCorruptFiles) {
+  ScopedDir dir;
+  EXPECT_EQ(SvmClassifier::Load(dir.file("none.svm"), dir.file("none.scale")).status().code(),
+            absl::StatusCode::kNotFound);
+  std::ofstream(dir.file("bad.svm")) << "garbage\n";
+  std::ofstream(dir.file("bad.scale")) << "floorwatch-scale v1\n2\n0 1\n0 1\n";
+  EXPECT_EQ(SvmClassifier::Load(dir.file("bad.svm"), dir.file("bad.scale")).status().code(),
+            absl::StatusCode::kDataLoss);
+}
+
+TEST(FeatureScalingTest, MapsTrainingRangeToMinusOneOne) {
+  auto s = FeatureScaling::Fit({{0.0f, 5.0f}, {10.0f, 5.0f}, {5.0f, 5.0f}});
+  ASSERT_TRUE(s.ok());
+  double out[2];
+  const float a[2] = {0.0f, 5.0f};
+  s->Apply(a, out);
+  EXPECT_DOUBLE_EQ(out[0], -1.0);
+  EXPECT_DOUBLE_EQ(out[1], 0.0);  // constant dimension
+  const float b[2] = {7.5f, 9.0f};
+  s->Apply(b, out);
+  EXPECT_DOUBLE_EQ(out[0], 0.5);
+}
+
+TEST(CrossValidateTest, IsReproducibleBySeedAndScoresSeparableDataHigh) {
+  std::vector<std::vector<float>> x;
+  std::vector<int> y;
+  MakeBlobs(200, 3, 4, &x, &y);
+  auto a = CrossValidate(x, y, 10, 0.5, 10, 7);
+  auto b = CrossValidate(x, y, 10, 0.5, 10, 7);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->tp, b->tp);
+  EXPECT_EQ(a->fp, b->fp);
+  EXPECT_EQ(a->tp + a->fp + a->fn + a->tn, 200);
+  EXPECT_GE(a->accuracy, 0.95);
+  EXPECT_GE(a->f05, 0.95);
+  EXPECT_FALSE(CrossValidate(x, y, 10, 0.5, 1, 7).ok());
+}
+
+TEST(CvMetricsTest, FHalfOnHandComputedCounts) {
+  CvMetrics m;
+  m.tp = 6;
+  m.fp = 2;
+  m.fn = 4;
+  m.tn = 8;
+  m.Finish();
+  EXPECT_DOUBLE_EQ(m.accuracy, 0.7);
+  EXPECT_DOUBLE_EQ(m.precision, 0.75);
+  EXPECT_DOUBLE_EQ(m.recall, 0.6);
+  // 1.25 * 0.75 * 0.6 / (0.25 * 0.75 + 0.6)
+  EXPECT_NEAR(m.f05, 0.5625 / 0.7875, 1e-12);
+}
+
+TEST(ModelSetTest, SavesAndLoadsBothModelsAndMetadata) {
+  std::vector<std::vector<float>> px, cx;
+  std::vector<int> py, cy;
+  MakeBlobs(60, kPatchFeatureCount, 5, &px, &py);
+  MakeBlobs(60, kClusterFeatureCount, 6, &cx, &cy);
+  ModelSet set;
+  set.patch = std::make_shared<SvmClassifier>(*SvmClassifier::Train(px, py, 62.5, 0.51));
+  set.cluster = std::make_shared<SvmClassifier>(*SvmClassifier::Train(cx, cy, 312.5, 2.25e-3));
+  set.metadata_yaml = "command: test\ncluster_threshold: 0.25\n";
+  ScopedDir dir;
+  ASSERT_TRUE(SaveModelSet(set, dir.path()).ok());
+  auto loaded = LoadModelSet(dir.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  EXPECT_TRUE(loaded->has_patch());
+  EXPECT_TRUE(loaded->has_cluster());
+  EXPECT_EQ(loaded->feature_version, kFeatureVersion);
+  ASSERT_TRUE(loaded->cluster_threshold.has_value());
+  EXPECT_DOUBLE_EQ(*loaded->cluster_threshold, 0.25);
+  EXPECT_NEAR(loaded->patch->DecisionValue(px[3]), set.patch->DecisionValue(px[3]), 1e-6);  // libsvm writes SVs with 8 digits
+}
+
+TEST(ModelSetTest, LoadsWithoutClusterModelAndRefusesOtherFeatureVersions) {
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  MakeBlobs(40, kPatchFeatureCount, 8, &px, &py);
+  ModelSet set;
+  set.patch = std::make_shared<SvmClassifier>(*SvmClassifier::Train(px, py, 1, 0.1));
+  ScopedDir dir;
+  ASSERT_TRUE(SaveModelSet(set, dir.path()).ok());
+  auto loaded = LoadModelSet(dir.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  EXPECT_FALSE(loaded->has_cluster());
+
+  std::ofstream(dir.file("metadata.yaml")) << "feature_version: " << kFeatureVersion + 1 << "\n";
+  EXPECT_EQ(LoadModelSet(dir.path()).status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_EQ(LoadModelSet(dir.file("nope")).status().code(), absl::StatusCode::kNotFound);
+}
+
+}  // namespace
+}  // namespace floorwatch

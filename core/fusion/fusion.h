@@ -187,6 +187,8 @@ class SiteFusion {
   std::map<std::string, double> robot_last_time_;
   bool started_ = false;
   double now_ = 0.0;
+  double t0_ = 0.0;                 // first frame's timestamp
+  uint64_t validation_index_ = 0;   // next validation is at t0_ + index * period
   double next_validation_ = 0.0;
   uint64_t next_person_id_ = 1;
   uint64_t frames_ = 0;

@@ -1,0 +1,339 @@
+#include "core/fusion/fusion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "core/common/status_macros.h"
+#include "absl/strings/str_format.h"
+
+namespace floorwatch {
+namespace {
+
+double PlanarDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::hypot(a.x() - b.x(), a.y() - b.y());
+}
+
+absl::Status RequirePositive(double value, const char* field) {
+  if (!(value > 0) || !std::isfinite(value)) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("FusionOptions.%s = %g, must be positive and finite", field, value));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status RequireNonNegative(double value, const char* field) {
+  if (!(value >= 0) || !std::isfinite(value)) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("FusionOptions.%s = %g, must be >= 0 and finite", field, value));
+  }
+  return absl::OkStatus();
+}
+
+double Confidence(int detection_count, int min_detections) {
+  return 1.0 - std::exp2(-static_cast<double>(detection_count) / std::max(1, min_detections));
+}
+
+void MergeSorted(std::vector<std::string>* into, const std::vector<std::string>& more) {
+  into->insert(into->end(), more.begin(), more.end());
+  std::sort(into->begin(), into->end());
+  into->erase(std::unique(into->begin(), into->end()), into->end());
+}
+
+}  // namespace
+
+
+absl::Status ValidateFusionOptions(const v1::FusionOptions& o) {
+  FW_RETURN_IF_ERROR(RequirePositive(o.linkage_distance_m(), "linkage_distance_m"));
+  FW_RETURN_IF_ERROR(RequirePositive(o.max_age_s(), "max_age_s"));
+  FW_RETURN_IF_ERROR(RequireNonNegative(o.min_frequency_hz(), "min_frequency_hz"));
+  FW_RETURN_IF_ERROR(RequirePositive(o.validation_period_s(), "validation_period_s"));
+  FW_RETURN_IF_ERROR(RequirePositive(o.clear_after_s(), "clear_after_s"));
+  FW_RETURN_IF_ERROR(RequirePositive(o.same_person_distance_m(), "same_person_distance_m"));
+  FW_RETURN_IF_ERROR(RequireNonNegative(o.moved_distance_m(), "moved_distance_m"));
+  FW_RETURN_IF_ERROR(RequireNonNegative(o.view_min_range_m(), "view_min_range_m"));
+  FW_RETURN_IF_ERROR(RequirePositive(o.view_max_range_m(), "view_max_range_m"));
+  FW_RETURN_IF_ERROR(RequireNonNegative(o.occlusion_tolerance_m(), "occlusion_tolerance_m"));
+  FW_RETURN_IF_ERROR(RequirePositive(o.max_view_gap_s(), "max_view_gap_s"));
+  if (o.min_detections() < 1) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("FusionOptions.min_detections = %d, must be >= 1", o.min_detections()));
+  }
+  if (o.max_detections() < 1) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("FusionOptions.max_detections = %d, must be >= 1", o.max_detections()));
+  }
+  if (!(o.view_min_range_m() < o.view_max_range_m())) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "FusionOptions.view_min_range_m = %g must be below view_max_range_m = %g",
+        o.view_min_range_m(), o.view_max_range_m()));
+  }
+  if (o.view_window_px() < 0 || o.view_window_px() > 50) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "FusionOptions.view_window_px = %d, must be in 0..50", o.view_window_px()));
+  }
+  return absl::OkStatus();
+}
+
+const char* AlertEventTypeName(AlertEventType type) {
+  switch (type) {
+    case AlertEventType::kConfirmed: return "CONFIRMED";
+    case AlertEventType::kUpdated: return "UPDATED";
+    case AlertEventType::kCleared: return "CLEARED";
+  }
+  return "?";
+}
+
+absl::StatusOr<std::unique_ptr<SiteFusion>> SiteFusion::Create(
+    const v1::FusionOptions& fusion_options, const v1::MapVerificationOptions& map_options,
+    std::optional<OccupancyMap> map) {
+  absl::Status s = ValidateFusionOptions(fusion_options);
+  if (!s.ok()) return s;
+  std::optional<MapVerifier> verifier;
+  if (map.has_value()) {
+    absl::StatusOr<MapVerifier> v = MapVerifier::Create(std::move(*map), map_options);
+    if (!v.ok()) return v.status();
+    verifier.emplace(std::move(*v));
+  }
+  return std::unique_ptr<SiteFusion>(new SiteFusion(fusion_options, std::move(verifier)));
+}
+
+SiteFusion::SiteFusion(const v1::FusionOptions& options, std::optional<MapVerifier> verifier)
+    : options_(options), verifier_(std::move(verifier)), analyser_(options) {}
+
+void SiteFusion::RunValidation(double t, const std::string& robot_id,
+                               std::vector<AlertEvent>* events) {
+  ++validations_;
+  for (const ValidatedCluster& v : analyser_.Validate(t)) {
+    PersonState* match = nullptr;
+    double best = options_.same_person_distance_m();
+    for (auto& [id, state] : people_) {  // id order: ties go to the lower id
+      const double d = PlanarDistance(state.person.location, v.location);
+      if (d < best) {
+        best = d;
+        match = &state;
+      }
+    }
+    AlertEvent e;
+    e.timestamp = t;
+    e.robot_id = robot_id;
+    if (match != nullptr) {
+      Person& p = match->person;
+      e.type = AlertEventType::kUpdated;
+      e.moved_m = PlanarDistance(p.location, v.location);
+      e.moved = e.moved_m > options_.moved_distance_m();
+      p.location = v.location;
+      p.updated_at = t;
+      p.first_seen = std::min(p.first_seen, v.first_time);
+      p.last_seen = std::max(p.last_seen, v.last_time);
+      p.detection_count += v.num_detections;
+      ++p.validations;
+      p.confidence = Confidence(p.detection_count, options_.min_detections());
+      MergeSorted(&p.robot_ids, v.robot_ids);
+      e.person = p;
+    } else {
+      PersonState state;
+      Person& p = state.person;
+      p.id = next_person_id_++;
+      p.location = v.location;
+      p.first_seen = v.first_time;
+      p.last_seen = v.last_time;
+      p.confirmed_at = t;
+      p.updated_at = t;
+      p.detection_count = v.num_detections;
+      p.validations = 1;
+      p.confidence = Confidence(p.detection_count, options_.min_detections());
+      p.robot_ids = v.robot_ids;
+      e.type = AlertEventType::kConfirmed;
+      e.person = p;
+      people_.emplace(p.id, std::move(state));
+    }
+    events->push_back(std::move(e));
+  }
+}
+
+void SiteFusion::RunDueValidations(double t, const std::string& robot_id,
+                                   std::vector<AlertEvent>* events) {
+  const double period = options_.validation_period_s();
+  if (!started_ || next_validation_ > t) return;
+  RunValidation(next_validation_, robot_id, events);
+  ++validation_index_;
+  // No detection arrives between the due validations, so the ones in between
+  // change nothing; only the last one (which drops stale clusters) is run.
+  const double steps = std::floor((t - next_validation_) / period);
+  if (steps >= 1) {
+    validation_index_ += static_cast<uint64_t>(steps) - 1;
+    RunValidation(t0_ + static_cast<double>(validation_index_) * period, robot_id, events);
+    ++validation_index_;
+  }
+  next_validation_ = t0_ + static_cast<double>(validation_index_) * period;
+  // Rounding: never leave a due validation behind.
+  while (next_validation_ <= t) {
+    RunValidation(next_validation_, robot_id, events);
+    ++validation_index_;
+    next_validation_ = t0_ + static_cast<double>(validation_index_) * period;
+  }
+}
+
+namespace {
+
+void SortEvents(std::vector<AlertEvent>* events) {
+  std::stable_sort(events->begin(), events->end(), [](const AlertEvent& a, const AlertEvent& b) {
+    if (a.timestamp != b.timestamp) return a.timestamp < b.timestamp;
+    if (a.robot_id != b.robot_id) return a.robot_id < b.robot_id;
+    return a.person.id < b.person.id;
+  });
+}
+
+}  // namespace
+
+absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AddFrame(const std::string& robot_id,
+                                                             const FrameObservation& frame,
+                                                             std::vector<Detection>* verified) {
+  if (robot_id.empty()) return absl::InvalidArgumentError("fusion: empty robot id");
+  const double t = frame.timestamp;
+  if (!std::isfinite(t)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("fusion: robot ", robot_id, ": frame timestamp is not finite"));
+  }
+  auto last = robot_last_time_.find(robot_id);
+  if (last != robot_last_time_.end() && t < last->second) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "fusion: robot %s: frame timestamp %.6f is earlier than its previous frame %.6f",
+        robot_id, t, last->second));
+  }
+  if (frame.view.has_value()) {
+    absl::Status s = ValidateCameraView(*frame.view);
+    if (!s.ok()) return absl::InvalidArgumentError(absl::StrCat("fusion: robot ", robot_id, ": ", s.message()));
+  }
+
+  // Map verification.
+  std::vector<Detection> detections = frame.detections;
+  for (Detection& d : detections) {
+    if (!d.map_ok) continue;
+    if (!frame.in_map_frame) {
+      d.map_ok = false;
+      d.map_reason = "no pose (camera frame)";
+    } else if (!d.centroid.allFinite()) {
+      d.map_ok = false;
+      d.map_reason = "non-finite centroid";
+    } else if (verifier_.has_value()) {
+      verifier_->Verify(&d);
+    }
+  }
+
+  std::vector<AlertEvent> events;
+  if (!started_) {
+    started_ = true;
+    t0_ = t;
+    validation_index_ = 1;
+    next_validation_ = t0_ + options_.validation_period_s();
+    now_ = t;
+  }
+  RunDueValidations(t, robot_id, &events);
+  now_ = std::max(now_, t);
+  robot_last_time_[robot_id] = t;
+  ++frames_;
+
+  const bool too_old = t < now_ - options_.max_age_s();
+  std::vector<bool> detected_near(people_.size(), false);
+  for (const Detection& d : detections) {
+    ++detections_;
+    if (!d.map_ok) {
+      ++rejected_;
+      continue;
+    }
+    if (too_old) continue;
+    analyser_.Add({d.centroid, t, robot_id, d.score});
+    size_t i = 0;
+    for (auto& [id, state] : people_) {
+      if (PlanarDistance(state.person.location, d.centroid) < options_.same_person_distance_m()) {
+        detected_near[i] = true;
+        state.person.last_seen = std::max(state.person.last_seen, t);
+        state.person.looked_empty_s = 0.0;
+        state.last_empty_look.reset();
+      }
+      ++i;
+    }
+  }
+
+  // Clearing rule.
+  if (frame.view.has_value()) {
+    size_t i = 0;
+    for (auto it = people_.begin(); it != people_.end(); ++i) {
+      PersonState& state = it->second;
+      if (detected_near[i] ||
+          ObservePoint(*frame.view, state.person.location, options_) != Visibility::kObserved) {
+        ++it;
+        continue;
+      }
+      if (state.last_empty_look.has_value()) {
+        state.person.looked_empty_s +=
+            std::clamp(t - *state.last_empty_look, 0.0, options_.max_view_gap_s());
+        state.last_empty_look = std::max(*state.last_empty_look, t);
+      } else {
+        state.last_empty_look = t;
+      }
+      if (state.person.looked_empty_s >= options_.clear_after_s()) {
+        AlertEvent e;
+        e.type = AlertEventType::kCleared;
+        e.timestamp = t;
+        e.robot_id = robot_id;
+        e.person = state.person;
+        events.push_back(std::move(e));
+        it = people_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+
+  if (verified != nullptr) *verified = std::move(detections);
+  SortEvents(&events);
+  return events;
+}
+
+absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AdvanceTo(double timestamp,
+                                                              const std::string& robot_id) {
+  if (!std::isfinite(timestamp)) {
+    return absl::InvalidArgumentError("fusion: AdvanceTo timestamp is not finite");
+  }
+  std::vector<AlertEvent> events;
+  if (!started_ || timestamp <= now_) return events;
+  RunDueValidations(timestamp, robot_id, &events);
+  now_ = timestamp;
+  SortEvents(&events);
+  return events;
+}
+
+std::vector<Person> SiteFusion::People() const {
+  std::vector<Person> people;
+  people.reserve(people_.size());
+  for (const auto& [id, state] : people_) people.push_back(state.person);
+  return people;
+}
+
+FusionSnapshot SiteFusion::Snapshot() const {
+  FusionSnapshot s;
+  s.now = now_;
+  s.next_validation = started_ ? next_validation_ : 0.0;
+  s.people = People();
+  for (const DetectionCluster& c : analyser_.clusters()) {
+    ClusterSummary cs;
+    cs.id = c.id;
+    cs.location = c.Mean();
+    cs.num_detections = static_cast<int>(c.detections.size());
+    cs.first_time = c.FirstTime();
+    cs.last_time = c.LastTime();
+    s.clusters.push_back(cs);
+  }
+  s.frames = frames_;
+  s.detections = detections_;
+  s.rejected_detections = rejected_;
+  s.evicted_detections = analyser_.num_evicted();
+  s.validations = validations_;
+  return s;
+}
+
+}  // namespace floorwatch

@@ -69,10 +69,12 @@ struct MapLoadParameters {
 struct RasterImage;
 OccupancyMap MapFromImage(const RasterImage& image, const MapLoadParameters& params);
 
-// Saves as nav2's map_saver does in trinary mode: `<stem>.yaml` and
-// `<stem>.pgm` (free 254, occupied 0, unknown 205).
+// Saves in trinary mode as ROS map_saver does: `<stem>.yaml` and
+// `<stem>.pgm` (free 254, occupied 0, unknown 205). The default free
+// threshold is 0.196 (ROS map_saver) rather than nav2's 0.25, under which
+// the unknown shade 205 (occ = 0.196) would load back as free.
 absl::Status SaveMapTrinary(const std::string& yaml_path, const OccupancyMap& map,
-                            double occupied_thresh = 0.65, double free_thresh = 0.25);
+                            double occupied_thresh = 0.65, double free_thresh = 0.196);
 
 }  // namespace floorwatch
 

@@ -9,7 +9,10 @@
 #include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
 
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_split.h"
+#include "core/io/text_formats.h"
 
 namespace floorwatch {
 namespace {
@@ -37,11 +40,97 @@ const pcl::PCLPointField* FindField(const pcl::PCLPointCloud2& c, const std::str
   return nullptr;
 }
 
+// PCL's PCDReader trusts the header and crashes on some malformed files
+// (garbage text, truncated binary data). This checks the header and the data
+// size first, so bad input gets an error instead of a crash.
+absl::Status ValidatePcdFile(const std::string& path) {
+  auto text = ReadFileToString(path);
+  if (!text.ok()) return text.status();
+  const std::string& data = *text;
+  size_t pos = 0;
+  std::vector<std::string> fields, sizes, types, counts;
+  long width = -1, height = -1, points = -1;
+  std::string encoding;
+  auto bad = [&](const std::string& why) {
+    return absl::InvalidArgumentError(absl::StrCat(path, ": not a valid PCD file (", why, ")"));
+  };
+  while (pos < data.size() && encoding.empty()) {
+    size_t eol = data.find('\n', pos);
+    if (eol == std::string::npos) eol = data.size();
+    std::string line = data.substr(pos, eol - pos);
+    pos = eol + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> tok = absl::StrSplit(line, absl::ByAnyChar(" \t"), absl::SkipEmpty());
+    if (tok.empty()) continue;
+    const std::string& key = tok[0];
+    std::vector<std::string> rest(tok.begin() + 1, tok.end());
+    if (key == "VERSION" || key == "VIEWPOINT") {
+    } else if (key == "FIELDS" || key == "COLUMNS") {
+      fields = rest;
+    } else if (key == "SIZE") {
+      sizes = rest;
+    } else if (key == "TYPE") {
+      types = rest;
+    } else if (key == "COUNT") {
+      counts = rest;
+    } else if (key == "WIDTH" && rest.size() == 1) {
+      if (!absl::SimpleAtoi(rest[0], &width)) return bad("WIDTH");
+    } else if (key == "HEIGHT" && rest.size() == 1) {
+      if (!absl::SimpleAtoi(rest[0], &height)) return bad("HEIGHT");
+    } else if (key == "POINTS" && rest.size() == 1) {
+      if (!absl::SimpleAtoi(rest[0], &points)) return bad("POINTS");
+    } else if (key == "DATA" && rest.size() == 1) {
+      encoding = rest[0];
+    } else {
+      return bad(absl::StrCat("unexpected header line '", line.substr(0, 40), "'"));
+    }
+  }
+  if (encoding != "ascii" && encoding != "binary" && encoding != "binary_compressed") {
+    return bad("no DATA ascii|binary|binary_compressed line");
+  }
+  if (fields.empty() || sizes.size() != fields.size() || types.size() != fields.size() ||
+      (!counts.empty() && counts.size() != fields.size())) {
+    return bad("FIELDS, SIZE, TYPE and COUNT disagree");
+  }
+  if (width < 0 || height < 1) return bad("WIDTH/HEIGHT");
+  if (points >= 0 && points != width * height) return bad("POINTS != WIDTH * HEIGHT");
+  if (width * height > 100'000'000) return bad("too many points");
+  long point_step = 0;
+  for (size_t i = 0; i < fields.size(); ++i) {
+    int size = 0, count = 1;
+    if (!absl::SimpleAtoi(sizes[i], &size) || (size != 1 && size != 2 && size != 4 && size != 8)) {
+      return bad("SIZE");
+    }
+    if (!counts.empty() && (!absl::SimpleAtoi(counts[i], &count) || count < 1)) return bad("COUNT");
+    if (types[i] != "F" && types[i] != "I" && types[i] != "U") return bad("TYPE");
+    point_step += static_cast<long>(size) * count;
+  }
+  const size_t remaining = pos <= data.size() ? data.size() - pos : 0;
+  if (encoding == "binary") {
+    if (remaining < static_cast<size_t>(point_step * width * height)) {
+      return absl::DataLossError(absl::StrCat(path, ": PCD binary data truncated"));
+    }
+  } else if (encoding == "binary_compressed") {
+    if (remaining < 8) return absl::DataLossError(absl::StrCat(path, ": PCD compressed data truncated"));
+    uint32_t compressed = 0, uncompressed = 0;
+    std::memcpy(&compressed, data.data() + pos, 4);
+    std::memcpy(&uncompressed, data.data() + pos + 4, 4);
+    if (remaining - 8 < compressed ||
+        uncompressed != static_cast<uint64_t>(point_step * width * height)) {
+      return absl::DataLossError(absl::StrCat(path, ": PCD compressed data truncated or inconsistent"));
+    }
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 absl::StatusOr<PointCloud> ReadPcd(const std::string& path) {
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) return absl::NotFoundError(absl::StrCat(path, ": no such file"));
+  const absl::Status valid = ValidatePcdFile(path);
+  if (!valid.ok()) return valid;
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;

@@ -1,0 +1,1 @@
+floorwatch_cc_test(NAME common_options_io_test SRCS options_io_test.cc DEPS floorwatch::common)

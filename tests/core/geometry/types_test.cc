@@ -1,0 +1,73 @@
+#include "core/geometry/types.h"
+
+#include <gtest/gtest.h>
+
+namespace floorwatch {
+namespace {
+
+TEST(DepthToCloudTest, BackProjectsThroughThePinholeModel) {
+  DepthImage d;
+  d.intrinsics = {4, 3, 2.0, 4.0, 1.5, 1.0};
+  d.depth_scale = 0.001;
+  d.data.assign(12, 2000);
+  d.data[5] = 0;
+  const PointCloud c = DepthToCloud(d);
+  EXPECT_EQ(c.width, 4);
+  EXPECT_EQ(c.height, 3);
+  // (u=3, v=2): x = (3 - 1.5) * 2 / 2 = 1.5, y = (2 - 1) * 2 / 4 = 0.5.
+  EXPECT_NEAR(c.points[2 * 4 + 3].x(), 1.5f, 1e-6f);
+  EXPECT_NEAR(c.points[2 * 4 + 3].y(), 0.5f, 1e-6f);
+  EXPECT_NEAR(c.points[2 * 4 + 3].z(), 2.0f, 1e-6f);
+  EXPECT_FALSE(IsFinite(c.points[5]));
+  EXPECT_FALSE(c.has_labels());
+}
+
+TEST(TransformCloudTest, LevelCameraAtHeightPutsItsOpticalAxisAlongMapX) {
+  // A camera 1.16 m up looking along map +x: optical z -> map x, optical x
+  // (right) -> map -y, optical y (down) -> map -z.
+  Eigen::Matrix3d R;
+  R << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  Pose T = Pose::Identity();
+  T.linear() = R;
+  T.translation() = Eigen::Vector3d(0, 0, 1.16);
+  PointCloud c;
+  c.width = 2;
+  c.height = 1;
+  c.points = {{0.0f, 1.16f, 3.0f}, {std::nanf(""), 0, 0}};
+  const PointCloud m = TransformCloud(c, T);
+  EXPECT_NEAR(m.points[0].x(), 3.0f, 1e-6f);
+  EXPECT_NEAR(m.points[0].z(), 0.0f, 1e-6f);  // a floor point
+  EXPECT_FALSE(IsFinite(m.points[1]));
+}
+
+TEST(PlaneTest, TransformKeepsPointsOnThePlane) {
+  const Plane p = Plane::FromPointNormal({0, 0, 0.5}, {0, 0.1, 1});
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(1, 2, 3);
+  const Plane q = p.Transformed(T);
+  const Eigen::Vector3d on(0.3, 0.0, 0.5);
+  ASSERT_NEAR(p.SignedDistance(on), 0.0, 1e-12);
+  EXPECT_NEAR(q.SignedDistance(T * on), 0.0, 1e-12);
+  EXPECT_NEAR(q.normal.norm(), 1.0, 1e-12);
+  EXPECT_GT(p.OrientedTowards(-Eigen::Vector3d::UnitZ()).normal.z(), -1.01);
+  EXPECT_LT(p.OrientedTowards(-Eigen::Vector3d::UnitZ()).normal.z(), 0.0);
+}
+
+TEST(PoseTest, ValidatesQuaternionsAndFiniteness) {
+  EXPECT_TRUE(ValidatePose({0, 0, 1}, Eigen::Quaterniond(1, 0, 0, 0)).ok());
+  EXPECT_EQ(ValidatePose({0, 0, 1}, Eigen::Quaterniond(2, 0, 0, 0)).code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(ValidatePose({std::nan(""), 0, 1}, Eigen::Quaterniond(1, 0, 0, 0)).code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+TEST(IntrinsicsTest, RejectsNonsense) {
+  EXPECT_TRUE(CameraIntrinsics::KinectV2().Validate().ok());
+  EXPECT_FALSE((CameraIntrinsics{0, 424, 365, 365, 250, 200}).Validate().ok());
+  EXPECT_FALSE((CameraIntrinsics{512, 424, -1, 365, 250, 200}).Validate().ok());
+  EXPECT_FALSE((CameraIntrinsics{512, 424, 365, 365, std::nan(""), 200}).Validate().ok());
+}
+
+}  // namespace
+}  // namespace floorwatch

@@ -1,0 +1,157 @@
+#include "core/fusion/multi_view.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace floorwatch {
+namespace {
+
+TimedDetection D(double x, double y, double t, const std::string& robot = "r1") {
+  TimedDetection d;
+  d.location = {x, y, 0.15};
+  d.timestamp = t;
+  d.robot_id = robot;
+  d.score = 1.0;
+  return d;
+}
+
+TEST(MultiViewAnalyserTest, CompleteLinkageRequiresEveryPairWithinThreshold) {
+  MultiViewAnalyser a{v1::FusionOptions()};
+  const uint64_t c0 = a.Add(D(0.0, 0.0, 0));
+  EXPECT_EQ(a.Add(D(0.9, 0.0, 1)), c0);  // 0.9 m from the only member
+  // 0.9 m from the second member but 1.8 m from the first: single linkage
+  // would join, complete linkage starts a new cluster.
+  const uint64_t c1 = a.Add(D(1.8, 0.0, 2));
+  EXPECT_NE(c1, c0);
+  ASSERT_EQ(a.clusters().size(), 2u);
+  EXPECT_EQ(a.clusters()[0].detections.size(), 2u);
+  EXPECT_EQ(a.clusters()[1].detections.size(), 1u);
+}
+
+TEST(MultiViewAnalyserTest, ThresholdIsStrict) {
+  MultiViewAnalyser a{v1::FusionOptions()};
+  const uint64_t c0 = a.Add(D(0.0, 0.0, 0));
+  EXPECT_NE(a.Add(D(1.0, 0.0, 1)), c0);  // exactly th apart: ||.|| < th fails
+}
+
+TEST(MultiViewAnalyserTest, DistanceIsPlanar) {
+  MultiViewAnalyser a{v1::FusionOptions()};
+  const uint64_t c0 = a.Add(D(0.0, 0.0, 0));
+  TimedDetection high = D(0.5, 0.0, 1);
+  high.location.z() = 5.0;
+  EXPECT_EQ(a.Add(high), c0);
+}
+
+TEST(MultiViewAnalyserTest, JoinsTheNearestEligibleCluster) {
+  MultiViewAnalyser a{v1::FusionOptions()};
+  const uint64_t left = a.Add(D(0.0, 0.0, 0));
+  const uint64_t right = a.Add(D(1.2, 0.0, 0));
+  ASSERT_NE(left, right);
+  EXPECT_EQ(a.Add(D(0.7, 0.0, 1)), right);  // 0.5 m from right, 0.7 m from left
+  EXPECT_EQ(a.Add(D(0.5, 0.0, 1)), left);   // right now has 1.2 and 0.7: farthest 0.7 > 0.5
+  // Equidistant: the older cluster wins.
+  MultiViewAnalyser b{v1::FusionOptions()};
+  const uint64_t first = b.Add(D(0.0, 0.0, 0));
+  b.Add(D(1.2, 0.0, 0));
+  EXPECT_EQ(b.Add(D(0.6, 0.0, 1)), first);
+}
+
+TEST(MultiViewAnalyserTest, CountGateNeedsFiveDetections) {
+  MultiViewAnalyser a{v1::FusionOptions()};
+  for (int i = 0; i < 4; ++i) a.Add(D(0.0, 0.0, i));  // 4 detections at 1 Hz
+  EXPECT_TRUE(a.Validate(10).empty());
+  EXPECT_EQ(a.clusters().size(), 1u);
+  a.Add(D(0.0, 0.0, 4));  // the fifth: 5 / 4 s = 1.25 Hz
+  std::vector<ValidatedCluster> v = a.Validate(20);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].num_detections, 5);
+  EXPECT_DOUBLE_EQ(v[0].frequency_hz, 1.25);
+}
+
+TEST(MultiViewAnalyserTest, FrequencyGateIsInclusiveAtOneHertz) {
+  MultiViewAnalyser a{v1::FusionOptions()};
+  for (int i = 0; i < 5; ++i) a.Add(D(0.0, 0.0, 1.25 * i));  // 5 over 5 s = 1 Hz
+  ASSERT_EQ(a.Validate(10).size(), 1u);
+
+  MultiViewAnalyser b{v1::FusionOptions()};
+  for (int i = 0; i < 6; ++i) b.Add(D(0.0, 0.0, 1.3 * i));  // 6 over 6.5 s < 1 Hz
+  EXPECT_TRUE(b.Validate(10).empty());
+}
+
+TEST(MultiViewAnalyserTest, FrequencyUsesTheClusterSizeNotTheNumberOfClusters) {
+  MultiViewAnalyser a{v1::FusionOptions()};
+  for (int i = 0; i < 5; ++i) a.Add(D(0.0, 0.0, 2.0 * i));  // 5 over 8 s = 0.625 Hz
+  // Twenty other clusters far away: ||C|| / 8 s would be 21 / 8 = 2.6 Hz.
+  for (int k = 0; k < 20; ++k) a.Add(D(10.0 + 3.0 * k, 0.0, 4.0));
+  EXPECT_EQ(a.clusters().size(), 21u);
+  EXPECT_TRUE(a.Validate(10).empty());
+}
+
+TEST(MultiViewAnalyserTest, SimultaneousDetectionsHaveInfiniteFrequency) {
+  MultiViewAnalyser a{v1::FusionOptions()};
+  for (int i = 0; i < 5; ++i) a.Add(D(0.1 * i, 0.0, 3.0));
+  std::vector<ValidatedCluster> v = a.Validate(10);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_TRUE(std::isinf(v[0].frequency_hz));
+}
+
+TEST(MultiViewAnalyserTest, AgePruningDropsDetectionsOlderThanMaxAgeWithinACluster) {
+  MultiViewAnalyser a{v1::FusionOptions()};
+  // Three early detections, then five at 1 Hz more than 60 s later.
+  for (int i = 0; i < 3; ++i) a.Add(D(0.0, 0.0, i));
+  for (int i = 0; i < 5; ++i) a.Add(D(0.4, 0.0, 70 + i));
+  ASSERT_EQ(a.clusters().size(), 1u);  // all within 1 m of each other
+  // Without pruning: 8 detections over 74 s = 0.11 Hz, rejected.
+  std::vector<ValidatedCluster> v = a.Validate(80);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].num_detections, 5);
+  EXPECT_DOUBLE_EQ(v[0].first_time, 70.0);
+  EXPECT_NEAR(v[0].location.x(), 0.4, 1e-12);  // mean of the kept ones only
+}
+
+TEST(MultiViewAnalyserTest, PruningKeepsDetectionsExactlyMaxAgeApart) {
+  MultiViewAnalyser a{v1::FusionOptions()};
+  a.Add(D(0.0, 0.0, 0));
+  a.Add(D(0.0, 0.0, 60));  // |60 - 0| > 60 is false: both stay
+  EXPECT_TRUE(a.Validate(61).empty());
+  ASSERT_EQ(a.clusters().size(), 1u);
+  EXPECT_EQ(a.clusters()[0].detections.size(), 2u);
+}
+
+TEST(MultiViewAnalyserTest, StaleClustersAreDroppedAtValidation) {
+  MultiViewAnalyser a{v1::FusionOptions()};
+  a.Add(D(0.0, 0.0, 0));
+  a.Add(D(5.0, 0.0, 50));
+  EXPECT_TRUE(a.Validate(70).empty());  // the first is older than 70 - 60
+  ASSERT_EQ(a.clusters().size(), 1u);
+  EXPECT_DOUBLE_EQ(a.clusters()[0].LastTime(), 50.0);
+  EXPECT_EQ(a.num_detections(), 1u);
+}
+
+TEST(MultiViewAnalyserTest, ValidatedClustersLeaveTheSet) {
+  MultiViewAnalyser a{v1::FusionOptions()};
+  for (int i = 0; i < 5; ++i) a.Add(D(2.0, 1.0, i, i % 2 ? "b" : "a"));
+  std::vector<ValidatedCluster> v = a.Validate(10);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].robot_ids, (std::vector<std::string>{"a", "b"}));
+  EXPECT_TRUE(a.clusters().empty());
+  EXPECT_EQ(a.num_detections(), 0u);
+  // A later detection at the same place starts a new cluster.
+  const uint64_t next = a.Add(D(2.0, 1.0, 11));
+  EXPECT_NE(next, v[0].cluster_id);
+}
+
+TEST(MultiViewAnalyserTest, MaxDetectionsBoundsMemoryByDroppingTheOldest) {
+  v1::FusionOptions options;
+  options.set_max_detections(10);
+  MultiViewAnalyser a{options};
+  for (int i = 0; i < 15; ++i) a.Add(D(3.0 * i, 0.0, i));  // 15 singleton clusters
+  EXPECT_EQ(a.num_detections(), 10u);
+  EXPECT_EQ(a.num_evicted(), 5u);
+  ASSERT_EQ(a.clusters().size(), 10u);
+  EXPECT_DOUBLE_EQ(a.clusters().front().FirstTime(), 5.0);
+}
+
+}  // namespace
+}  // namespace floorwatch

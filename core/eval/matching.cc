@@ -1,0 +1,103 @@
+#include "core/eval/matching.h"
+
+#include <algorithm>
+#include <functional>
+#include <numeric>
+
+namespace floorwatch {
+
+int MatchOneToOne(const std::vector<Eigen::Vector2d>& detections,
+                  const std::vector<Eigen::Vector2d>& truths, double max_distance,
+                  std::vector<int>* det_to_truth) {
+  const int nd = static_cast<int>(detections.size());
+  const int nt = static_cast<int>(truths.size());
+  // Candidate truths of each detection, nearest first.
+  std::vector<std::vector<int>> candidates(nd);
+  for (int d = 0; d < nd; ++d) {
+    for (int t = 0; t < nt; ++t) {
+      if ((detections[d] - truths[t]).norm() <= max_distance) candidates[d].push_back(t);
+    }
+    std::sort(candidates[d].begin(), candidates[d].end(), [&](int a, int b) {
+      return (detections[d] - truths[a]).squaredNorm() < (detections[d] - truths[b]).squaredNorm();
+    });
+  }
+  // Kuhn's augmenting paths: exact maximum cardinality.
+  std::vector<int> truth_owner(nt, -1), det_match(nd, -1);
+  std::vector<char> seen;
+  std::function<bool(int)> augment = [&](int d) -> bool {
+    for (int t : candidates[d]) {
+      if (seen[t]) continue;
+      seen[t] = 1;
+      if (truth_owner[t] < 0 || augment(truth_owner[t])) {
+        truth_owner[t] = d;
+        det_match[d] = t;
+        return true;
+      }
+    }
+    return false;
+  };
+  // Detections with the nearest candidate first, so ties favour close pairs.
+  std::vector<int> order(nd);
+  std::iota(order.begin(), order.end(), 0);
+  auto nearest = [&](int d) {
+    return candidates[d].empty() ? 1e300 : (detections[d] - truths[candidates[d][0]]).squaredNorm();
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return nearest(a) < nearest(b); });
+  int matched = 0;
+  for (int d : order) {
+    seen.assign(nt, 0);
+    if (augment(d)) ++matched;
+  }
+  // det_match can be stale after re-routing: rebuild it from truth_owner.
+  std::fill(det_match.begin(), det_match.end(), -1);
+  for (int t = 0; t < nt; ++t) {
+    if (truth_owner[t] >= 0) det_match[truth_owner[t]] = t;
+  }
+  if (det_to_truth) *det_to_truth = det_match;
+  return matched;
+}
+
+std::vector<int> VisiblePeople(const PointCloud& cloud, const VisibilityOptions& options) {
+  std::vector<int> ids;
+  if (!cloud.has_labels()) return ids;
+  std::map<uint32_t, int> counts;
+  const double min2 = options.min_range_m * options.min_range_m;
+  const double max2 = options.max_range_m * options.max_range_m;
+  for (size_t i = 0; i < cloud.points.size(); ++i) {
+    const uint32_t id = cloud.labels[i];
+    if (id == 0) continue;
+    const Eigen::Vector3f& p = cloud.points[i];
+    if (!IsFinite(p)) continue;
+    const double r2 = p.squaredNorm();
+    if (r2 < min2 || r2 > max2) continue;
+    ++counts[id];
+  }
+  for (const auto& [id, n] : counts) {
+    if (n >= options.min_pixels) ids.push_back(static_cast<int>(id));
+  }
+  return ids;
+}
+
+void ScoreFrame(const std::vector<Eigen::Vector2d>& detections,
+                const std::vector<Eigen::Vector2d>& visible_people, double max_distance,
+                DetectionMetrics* metrics) {
+  const int matched = MatchOneToOne(detections, visible_people, max_distance);
+  metrics->tp += matched;
+  metrics->fp += static_cast<int>(detections.size()) - matched;
+  metrics->fn += static_cast<int>(visible_people.size()) - matched;
+  if (detections.empty() && visible_people.empty()) ++metrics->tn;
+  metrics->Finish();
+}
+
+MultiViewScore ScorePatrol(const std::vector<Eigen::Vector2d>& validated,
+                           const std::vector<PersonLocation>& people, double max_distance) {
+  std::vector<Eigen::Vector2d> truth;
+  for (const PersonLocation& p : people) truth.emplace_back(p.x, p.y);
+  MultiViewScore s;
+  s.p = static_cast<int>(truth.size());
+  s.tp = MatchOneToOne(validated, truth, max_distance);
+  s.fp = static_cast<int>(validated.size()) - s.tp;
+  return s;
+}
+
+}  // namespace floorwatch

@@ -1,0 +1,99 @@
+#include "core/eval/matching.h"
+
+#include <gtest/gtest.h>
+
+namespace floorwatch {
+namespace {
+
+TEST(MetricsTest, PapersFormulasOnAHandComputedCase) {
+  DetectionMetrics m;
+  m.tp = 3;
+  m.fp = 1;
+  m.fn = 2;
+  m.tn = 4;
+  m.Finish();
+  EXPECT_DOUBLE_EQ(m.accuracy, 0.7);
+  EXPECT_DOUBLE_EQ(m.precision, 0.75);
+  EXPECT_DOUBLE_EQ(m.recall, 0.6);
+  // (1 + 0.25) * 0.75 * 0.6 / (0.25 * 0.75 + 0.6) = 0.5625 / 0.7875
+  EXPECT_NEAR(m.f05, 0.5625 / 0.7875, 1e-12);
+}
+
+TEST(MetricsTest, UndefinedRatiosAreZero) {
+  DetectionMetrics m;
+  m.tn = 5;
+  m.Finish();
+  EXPECT_DOUBLE_EQ(m.accuracy, 1.0);
+  EXPECT_DOUBLE_EQ(m.precision, 0.0);
+  EXPECT_DOUBLE_EQ(m.recall, 0.0);
+  EXPECT_DOUBLE_EQ(m.f05, 0.0);
+}
+
+TEST(MatchingTest, FindsTheMaximumWhereGreedyNearestFails) {
+  // A is nearest to T1 but could also take T2; B can only take T1.
+  const std::vector<Eigen::Vector2d> dets = {{0.1, 0}, {-0.5, 0}};    // A, B
+  const std::vector<Eigen::Vector2d> truths = {{0, 0}, {1.0, 0}};     // T1, T2
+  std::vector<int> match;
+  EXPECT_EQ(MatchOneToOne(dets, truths, 1.0, &match), 2);
+  EXPECT_EQ(match[0], 1);
+  EXPECT_EQ(match[1], 0);
+}
+
+TEST(MatchingTest, OneToOneAndWithinTheDistance) {
+  const std::vector<Eigen::Vector2d> dets = {{0, 0}, {0.2, 0}, {5, 5}};
+  const std::vector<Eigen::Vector2d> truths = {{0.1, 0}};
+  std::vector<int> match;
+  EXPECT_EQ(MatchOneToOne(dets, truths, 1.0, &match), 1);
+  EXPECT_EQ(std::count(match.begin(), match.end(), 0), 1);
+  EXPECT_EQ(match[2], -1);
+  // Exactly 1.0 m counts; just over does not.
+  EXPECT_EQ(MatchOneToOne({{1.0, 0}}, {{0, 0}}, 1.0), 1);
+  EXPECT_EQ(MatchOneToOne({{1.0001, 0}}, {{0, 0}}, 1.0), 0);
+  EXPECT_EQ(MatchOneToOne({}, {{0, 0}}, 1.0), 0);
+}
+
+TEST(ScoreFrameTest, CountsTpFpFnAndTnPerFrame) {
+  DetectionMetrics m;
+  ScoreFrame({{0, 0}, {3, 3}}, {{0.5, 0}, {-4, 0}}, 1.0, &m);  // 1 TP, 1 FP, 1 FN
+  ScoreFrame({}, {}, 1.0, &m);                                  // TN
+  ScoreFrame({{1, 1}}, {}, 1.0, &m);                            // FP, not TN
+  EXPECT_EQ(m.tp, 1);
+  EXPECT_EQ(m.fp, 2);
+  EXPECT_EQ(m.fn, 1);
+  EXPECT_EQ(m.tn, 1);
+  EXPECT_DOUBLE_EQ(m.precision, 1.0 / 3.0);
+}
+
+TEST(VisiblePeopleTest, NeedsTwoHundredPixelsWithinRange) {
+  PointCloud c;
+  c.width = 1000;
+  c.height = 1;
+  for (int i = 0; i < 1000; ++i) {
+    c.points.emplace_back(0.0f, 0.0f, 2.0f);
+    c.labels.push_back(0);
+  }
+  for (int i = 0; i < 200; ++i) c.labels[i] = 1;            // 200 in range: visible
+  for (int i = 200; i < 399; ++i) c.labels[i] = 2;          // 199: not visible
+  for (int i = 400; i < 700; ++i) {                         // 300 but beyond 4.5 m
+    c.labels[i] = 3;
+    c.points[i].z() = 6.0f;
+  }
+  for (int i = 700; i < 1000; ++i) {                        // 300 without depth
+    c.labels[i] = 4;
+    c.points[i] = Eigen::Vector3f::Constant(std::nanf(""));
+  }
+  EXPECT_EQ(VisiblePeople(c), std::vector<int>{1});
+  c.labels.clear();
+  EXPECT_TRUE(VisiblePeople(c).empty());
+}
+
+TEST(ScorePatrolTest, CountsPeopleFoundAndFalseAlarms) {
+  const std::vector<PersonLocation> people = {{1, 0, 0}, {2, 4, 0}, {3, 0, 4}, {4, 4, 4}};
+  const MultiViewScore s = ScorePatrol({{0.3, 0.2}, {4.5, 0.1}, {2, 2}}, people);
+  EXPECT_EQ(s.p, 4);
+  EXPECT_EQ(s.tp, 2);
+  EXPECT_EQ(s.fp, 1);
+}
+
+}  // namespace
+}  // namespace floorwatch

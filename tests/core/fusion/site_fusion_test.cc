@@ -1,0 +1,469 @@
+#include "core/fusion/fusion.h"
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/core/fusion/test_views.h"
+
+namespace floorwatch {
+namespace {
+
+using testing::ConstantDepth;
+using testing::LookingAlong;
+using testing::MakeView;
+
+Detection At(double x, double y) {
+  Detection d;
+  d.centroid = {x, y, 0.15};
+  d.obb.center = d.centroid;
+  d.obb.extents = {1.6, 0.4, 0.3};
+  d.score = 1.0;
+  return d;
+}
+
+FrameObservation Obs(double t, std::vector<Detection> detections = {}) {
+  FrameObservation o;
+  o.timestamp = t;
+  o.detections = std::move(detections);
+  return o;
+}
+
+std::unique_ptr<SiteFusion> MakeSite(const v1::FusionOptions& options = {},
+                                     std::optional<OccupancyMap> map = std::nullopt) {
+  absl::StatusOr<std::unique_ptr<SiteFusion>> site =
+      SiteFusion::Create(options, v1::MapVerificationOptions(), std::move(map));
+  EXPECT_TRUE(site.ok()) << site.status();
+  return std::move(*site);
+}
+
+std::vector<AlertEvent> Add(SiteFusion& site, const std::string& robot,
+                            const FrameObservation& obs) {
+  absl::StatusOr<std::vector<AlertEvent>> events = site.AddFrame(robot, obs);
+  EXPECT_TRUE(events.ok()) << events.status();
+  return events.ok() ? *events : std::vector<AlertEvent>{};
+}
+
+// Feeds one detection at (x, y) per second for t in [from, to); collects events.
+std::vector<AlertEvent> FeedPerson(SiteFusion& site, double from, double to, double x, double y,
+                                   const std::string& robot = "r1") {
+  std::vector<AlertEvent> all;
+  for (double t = from; t < to; t += 1.0) {
+    for (AlertEvent& e : Add(site, robot, Obs(t, {At(x, y)}))) all.push_back(std::move(e));
+  }
+  return all;
+}
+
+TEST(SiteFusionTest, ValidatesEveryPeriodOfSensorTime) {
+  auto site = MakeSite();
+  // t0 = 0: validations at 10, 20, ...
+  std::vector<AlertEvent> before = FeedPerson(*site, 0, 10, 2.0, 0.0);  // t = 0..9
+  EXPECT_TRUE(before.empty());
+  EXPECT_DOUBLE_EQ(site->Snapshot().next_validation, 10.0);
+  std::vector<AlertEvent> at10 = Add(*site, "r1", Obs(10.0));
+  ASSERT_EQ(at10.size(), 1u);
+  EXPECT_EQ(at10[0].type, AlertEventType::kConfirmed);
+  EXPECT_DOUBLE_EQ(at10[0].timestamp, 10.0);
+  EXPECT_EQ(at10[0].robot_id, "r1");
+  EXPECT_EQ(at10[0].person.id, 1u);
+  EXPECT_EQ(at10[0].person.detection_count, 10);
+  EXPECT_DOUBLE_EQ(at10[0].person.first_seen, 0.0);
+  EXPECT_DOUBLE_EQ(at10[0].person.last_seen, 9.0);
+  EXPECT_NEAR(at10[0].person.location.x(), 2.0, 1e-12);
+  EXPECT_NEAR(at10[0].person.confidence, 1.0 - std::exp2(-2.0), 1e-12);
+  EXPECT_EQ(site->People().size(), 1u);
+  EXPECT_DOUBLE_EQ(site->Snapshot().next_validation, 20.0);
+}
+
+TEST(SiteFusionTest, ValidationPeriodIsRelativeToTheFirstFrame) {
+  auto site = MakeSite();
+  Add(*site, "r1", Obs(100.5));  // t0
+  EXPECT_TRUE(FeedPerson(*site, 101.5, 110.5, 1.0, 1.0).empty());
+  std::vector<AlertEvent> events = Add(*site, "r1", Obs(110.5));
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_DOUBLE_EQ(events[0].timestamp, 110.5);
+}
+
+TEST(SiteFusionTest, DetectionsOfTheTriggeringFrameWaitForTheNextValidation) {
+  auto site = MakeSite();
+  FeedPerson(*site, 0, 4, 2.0, 0.0);  // 4 detections: one short of n^
+  // The fifth arrives exactly at the validation time: not part of it.
+  EXPECT_TRUE(Add(*site, "r1", Obs(10.0, {At(2.0, 0.0)})).empty());
+  EXPECT_TRUE(site->People().empty());
+}
+
+TEST(SiteFusionTest, TooFewOrTooSparseDetectionsAreNotConfirmed) {
+  auto site = MakeSite();
+  std::vector<AlertEvent> events;
+  // 4 detections at 1 Hz at A; 6 detections every 3 s at B (0.36 Hz).
+  for (int i = 0; i < 18; ++i) {
+    std::vector<Detection> ds;
+    if (i < 4) ds.push_back(At(0.0, 0.0));
+    if (i % 3 == 0) ds.push_back(At(5.0, 0.0));
+    for (auto& e : Add(*site, "r1", Obs(i, ds))) events.push_back(e);
+  }
+  for (auto& e : Add(*site, "r1", Obs(30))) events.push_back(e);
+  EXPECT_TRUE(events.empty());
+  EXPECT_TRUE(site->People().empty());
+}
+
+TEST(SiteFusionTest, AGapRunsTheDueValidationBeforeTheNewFrame) {
+  auto site = MakeSite();
+  FeedPerson(*site, 0, 5, 2.0, 0.0);
+  std::vector<AlertEvent> events = Add(*site, "r1", Obs(35.0, {At(-3.0, 0.0)}));
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].type, AlertEventType::kConfirmed);
+  EXPECT_DOUBLE_EQ(events[0].timestamp, 10.0);  // the validation's sensor time
+  EXPECT_DOUBLE_EQ(site->Snapshot().next_validation, 40.0);
+  EXPECT_EQ(site->Snapshot().validations, 2u);  // 10 and 30 (20 changes nothing)
+}
+
+TEST(SiteFusionTest, SamePlaceKeepsItsIdAndMovingIsReported) {
+  auto site = MakeSite();
+  std::vector<AlertEvent> events = FeedPerson(*site, 0, 21, 2.0, 0.0);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].type, AlertEventType::kConfirmed);
+  EXPECT_EQ(events[1].type, AlertEventType::kUpdated);
+  EXPECT_DOUBLE_EQ(events[1].timestamp, 20.0);
+  EXPECT_EQ(events[1].person.id, events[0].person.id);
+  EXPECT_FALSE(events[1].moved);
+  EXPECT_EQ(events[1].person.detection_count, 20);
+  EXPECT_EQ(events[1].person.validations, 2);
+  EXPECT_GT(events[1].person.confidence, events[0].person.confidence);
+
+  // Shifted by 0.5 m (> moved_distance_m 0.3, < same_person_distance_m 1).
+  // The cluster validated at 30 holds the detection of t = 20 at x = 2.0 (it
+  // came after the validation at 20) and nine at x = 2.5: mean 2.45.
+  std::vector<AlertEvent> moved = FeedPerson(*site, 21, 31, 2.5, 0.0);
+  ASSERT_EQ(moved.size(), 1u);
+  EXPECT_EQ(moved[0].type, AlertEventType::kUpdated);
+  EXPECT_EQ(moved[0].person.id, events[0].person.id);
+  EXPECT_TRUE(moved[0].moved);
+  EXPECT_NEAR(moved[0].moved_m, 0.45, 1e-9);
+  EXPECT_NEAR(moved[0].person.location.x(), 2.45, 1e-9);
+}
+
+TEST(SiteFusionTest, AnotherPlaceIsAnotherPerson) {
+  auto site = MakeSite();
+  std::vector<AlertEvent> events;
+  for (int i = 0; i <= 10; ++i) {
+    for (auto& e : Add(*site, "r1", Obs(i, {At(0.0, 0.0), At(4.0, 0.0)}))) events.push_back(e);
+  }
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].person.id, 1u);
+  EXPECT_EQ(events[1].person.id, 2u);
+  EXPECT_NEAR(events[0].person.location.x(), 0.0, 1e-12);  // clusters in creation order
+  EXPECT_NEAR(events[1].person.location.x(), 4.0, 1e-12);
+  EXPECT_EQ(site->People().size(), 2u);
+}
+
+TEST(SiteFusionTest, MapRejectedDetectionsDoNotCountButStayVisible) {
+  OccupancyMap map;
+  map.width = 100;
+  map.height = 100;
+  map.resolution = 0.1;
+  map.origin_x = -5;
+  map.origin_y = -5;
+  map.data.assign(10000, OccupancyMap::kFree);
+  int col = 0, row = 0;
+  ASSERT_TRUE(map.WorldToCell(2.0, 0.0, &col, &row));
+  map.at(col, row) = 100;  // a sofa under (2, 0)
+  auto site = MakeSite({}, map);
+  ASSERT_NE(site->map_verifier(), nullptr);
+  std::vector<AlertEvent> events;
+  for (int i = 0; i <= 10; ++i) {
+    std::vector<Detection> verified;
+    absl::StatusOr<std::vector<AlertEvent>> r =
+        site->AddFrame("r1", Obs(i, {At(2.0, 0.0), At(-2.0, 0.0)}), &verified);
+    ASSERT_TRUE(r.ok());
+    for (auto& e : *r) events.push_back(e);
+    ASSERT_EQ(verified.size(), 2u);
+    EXPECT_FALSE(verified[0].map_ok);
+    EXPECT_EQ(verified[0].map_reason, "occupied 100%");
+    EXPECT_TRUE(verified[1].map_ok);
+  }
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NEAR(events[0].person.location.x(), -2.0, 1e-12);
+  EXPECT_EQ(site->Snapshot().rejected_detections, 11u);
+}
+
+TEST(SiteFusionTest, DetectionsWithoutAPoseAreRejected) {
+  auto site = MakeSite();
+  std::vector<AlertEvent> events;
+  for (int i = 0; i <= 10; ++i) {
+    FrameObservation o = Obs(i, {At(2.0, 0.0)});
+    o.in_map_frame = false;
+    std::vector<Detection> verified;
+    absl::StatusOr<std::vector<AlertEvent>> r = site->AddFrame("r1", o, &verified);
+    ASSERT_TRUE(r.ok());
+    EXPECT_TRUE(r->empty());
+    ASSERT_EQ(verified.size(), 1u);
+    EXPECT_FALSE(verified[0].map_ok);
+  }
+  EXPECT_TRUE(site->People().empty());
+}
+
+// --- The clearing rule -----------------------------------------------------
+
+class ClearingTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    site_ = MakeSite();
+    std::vector<AlertEvent> e = FeedPerson(*site_, 0, 10, 2.0, 0.0);
+    std::vector<AlertEvent> c = Add(*site_, "r1", Obs(10.0));
+    ASSERT_EQ(c.size(), 1u);
+    ASSERT_EQ(c[0].type, AlertEventType::kConfirmed);
+    id_ = c[0].person.id;
+  }
+  // A frame at t with a view from (0, 0, 0.5) along `yaw` seeing `depth`.
+  std::vector<AlertEvent> Look(double t, double yaw, const DepthImage* depth,
+                               std::vector<Detection> ds = {}) {
+    FrameObservation o = Obs(t, std::move(ds));
+    o.view = MakeView(t, LookingAlong({0, 0, 0.5}, yaw), depth);
+    return Add(*site_, "r1", o);
+  }
+  std::unique_ptr<SiteFusion> site_;
+  uint64_t id_ = 0;
+};
+
+TEST_F(ClearingTest, SeenEmptyForTenSecondsIsCleared) {
+  auto floor_behind = ConstantDepth(5.0);
+  std::vector<AlertEvent> cleared;
+  double cleared_at = -1;
+  for (double t = 10.5; t < 30; t += 0.5) {
+    for (AlertEvent& e : Look(t, 0.0, floor_behind.get())) {
+      if (e.type == AlertEventType::kCleared) {
+        cleared.push_back(e);
+        cleared_at = t;
+      }
+    }
+    if (!cleared.empty()) break;
+  }
+  ASSERT_EQ(cleared.size(), 1u);
+  EXPECT_EQ(cleared[0].person.id, id_);
+  EXPECT_DOUBLE_EQ(cleared_at, 20.5);  // first look at 10.5, 10 s of looking
+  EXPECT_DOUBLE_EQ(cleared[0].timestamp, 20.5);
+  EXPECT_GE(cleared[0].person.looked_empty_s, 10.0);
+  EXPECT_TRUE(site_->People().empty());
+}
+
+TEST_F(ClearingTest, OutOfViewIsKept) {
+  auto floor_behind = ConstantDepth(5.0);
+  for (double t = 10.5; t < 60; t += 0.5) {
+    for (AlertEvent& e : Look(t, M_PI, floor_behind.get())) {  // looking away
+      EXPECT_NE(e.type, AlertEventType::kCleared);
+    }
+  }
+  ASSERT_EQ(site_->People().size(), 1u);
+  EXPECT_DOUBLE_EQ(site_->People()[0].looked_empty_s, 0.0);
+}
+
+TEST_F(ClearingTest, OccludedIsKept) {
+  auto obstacle = ConstantDepth(1.0);  // something 1 m in front hides the place at 2 m
+  for (double t = 10.5; t < 60; t += 0.5) {
+    for (AlertEvent& e : Look(t, 0.0, obstacle.get())) EXPECT_NE(e.type, AlertEventType::kCleared);
+  }
+  EXPECT_EQ(site_->People().size(), 1u);
+}
+
+TEST_F(ClearingTest, FramesWithoutAViewNeverClear) {
+  for (double t = 10.5; t < 60; t += 0.5) Add(*site_, "r1", Obs(t));
+  EXPECT_EQ(site_->People().size(), 1u);
+}
+
+TEST_F(ClearingTest, ADetectionThereRestartsTheClock) {
+  auto floor_behind = ConstantDepth(5.0);
+  for (double t = 10.5; t < 18.5; t += 0.5) Look(t, 0.0, floor_behind.get());
+  EXPECT_NEAR(site_->People()[0].looked_empty_s, 7.5, 1e-9);
+  Look(18.5, 0.0, floor_behind.get(), {At(2.1, 0.0)});  // seen again
+  EXPECT_DOUBLE_EQ(site_->People()[0].looked_empty_s, 0.0);
+  EXPECT_DOUBLE_EQ(site_->People()[0].last_seen, 18.5);
+  for (double t = 19.0; t < 28.0; t += 0.5) {
+    for (AlertEvent& e : Look(t, 0.0, floor_behind.get())) {
+      EXPECT_NE(e.type, AlertEventType::kCleared);
+    }
+  }
+  EXPECT_EQ(site_->People().size(), 1u);
+}
+
+TEST_F(ClearingTest, SeparateGlimpsesDoNotAddUpToALongLook) {
+  auto floor_behind = ConstantDepth(5.0);
+  // One look every 5 s: each gap counts max_view_gap_s = 1 s.
+  for (double t = 11; t <= 51; t += 5) Look(t, 0.0, floor_behind.get());
+  ASSERT_EQ(site_->People().size(), 1u);
+  EXPECT_NEAR(site_->People()[0].looked_empty_s, 8.0, 1e-9);
+}
+
+TEST_F(ClearingTest, AClearedPersonFoundAgainIsANewAlert) {
+  auto floor_behind = ConstantDepth(5.0);
+  for (double t = 10.5; t <= 21; t += 0.5) Look(t, 0.0, floor_behind.get());
+  ASSERT_TRUE(site_->People().empty());
+  std::vector<AlertEvent> again = FeedPerson(*site_, 21, 41, 2.0, 0.0);
+  ASSERT_FALSE(again.empty());
+  EXPECT_EQ(again[0].type, AlertEventType::kConfirmed);
+  EXPECT_NE(again[0].person.id, id_);
+}
+
+// --- Several robots ---------------------------------------------------------
+
+TEST(SiteFusionTest, TwoRobotsMergeIntoOnePerson) {
+  // Each robot alone sees the person every 2 s: 5 detections over 8 s
+  // = 0.625 Hz < f^. Together: 10 over 9 s.
+  auto alone = MakeSite();
+  std::vector<AlertEvent> alone_events;
+  for (int i = 0; i < 5; ++i) {
+    for (auto& e : Add(*alone, "a", Obs(2 * i, {At(2.0, 0.0)}))) alone_events.push_back(e);
+  }
+  for (auto& e : Add(*alone, "a", Obs(10))) alone_events.push_back(e);
+  EXPECT_TRUE(alone_events.empty());
+
+  auto site = MakeSite();
+  std::vector<AlertEvent> events;
+  for (int i = 0; i < 5; ++i) {
+    for (auto& e : Add(*site, "a", Obs(2 * i, {At(2.0, 0.0)}))) events.push_back(e);
+    for (auto& e : Add(*site, "b", Obs(2 * i + 1, {At(2.3, 0.2)}))) events.push_back(e);
+  }
+  for (auto& e : Add(*site, "a", Obs(10))) events.push_back(e);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].type, AlertEventType::kConfirmed);
+  EXPECT_EQ(events[0].person.robot_ids, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(events[0].person.detection_count, 10);
+  EXPECT_NEAR(events[0].person.location.x(), 2.15, 1e-9);
+}
+
+TEST(SiteFusionTest, OneRobotCanClearWhatAnotherFound) {
+  auto site = MakeSite();
+  FeedPerson(*site, 0, 11, 2.0, 0.0, "a");
+  ASSERT_EQ(site->People().size(), 1u);
+  auto floor_behind = ConstantDepth(5.0);
+  std::vector<AlertEvent> cleared;
+  for (double t = 11; t <= 22; t += 0.5) {
+    FrameObservation o = Obs(t);
+    o.view = MakeView(t, LookingAlong({4.0, 0.0, 0.5}, M_PI), floor_behind.get());
+    for (auto& e : Add(*site, "b", o)) cleared.push_back(e);
+  }
+  ASSERT_EQ(cleared.size(), 1u);
+  EXPECT_EQ(cleared[0].type, AlertEventType::kCleared);
+  EXPECT_EQ(cleared[0].robot_id, "b");
+}
+
+TEST(SiteFusionTest, RejectsBadFramesWithoutChangingState) {
+  auto site = MakeSite();
+  ASSERT_TRUE(site->AddFrame("a", Obs(5.0)).ok());
+  EXPECT_EQ(site->AddFrame("a", Obs(4.0)).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(site->AddFrame("", Obs(6.0)).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(site->AddFrame("a", Obs(NAN)).status().code(), absl::StatusCode::kInvalidArgument);
+  FrameObservation bad_view = Obs(6.0);
+  bad_view.view = CameraView();
+  EXPECT_EQ(site->AddFrame("a", bad_view).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(site->Snapshot().frames, 1u);
+  // Another robot may lag behind the site clock.
+  EXPECT_TRUE(site->AddFrame("b", Obs(4.0)).ok());
+}
+
+TEST(SiteFusionTest, InvalidOptionsNameTheField) {
+  v1::FusionOptions options;
+  options.set_min_detections(0);
+  absl::StatusOr<std::unique_ptr<SiteFusion>> site = SiteFusion::Create(options);
+  EXPECT_EQ(site.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(site.status().message().find("min_detections"), std::string::npos);
+  v1::FusionOptions period;
+  period.set_validation_period_s(0);
+  EXPECT_NE(SiteFusion::Create(period).status().message().find("validation_period_s"),
+            std::string::npos);
+}
+
+TEST(SiteFusionTest, AdvanceToRunsPendingValidations) {
+  auto site = MakeSite();
+  FeedPerson(*site, 0, 6, 2.0, 0.0);
+  absl::StatusOr<std::vector<AlertEvent>> e = site->AdvanceTo(9.0, "clock");
+  ASSERT_TRUE(e.ok());
+  EXPECT_TRUE(e->empty());
+  e = site->AdvanceTo(10.0, "clock");
+  ASSERT_TRUE(e.ok());
+  ASSERT_EQ(e->size(), 1u);
+  EXPECT_EQ((*e)[0].robot_id, "clock");
+  EXPECT_DOUBLE_EQ((*e)[0].timestamp, 10.0);
+}
+
+// --- Determinism ------------------------------------------------------------
+
+// A pseudo-random two-robot patrol: a person at (2, 1), a few stray false
+// positives, robot b looking at the place late in the run with nothing there.
+std::vector<std::pair<std::string, FrameObservation>> RandomPatrol(
+    unsigned seed, std::vector<std::shared_ptr<DepthImage>>* keep) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> noise(-0.2, 0.2), stray(-6.0, 6.0), u01(0.0, 1.0);
+  std::vector<std::pair<std::string, FrameObservation>> frames;
+  auto background = std::make_shared<DepthImage>(*ConstantDepth(6.0));
+  keep->push_back(background);
+  for (int i = 0; i < 240; ++i) {
+    const double t = 0.25 * i;
+    const std::string robot = (i % 2 == 0) ? "a" : "b";
+    FrameObservation o = Obs(t);
+    if (t < 30 && u01(rng) < 0.7) o.detections.push_back(At(2 + noise(rng), 1 + noise(rng)));
+    if (u01(rng) < 0.05) o.detections.push_back(At(stray(rng), stray(rng)));
+    if (t >= 35 && robot == "b") {
+      o.view = MakeView(t, LookingAlong({0, 1, 0.5}, 0.0), background.get());
+    }
+    frames.emplace_back(robot, std::move(o));
+  }
+  return frames;
+}
+
+std::string EventLog(const std::vector<std::pair<std::string, FrameObservation>>& frames) {
+  auto site = MakeSite();
+  std::string log;
+  for (const auto& [robot, obs] : frames) {
+    for (const AlertEvent& e : Add(*site, robot, obs)) {
+      char line[200];
+      std::snprintf(line, sizeof line, "%s %.3f %s id=%llu at=(%.6f,%.6f) n=%d\n",
+                    AlertEventTypeName(e.type), e.timestamp, e.robot_id.c_str(),
+                    static_cast<unsigned long long>(e.person.id), e.person.location.x(),
+                    e.person.location.y(), e.person.detection_count);
+      log += line;
+    }
+  }
+  return log;
+}
+
+TEST(SiteFusionTest, ReplayGivesTheSameEvents) {
+  std::vector<std::shared_ptr<DepthImage>> keep;
+  auto frames = RandomPatrol(7, &keep);
+  const std::string first = EventLog(frames);
+  const std::string second = EventLog(frames);
+  EXPECT_EQ(first, second);
+  // The patrol is not trivial: the person is confirmed and later cleared.
+  EXPECT_NE(first.find("CONFIRMED"), std::string::npos) << first;
+  EXPECT_NE(first.find("CLEARED"), std::string::npos) << first;
+}
+
+TEST(SiteFusionTest, EventsOfOneCallAreInTimeOrder) {
+  auto site = MakeSite();
+  FeedPerson(*site, 0, 10, 2.0, 0.0);
+  Add(*site, "r1", Obs(10));  // confirmed
+  auto floor_behind = ConstantDepth(5.0);
+  // Look at it from 10.5 to 19.5 (9 s), then a frame at 21 both completes
+  // the clearing and is past the validation at 20, which confirms a second
+  // person fed meanwhile.
+  for (double t = 10.5; t < 20; t += 0.5) {
+    FrameObservation o = Obs(t, {At(-3.0, 0.0)});
+    o.view = MakeView(t, LookingAlong({0, 0, 0.5}, 0.0), floor_behind.get());
+    Add(*site, "r1", o);
+  }
+  FrameObservation o = Obs(20.5);
+  o.view = MakeView(20.5, LookingAlong({0, 0, 0.5}, 0.0), floor_behind.get());
+  std::vector<AlertEvent> events = Add(*site, "r1", o);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].type, AlertEventType::kConfirmed);
+  EXPECT_DOUBLE_EQ(events[0].timestamp, 20.0);
+  EXPECT_EQ(events[1].type, AlertEventType::kCleared);
+  EXPECT_DOUBLE_EQ(events[1].timestamp, 20.5);
+}
+
+}  // namespace
+}  // namespace floorwatch

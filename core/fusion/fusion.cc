@@ -105,6 +105,16 @@ SiteFusion::SiteFusion(const v1::FusionOptions& options, std::optional<MapVerifi
 void SiteFusion::RunValidation(double t, const std::string& robot_id,
                                std::vector<AlertEvent>* events) {
   ++validations_;
+  // Several clusters of one validation that map to the same person (a person
+  // whose detections spread over more than th) make one event: its location
+  // is the detection-weighted mean of those clusters.
+  struct InThisValidation {
+    size_t event_index = 0;
+    Eigen::Vector3d location_before = Eigen::Vector3d::Zero();
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int count = 0;
+  };
+  std::map<uint64_t, InThisValidation> touched;
   for (const ValidatedCluster& v : analyser_.Validate(t)) {
     PersonState* match = nullptr;
     double best = options_.same_person_distance_m();
@@ -115,24 +125,7 @@ void SiteFusion::RunValidation(double t, const std::string& robot_id,
         match = &state;
       }
     }
-    AlertEvent e;
-    e.timestamp = t;
-    e.robot_id = robot_id;
-    if (match != nullptr) {
-      Person& p = match->person;
-      e.type = AlertEventType::kUpdated;
-      e.moved_m = PlanarDistance(p.location, v.location);
-      e.moved = e.moved_m > options_.moved_distance_m();
-      p.location = v.location;
-      p.updated_at = t;
-      p.first_seen = std::min(p.first_seen, v.first_time);
-      p.last_seen = std::max(p.last_seen, v.last_time);
-      p.detection_count += v.num_detections;
-      ++p.validations;
-      p.confidence = Confidence(p.detection_count, options_.min_detections());
-      MergeSorted(&p.robot_ids, v.robot_ids);
-      e.person = p;
-    } else {
+    if (match == nullptr) {
       PersonState state;
       Person& p = state.person;
       p.id = next_person_id_++;
@@ -145,11 +138,44 @@ void SiteFusion::RunValidation(double t, const std::string& robot_id,
       p.validations = 1;
       p.confidence = Confidence(p.detection_count, options_.min_detections());
       p.robot_ids = v.robot_ids;
+      AlertEvent e;
       e.type = AlertEventType::kConfirmed;
+      e.timestamp = t;
+      e.robot_id = robot_id;
       e.person = p;
+      touched[p.id] = {events->size(), v.location, v.location * v.num_detections,
+                       v.num_detections};
+      events->push_back(std::move(e));
       people_.emplace(p.id, std::move(state));
+      continue;
     }
-    events->push_back(std::move(e));
+    Person& p = match->person;
+    auto it = touched.find(p.id);
+    if (it == touched.end()) {
+      AlertEvent e;
+      e.type = AlertEventType::kUpdated;
+      e.timestamp = t;
+      e.robot_id = robot_id;
+      it = touched.emplace(p.id, InThisValidation{events->size(), p.location}).first;
+      events->push_back(std::move(e));
+      ++p.validations;
+    }
+    InThisValidation& in = it->second;
+    in.sum += v.location * v.num_detections;
+    in.count += v.num_detections;
+    p.location = in.sum / in.count;
+    p.updated_at = t;
+    p.first_seen = std::min(p.first_seen, v.first_time);
+    p.last_seen = std::max(p.last_seen, v.last_time);
+    p.detection_count += v.num_detections;
+    p.confidence = Confidence(p.detection_count, options_.min_detections());
+    MergeSorted(&p.robot_ids, v.robot_ids);
+    AlertEvent& e = (*events)[in.event_index];
+    if (e.type == AlertEventType::kUpdated) {
+      e.moved_m = PlanarDistance(in.location_before, p.location);
+      e.moved = e.moved_m > options_.moved_distance_m();
+    }
+    e.person = p;
   }
 }
 

@@ -38,8 +38,10 @@
 // person (the nearest; ties to the lower id) is that person again: UPDATED
 // (moved = farther than moved_distance_m from its previous location; the
 // location becomes the new cluster's mean). Otherwise a new person with the
-// next id (1, 2, ... per site) is CONFIRMED. A cleared person's id is never
-// reused: a person found again after a clear is a new alert.
+// next id (1, 2, ... per site) is CONFIRMED. Several clusters of one
+// validation that map to one person make one event (location: their
+// detection-weighted mean). A cleared person's id is never reused: a person
+// found again after a clear is a new alert.
 //
 // Ordering and determinism: the events one call returns are sorted by
 // (timestamp, robot_id, person id), and calls happen in the caller's order;

@@ -147,6 +147,25 @@ TEST(SiteFusionTest, SamePlaceKeepsItsIdAndMovingIsReported) {
   EXPECT_NEAR(moved[0].person.location.x(), 2.45, 1e-9);
 }
 
+TEST(SiteFusionTest, ClustersOfOnePersonInOneValidationMakeOneEvent) {
+  // Detections cycling over x = 0, 0.6, 1.2 split into two complete-linkage
+  // clusters (means 0.3 and 1.2, 0.9 m apart: the same person).
+  auto site = MakeSite();
+  std::vector<AlertEvent> events;
+  const double xs[3] = {0.0, 0.6, 1.2};
+  for (int i = 0; i <= 30; ++i) {
+    std::vector<Detection> ds;
+    if (i < 30) ds.push_back(At(xs[i % 3], 0.0));
+    for (auto& e : Add(*site, "r1", Obs(i / 3.0, ds))) events.push_back(e);
+  }
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].type, AlertEventType::kConfirmed);
+  EXPECT_EQ(events[0].person.detection_count, 30);
+  EXPECT_EQ(events[0].person.validations, 1);
+  EXPECT_NEAR(events[0].person.location.x(), 0.6, 1e-9);  // weighted mean of both
+  EXPECT_EQ(site->People().size(), 1u);
+}
+
 TEST(SiteFusionTest, AnotherPlaceIsAnotherPerson) {
   auto site = MakeSite();
   std::vector<AlertEvent> events;

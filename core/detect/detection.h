@@ -80,6 +80,11 @@ struct DetectionResult {
 struct DetectRequest {
   bool keep_patches = true;
   bool keep_features = false;
+  // Stop after the cluster features: clusters come back with their features
+  // (keep_features) and score 0, none is classified and `detections` stays
+  // empty. For training the cluster SVM. The same happens when the models
+  // have no cluster SVM (with a diagnostic).
+  bool skip_cluster_svm = false;
 };
 
 // A single-view detector. Implementations are final; create with the

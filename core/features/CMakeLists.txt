@@ -1,4 +1,8 @@
+# Uses core/segmentation's Patch and the OrientedBox value type of
+# core/detect/detection.h (header only).
 floorwatch_cc_library(
   NAME features
-  HDRS feature_defs.h
+  HDRS feature_defs.h obb.h patch_features.h cluster_features.h
+  SRCS obb.cc patch_features.cc cluster_features.cc
+  DEPS floorwatch::segmentation floorwatch::geometry Eigen3::Eigen
 )

@@ -1,0 +1,281 @@
+#include "core/detect/detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "core/classify/spatial.h"
+#include "core/common/status_macros.h"
+#include "core/common/timer.h"
+#include "core/features/cluster_features.h"
+#include "core/features/obb.h"
+#include "core/features/patch_features.h"
+#include "core/preprocess/preprocess.h"
+#include "core/segmentation/supervoxels.h"
+
+namespace floorwatch {
+namespace {
+
+OrientedBox ToOutput(const OrientedBox& b, const Eigen::Isometry3d& T) {
+  OrientedBox o = b;
+  o.center = T * b.center;
+  o.axes = T.linear() * b.axes;
+  return o;
+}
+
+// Common start of every detector: the frame's cloud and the ROI.
+absl::StatusOr<Roi> RunPreprocess(const Frame& frame, const v1::PreprocessOptions& o,
+                                  bool reference, DetectionResult* r) {
+  if (frame.depth && frame.depth->data.size() != static_cast<size_t>(frame.depth->width()) *
+                                                   static_cast<size_t>(std::max(0, frame.depth->height()))) {
+    return absl::InvalidArgumentError(absl::StrCat(frame.source, ": depth image ",
+                                                   frame.depth->width(), "x", frame.depth->height(),
+                                                   " has ", frame.depth->data.size(), " values"));
+  }
+  if (frame.depth && frame.labels &&
+      (frame.labels->width != frame.depth->width() || frame.labels->height != frame.depth->height() ||
+       frame.labels->data.size() != frame.depth->data.size())) {
+    return absl::InvalidArgumentError(absl::StrCat(frame.source, ": label image size differs from the depth image"));
+  }
+  const PointCloud cloud = FrameCloud(frame);
+  auto roi = reference ? PreprocessReference(cloud, frame.T_map_camera, o)
+                       : Preprocess(cloud, frame.T_map_camera, o);
+  if (!roi.ok()) return Annotate(roi.status(), frame.source.empty() ? "detect" : frame.source);
+  r->timestamp = frame.timestamp;
+  r->in_map_frame = roi->has_pose;
+  r->input_points = roi->input_points;
+  r->roi_points = roi->points.size();
+  r->floor = roi->near_floor.plane.Transformed(roi->T_out_work);
+  r->diagnostics.insert(r->diagnostics.end(), roi->diagnostics.begin(), roi->diagnostics.end());
+  return roi;
+}
+
+class SupervoxelDetector final : public DetectorInterface {
+ public:
+  SupervoxelDetector(const v1::DetectorOptions& options, const ModelSet& models, bool reference)
+      : options_(options), models_(models), reference_(reference) {
+    patch_threshold_ = models.patch_threshold.value_or(options.classifier().patch_threshold());
+    cluster_threshold_ = models.cluster_threshold.value_or(options.classifier().cluster_threshold());
+  }
+
+  std::string name() const override { return reference_ ? "reference" : "supervoxel"; }
+
+  absl::StatusOr<DetectionResult> Detect(const Frame& frame, const DetectRequest& request) override {
+    Stopwatch total, lap;
+    DetectionResult r;
+    auto roi_or = RunPreprocess(frame, options_.preprocess(), reference_, &r);
+    if (!roi_or.ok()) return roi_or.status();
+    const Roi& roi = *roi_or;
+    r.timings.preprocess_ms = lap.Lap();
+    if (roi.points.empty()) {
+      r.timings.total_ms = total.ElapsedMs();
+      return r;
+    }
+
+    // Supervoxels.
+    auto patches_or = Supervoxelize(roi.points, options_.supervoxels());
+    if (!patches_or.ok()) return Annotate(patches_or.status(), frame.source);
+    const std::vector<Patch>& patches = *patches_or;
+    r.timings.supervoxels_ms = lap.Lap();
+    const Eigen::Vector3d up = roi.near_floor.plane.normal;
+
+    // Patch features.
+    std::vector<std::vector<float>> features(patches.size());
+    for (size_t i = 0; i < patches.size(); ++i) {
+      features[i] = PatchFeatures(roi.points, roi.height, patches[i], up);
+    }
+    r.timings.patch_features_ms = lap.Lap();
+
+    // Patch SVM.
+    std::vector<float> decision(patches.size(), 0.0f);
+    std::vector<bool> positive(patches.size(), false);
+    const bool have_patch = models_.has_patch();
+    if (have_patch) {
+      for (size_t i = 0; i < patches.size(); ++i) {
+        decision[i] = static_cast<float>(models_.patch->DecisionValue(features[i]));
+        positive[i] = decision[i] >= patch_threshold_;
+      }
+    } else {
+      r.diagnostics.push_back("no patch SVM in the models: patches are not classified");
+    }
+    r.timings.patch_svm_ms = lap.Lap();
+
+    // Neighbour filter and Euclidean clustering of positive centroids.
+    std::vector<Eigen::Vector3f> centroids(patches.size());
+    for (size_t i = 0; i < patches.size(); ++i) centroids[i] = patches[i].centroid;
+    const auto& co = options_.classifier();
+    std::vector<bool> kept = NeighbourFilter(centroids, positive, co.neighbour_radius_m(),
+                                             co.min_positive_neighbours());
+    std::vector<std::vector<int>> clusters =
+        have_patch ? EuclideanClusters(centroids, kept, co.cluster_tolerance_m())
+                   : std::vector<std::vector<int>>{};
+    clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
+                                  [&](const std::vector<int>& c) {
+                                    return static_cast<int>(c.size()) < co.min_cluster_patches();
+                                  }),
+                   clusters.end());
+    r.timings.clustering_ms = lap.Lap();
+
+    // Cluster features.
+    ClusterFeatureInput in{&roi.points, &patches, &decision, up};
+    std::vector<ClusterDescription> desc;
+    desc.reserve(clusters.size());
+    for (const auto& c : clusters) desc.push_back(DescribeCluster(in, c));
+    r.timings.cluster_features_ms = lap.Lap();
+
+    // Cluster SVM.
+    const bool classify = models_.has_cluster() && !request.skip_cluster_svm;
+    if (!clusters.empty() && !models_.has_cluster() && !request.skip_cluster_svm) {
+      r.diagnostics.push_back("no cluster SVM in the models: clusters are not classified");
+    }
+    std::vector<int> patch_cluster(patches.size(), -1);
+    for (size_t c = 0; c < clusters.size(); ++c) {
+      for (int m : clusters[c]) patch_cluster[m] = static_cast<int>(c);
+      Detection d;
+      d.centroid = roi.T_out_work * desc[c].centroid;
+      d.obb = ToOutput(desc[c].obb, roi.T_out_work);
+      d.num_patches = desc[c].num_patches;
+      d.num_positive = desc[c].num_positive;
+      d.score = classify ? models_.cluster->DecisionValue(desc[c].features) : 0.0;
+      r.clusters.push_back(d);
+      if (classify && d.score >= cluster_threshold_) r.detections.push_back(d);
+      if (request.keep_features) r.cluster_features.push_back(desc[c].features);
+    }
+    r.timings.cluster_svm_ms = lap.Lap();
+
+    if (request.keep_patches || request.keep_features) {
+      const Eigen::Isometry3f T = roi.T_out_work.cast<float>();
+      r.patches.reserve(patches.size());
+      for (size_t i = 0; i < patches.size(); ++i) {
+        PatchResult p;
+        p.centroid = T * patches[i].centroid;
+        p.decision = decision[i];
+        p.positive = positive[i];
+        p.kept = kept[i];
+        p.cluster = patch_cluster[i];
+        p.num_points = static_cast<int>(patches[i].points.size());
+        if (roi.has_labels()) {
+          std::unordered_map<uint32_t, int> votes;
+          for (int k : patches[i].points) ++votes[roi.labels[k]];
+          auto best = std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) {
+            return a.second < b.second || (a.second == b.second && a.first > b.first);
+          });
+          p.label = best->first;
+          p.label_fraction = static_cast<float>(best->second) / p.num_points;
+        }
+        r.patches.push_back(p);
+      }
+    }
+    if (request.keep_features) r.patch_features = std::move(features);
+    r.timings.total_ms = total.ElapsedMs();
+    return r;
+  }
+
+ private:
+  v1::DetectorOptions options_;
+  ModelSet models_;
+  bool reference_;
+  double patch_threshold_ = 0;
+  double cluster_threshold_ = 0;
+};
+
+class BaselineDetector final : public DetectorInterface {
+ public:
+  explicit BaselineDetector(const v1::DetectorOptions& options) : options_(options) {}
+  std::string name() const override { return "baseline"; }
+
+  absl::StatusOr<DetectionResult> Detect(const Frame& frame, const DetectRequest& request) override {
+    Stopwatch total, lap;
+    DetectionResult r;
+    auto roi_or = RunPreprocess(frame, options_.preprocess(), false, &r);
+    if (!roi_or.ok()) return roi_or.status();
+    const Roi& roi = *roi_or;
+    r.timings.preprocess_ms = lap.Lap();
+    if (roi.points.empty()) {
+      r.timings.total_ms = total.ElapsedMs();
+      return r;
+    }
+    const auto& b = options_.baseline();
+    // Voxel centroids (with their point lists).
+    const double inv = 1.0 / std::max(1e-3, b.voxel_m());
+    std::unordered_map<uint64_t, int> voxel_of;
+    std::vector<Eigen::Vector3d> sums;
+    std::vector<std::vector<int>> members;
+    for (size_t i = 0; i < roi.points.size(); ++i) {
+      const Eigen::Vector3f& p = roi.points[i];
+      const auto key = (static_cast<uint64_t>(static_cast<uint32_t>(std::floor(p.x() * inv)) & 0x1FFFFF) << 42) |
+                       (static_cast<uint64_t>(static_cast<uint32_t>(std::floor(p.y() * inv)) & 0x1FFFFF) << 21) |
+                       (static_cast<uint64_t>(static_cast<uint32_t>(std::floor(p.z() * inv)) & 0x1FFFFF));
+      auto [it, inserted] = voxel_of.emplace(key, static_cast<int>(sums.size()));
+      if (inserted) {
+        sums.emplace_back(Eigen::Vector3d::Zero());
+        members.emplace_back();
+      }
+      sums[it->second] += p.cast<double>();
+      members[it->second].push_back(static_cast<int>(i));
+    }
+    std::vector<Eigen::Vector3f> centroids(sums.size());
+    for (size_t v = 0; v < sums.size(); ++v) centroids[v] = (sums[v] / members[v].size()).cast<float>();
+    r.timings.supervoxels_ms = lap.Lap();
+    const auto clusters = EuclideanClusters(centroids, {}, b.cluster_tolerance_m());
+    r.timings.clustering_ms = lap.Lap();
+    const Eigen::Vector3d up = roi.near_floor.plane.normal;
+    for (const auto& c : clusters) {
+      std::vector<int> pts;
+      for (int v : c) pts.insert(pts.end(), members[v].begin(), members[v].end());
+      if (static_cast<int>(pts.size()) < b.min_cluster_points()) continue;
+      const OrientedBox box = GravityAlignedObb(roi.points, pts, up);
+      float top = -1e9f, bottom = 1e9f;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int i : pts) {
+        top = std::max(top, roi.height[i]);
+        bottom = std::min(bottom, roi.height[i]);
+        sum += roi.points[i].cast<double>();
+      }
+      const double L = box.extents.x(), W = box.extents.y();
+      const double slack = std::min({L - b.min_length_m(), b.max_length_m() - L, W - b.min_width_m(),
+                                     b.max_width_m() - W, top - b.min_top_height_m(),
+                                     b.max_top_height_m() - top, b.max_bottom_height_m() - bottom});
+      Detection d;
+      d.centroid = roi.T_out_work * (sum / static_cast<double>(pts.size()));
+      d.obb = ToOutput(box, roi.T_out_work);
+      d.score = slack;
+      d.num_patches = static_cast<int>(c.size());
+      d.num_positive = static_cast<int>(c.size());
+      r.clusters.push_back(d);
+      if (slack > 0) r.detections.push_back(d);
+      if (request.keep_features) {
+        r.cluster_features.push_back({static_cast<float>(L), static_cast<float>(box.extents.z()),
+                                      static_cast<float>(W), top, bottom,
+                                      static_cast<float>(pts.size())});
+      }
+    }
+    r.timings.cluster_svm_ms = lap.Lap();
+    r.timings.total_ms = total.ElapsedMs();
+    return r;
+  }
+
+ private:
+  v1::DetectorOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<DetectorInterface> CreateSupervoxelDetector(const v1::DetectorOptions& options,
+                                                            const ModelSet& models) {
+  return std::make_unique<SupervoxelDetector>(options, models, false);
+}
+
+std::unique_ptr<DetectorInterface> CreateReferenceDetector(const v1::DetectorOptions& options,
+                                                           const ModelSet& models) {
+  return std::make_unique<SupervoxelDetector>(options, models, true);
+}
+
+std::unique_ptr<DetectorInterface> CreateBaselineDetector(const v1::DetectorOptions& options) {
+  return std::make_unique<BaselineDetector>(options);
+}
+
+}  // namespace floorwatch

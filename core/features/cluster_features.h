@@ -1,0 +1,58 @@
+// The 9 cluster features of Table II (§III-A), for a cluster of positive
+// patches.
+//
+//   ClusterFeatureInput in{&roi.points, &patches, &decisions, &positive, up};
+//   ClusterDescription c = DescribeCluster(in, member_patch_indices);
+//   c.features.size() == kClusterFeatureCount
+//
+// Features, in order:
+//   0..2: OBB width W, height H, depth D of the cluster, m: the gravity-
+//         aligned OBB (core/features/obb.h) of all points of its member
+//         (positive) patches.
+//      3: number of positive patches = the member patches.
+//      4: share of positive patches = members / patches whose centroid lies
+//         inside the cluster's OBB (members included; negative and filtered
+//         patches in the box count against it), 0..1. The paper's "number
+//         of positive and negative patches in it".
+//   5..8: histogram of the members' patch-SVM decision values, counts, bins
+//         [0, 0.25) [0.25, 0.5) [0.5, 1) [1, inf). A member whose value is
+//         below 0 (possible only when the patch threshold is negative) goes
+//         to the first bin.
+#ifndef FLOORWATCH_CORE_FEATURES_CLUSTER_FEATURES_H_
+#define FLOORWATCH_CORE_FEATURES_CLUSTER_FEATURES_H_
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/detect/detection.h"
+#include "core/features/feature_defs.h"
+#include "core/segmentation/supervoxels.h"
+
+namespace floorwatch {
+
+extern const char* const kClusterFeatureNames[kClusterFeatureCount];
+
+// Histogram bin (0..3) of a decision value.
+int DecisionBin(double decision);
+
+struct ClusterFeatureInput {
+  const std::vector<Eigen::Vector3f>* points = nullptr;  // work frame
+  const std::vector<Patch>* patches = nullptr;
+  const std::vector<float>* decisions = nullptr;         // per patch
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+};
+
+struct ClusterDescription {
+  std::vector<float> features;      // kClusterFeatureCount values
+  OrientedBox obb;                  // work frame
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // mean of the members' points
+  int num_positive = 0;
+  int num_patches = 0;              // patches with their centroid in the OBB
+};
+
+ClusterDescription DescribeCluster(const ClusterFeatureInput& in, const std::vector<int>& members);
+
+}  // namespace floorwatch
+
+#endif  // FLOORWATCH_CORE_FEATURES_CLUSTER_FEATURES_H_

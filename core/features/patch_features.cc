@@ -1,0 +1,75 @@
+#include "core/features/patch_features.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/features/obb.h"
+
+namespace floorwatch {
+
+const char* const kPatchFeatureNames[kPatchFeatureCount] = {
+    "compactness",   "planarity",    "linearity",   "angle_mean",   "angle_std",  "top_height",
+    "bottom_height", "obb_width",    "obb_height",  "obb_depth",    "area_front", "area_side",
+    "area_top",      "elong_h_w",    "elong_d_w",   "elong_h_d"};
+
+OrientedBox PatchObb(const std::vector<Eigen::Vector3f>& points, const Patch& patch,
+                     const Eigen::Vector3d& up) {
+  return GravityAlignedObb(points, patch.points, up);
+}
+
+std::vector<float> PatchFeatures(const std::vector<Eigen::Vector3f>& points,
+                                 const std::vector<float>& heights, const Patch& patch,
+                                 const Eigen::Vector3d& up_in) {
+  std::vector<float> f(kPatchFeatureCount, 0.0f);
+  if (patch.points.empty()) return f;
+  const Eigen::Vector3d up = up_in.normalized();
+  const Eigenvalues ev = ScatterEigenvalues(points, patch.points);
+  f[0] = static_cast<float>(ev.l0);
+  f[1] = static_cast<float>(ev.l1 - ev.l0);
+  f[2] = static_cast<float>(ev.l2 - ev.l1);
+
+  constexpr double kRadToDeg = 180.0 / M_PI;
+  auto angle = [&](const Eigen::Vector3d& n) {
+    return std::acos(std::clamp(std::abs(n.dot(up)), 0.0, 1.0)) * kRadToDeg;
+  };
+  if (!patch.voxel_normals.empty()) {
+    double s = 0, s2 = 0;
+    for (const auto& n : patch.voxel_normals) {
+      const double a = angle(n.cast<double>());
+      s += a;
+      s2 += a * a;
+    }
+    const double m = s / patch.voxel_normals.size();
+    f[3] = static_cast<float>(m);
+    f[4] = static_cast<float>(std::sqrt(std::max(0.0, s2 / patch.voxel_normals.size() - m * m)));
+  } else {
+    f[3] = static_cast<float>(angle(ev.normal));
+    f[4] = 0.0f;
+  }
+
+  float top = -std::numeric_limits<float>::infinity();
+  float bottom = std::numeric_limits<float>::infinity();
+  for (int i : patch.points) {
+    const float h = heights.empty() ? static_cast<float>(up.dot(points[i].cast<double>())) : heights[i];
+    top = std::max(top, h);
+    bottom = std::min(bottom, h);
+  }
+  f[5] = top;
+  f[6] = bottom;
+
+  const OrientedBox box = GravityAlignedObb(points, patch.points, up);
+  const double W = box.extents.x(), D = box.extents.y(), H = box.extents.z();
+  f[7] = static_cast<float>(W);
+  f[8] = static_cast<float>(H);
+  f[9] = static_cast<float>(D);
+  f[10] = static_cast<float>(W * H);
+  f[11] = static_cast<float>(D * H);
+  f[12] = static_cast<float>(W * D);
+  constexpr double kMin = 1e-3;
+  f[13] = static_cast<float>(H / std::max(W, kMin));
+  f[14] = static_cast<float>(D / std::max(W, kMin));
+  f[15] = static_cast<float>(H / std::max(D, kMin));
+  return f;
+}
+
+}  // namespace floorwatch

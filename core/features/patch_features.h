@@ -1,0 +1,67 @@
+// The 16 patch features of Table I (§III-A), computed per supervoxel patch.
+//
+//   std::vector<float> f = PatchFeatures(roi.points, roi.height, patch, up);
+//   // f.size() == kPatchFeatureCount
+//
+// Inputs: points in the work frame (metres), each point's height above its
+// floor plane (metres, from the pre-processing), the patch (point indices
+// and VCCS voxel normals) and the floor normal `up` in the work frame.
+//
+// The features, in order (index: name = formula, unit). l0 <= l1 <= l2 are
+// the eigenvalues of the covariance of the patch's points (scatter matrix
+// divided by the number of points, m^2); W >= D are the horizontal and H the
+// vertical side of the patch's gravity-aligned OBB (core/features/obb.h), m.
+//    0: compactness  = l0                                     m^2
+//    1: planarity    = l1 - l0                                m^2
+//    2: linearity    = l2 - l1                                m^2
+//    3: angle mean   = mean over voxel normals n of acos(|n . up|)   degrees, 0..90
+//    4: angle std    = standard deviation of the same angles  degrees
+//       (the angle between the patch's surface and the floor plane; the
+//        sign of a normal is arbitrary, hence |n . up|; without voxel
+//        normals the l0 eigenvector is the single normal, std 0)
+//    5: top height   = max point height above the floor       m
+//    6: bottom height = min point height above the floor      m
+//       (Table I lists top, centroid and bottom but counts 2. Top and bottom
+//        are kept: the centroid height lies between them and adds little,
+//        while top (how high the patch reaches) and bottom (whether it rests
+//        on the floor or floats, e.g. a table top) carry independent
+//        information. H, feature 8, is then top - bottom up to the OBB.)
+//    7: OBB width  W                                          m
+//    8: OBB height H                                          m
+//    9: OBB depth  D                                          m
+//   10: frontal area = W * H                                  m^2
+//   11: lateral area = D * H                                  m^2
+//   12: upper area   = W * D                                  m^2
+//   13: elongation H / W                                      1
+//   14: elongation D / W                                      1
+//   15: elongation H / D                                      1
+//       (ratios use max(side, 1 mm) as the denominator so a flat or
+//        single-voxel patch gives a finite value.)
+// All outputs are finite for any non-empty patch.
+#ifndef FLOORWATCH_CORE_FEATURES_PATCH_FEATURES_H_
+#define FLOORWATCH_CORE_FEATURES_PATCH_FEATURES_H_
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/detect/detection.h"
+#include "core/features/feature_defs.h"
+#include "core/segmentation/supervoxels.h"
+
+namespace floorwatch {
+
+// Names of the patch features, in order (for reports and tests).
+extern const char* const kPatchFeatureNames[kPatchFeatureCount];
+
+std::vector<float> PatchFeatures(const std::vector<Eigen::Vector3f>& points,
+                                 const std::vector<float>& heights, const Patch& patch,
+                                 const Eigen::Vector3d& up);
+
+// The patch's gravity-aligned OBB (the one features 7..15 use).
+OrientedBox PatchObb(const std::vector<Eigen::Vector3f>& points, const Patch& patch,
+                     const Eigen::Vector3d& up);
+
+}  // namespace floorwatch
+
+#endif  // FLOORWATCH_CORE_FEATURES_PATCH_FEATURES_H_

@@ -1,0 +1,591 @@
+#include "core/preprocess/preprocess.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <Eigen/Eigenvalues>
+#include <pcl/ModelCoefficients.h>
+#include <pcl/filters/extract_indices.h>
+#include <pcl/filters/passthrough.h>
+#include <pcl/filters/statistical_outlier_removal.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+
+namespace floorwatch {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+// Plane through three points, normal towards `up`; false when degenerate.
+bool PlaneFrom3(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c,
+                const Eigen::Vector3d& up, Plane* plane) {
+  Eigen::Vector3d n = (b - a).cast<double>().cross((c - a).cast<double>());
+  const double norm = n.norm();
+  if (norm < 1e-9) return false;
+  n /= norm;
+  if (n.dot(up) < 0) n = -n;
+  plane->normal = n;
+  plane->d = -n.dot(a.cast<double>());
+  return true;
+}
+
+// Least-squares plane through the points (normal towards up).
+bool FitLeastSquares(const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3d& up,
+                     Plane* plane) {
+  if (pts.size() < 3) return false;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : pts) mean += p.cast<double>();
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : pts) {
+    const Eigen::Vector3d q = p.cast<double>() - mean;
+    cov += q * q.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(cov);
+  Eigen::Vector3d n = es.eigenvectors().col(0);
+  if (!n.allFinite() || n.norm() < 0.5) return false;
+  n.normalize();
+  if (n.dot(up) < 0) n = -n;
+  plane->normal = n;
+  plane->d = -n.dot(mean);
+  return true;
+}
+
+template <typename Accept>
+FloorFit Ransac(const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3d& up,
+                double threshold, int iterations, uint32_t seed, Accept accept) {
+  FloorFit best;
+  if (pts.size() < 3) return best;
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<size_t> pick(0, pts.size() - 1);
+  for (int it = 0; it < iterations; ++it) {
+    Plane plane;
+    if (!PlaneFrom3(pts[pick(rng)], pts[pick(rng)], pts[pick(rng)], up, &plane)) continue;
+    if (!accept(plane)) continue;
+    const Eigen::Vector3f n = plane.normal.cast<float>();
+    const float d = static_cast<float>(plane.d);
+    const float th = static_cast<float>(threshold);
+    int inliers = 0;
+    for (const auto& p : pts) inliers += std::abs(n.dot(p) + d) <= th;
+    if (inliers > best.inliers) {
+      best.inliers = inliers;
+      best.plane = plane;
+      best.fitted = true;
+    }
+  }
+  if (best.fitted) {
+    std::vector<Eigen::Vector3f> in;
+    in.reserve(best.inliers);
+    const Eigen::Vector3f n = best.plane.normal.cast<float>();
+    const float d = static_cast<float>(best.plane.d);
+    for (const auto& p : pts) {
+      if (std::abs(n.dot(p) + d) <= threshold) in.push_back(p);
+    }
+    Plane refined;
+    if (FitLeastSquares(in, up, &refined) && accept(refined)) best.plane = refined;
+  }
+  return best;
+}
+
+// Up to `max_n` points of `pts`, evenly strided (deterministic).
+std::vector<Eigen::Vector3f> Subsample(const std::vector<Eigen::Vector3f>& pts, size_t max_n) {
+  if (pts.size() <= max_n || max_n == 0) return pts;
+  std::vector<Eigen::Vector3f> out;
+  out.reserve(max_n);
+  const double step = static_cast<double>(pts.size()) / static_cast<double>(max_n);
+  for (size_t i = 0; i < max_n; ++i) out.push_back(pts[static_cast<size_t>(i * step)]);
+  return out;
+}
+
+double TiltDeg(const Plane& p, const Eigen::Vector3d& up) {
+  return std::acos(std::clamp(std::abs(p.normal.dot(up)), 0.0, 1.0)) / kDegToRad;
+}
+
+absl::Status ValidateInput(const PointCloud& cloud, const std::optional<Pose>& pose) {
+  if (cloud.has_labels() && cloud.labels.size() != cloud.points.size()) {
+    return absl::InvalidArgumentError(absl::StrCat("preprocess: cloud has ", cloud.points.size(),
+                                                   " points but ", cloud.labels.size(), " labels"));
+  }
+  if (cloud.organised() &&
+      static_cast<size_t>(cloud.width) * static_cast<size_t>(cloud.height) != cloud.points.size()) {
+    return absl::InvalidArgumentError(absl::StrCat("preprocess: organised cloud ", cloud.width, "x",
+                                                   cloud.height, " has ", cloud.points.size(),
+                                                   " points"));
+  }
+  if (pose && !pose->matrix().allFinite()) {
+    return absl::InvalidArgumentError("preprocess: the pose T_map_camera is not finite");
+  }
+  return absl::OkStatus();
+}
+
+// The crop candidates of a frame, before floor removal.
+struct Candidates {
+  std::vector<Eigen::Vector3f> points;  // work frame
+  std::vector<float> range_h;           // horizontal range from the camera
+  std::vector<int> pixel;
+  std::vector<Eigen::Vector3f> near_floor, far_floor;  // floor candidates
+};
+
+// Sets the work frame (pose or prior floor). False (with a diagnostic) when
+// there is none.
+bool SetWorkFrame(const PointCloud& cloud, const std::optional<Pose>& pose,
+                  const v1::PreprocessOptions& o, Roi* roi) {
+  if (pose) {
+    roi->T_work_camera = *pose;
+    roi->T_out_work = Eigen::Isometry3d::Identity();
+    roi->has_pose = true;
+    return true;
+  }
+  auto prior = FindFloorFromPrior(cloud, o);
+  if (!prior.ok()) {
+    roi->diagnostics.push_back(
+        "no floor in view: no pose given and no floor plane found with the level-sensor prior");
+    return false;
+  }
+  roi->T_work_camera = *prior;
+  roi->T_out_work = prior->inverse();
+  roi->diagnostics.push_back("no pose: floor found with the level-sensor prior; output in the camera frame");
+  return true;
+}
+
+Candidates Crop(const PointCloud& cloud, const v1::PreprocessOptions& o, Roi* roi) {
+  Candidates c;
+  const Eigen::Matrix3f R = roi->T_work_camera.linear().cast<float>();
+  const Eigen::Vector3f t = roi->T_work_camera.translation().cast<float>();
+  const float tol = static_cast<float>(std::tan(o.pose_tilt_tolerance_deg() * kDegToRad));
+  const float base = static_cast<float>(o.floor_ransac_threshold_m());
+  const float min_r2 = static_cast<float>(o.min_range_m() * o.min_range_m());
+  const float max_r2 = static_cast<float>(o.max_range_m() * o.max_range_m());
+  const float min_h = static_cast<float>(o.min_height_m());
+  const float max_h = static_cast<float>(o.max_height_m());
+  const float split = static_cast<float>(o.floor_split_m());
+  c.points.reserve(cloud.size() / 2);
+  for (size_t i = 0; i < cloud.points.size(); ++i) {
+    const Eigen::Vector3f& q = cloud.points[i];
+    if (!IsFinite(q)) continue;
+    ++roi->input_points;
+    const float r2 = q.squaredNorm();
+    if (r2 < min_r2 || r2 > max_r2) continue;
+    const Eigen::Vector3f p = R * q + t;
+    const float rh = std::hypot(p.x() - t.x(), p.y() - t.y());
+    const float band = base + tol * rh;
+    if (p.z() < min_h - band || p.z() > max_h + band) continue;
+    c.points.push_back(p);
+    c.range_h.push_back(rh);
+    c.pixel.push_back(static_cast<int>(i));
+    if (std::abs(p.z()) <= band + base) (rh < split ? c.near_floor : c.far_floor).push_back(p);
+  }
+  roi->cropped_points = c.points.size();
+  return c;
+}
+
+// Fits the near and far floors (falls back to the near plane, then to the
+// work frame's z = 0).
+void FitFloors(const Candidates& c, const v1::PreprocessOptions& o, Roi* roi) {
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  auto fit = [&](const std::vector<Eigen::Vector3f>& pts, uint32_t seed) {
+    auto f = FitFloorPlane(Subsample(pts, o.floor_ransac_max_samples()), up,
+                           o.floor_ransac_threshold_m(), o.floor_ransac_iterations(),
+                           o.floor_max_tilt_deg(), o.floor_min_inliers(), seed);
+    return f.ok() ? *f : FloorFit{};
+  };
+  roi->near_floor = fit(c.near_floor, o.random_seed());
+  roi->far_floor = fit(c.far_floor, o.random_seed() + 1);
+  if (!roi->near_floor.fitted && !roi->far_floor.fitted) {
+    roi->diagnostics.push_back(roi->has_pose ? "floor not fitted (not in view?): using the pose's floor z = 0"
+                                             : "floor not refitted: using the prior floor");
+  } else if (!roi->far_floor.fitted) {
+    roi->far_floor.plane = roi->near_floor.plane;
+  } else if (!roi->near_floor.fitted) {
+    roi->near_floor.plane = roi->far_floor.plane;
+  }
+  roi->floor_found = true;
+}
+
+// Keeps the candidates above the floor (removal distance) and below the
+// maximum height, with their heights.
+void RemoveFloor(const Candidates& c, const PointCloud& cloud, const v1::PreprocessOptions& o,
+                 Roi* roi) {
+  const float split = static_cast<float>(o.floor_split_m());
+  const float remove = static_cast<float>(o.floor_removal_distance_m());
+  const float max_h = static_cast<float>(o.max_height_m());
+  const Eigen::Vector3f nn = roi->near_floor.plane.normal.cast<float>();
+  const Eigen::Vector3f nf = roi->far_floor.plane.normal.cast<float>();
+  const float dn = static_cast<float>(roi->near_floor.plane.d);
+  const float df = static_cast<float>(roi->far_floor.plane.d);
+  roi->points.reserve(c.points.size());
+  for (size_t i = 0; i < c.points.size(); ++i) {
+    const Eigen::Vector3f& p = c.points[i];
+    const float h = c.range_h[i] < split ? nn.dot(p) + dn : nf.dot(p) + df;
+    if (h <= remove) {
+      if (h >= -remove) ++roi->floor_points;
+      continue;
+    }
+    if (h > max_h) continue;
+    roi->points.push_back(p);
+    roi->height.push_back(h);
+    roi->pixel.push_back(c.pixel[i]);
+    if (cloud.has_labels()) roi->labels.push_back(cloud.labels[c.pixel[i]]);
+  }
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr ToPcl(const std::vector<Eigen::Vector3f>& pts) {
+  auto out = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  out->resize(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) (*out)[i].getVector3fMap() = pts[i];
+  out->width = static_cast<uint32_t>(pts.size());
+  out->height = 1;
+  out->is_dense = true;
+  return out;
+}
+
+void KeepOnly(const std::vector<bool>& keep, Roi* roi) {
+  size_t w = 0;
+  for (size_t i = 0; i < roi->points.size(); ++i) {
+    if (!keep[i]) continue;
+    roi->points[w] = roi->points[i];
+    roi->height[w] = roi->height[i];
+    roi->pixel[w] = roi->pixel[i];
+    if (roi->has_labels()) roi->labels[w] = roi->labels[i];
+    ++w;
+  }
+  roi->outlier_points += roi->points.size() - w;
+  roi->points.resize(w);
+  roi->height.resize(w);
+  roi->pixel.resize(w);
+  if (roi->has_labels()) roi->labels.resize(w);
+}
+
+std::vector<bool> StockOutlierFilter(const std::vector<Eigen::Vector3f>& pts, int k,
+                                     double stddev_mul) {
+  std::vector<bool> keep(pts.size(), false);
+  if (pts.size() <= static_cast<size_t>(k)) {
+    std::fill(keep.begin(), keep.end(), true);
+    return keep;
+  }
+  pcl::StatisticalOutlierRemoval<pcl::PointXYZ> sor;
+  sor.setInputCloud(ToPcl(pts));
+  sor.setMeanK(k);
+  sor.setStddevMulThresh(stddev_mul);
+  pcl::Indices kept;
+  sor.filter(kept);
+  for (auto i : kept) keep[i] = true;
+  return keep;
+}
+
+void RunOutlierFilter(const PointCloud& cloud, const v1::PreprocessOptions& o, OutlierFilter filter,
+                      Roi* roi) {
+  if (filter == OutlierFilter::kNone || roi->points.empty()) return;
+  if (filter == OutlierFilter::kFast && cloud.organised()) {
+    std::vector<int> index_image(static_cast<size_t>(cloud.width) * cloud.height, -1);
+    for (size_t i = 0; i < roi->pixel.size(); ++i) index_image[roi->pixel[i]] = static_cast<int>(i);
+    KeepOnly(WindowOutlierFilter(roi->points, index_image, cloud.width, cloud.height,
+                                 o.outlier_mean_k(), o.outlier_stddev_mul(),
+                                 o.outlier_window_radius_px()),
+             roi);
+    return;
+  }
+  KeepOnly(StockOutlierFilter(roi->points, o.outlier_mean_k(), o.outlier_stddev_mul()), roi);
+}
+
+}  // namespace
+
+absl::StatusOr<FloorFit> FitFloorPlane(const std::vector<Eigen::Vector3f>& points,
+                                       const Eigen::Vector3d& up, double threshold,
+                                       int iterations, double max_tilt_deg, int min_inliers,
+                                       uint32_t seed) {
+  const Eigen::Vector3d u = up.normalized();
+  FloorFit fit = Ransac(points, u, threshold, iterations, seed,
+                        [&](const Plane& p) { return TiltDeg(p, u) <= max_tilt_deg; });
+  if (!fit.fitted || fit.inliers < min_inliers) {
+    return absl::NotFoundError(absl::StrCat("floor plane: ", fit.inliers, " inliers among ",
+                                            points.size(), " candidates, need ", min_inliers));
+  }
+  return fit;
+}
+
+absl::StatusOr<Eigen::Isometry3d> FindFloorFromPrior(const PointCloud& cloud,
+                                                     const v1::PreprocessOptions& o) {
+  std::vector<Eigen::Vector3f> pts;
+  pts.reserve(cloud.size());
+  const double max_r = o.max_range_m();
+  for (const auto& p : cloud.points) {
+    if (IsFinite(p) && p.y() > 0 && p.norm() <= max_r && p.norm() >= o.min_range_m()) {
+      pts.push_back(p);  // below the optical axis
+    }
+  }
+  pts = Subsample(pts, o.floor_ransac_max_samples());
+  const Eigen::Vector3d up(0, -1, 0);  // optical frame: y down
+  const double max_tilt = o.prior_max_tilt_deg();
+  const double hmin = o.prior_min_height_m(), hmax = o.prior_max_height_m();
+  const float th = static_cast<float>(o.floor_ransac_threshold_m());
+  // A floor has (almost) nothing below it: at most 3% of the samples more
+  // than 0.1 m under the plane.
+  auto accept = [&](const Plane& p) {
+    if (TiltDeg(p, up) > max_tilt) return false;
+    if (p.d < hmin || p.d > hmax) return false;  // camera height = signed distance of origin
+    const Eigen::Vector3f n = p.normal.cast<float>();
+    const float d = static_cast<float>(p.d);
+    size_t below = 0;
+    for (size_t i = 0; i < pts.size(); i += 4) below += n.dot(pts[i]) + d < -0.1f;
+    return below * 4 <= pts.size() * 3 / 100 + 4;
+  };
+  (void)th;
+  FloorFit fit = Ransac(pts, up, o.floor_ransac_threshold_m(), 2 * o.floor_ransac_iterations(),
+                        o.random_seed(), accept);
+  // The sampled subset may be much smaller than the cloud: scale the
+  // inlier requirement to it.
+  const int need = std::min<int>(o.floor_min_inliers(), static_cast<int>(pts.size() / 10) + 1);
+  if (!fit.fitted || fit.inliers < need) {
+    return absl::NotFoundError(absl::StrCat("no floor plane from the level-sensor prior (",
+                                            fit.inliers, " inliers)"));
+  }
+  const Eigen::Vector3d z = fit.plane.normal;
+  Eigen::Vector3d x = Eigen::Vector3d::UnitZ() - z * z.z();  // optical axis, levelled
+  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitX() - z * z.x();
+  x.normalize();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Matrix3d R;
+  R.row(0) = x.transpose();
+  R.row(1) = y.transpose();
+  R.row(2) = z.transpose();
+  const Eigen::Vector3d origin = -fit.plane.d * z;  // camera projected on the floor
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = -R * origin;
+  return T;
+}
+
+std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points,
+                                      const std::vector<int>& index_image, int width, int height,
+                                      int k, double stddev_mul, int radius_px) {
+  const size_t n = points.size();
+  std::vector<bool> keep(n, true);
+  if (n == 0 || k <= 0) return keep;
+  std::vector<int> pixel_of(n, -1);
+  for (size_t px = 0; px < index_image.size(); ++px) {
+    if (index_image[px] >= 0) pixel_of[index_image[px]] = static_cast<int>(px);
+  }
+  const int r = std::max(1, radius_px);
+  std::vector<float> d2;
+  d2.reserve((2 * r + 1) * (2 * r + 1));
+  std::vector<float> mean_dist(n, std::numeric_limits<float>::infinity());
+  double sum = 0, sum2 = 0;
+  size_t valid = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const int px = pixel_of[i];
+    if (px < 0) continue;
+    const int u = px % width, v = px / width;
+    const Eigen::Vector3f& p = points[i];
+    d2.clear();
+    const int v0 = std::max(0, v - r), v1 = std::min(height - 1, v + r);
+    const int u0 = std::max(0, u - r), u1 = std::min(width - 1, u + r);
+    for (int vv = v0; vv <= v1; ++vv) {
+      const int* row = &index_image[static_cast<size_t>(vv) * width];
+      for (int uu = u0; uu <= u1; ++uu) {
+        const int j = row[uu];
+        if (j < 0 || j == static_cast<int>(i)) continue;
+        d2.push_back((points[j] - p).squaredNorm());
+      }
+    }
+    if (d2.empty()) continue;
+    const size_t kk = std::min<size_t>(k, d2.size());
+    if (kk < d2.size()) std::nth_element(d2.begin(), d2.begin() + (kk - 1), d2.end());
+    double s = 0;
+    for (size_t a = 0; a < kk; ++a) s += std::sqrt(d2[a]);
+    const double m = s / static_cast<double>(kk);
+    mean_dist[i] = static_cast<float>(m);
+    sum += m;
+    sum2 += m * m;
+    ++valid;
+  }
+  if (valid == 0) {
+    std::fill(keep.begin(), keep.end(), false);
+    return keep;
+  }
+  const double mu = sum / valid;
+  const double var = std::max(0.0, sum2 / valid - mu * mu);
+  const double limit = mu + stddev_mul * std::sqrt(var);
+  for (size_t i = 0; i < n; ++i) keep[i] = mean_dist[i] <= limit;
+  return keep;
+}
+
+absl::StatusOr<Roi> Preprocess(const PointCloud& cloud, const std::optional<Pose>& T_map_camera,
+                               const v1::PreprocessOptions& options, OutlierFilter filter) {
+  if (absl::Status s = ValidateInput(cloud, T_map_camera); !s.ok()) return s;
+  Roi roi;
+  if (cloud.empty()) {
+    roi.diagnostics.push_back("empty frame: no points");
+    return roi;
+  }
+  if (!SetWorkFrame(cloud, T_map_camera, options, &roi)) {
+    for (const auto& p : cloud.points) roi.input_points += IsFinite(p);
+    if (roi.input_points == 0) roi.diagnostics.push_back("no valid points (all NaN or no return)");
+    return roi;
+  }
+  const Candidates c = Crop(cloud, options, &roi);
+  if (roi.input_points == 0) {
+    roi.diagnostics.push_back("no valid points (all NaN or no return)");
+    return roi;
+  }
+  if (c.points.empty()) {
+    roi.diagnostics.push_back("no points in the region of interest (floor out of view?)");
+    return roi;
+  }
+  FitFloors(c, options, &roi);
+  RemoveFloor(c, cloud, options, &roi);
+  RunOutlierFilter(cloud, options, filter, &roi);
+  if (roi.points.empty()) roi.diagnostics.push_back("nothing above the floor in the region of interest");
+  return roi;
+}
+
+absl::StatusOr<Roi> PreprocessReference(const PointCloud& cloud,
+                                        const std::optional<Pose>& T_map_camera,
+                                        const v1::PreprocessOptions& o) {
+  if (absl::Status s = ValidateInput(cloud, T_map_camera); !s.ok()) return s;
+  Roi roi;
+  if (cloud.empty()) {
+    roi.diagnostics.push_back("empty frame: no points");
+    return roi;
+  }
+  if (!SetWorkFrame(cloud, T_map_camera, o, &roi)) return roi;
+  try {
+    // Whole cloud into the work frame, then pcl::PassThrough on z with the
+    // widest band of the crop.
+    const Eigen::Isometry3f T = roi.T_work_camera.cast<float>();
+    const Eigen::Vector3f cam = T.translation();
+    auto full = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    std::vector<int> pixel_of;
+    full->reserve(cloud.size());
+    for (size_t i = 0; i < cloud.points.size(); ++i) {
+      const Eigen::Vector3f& q = cloud.points[i];
+      if (!IsFinite(q)) continue;
+      ++roi.input_points;
+      const float r = q.norm();
+      if (r < o.min_range_m() || r > o.max_range_m()) continue;
+      pcl::PointXYZ p;
+      p.getVector3fMap() = T * q;
+      full->push_back(p);
+      pixel_of.push_back(static_cast<int>(i));
+    }
+    if (full->empty()) {
+      roi.diagnostics.push_back("no valid points (all NaN or no return)");
+      return roi;
+    }
+    const double band = o.floor_ransac_threshold_m() +
+                        std::tan(o.pose_tilt_tolerance_deg() * kDegToRad) * o.max_range_m();
+    pcl::PassThrough<pcl::PointXYZ> pass;
+    pass.setInputCloud(full);
+    pass.setFilterFieldName("z");
+    pass.setFilterLimits(static_cast<float>(o.min_height_m() - band),
+                         static_cast<float>(o.max_height_m() + band));
+    pcl::Indices cropped;
+    pass.filter(cropped);
+    roi.cropped_points = cropped.size();
+    if (cropped.empty()) {
+      roi.diagnostics.push_back("no points in the region of interest (floor out of view?)");
+      return roi;
+    }
+    // Near / far split and pcl::SACSegmentation on each half.
+    auto near_idx = std::make_shared<pcl::Indices>();
+    auto far_idx = std::make_shared<pcl::Indices>();
+    for (auto i : cropped) {
+      const auto& p = (*full)[i];
+      const float rh = std::hypot(p.x - cam.x(), p.y - cam.y());
+      (rh < o.floor_split_m() ? near_idx : far_idx)->push_back(i);
+    }
+    pcl::SACSegmentation<pcl::PointXYZ> seg;
+    seg.setOptimizeCoefficients(true);
+    seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+    seg.setMethodType(pcl::SAC_RANSAC);
+    seg.setAxis(Eigen::Vector3f::UnitZ());
+    seg.setEpsAngle(o.floor_max_tilt_deg() * kDegToRad);
+    seg.setDistanceThreshold(o.floor_ransac_threshold_m());
+    seg.setMaxIterations(o.floor_ransac_iterations());
+    seg.setInputCloud(full);
+    auto fit = [&](const std::shared_ptr<pcl::Indices>& idx, FloorFit* out, pcl::Indices* inliers) {
+      if (idx->size() < 3) return;
+      seg.setIndices(idx);
+      pcl::PointIndices in;
+      pcl::ModelCoefficients coeff;
+      seg.segment(in, coeff);
+      if (static_cast<int>(in.indices.size()) < o.floor_min_inliers() || coeff.values.size() != 4) return;
+      Plane p{Eigen::Vector3d(coeff.values[0], coeff.values[1], coeff.values[2]), coeff.values[3]};
+      const double nrm = p.normal.norm();
+      p.normal /= nrm;
+      p.d /= nrm;
+      out->plane = p.OrientedTowards(Eigen::Vector3d::UnitZ());
+      out->fitted = true;
+      out->inliers = static_cast<int>(in.indices.size());
+      *inliers = in.indices;
+    };
+    pcl::Indices near_in, far_in;
+    fit(near_idx, &roi.near_floor, &near_in);
+    fit(far_idx, &roi.far_floor, &far_in);
+    if (!roi.near_floor.fitted && !roi.far_floor.fitted) {
+      roi.diagnostics.push_back("floor not fitted (not in view?): using the pose's floor z = 0");
+    } else if (!roi.far_floor.fitted) {
+      roi.far_floor.plane = roi.near_floor.plane;
+    } else if (!roi.near_floor.fitted) {
+      roi.near_floor.plane = roi.far_floor.plane;
+    }
+    roi.floor_found = true;
+    // pcl::ExtractIndices (negative) removes the floor inliers.
+    auto floor = std::make_shared<pcl::PointIndices>();
+    floor->indices = near_in;
+    floor->indices.insert(floor->indices.end(), far_in.begin(), far_in.end());
+    auto crop_idx = std::make_shared<pcl::Indices>(cropped);
+    pcl::PointCloud<pcl::PointXYZ> cropped_cloud;
+    pcl::ExtractIndices<pcl::PointXYZ> crop_extract;
+    crop_extract.setInputCloud(full);
+    crop_extract.setIndices(crop_idx);
+    std::vector<char> is_floor(full->size(), 0);
+    for (auto i : floor->indices) is_floor[i] = 1;
+    pcl::ExtractIndices<pcl::PointXYZ> extract;
+    extract.setInputCloud(full);
+    extract.setIndices(floor);
+    extract.setNegative(true);
+    pcl::Indices not_floor;
+    extract.filter(not_floor);
+    roi.floor_points = floor->indices.size();
+    // Height limits with the fitted planes, as the fast path.
+    std::vector<Eigen::Vector3f> pts;
+    std::vector<float> hts;
+    std::vector<int> pix;
+    std::vector<char> in_crop(full->size(), 0);
+    for (auto i : cropped) in_crop[i] = 1;
+    for (auto i : not_floor) {
+      if (!in_crop[i]) continue;
+      const Eigen::Vector3f p = (*full)[i].getVector3fMap();
+      const float rh = std::hypot(p.x() - cam.x(), p.y() - cam.y());
+      const Plane& pl = rh < o.floor_split_m() ? roi.near_floor.plane : roi.far_floor.plane;
+      const float h = static_cast<float>(pl.SignedDistance(p));
+      if (h <= o.floor_removal_distance_m() || h > o.max_height_m()) continue;
+      pts.push_back(p);
+      hts.push_back(h);
+      pix.push_back(pixel_of[i]);
+    }
+    roi.points = std::move(pts);
+    roi.height = std::move(hts);
+    roi.pixel = std::move(pix);
+    if (cloud.has_labels()) {
+      for (int px : roi.pixel) roi.labels.push_back(cloud.labels[px]);
+    }
+    // pcl::StatisticalOutlierRemoval on the full-resolution result.
+    KeepOnly(StockOutlierFilter(roi.points, o.outlier_mean_k(), o.outlier_stddev_mul()), &roi);
+  } catch (const std::exception& e) {
+    return absl::InternalError(absl::StrCat("preprocess reference: PCL threw: ", e.what()));
+  }
+  if (roi.points.empty()) roi.diagnostics.push_back("nothing above the floor in the region of interest");
+  return roi;
+}
+
+}  // namespace floorwatch

@@ -9,7 +9,7 @@ PACKAGES=(
   libpcl-dev libeigen3-dev
   libgrpc++-dev libgrpc-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
   libsvm-dev libabsl-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libembree-dev libyaml-cpp-dev libpng-dev libsqlite3-dev libcli11-dev
+  libembree-dev libyaml-cpp-dev libpng-dev libsqlite3-dev libcli11-dev nlohmann-json3-dev
   python3 python3-grpcio python3-grpc-tools python3-protobuf
 )
 

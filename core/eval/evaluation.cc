@@ -1,0 +1,355 @@
+#include "core/eval/evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "core/common/status_macros.h"
+#include "core/detect/detector.h"
+#include "core/eval/training.h"
+#include "core/fusion/fusion.h"
+#include "core/map/map_verification.h"
+
+namespace floorwatch {
+namespace {
+
+struct Scored {
+  Eigen::Vector2d xy;
+  double score;
+};
+
+// What evaluation keeps of one frame.
+struct FrameOutcome {
+  std::vector<Eigen::Vector2d> people;   // visible people, map x, y
+  std::vector<Detection> sv;             // single-view detections
+  std::vector<Scored> sv_clusters;       // every classified cluster, for the PR sweep
+  std::vector<Detection> baseline;
+  std::vector<Scored> baseline_clusters;
+  std::vector<double> cluster_decisions;
+  std::vector<int> cluster_labels;
+  CvMetrics patch;                       // patch classifier on this frame
+  bool patch_labelled = false;
+  StageTimings timings;
+};
+
+std::vector<Eigen::Vector2d> XY(const std::vector<Detection>& ds) {
+  std::vector<Eigen::Vector2d> out;
+  for (const Detection& d : ds) out.push_back(d.centroid.head<2>());
+  return out;
+}
+
+std::vector<PrPoint> Sweep(const std::vector<FrameOutcome>& frames, bool baseline,
+                           double max_distance) {
+  std::vector<double> scores;
+  for (const FrameOutcome& f : frames) {
+    for (const Scored& s : baseline ? f.baseline_clusters : f.sv_clusters) scores.push_back(s.score);
+  }
+  std::sort(scores.begin(), scores.end());
+  scores.erase(std::unique(scores.begin(), scores.end()), scores.end());
+  std::vector<double> thresholds;
+  const size_t kMax = 60;
+  if (scores.size() <= kMax) {
+    thresholds = scores;
+  } else {
+    for (size_t i = 0; i < kMax; ++i) thresholds.push_back(scores[i * (scores.size() - 1) / (kMax - 1)]);
+  }
+  std::vector<PrPoint> out;
+  for (double t : thresholds) {
+    DetectionMetrics m;
+    for (const FrameOutcome& f : frames) {
+      std::vector<Eigen::Vector2d> dets;
+      for (const Scored& s : baseline ? f.baseline_clusters : f.sv_clusters) {
+        if (s.score >= t) dets.push_back(s.xy);
+      }
+      ScoreFrame(dets, f.people, max_distance, &m);
+    }
+    out.push_back({t, m.precision, m.recall});
+  }
+  return out;
+}
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t i = std::min(v.size() - 1, static_cast<size_t>(std::ceil(q * v.size())) - (q > 0 ? 1 : 0));
+  return v[i];
+}
+
+nlohmann::json MetricsJson(const CvMetrics& m, bool counts) {
+  nlohmann::json j = {{"accuracy", m.accuracy}, {"precision", m.precision}, {"recall", m.recall},
+                      {"f05", m.f05}};
+  if (counts) {
+    j["tp"] = m.tp;
+    j["fp"] = m.fp;
+    j["fn"] = m.fn;
+    j["tn"] = m.tn;
+  }
+  return j;
+}
+
+}  // namespace
+
+absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, const ModelSet& models,
+                                          const ProgressFn& progress) {
+  if (!models.has_patch() || !models.has_cluster()) {
+    return absl::FailedPreconditionError(
+        absl::StrCat("eval: the models in '", models.source, "' lack the patch or cluster SVM"));
+  }
+  EvaluationReport report;
+  report.models = options.models_name.empty() ? models.source : options.models_name;
+  std::vector<std::vector<double>> stage_ms(8);
+  const char* kStages[] = {"preprocess",       "supervoxels", "patch_features", "patch_svm",
+                           "clustering",       "cluster_features", "cluster_svm", "total"};
+  for (const std::string& dataset : options.datasets) {
+    FW_ASSIGN_OR_RETURN(auto seqs, OpenDatasets({dataset}));
+    const std::vector<FrameRef> refs =
+        ListFrames(seqs, options.frame_stride, options.max_frames_per_sequence);
+    const int threads = std::max(1, options.threads);
+    std::vector<std::unique_ptr<DetectorInterface>> sv, base;
+    for (int t = 0; t < threads; ++t) {
+      sv.push_back(CreateSupervoxelDetector(options.detector, models));
+      base.push_back(CreateBaselineDetector(options.detector));
+    }
+    std::vector<FrameOutcome> outcomes(refs.size());
+    DetectRequest request;
+    request.keep_patches = true;
+    FW_RETURN_IF_ERROR(ForEachFrame(
+        seqs, refs, threads,
+        [&](int thread, size_t i, const OpenedSequence& seq, const Frame& frame) -> absl::Status {
+          FrameOutcome& o = outcomes[i];
+          o.people = VisiblePeopleXY(seq.sequence, frame, options.visibility);
+          auto r = sv[thread]->Detect(frame, request);
+          if (!r.ok()) return Annotate(r.status(), frame.source);
+          o.sv = r->detections;
+          o.timings = r->timings;
+          for (const Detection& c : r->clusters) o.sv_clusters.push_back({c.centroid.head<2>(), c.score});
+          // Table II: patches by their labels, clusters by matching.
+          for (const PatchResult& p : r->patches) {
+            const float person = p.label != 0 ? p.label_fraction : 0.0f;
+            int label = 0;
+            if (person >= options.patch_positive_fraction) label = 1;
+            if (person <= options.patch_negative_fraction) label = -1;
+            if (label == 0) continue;
+            const bool predicted = p.positive;
+            if (predicted && label == 1) ++o.patch.tp;
+            if (predicted && label == -1) ++o.patch.fp;
+            if (!predicted && label == 1) ++o.patch.fn;
+            if (!predicted && label == -1) ++o.patch.tn;
+          }
+          o.patch_labelled = frame.labels.has_value() ||
+                             (frame.cloud.has_value() && frame.cloud->has_labels());
+          std::vector<int> match;
+          MatchOneToOne(XY(r->clusters), o.people, options.match_distance_m, &match);
+          for (size_t c = 0; c < r->clusters.size(); ++c) {
+            o.cluster_decisions.push_back(r->clusters[c].score);
+            o.cluster_labels.push_back(match[c] >= 0 ? 1 : -1);
+          }
+          auto b = base[thread]->Detect(frame, DetectRequest{false, false});
+          if (!b.ok()) return Annotate(b.status(), frame.source);
+          o.baseline = b->detections;
+          const auto& cand = b->clusters.empty() ? b->detections : b->clusters;
+          for (const Detection& c : cand) o.baseline_clusters.push_back({c.centroid.head<2>(), c.score});
+          return absl::OkStatus();
+        },
+        progress, absl::StrCat("eval ", dataset)));
+
+    DatasetReport dr;
+    dr.name = seqs.empty() ? dataset : seqs[0]->dataset;
+    dr.frames = refs.size();
+    // Map verification per sequence.
+    std::vector<std::optional<MapVerifier>> verifiers(seqs.size());
+    for (size_t s = 0; s < seqs.size(); ++s) {
+      if (seqs[s]->sequence.map()) {
+        FW_ASSIGN_OR_RETURN(MapVerifier v, MapVerifier::Create(*seqs[s]->sequence.map(), options.map));
+        verifiers[s] = std::move(v);
+      }
+    }
+    std::vector<double> cd;
+    std::vector<int> cl;
+    for (size_t i = 0; i < refs.size(); ++i) {
+      FrameOutcome& o = outcomes[i];
+      if (!o.people.empty()) ++dr.frames_with_people;
+      ScoreFrame(XY(o.baseline), o.people, options.match_distance_m, &dr.baseline);
+      ScoreFrame(XY(o.sv), o.people, options.match_distance_m, &dr.single_view);
+      std::vector<Detection> kept = o.sv;
+      if (verifiers[refs[i].sequence]) {
+        verifiers[refs[i].sequence]->VerifyAll(&kept);
+        kept.erase(std::remove_if(kept.begin(), kept.end(), [](const Detection& d) { return !d.map_ok; }),
+                   kept.end());
+      }
+      ScoreFrame(XY(kept), o.people, options.match_distance_m, &dr.single_view_map);
+      if (o.patch_labelled) {
+        report.has_patch_labels = true;
+        report.patch.tp += o.patch.tp;
+        report.patch.fp += o.patch.fp;
+        report.patch.fn += o.patch.fn;
+        report.patch.tn += o.patch.tn;
+        cd.insert(cd.end(), o.cluster_decisions.begin(), o.cluster_decisions.end());
+        cl.insert(cl.end(), o.cluster_labels.begin(), o.cluster_labels.end());
+      }
+      const StageTimings& t = o.timings;
+      const double v[] = {t.preprocess_ms,     t.supervoxels_ms, t.patch_features_ms, t.patch_svm_ms,
+                          t.clustering_ms,     t.cluster_features_ms, t.cluster_svm_ms, t.total_ms};
+      for (int k = 0; k < 8; ++k) stage_ms[k].push_back(v[k]);
+    }
+    const CvMetrics cluster_part = ScoreDecisions(cd, cl, 0.0);
+    report.cluster.tp += cluster_part.tp;
+    report.cluster.fp += cluster_part.fp;
+    report.cluster.fn += cluster_part.fn;
+    report.cluster.tn += cluster_part.tn;
+    dr.pr_single_view = Sweep(outcomes, false, options.match_distance_m);
+    dr.pr_baseline = Sweep(outcomes, true, options.match_distance_m);
+
+    // Multi-view: each patrol through its own site fusion, frames in order.
+    for (size_t s = 0; s < seqs.size(); ++s) {
+      const Sequence& seq = seqs[s]->sequence;
+      if (seq.info().kind != SequenceKind::kPatrol) continue;
+      FW_ASSIGN_OR_RETURN(auto fusion, SiteFusion::Create(options.fusion, options.map, seq.map()));
+      for (size_t i = 0; i < refs.size(); ++i) {
+        if (refs[i].sequence != s) continue;
+        FW_ASSIGN_OR_RETURN(Frame frame, seq.LoadFrame(refs[i].frame));
+        FrameObservation obs;
+        obs.timestamp = frame.timestamp;
+        obs.in_map_frame = frame.T_map_camera.has_value();
+        obs.detections = outcomes[i].sv;
+        auto view = MakeCameraView(frame, seq.info().camera);
+        if (view.ok()) obs.view = *view;
+        FW_RETURN_IF_ERROR(fusion->AddFrame("robot", obs).status());
+      }
+      std::vector<Eigen::Vector2d> validated;
+      for (const Person& p : fusion->People()) validated.push_back(p.location.head<2>());
+      dr.multi_view.push_back({seq.info().name.empty() ? seq.dir() : seq.info().name,
+                               ScorePatrol(validated, seq.people(), options.match_distance_m)});
+    }
+    report.datasets.push_back(std::move(dr));
+  }
+  report.patch.Finish();
+  report.cluster.Finish();
+  for (int k = 0; k < 8; ++k) {
+    StageStats st;
+    st.stage = kStages[k];
+    st.median_ms = Percentile(stage_ms[k], 0.5);
+    st.p99_ms = Percentile(stage_ms[k], 0.99);
+    double sum = 0;
+    for (double v : stage_ms[k]) sum += v;
+    st.mean_ms = stage_ms[k].empty() ? 0 : sum / stage_ms[k].size();
+    report.runtime.push_back(st);
+  }
+  report.fps = report.runtime.back().mean_ms > 0 ? 1000.0 / report.runtime.back().mean_ms : 0;
+  return report;
+}
+
+std::string ReportTables(const EvaluationReport& r) {
+  std::string out;
+  auto row = [](const std::string& name, const CvMetrics& m) {
+    return absl::StrFormat("  %-30s %8.2f %9.2f %6.2f %6.2f   tp=%d fp=%d fn=%d tn=%d\n", name,
+                           m.accuracy, m.precision, m.recall, m.f05, m.tp, m.fp, m.fn, m.tn);
+  };
+  const std::string header = absl::StrFormat("  %-30s %8s %9s %6s %6s\n", "Method", "Accuracy",
+                                             "Precision", "Recall", "F0.5");
+  if (r.has_patch_labels) {
+    absl::StrAppend(&out, "Table II: the classifiers on their test sets\n", header,
+                    row("Classifier 1 (patch)", r.patch), row("Classifier 2 (cluster)", r.cluster), "\n");
+  }
+  for (const DatasetReport& d : r.datasets) {
+    absl::StrAppendFormat(&out, "Dataset %s: %d frames, %d with a visible person\n", d.name, d.frames,
+                          d.frames_with_people);
+    absl::StrAppend(&out, header, row("Baseline (B)", d.baseline), row("Single-view (SV)", d.single_view),
+                    row("SV + Map verification (MV)", d.single_view_map));
+    if (!d.multi_view.empty()) {
+      absl::StrAppend(&out, "  Multi-view, after the whole patrol:\n");
+      for (const MultiViewRow& m : d.multi_view) {
+        absl::StrAppendFormat(&out, "    %-30s TP/P %d/%d  FP %d\n", m.sequence, m.score.tp, m.score.p,
+                              m.score.fp);
+      }
+    }
+    absl::StrAppend(&out, "\n");
+  }
+  absl::StrAppend(&out, "Runtime of the single-view detector (one thread per frame)\n");
+  for (const StageStats& s : r.runtime) {
+    absl::StrAppendFormat(&out, "  %-18s median %7.2f ms  mean %7.2f ms  p99 %7.2f ms\n", s.stage,
+                          s.median_ms, s.mean_ms, s.p99_ms);
+  }
+  absl::StrAppendFormat(&out, "  %.1f fps\n", r.fps);
+  return out;
+}
+
+std::string ReportJson(const EvaluationReport& r) {
+  nlohmann::json j;
+  j["models"] = r.models;
+  j["datasets"] = nlohmann::json::array();
+  for (const DatasetReport& d : r.datasets) {
+    nlohmann::json dj;
+    dj["name"] = d.name;
+    dj["frames"] = d.frames;
+    dj["frames_with_people"] = d.frames_with_people;
+    dj["methods"] = {{"baseline", MetricsJson(d.baseline, true)},
+                     {"single_view", MetricsJson(d.single_view, true)},
+                     {"single_view_map", MetricsJson(d.single_view_map, true)}};
+    dj["multi_view"] = nlohmann::json::array();
+    for (const MultiViewRow& m : d.multi_view) {
+      dj["multi_view"].push_back({{"sequence", m.sequence}, {"p", m.score.p}, {"tp", m.score.tp},
+                                  {"fp", m.score.fp}});
+    }
+    for (const auto& [key, curve] : {std::pair{"single_view", &d.pr_single_view},
+                                     std::pair{"baseline", &d.pr_baseline}}) {
+      nlohmann::json pts = nlohmann::json::array();
+      for (const PrPoint& p : *curve) {
+        pts.push_back({{"threshold", p.threshold}, {"precision", p.precision}, {"recall", p.recall}});
+      }
+      dj["pr_curve"][key] = pts;
+    }
+    j["datasets"].push_back(dj);
+  }
+  if (r.has_patch_labels) {
+    j["classifiers"] = {{"patch", MetricsJson(r.patch, true)}, {"cluster", MetricsJson(r.cluster, true)}};
+  }
+  nlohmann::json rt;
+  for (const StageStats& s : r.runtime) {
+    rt["stages"][s.stage] = {{"median_ms", s.median_ms}, {"mean_ms", s.mean_ms}, {"p99_ms", s.p99_ms}};
+  }
+  rt["fps"] = r.fps;
+  j["runtime"] = rt;
+  return j.dump(2) + "\n";
+}
+
+std::string ReportMarkdown(const EvaluationReport& r) {
+  std::string out;
+  auto row = [](const std::string& name, const CvMetrics& m) {
+    return absl::StrFormat("| %s | %.2f | %.2f | %.2f | %.2f | %d | %d | %d | %d |\n", name, m.accuracy,
+                           m.precision, m.recall, m.f05, m.tp, m.fp, m.fn, m.tn);
+  };
+  const std::string header =
+      "| Method | Accuracy | Precision | Recall | F0.5 | TP | FP | FN | TN |\n|---|---|---|---|---|---|---|---|---|\n";
+  absl::StrAppend(&out, "Models: `", r.models, "`\n\n");
+  if (r.has_patch_labels) {
+    absl::StrAppend(&out, "### Classifiers (Table II)\n\n", header, row("Classifier 1 (patch)", r.patch),
+                    row("Classifier 2 (cluster)", r.cluster), "\n");
+  }
+  for (const DatasetReport& d : r.datasets) {
+    absl::StrAppendFormat(&out, "### %s (%d frames, %d with a visible person)\n\n", d.name, d.frames,
+                          d.frames_with_people);
+    absl::StrAppend(&out, header, row("Baseline (B)", d.baseline), row("Single-view (SV)", d.single_view),
+                    row("SV + Map verification (MV)", d.single_view_map), "\n");
+    if (!d.multi_view.empty()) {
+      absl::StrAppend(&out, "| Sequence | TP/P | FP |\n|---|---|---|\n");
+      for (const MultiViewRow& m : d.multi_view) {
+        absl::StrAppendFormat(&out, "| %s | %d/%d | %d |\n", m.sequence, m.score.tp, m.score.p, m.score.fp);
+      }
+      absl::StrAppend(&out, "\n");
+    }
+  }
+  absl::StrAppend(&out, "### Runtime (single-view, one thread per frame)\n\n| Stage | median ms | mean ms | p99 ms |\n|---|---|---|---|\n");
+  for (const StageStats& s : r.runtime) {
+    absl::StrAppendFormat(&out, "| %s | %.2f | %.2f | %.2f |\n", s.stage, s.median_ms, s.mean_ms, s.p99_ms);
+  }
+  absl::StrAppendFormat(&out, "\n%.1f fps\n", r.fps);
+  return out;
+}
+
+}  // namespace floorwatch

@@ -1,0 +1,331 @@
+#include "core/eval/training.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <mutex>
+#include <numeric>
+#include <random>
+#include <thread>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "core/common/status_macros.h"
+#include "core/detect/detector.h"
+#include "core/features/feature_defs.h"
+
+#ifndef FLOORWATCH_GIT_REVISION
+#define FLOORWATCH_GIT_REVISION "unknown"
+#endif
+
+namespace floorwatch {
+
+size_t SampleSet::positives() const {
+  return static_cast<size_t>(std::count(y.begin(), y.end(), 1));
+}
+
+void SampleSet::Append(const SampleSet& other) {
+  x.insert(x.end(), other.x.begin(), other.x.end());
+  y.insert(y.end(), other.y.begin(), other.y.end());
+}
+
+namespace {
+
+// Indices of a random subset of `indices` of size n (all when n >= size),
+// kept in their original order.
+std::vector<size_t> Subsample(std::vector<size_t> indices, size_t n, std::mt19937_64* rng) {
+  if (indices.size() <= n) return indices;
+  std::shuffle(indices.begin(), indices.end(), *rng);
+  indices.resize(n);
+  std::sort(indices.begin(), indices.end());
+  return indices;
+}
+
+SampleSet Select(const SampleSet& s, const std::vector<size_t>& idx) {
+  SampleSet out;
+  out.x.reserve(idx.size());
+  for (size_t i : idx) out.Add(s.x[i], s.y[i]);
+  return out;
+}
+
+// Stratified subsample of at most n samples keeping the class ratio.
+SampleSet StratifiedSubsample(const SampleSet& s, size_t n, uint64_t seed) {
+  if (s.y.size() <= n) return s;
+  std::vector<size_t> pos, neg;
+  for (size_t i = 0; i < s.y.size(); ++i) (s.y[i] == 1 ? pos : neg).push_back(i);
+  std::mt19937_64 rng(seed);
+  const size_t np = std::max<size_t>(1, n * pos.size() / s.y.size());
+  std::vector<size_t> idx = Subsample(pos, np, &rng);
+  std::vector<size_t> nidx = Subsample(neg, n - idx.size(), &rng);
+  idx.insert(idx.end(), nidx.begin(), nidx.end());
+  std::sort(idx.begin(), idx.end());
+  return Select(s, idx);
+}
+
+bool Better(const GridPoint& a, const GridPoint& b) {
+  if (a.cv.f05 != b.cv.f05) return a.cv.f05 > b.cv.f05;
+  if (a.cv.accuracy != b.cv.accuracy) return a.cv.accuracy > b.cv.accuracy;
+  if (a.C != b.C) return a.C < b.C;
+  return a.gamma > b.gamma;
+}
+
+}  // namespace
+
+SampleSet Balance(const SampleSet& samples, double negatives_per_positive, size_t max_positives,
+                  uint64_t seed) {
+  std::vector<size_t> pos, neg;
+  for (size_t i = 0; i < samples.y.size(); ++i) (samples.y[i] == 1 ? pos : neg).push_back(i);
+  std::mt19937_64 rng(seed);
+  pos = Subsample(pos, max_positives, &rng);
+  const size_t want_neg = static_cast<size_t>(std::ceil(negatives_per_positive * pos.size()));
+  neg = Subsample(neg, std::max<size_t>(want_neg, 1), &rng);
+  std::vector<size_t> idx = pos;
+  idx.insert(idx.end(), neg.begin(), neg.end());
+  std::sort(idx.begin(), idx.end());
+  return Select(samples, idx);
+}
+
+absl::StatusOr<GridSearchResult> GridSearch(const SampleSet& samples,
+                                            const GridSearchOptions& options,
+                                            const ProgressFn& progress, const std::string& stage) {
+  GridSearchResult result;
+  for (double lc = options.log2c_min; lc <= options.log2c_max + 1e-9; lc += options.log2c_step) {
+    for (double lg = options.log2g_min; lg <= options.log2g_max + 1e-9; lg += options.log2g_step) {
+      GridPoint p;
+      p.C = std::exp2(lc);
+      p.gamma = std::exp2(lg);
+      result.grid.push_back(p);
+    }
+  }
+  if (result.grid.empty() || options.log2c_step <= 0 || options.log2g_step <= 0) {
+    return absl::InvalidArgumentError("grid search: empty grid");
+  }
+  const SampleSet cv = StratifiedSubsample(samples, options.max_cv_samples, options.seed);
+  result.cv_samples = cv.y.size();
+  // Fail fast on data that cannot be cross-validated.
+  FW_RETURN_IF_ERROR(
+      CrossValidate(cv.x, cv.y, result.grid[0].C, result.grid[0].gamma, options.folds, options.seed)
+          .status());
+  std::atomic<size_t> next{0}, done{0};
+  std::mutex mu;
+  std::vector<absl::Status> errors(result.grid.size());
+  auto worker = [&] {
+    for (;;) {
+      const size_t i = next.fetch_add(1);
+      if (i >= result.grid.size()) break;
+      auto m = CrossValidate(cv.x, cv.y, result.grid[i].C, result.grid[i].gamma, options.folds,
+                             options.seed);
+      if (m.ok()) {
+        result.grid[i].cv = *m;
+      } else {
+        errors[i] = m.status();
+      }
+      const size_t d = done.fetch_add(1) + 1;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(mu);
+        progress(stage, d, result.grid.size());
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, options.threads); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (const auto& s : errors) FW_RETURN_IF_ERROR(s);
+  result.best = result.grid[0];
+  for (const GridPoint& p : result.grid) {
+    if (Better(p, result.best)) result.best = p;
+  }
+  return result;
+}
+
+void CollectPatchSamples(const DetectionResult& result, double positive_fraction,
+                         double negative_fraction, SampleSet* out) {
+  const size_t n = std::min(result.patches.size(), result.patch_features.size());
+  for (size_t i = 0; i < n; ++i) {
+    const PatchResult& p = result.patches[i];
+    const float person = p.label != 0 ? p.label_fraction : 0.0f;
+    if (person >= positive_fraction) {
+      out->Add(result.patch_features[i], 1);
+    } else if (person <= negative_fraction) {
+      out->Add(result.patch_features[i], -1);
+    }
+  }
+}
+
+void CollectClusterSamples(const DetectionResult& result,
+                           const std::vector<Eigen::Vector2d>& people_xy, SampleSet* out) {
+  const size_t n = std::min(result.clusters.size(), result.cluster_features.size());
+  std::vector<Eigen::Vector2d> xy;
+  for (size_t i = 0; i < n; ++i) xy.push_back(result.clusters[i].centroid.head<2>());
+  std::vector<int> match;
+  MatchOneToOne(xy, people_xy, 1.0, &match);
+  for (size_t i = 0; i < n; ++i) out->Add(result.cluster_features[i], match[i] >= 0 ? 1 : -1);
+}
+
+namespace {
+
+// Runs `detector_for_thread` over every frame and collects samples with
+// `collect`, per frame, merged in frame order.
+using CollectFn = std::function<void(const OpenedSequence&, const Frame&, const DetectionResult&,
+                                     SampleSet*)>;
+
+absl::StatusOr<SampleSet> CollectSamples(
+    const std::vector<std::unique_ptr<OpenedSequence>>& seqs, const std::vector<FrameRef>& refs,
+    int threads, const std::function<std::unique_ptr<DetectorInterface>()>& make_detector,
+    const CollectFn& collect, const ProgressFn& progress, const std::string& stage) {
+  threads = std::max(1, threads);
+  std::vector<std::unique_ptr<DetectorInterface>> detectors;
+  for (int t = 0; t < threads; ++t) detectors.push_back(make_detector());
+  std::vector<SampleSet> per_frame(refs.size());
+  DetectRequest request;
+  request.keep_patches = true;
+  request.keep_features = true;
+  FW_RETURN_IF_ERROR(ForEachFrame(
+      seqs, refs, threads,
+      [&](int thread, size_t i, const OpenedSequence& seq, const Frame& frame) -> absl::Status {
+        auto r = detectors[thread]->Detect(frame, request);
+        if (!r.ok()) return Annotate(r.status(), frame.source);
+        collect(seq, frame, *r, &per_frame[i]);
+        return absl::OkStatus();
+      },
+      progress, stage));
+  SampleSet all;
+  for (const SampleSet& s : per_frame) all.Append(s);
+  return all;
+}
+
+absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options,
+                      double default_C, double default_gamma, size_t max_positives,
+                      uint64_t seed, const ProgressFn& progress, const std::string& name,
+                      SvmTrainingSummary* summary, SvmClassifier* model) {
+  summary->samples = samples.y.size();
+  summary->positives = samples.positives();
+  if (summary->positives == 0 || summary->positives == summary->samples) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        name, ": the training data has ", summary->positives, " positive and ",
+        summary->samples - summary->positives,
+        " negative samples; both classes are needed (are the frames labelled?)"));
+  }
+  const SampleSet balanced = Balance(samples, options.negatives_per_positive, max_positives, seed);
+  summary->used = balanced.y.size();
+  summary->used_positives = balanced.positives();
+  summary->C = default_C;
+  summary->gamma = default_gamma;
+  if (options.search) {
+    GridSearchOptions grid = options.grid;
+    grid.seed = seed;
+    FW_ASSIGN_OR_RETURN(summary->search,
+                        GridSearch(balanced, grid, progress, absl::StrCat(name, " grid search")));
+    summary->C = summary->search.best.C;
+    summary->gamma = summary->search.best.gamma;
+  }
+  FW_ASSIGN_OR_RETURN(*model, SvmClassifier::Train(balanced.x, balanced.y, summary->C, summary->gamma));
+  summary->training_fit = ScoreDecisions(model->DecisionValues(balanced.x), balanced.y);
+  return absl::OkStatus();
+}
+
+std::string SummaryYaml(const std::string& name, const SvmTrainingSummary& s) {
+  std::string out = absl::StrFormat(
+      "%s:\n  samples: %d\n  positives: %d\n  used: %d\n  used_positives: %d\n  C: %.6g\n"
+      "  gamma: %.6g\n  training_fit: {accuracy: %.4f, precision: %.4f, recall: %.4f, f05: %.4f}\n",
+      name, s.samples, s.positives, s.used, s.used_positives, s.C, s.gamma,
+      s.training_fit.accuracy, s.training_fit.precision, s.training_fit.recall, s.training_fit.f05);
+  if (!s.search.grid.empty()) {
+    absl::StrAppendFormat(&out,
+                          "  cross_validation:\n    samples: %d\n    best: {C: %.6g, gamma: %.6g, "
+                          "accuracy: %.4f, precision: %.4f, recall: %.4f, f05: %.4f}\n    grid:\n",
+                          s.search.cv_samples, s.search.best.C, s.search.best.gamma,
+                          s.search.best.cv.accuracy, s.search.best.cv.precision,
+                          s.search.best.cv.recall, s.search.best.cv.f05);
+    for (const GridPoint& p : s.search.grid) {
+      absl::StrAppendFormat(&out, "      - {log2c: %.2f, log2g: %.2f, accuracy: %.4f, f05: %.4f}\n",
+                            std::log2(p.C), std::log2(p.gamma), p.cv.accuracy, p.cv.f05);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, ModelSet* models,
+                                           const ProgressFn& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  if (options.datasets.empty()) return absl::InvalidArgumentError("train: no --data given");
+  FW_ASSIGN_OR_RETURN(auto seqs, OpenDatasets(options.datasets));
+  TrainingReport report;
+  for (const auto& s : seqs) report.sequences.push_back(s->sequence.dir());
+  const std::vector<FrameRef> refs =
+      ListFrames(seqs, options.frame_stride, options.max_frames_per_sequence);
+  report.frames = refs.size();
+  if (refs.empty()) return absl::InvalidArgumentError("train: the datasets have no frames");
+
+  // 1. Patch samples: the pipeline without models gives patches, their
+  //    features and their ground-truth labels.
+  const v1::DetectorOptions det_options = options.detector;
+  FW_ASSIGN_OR_RETURN(
+      SampleSet patch_samples,
+      CollectSamples(
+          seqs, refs, options.threads,
+          [&] { return CreateSupervoxelDetector(det_options, ModelSet{}); },
+          [&](const OpenedSequence&, const Frame&, const DetectionResult& r, SampleSet* out) {
+            CollectPatchSamples(r, options.patch_positive_fraction,
+                                options.patch_negative_fraction, out);
+          },
+          progress, "patch samples"));
+  auto patch_model = std::make_shared<SvmClassifier>();
+  FW_RETURN_IF_ERROR(TrainOne(patch_samples, options, 62.5, 0.51, options.max_patch_positives,
+                              options.seed, progress, "patch SVM", &report.patch,
+                              patch_model.get()));
+
+  // 2. Cluster samples: the pipeline with the trained patch SVM gives the
+  //    clusters of positive patches and their features.
+  ModelSet with_patch;
+  with_patch.patch = patch_model;
+  with_patch.feature_version = kFeatureVersion;
+  FW_ASSIGN_OR_RETURN(
+      SampleSet cluster_samples,
+      CollectSamples(
+          seqs, refs, options.threads,
+          [&] { return CreateSupervoxelDetector(det_options, with_patch); },
+          [&](const OpenedSequence& seq, const Frame& frame, const DetectionResult& r,
+              SampleSet* out) {
+            CollectClusterSamples(r, VisiblePeopleXY(seq.sequence, frame, options.visibility), out);
+          },
+          progress, "cluster samples"));
+  auto cluster_model = std::make_shared<SvmClassifier>();
+  FW_RETURN_IF_ERROR(TrainOne(cluster_samples, options, 312.5, 2.25e-3,
+                              options.max_cluster_positives, options.seed + 1, progress,
+                              "cluster SVM", &report.cluster, cluster_model.get()));
+
+  report.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  models->patch = patch_model;
+  models->cluster = cluster_model;
+  models->feature_version = kFeatureVersion;
+  std::string meta = absl::StrFormat(
+      "# Written by floorwatch train.\nfeature_version: %d\ngit_revision: %s\n", kFeatureVersion,
+      FLOORWATCH_GIT_REVISION);
+  if (!options.command_line.empty()) absl::StrAppend(&meta, "command: \"", options.command_line, "\"\n");
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof(date), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  absl::StrAppendFormat(&meta, "trained_at: %s\ntraining_seconds: %.1f\nseed: %d\n", date,
+                        report.seconds, options.seed);
+  absl::StrAppendFormat(&meta, "frames: %d\nframe_stride: %d\ndatasets:\n", report.frames,
+                        options.frame_stride);
+  for (const std::string& d : options.datasets) absl::StrAppend(&meta, "  - \"", d, "\"\n");
+  absl::StrAppend(&meta, "sequences: ", report.sequences.size(), "\n");
+  absl::StrAppendFormat(&meta,
+                        "labels: {patch_positive_fraction: %.2f, patch_negative_fraction: %.2f, "
+                        "negatives_per_positive: %.2f}\n",
+                        options.patch_positive_fraction, options.patch_negative_fraction,
+                        options.negatives_per_positive);
+  absl::StrAppend(&meta, SummaryYaml("patch", report.patch), SummaryYaml("cluster", report.cluster));
+  models->metadata_yaml = meta;
+  return report;
+}
+
+}  // namespace floorwatch

@@ -1,0 +1,141 @@
+// Training of the two SVMs of the single-view detector (§IV of the paper):
+// samples from labelled frames, class balancing by subsampling negatives,
+// 10-fold cross-validation over a log2 grid of C and gamma, final models.
+//
+//   TrainingOptions opts;
+//   opts.datasets = {"out/train/part1", "out/train/lab-a"};
+//   FW_ASSIGN_OR_RETURN(TrainingReport report, TrainModels(opts, &models, &progress));
+//   FW_RETURN_IF_ERROR(SaveModelSet(models, "models/mine"));
+//
+// Labels:
+//  * a patch is positive when at least `patch_positive_fraction` (0.5, "most
+//    of its points") of its points carry a person label, negative when at
+//    most `patch_negative_fraction` (0.1) do; patches in between are
+//    ambiguous (a body's edge against the floor or furniture) and are not
+//    used;
+//  * a cluster (of positive patches, found with the trained patch SVM) is
+//    positive when it is matched one-to-one to a visible person within
+//    1.0 m, negative otherwise (a second cluster on the same body counts as
+//    a false detection in evaluation, so it is a negative here too).
+// Balancing: negatives are subsampled to `negatives_per_positive` times the
+// positives (the paper balances "the number of positive and negative
+// samples"); both classes are capped so that training stays tractable.
+#ifndef FLOORWATCH_CORE_EVAL_TRAINING_H_
+#define FLOORWATCH_CORE_EVAL_TRAINING_H_
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/classify/model_set.h"
+#include "core/classify/svm.h"
+#include "core/detect/detection.h"
+#include "core/eval/frame_runner.h"
+#include "core/eval/matching.h"
+#include "floorwatch/v1/options.pb.h"
+
+namespace floorwatch {
+
+
+struct SampleSet {
+  std::vector<std::vector<float>> x;
+  std::vector<int> y;  // +1 / -1
+  size_t positives() const;
+  size_t negatives() const { return y.size() - positives(); }
+  void Add(std::vector<float> features, int label) {
+    x.push_back(std::move(features));
+    y.push_back(label);
+  }
+  void Append(const SampleSet& other);
+};
+
+// Keeps every positive (at most max_positives, subsampled) and at most
+// negatives_per_positive * positives negatives; deterministic for `seed`.
+SampleSet Balance(const SampleSet& samples, double negatives_per_positive, size_t max_positives,
+                  uint64_t seed);
+
+// The log2 grid of C and gamma, libsvm grid.py style.
+struct GridSearchOptions {
+  double log2c_min = -3, log2c_max = 11, log2c_step = 2;
+  double log2g_min = -13, log2g_max = 3, log2g_step = 2;
+  int folds = 10;
+  uint64_t seed = 1;
+  int threads = 2;
+  // Cross-validation runs on at most this many samples (stratified
+  // subsample); the final model is trained on the whole balanced set.
+  size_t max_cv_samples = 3000;
+};
+
+struct GridPoint {
+  double C = 0;
+  double gamma = 0;
+  CvMetrics cv;
+};
+
+struct GridSearchResult {
+  std::vector<GridPoint> grid;  // every point, C-major order
+  GridPoint best;               // highest F0.5, then accuracy, then smaller C, larger gamma
+  size_t cv_samples = 0;
+};
+
+// INVALID_ARGUMENT when the samples cannot be cross-validated (one class,
+// fewer samples of a class than folds) or the grid is empty.
+absl::StatusOr<GridSearchResult> GridSearch(const SampleSet& samples,
+                                            const GridSearchOptions& options,
+                                            const ProgressFn& progress = nullptr,
+                                            const std::string& stage = "grid search");
+
+struct TrainingOptions {
+  std::vector<std::string> datasets;  // dataset or sequence folders
+  int frame_stride = 1;               // use every k-th frame of each sequence
+  size_t max_frames_per_sequence = 0;  // 0 = all
+  double patch_positive_fraction = 0.5;
+  double patch_negative_fraction = 0.1;
+  double negatives_per_positive = 1.0;
+  size_t max_patch_positives = 6000;
+  size_t max_cluster_positives = 3000;
+  bool search = true;          // cross-validate the grid; false: the paper's C and gamma
+  GridSearchOptions grid;
+  v1::DetectorOptions detector;
+  VisibilityOptions visibility;
+  int threads = 2;             // frames processed in parallel
+  uint64_t seed = 1;
+  std::string command_line;    // recorded in the metadata
+};
+
+struct SvmTrainingSummary {
+  size_t samples = 0;      // before balancing
+  size_t positives = 0;
+  size_t used = 0;         // after balancing
+  size_t used_positives = 0;
+  GridSearchResult search;  // empty grid when !search
+  double C = 0, gamma = 0;
+  CvMetrics training_fit;  // the final model on its own training set
+};
+
+struct TrainingReport {
+  std::vector<std::string> sequences;
+  size_t frames = 0;
+  SvmTrainingSummary patch;
+  SvmTrainingSummary cluster;
+  double seconds = 0;
+};
+
+// Trains both SVMs and fills `models` (with metadata.yaml describing the
+// data, grid, chosen parameters, feature version and revision).
+absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, ModelSet* models,
+                                           const ProgressFn& progress = nullptr);
+
+// The samples of one detection result: patch samples by the label rules
+// above, cluster samples by matching cluster centroids to the visible people
+// (`people_xy`, map frame). Exposed for tests and evaluation.
+void CollectPatchSamples(const DetectionResult& result, double positive_fraction,
+                         double negative_fraction, SampleSet* out);
+void CollectClusterSamples(const DetectionResult& result,
+                           const std::vector<Eigen::Vector2d>& people_xy, SampleSet* out);
+
+}  // namespace floorwatch
+
+#endif  // FLOORWATCH_CORE_EVAL_TRAINING_H_

@@ -1,1 +1,2 @@
 floorwatch_cc_test(NAME eval_matching_test SRCS matching_test.cc DEPS floorwatch::eval)
+floorwatch_cc_test(NAME eval_training_test SRCS training_test.cc DEPS floorwatch::eval)

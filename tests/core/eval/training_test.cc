@@ -1,0 +1,98 @@
+#include "core/eval/training.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace floorwatch {
+namespace {
+
+SampleSet TwoBlobs(int pos, int neg, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<float> n(0.0f, 0.4f);
+  SampleSet s;
+  for (int i = 0; i < pos; ++i) s.Add({1.0f + n(rng), 1.0f + n(rng), n(rng)}, 1);
+  for (int i = 0; i < neg; ++i) s.Add({-1.0f + n(rng), -1.0f + n(rng), n(rng)}, -1);
+  return s;
+}
+
+TEST(BalanceTest, SubsamplesNegativesToTheRatioAndCapsPositives) {
+  const SampleSet s = TwoBlobs(50, 500, 1);
+  const SampleSet b = Balance(s, 1.0, 1000, 7);
+  EXPECT_EQ(b.positives(), 50u);
+  EXPECT_EQ(b.negatives(), 50u);
+  const SampleSet c = Balance(s, 2.0, 20, 7);
+  EXPECT_EQ(c.positives(), 20u);
+  EXPECT_EQ(c.negatives(), 40u);
+  // Same seed, same subset.
+  const SampleSet d = Balance(s, 2.0, 20, 7);
+  EXPECT_EQ(c.x, d.x);
+}
+
+TEST(GridSearchTest, IsReproducibleBySeedAndFindsASeparatingModel) {
+  const SampleSet s = TwoBlobs(60, 60, 3);
+  GridSearchOptions g;
+  g.log2c_min = -1;
+  g.log2c_max = 5;
+  g.log2c_step = 3;
+  g.log2g_min = -3;
+  g.log2g_max = 1;
+  g.log2g_step = 2;
+  g.folds = 5;
+  g.seed = 11;
+  auto a = GridSearch(s, g);
+  ASSERT_TRUE(a.ok()) << a.status();
+  EXPECT_EQ(a->grid.size(), 9u);
+  auto b = GridSearch(s, g);
+  ASSERT_TRUE(b.ok());
+  for (size_t i = 0; i < a->grid.size(); ++i) {
+    EXPECT_EQ(a->grid[i].cv.tp, b->grid[i].cv.tp);
+    EXPECT_EQ(a->grid[i].cv.fp, b->grid[i].cv.fp);
+  }
+  EXPECT_EQ(a->best.C, b->best.C);
+  EXPECT_EQ(a->best.gamma, b->best.gamma);
+  EXPECT_GT(a->best.cv.f05, 0.9);
+  for (const GridPoint& p : a->grid) EXPECT_LE(p.cv.f05, a->best.cv.f05);
+}
+
+TEST(GridSearchTest, OneClassIsAnError) {
+  SampleSet s;
+  for (int i = 0; i < 20; ++i) s.Add({static_cast<float>(i)}, 1);
+  EXPECT_EQ(GridSearch(s, GridSearchOptions{}).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+TEST(CollectTest, PatchLabelsFollowTheMajorityRuleAndDropAmbiguousPatches) {
+  DetectionResult r;
+  auto patch = [](uint32_t label, float frac) {
+    PatchResult p;
+    p.label = label;
+    p.label_fraction = frac;
+    return p;
+  };
+  r.patches = {patch(1, 0.9f), patch(1, 0.5f), patch(2, 0.3f), patch(0, 0.0f), patch(3, 0.05f)};
+  for (int i = 0; i < 5; ++i) r.patch_features.push_back({static_cast<float>(i)});
+  SampleSet s;
+  CollectPatchSamples(r, 0.5, 0.1, &s);
+  ASSERT_EQ(s.y.size(), 4u);  // the 0.3 patch is ambiguous
+  EXPECT_EQ(s.y, (std::vector<int>{1, 1, -1, -1}));
+  EXPECT_EQ(s.x[2][0], 3.0f);
+}
+
+TEST(CollectTest, ClustersArePositiveOnlyWhenMatchedOneToOne) {
+  DetectionResult r;
+  for (const Eigen::Vector3d& c : {Eigen::Vector3d(0, 0, 0.1), Eigen::Vector3d(0.4, 0, 0.1),
+                                   Eigen::Vector3d(5, 5, 0.1)}) {
+    Detection d;
+    d.centroid = c;
+    r.clusters.push_back(d);
+    r.cluster_features.push_back({static_cast<float>(c.x())});
+  }
+  SampleSet s;
+  CollectClusterSamples(r, {{0.1, 0.0}}, &s);
+  ASSERT_EQ(s.y.size(), 3u);
+  EXPECT_EQ(s.positives(), 1u);  // two clusters on one person: one is a false detection
+  EXPECT_EQ(s.y[2], -1);
+}
+
+}  // namespace
+}  // namespace floorwatch

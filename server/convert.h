@@ -1,0 +1,54 @@
+// Translation between the API messages (floorwatch/v1/detector.proto) and
+// core types, and absl::Status -> grpc::Status. The server translates; core
+// computes: nothing here runs a detector.
+//
+//   FW_ASSIGN_OR_RETURN(CameraIntrinsics k, IntrinsicsFromProto(start.intrinsics()));
+//   FW_ASSIGN_OR_RETURN(Frame f, FrameFromProto(request.frame(), k, 0.001, /*require_pose=*/true));
+//   DetectionToProto(result.detections[0], response.add_kept());
+//   return ToGrpcStatus(status);
+#ifndef FLOORWATCH_SERVER_CONVERT_H_
+#define FLOORWATCH_SERVER_CONVERT_H_
+
+#include <grpcpp/support/status.h>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "core/detect/detection.h"
+#include "core/geometry/types.h"
+#include "floorwatch/v1/detector.pb.h"
+
+namespace floorwatch::server {
+
+// INVALID_ARGUMENT ("intrinsics: ...") unless CameraIntrinsics::Validate passes.
+absl::StatusOr<CameraIntrinsics> IntrinsicsFromProto(const v1::CameraIntrinsics& k);
+void IntrinsicsToProto(const CameraIntrinsics& k, v1::CameraIntrinsics* out);
+
+// INVALID_ARGUMENT for a NaN/infinite translation or quaternion component,
+// or |q| differing from 1 by more than 1e-3 ("frame.pose: ...").
+absl::StatusOr<Pose> PoseFromProto(const v1::Pose& pose);
+void PoseToProto(const Pose& pose, v1::Pose* out);
+
+// The core frame of a request frame. INVALID_ARGUMENT: no depth or cloud;
+// depth bytes != 2 * width * height of the intrinsics ("truncated" or
+// "oversized" in the message); cloud bytes != 12 * width * height; an
+// organised cloud whose size differs from the intrinsics; a non-finite
+// timestamp; a bad pose; a missing pose when `require_pose`. depth_scale 0
+// means 0.001 m; negative or non-finite is INVALID_ARGUMENT.
+absl::StatusOr<Frame> FrameFromProto(const v1::Frame& frame, const CameraIntrinsics& intrinsics,
+                                     double depth_scale, bool require_pose);
+
+// Encodes a depth image as the API's little-endian bytes (client side).
+std::string EncodeDepth(const DepthImage& depth);
+// Encodes an XYZ cloud as the API's little-endian float32 triplets.
+std::string EncodeCloud(const PointCloud& cloud);
+
+void DetectionToProto(const Detection& d, v1::Detection* out);
+// Detections split into kept / map_rejected, patches (when `patches`),
+// timings, diagnostics and point counts.
+void DetectionResultToProto(const DetectionResult& r, bool patches, v1::FrameResult* out);
+
+grpc::Status ToGrpcStatus(const absl::Status& status);
+
+}  // namespace floorwatch::server
+
+#endif  // FLOORWATCH_SERVER_CONVERT_H_

@@ -1,0 +1,295 @@
+// Patrol: one robot's session. The reactor reads one message, answers it,
+// and only then reads the next, so each stream has at most one frame in
+// the server (bounded memory per session; a slow robot or a slow reader
+// holds back only its own stream). Frames run on the shared worker pool.
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+#include "absl/strings/str_cat.h"
+#include "core/common/timer.h"
+#include "server/convert.h"
+#include "server/handlers/handlers.h"
+
+namespace floorwatch::server {
+namespace {
+
+void PersonToProto(const Person& p, const std::string& alert_id, v1::ValidatedPerson* out) {
+  out->set_alert_id(alert_id);
+  out->mutable_position()->set_x(p.location.x());
+  out->mutable_position()->set_y(p.location.y());
+  out->mutable_position()->set_z(p.location.z());
+  out->set_num_detections(p.detection_count);
+  const double span = p.last_seen - p.first_seen;
+  out->set_frequency_hz(span > 0 ? p.detection_count / span : 0.0);
+  out->set_first_seen_s(p.first_seen);
+  out->set_last_seen_s(p.last_seen);
+  for (const std::string& r : p.robot_ids) out->add_robot_ids(r);
+}
+
+class PatrolReactor final
+    : public grpc::ServerBidiReactor<v1::PatrolRequest, v1::PatrolResponse> {
+ public:
+  PatrolReactor(ServiceState* state, grpc::CallbackServerContext* ctx) : state_(state) {
+    std::lock_guard<std::mutex> lock(mu_);
+    grpc::Status auth = state_->CheckAuth(ctx);
+    if (!auth.ok()) {
+      FinishLocked(auth);
+    } else if (state_->draining.load()) {
+      FinishLocked(grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down"));
+    } else {
+      StartRead(&request_);
+    }
+  }
+
+  void OnReadDone(bool ok) override {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (finished_) return;
+    if (!ok) {  // the robot closed its side (or the call was cancelled)
+      FinishLocked(grpc::Status::OK);
+      return;
+    }
+    if (state_->draining.load()) {
+      FinishLocked(grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down"));
+      return;
+    }
+    switch (request_.message_case()) {
+      case v1::PatrolRequest::kStart:
+        HandleStartLocked(request_.start());
+        return;
+      case v1::PatrolRequest::kFrame:
+        HandleFrameLocked();
+        return;
+      default:
+        Reject(grpc::StatusCode::INVALID_ARGUMENT, "PatrolRequest has neither start nor frame");
+        return;
+    }
+  }
+
+  void OnWriteDone(bool ok) override {
+    std::lock_guard<std::mutex> lock(mu_);
+    busy_ = false;
+    if (finished_) return;
+    if (!ok || cancelled_) {
+      FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "stream closed"));
+    } else if (state_->draining.load()) {
+      FinishLocked(grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down"));
+    } else {
+      StartRead(&request_);
+    }
+  }
+
+  void OnCancel() override {
+    std::lock_guard<std::mutex> lock(mu_);
+    cancelled_ = true;
+    if (!busy_) FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "cancelled"));
+  }
+
+  void OnDone() override {
+    if (session_open_) {
+      state_->active_sessions.fetch_sub(1);
+      site_->active_sessions().fetch_sub(1);
+      state_->counters.sessions_destroyed.fetch_add(1);
+    }
+    delete this;
+  }
+
+ private:
+  void FinishLocked(const grpc::Status& status) {
+    if (finished_) return;
+    finished_ = true;
+    Finish(status);
+  }
+
+  void Reject(grpc::StatusCode code, const std::string& message) {
+    state_->counters.frames_rejected.fetch_add(1);
+    FinishLocked(grpc::Status(code, message));
+  }
+
+  void HandleStartLocked(const v1::SessionStart& start) {
+    if (session_open_) {
+      Reject(grpc::StatusCode::FAILED_PRECONDITION, "second SessionStart in one Patrol stream");
+      return;
+    }
+    if (start.robot_id().empty() || start.robot_id().size() > 128) {
+      Reject(grpc::StatusCode::INVALID_ARGUMENT, "start.robot_id must be 1..128 characters");
+      return;
+    }
+    auto site = state_->sites.find(start.site_id());
+    if (site == state_->sites.end()) {
+      Reject(grpc::StatusCode::NOT_FOUND,
+             absl::StrCat("start.site_id: unknown site/map id '", start.site_id(), "'"));
+      return;
+    }
+    auto k = IntrinsicsFromProto(start.intrinsics());
+    if (!k.ok()) {
+      Reject(grpc::StatusCode::INVALID_ARGUMENT, absl::StrCat("start.", k.status().message()));
+      return;
+    }
+    const double scale = start.depth_scale() == 0 ? 0.001 : start.depth_scale();
+    if (!std::isfinite(scale) || scale <= 0) {
+      Reject(grpc::StatusCode::INVALID_ARGUMENT, "start.depth_scale must be positive");
+      return;
+    }
+    if (state_->active_sessions.fetch_add(1) >= state_->config.max_sessions()) {
+      state_->active_sessions.fetch_sub(1);
+      Reject(grpc::StatusCode::RESOURCE_EXHAUSTED,
+             absl::StrCat("too many sessions (max_sessions = ", state_->config.max_sessions(), ")"));
+      return;
+    }
+    session_open_ = true;
+    site_ = site->second.get();
+    site_->active_sessions().fetch_add(1);
+    state_->counters.sessions_created.fetch_add(1);
+    robot_id_ = start.robot_id();
+    intrinsics_ = *k;
+    depth_scale_ = scale;
+    const double fps = state_->config.max_fps();
+    tokens_ = std::max(2.0, fps);
+    last_refill_ = std::chrono::steady_clock::now();
+
+    response_.Clear();
+    v1::SessionStarted* started = response_.mutable_started();
+    started->set_session_id(absl::StrCat(state_->run_id, "-", state_->next_session.fetch_add(1)));
+    started->set_site_id(site_->id());
+    started->set_detector(state_->detector_name);
+    started->set_max_fps(fps);
+    started->set_max_frame_bytes(state_->config.max_frame_bytes());
+    busy_ = true;
+    StartWrite(&response_);
+  }
+
+  // Token bucket: max_fps frames per second sustained, bursts of max(2, max_fps).
+  bool TakeRateToken() {
+    const double fps = state_->config.max_fps();
+    if (fps <= 0) return true;
+    const auto now = std::chrono::steady_clock::now();
+    const double dt = std::chrono::duration<double>(now - last_refill_).count();
+    last_refill_ = now;
+    tokens_ = std::min(std::max(2.0, fps), tokens_ + dt * fps);
+    if (tokens_ < 1.0) return false;
+    tokens_ -= 1.0;
+    return true;
+  }
+
+  void HandleFrameLocked() {
+    if (!session_open_) {
+      Reject(grpc::StatusCode::FAILED_PRECONDITION,
+             "frame before SessionStart: the first PatrolRequest must be `start`");
+      return;
+    }
+    const double t = request_.frame().timestamp_s();
+    if (!std::isfinite(t)) {
+      Reject(grpc::StatusCode::INVALID_ARGUMENT, "frame.timestamp_s is not finite");
+      return;
+    }
+    if (have_timestamp_ && t <= last_timestamp_) {
+      Reject(grpc::StatusCode::INVALID_ARGUMENT,
+             absl::StrCat("frame.timestamp_s ", t, " is not after the previous frame's ",
+                          last_timestamp_, " (timestamps must increase)"));
+      return;
+    }
+    if (!TakeRateToken()) {
+      Reject(grpc::StatusCode::RESOURCE_EXHAUSTED,
+             absl::StrCat("frame rate above max_fps = ", state_->config.max_fps()));
+      return;
+    }
+    have_timestamp_ = true;
+    last_timestamp_ = t;
+    auto frame = std::make_shared<v1::Frame>(std::move(*request_.mutable_frame()));
+    const auto received = std::chrono::steady_clock::now();
+    busy_ = true;
+    state_->FrameStarted();
+    const bool queued = state_->pool->TrySubmit(
+        [this, frame, received](int worker) { ProcessFrame(worker, *frame, received); });
+    if (!queued) {
+      busy_ = false;
+      state_->FrameDone();
+      Reject(grpc::StatusCode::RESOURCE_EXHAUSTED, "server busy: worker queue is full");
+    }
+  }
+
+  void ProcessFrame(int worker, const v1::Frame& in, std::chrono::steady_clock::time_point received) {
+    const auto started = std::chrono::steady_clock::now();
+    v1::PatrolResponse response;
+    grpc::Status status = Compute(worker, in, response.mutable_frame());
+    v1::StageTimings* t = response.mutable_frame()->mutable_timings();
+    t->set_queue_ms(std::chrono::duration<double, std::milli>(started - received).count());
+    t->set_total_ms(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - received)
+            .count());
+    std::lock_guard<std::mutex> lock(mu_);
+    state_->FrameDone();
+    if (cancelled_) {
+      busy_ = false;
+      FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "cancelled"));
+      return;
+    }
+    if (!status.ok()) {
+      busy_ = false;
+      state_->counters.frames_rejected.fetch_add(1);
+      FinishLocked(status);
+      return;
+    }
+    state_->counters.frames_processed.fetch_add(1);
+    response_ = std::move(response);
+    StartWrite(&response_);  // busy_ stays true until OnWriteDone
+  }
+
+  grpc::Status Compute(int worker, const v1::Frame& in, v1::FrameResult* out) {
+    Stopwatch watch;
+    auto frame = FrameFromProto(in, intrinsics_, depth_scale_, /*require_pose=*/true);
+    if (!frame.ok()) return ToGrpcStatus(frame.status());
+    const double decode_ms = watch.Lap();
+    DetectRequest request;
+    request.keep_patches = in.want_patches();
+    auto result = state_->detectors[worker]->Detect(*frame, request);
+    if (!result.ok()) return ToGrpcStatus(result.status());
+    const double detect_ms = watch.Lap();
+    auto fused = site_->AddFrame(robot_id_, *frame, intrinsics_, result->detections);
+    if (!fused.ok()) return ToGrpcStatus(fused.status());
+    const double fusion_ms = watch.Lap();
+    result->detections = std::move(fused->verified);
+    DetectionResultToProto(*result, in.want_patches(), out);
+    out->set_frame_index(frame_index_++);
+    auto events = state_->PublishEvents(site_->id(), fused->events);
+    if (!events.ok()) return ToGrpcStatus(events.status());
+    for (v1::AlertEvent& e : *events) *out->add_alerts() = std::move(e);
+    for (const Person& p : fused->people) {
+      PersonToProto(p, absl::StrCat(site_->id(), "/", state_->run_id, "/", p.id), out->add_people());
+    }
+    v1::StageTimings* t = out->mutable_timings();
+    t->set_decode_ms(decode_ms);
+    if (t->detector_total_ms() == 0) t->set_detector_total_ms(detect_ms);
+    t->set_fusion_ms(fusion_ms);  // includes the map check, which the fusion runs
+    return grpc::Status::OK;
+  }
+
+  ServiceState* const state_;
+  std::mutex mu_;
+  v1::PatrolRequest request_;
+  v1::PatrolResponse response_;
+  bool finished_ = false;
+  bool cancelled_ = false;
+  bool busy_ = false;  // a frame is being processed or a response written
+  // Session.
+  bool session_open_ = false;
+  Site* site_ = nullptr;
+  std::string robot_id_;
+  CameraIntrinsics intrinsics_;
+  double depth_scale_ = 0.001;
+  bool have_timestamp_ = false;
+  double last_timestamp_ = 0.0;
+  uint64_t frame_index_ = 0;
+  double tokens_ = 0.0;
+  std::chrono::steady_clock::time_point last_refill_;
+};
+
+}  // namespace
+
+grpc::ServerBidiReactor<v1::PatrolRequest, v1::PatrolResponse>* NewPatrolHandler(
+    ServiceState* state, grpc::CallbackServerContext* ctx) {
+  return new PatrolReactor(state, ctx);
+}
+
+}  // namespace floorwatch::server

@@ -1,0 +1,121 @@
+// WatchAlerts: replays the durable log after the subscriber's sequence,
+// then follows it live. Events are always read back from the log (never
+// from memory), so what a subscriber receives is exactly the log's order
+// and a reconnect with the last sequence it saw misses nothing.
+#include <deque>
+#include <mutex>
+
+#include "server/convert.h"
+#include "server/handlers/handlers.h"
+
+namespace floorwatch::server {
+namespace {
+
+constexpr int kBatch = 64;
+
+class WatchAlertsReactor final : public grpc::ServerWriteReactor<v1::AlertEvent> {
+ public:
+  WatchAlertsReactor(ServiceState* state, grpc::CallbackServerContext* ctx,
+                     const v1::WatchAlertsRequest* request)
+      : state_(state), last_sent_(request->after_sequence()), site_id_(request->site_id()) {
+    grpc::Status auth = state_->CheckAuth(ctx);
+    if (auth.ok() && !site_id_.empty() && state_->sites.count(site_id_) == 0) {
+      auth = grpc::Status(grpc::StatusCode::NOT_FOUND,
+                          "site_id: unknown site/map id '" + site_id_ + "'");
+    }
+    if (!auth.ok()) {
+      std::lock_guard<std::mutex> lock(mu_);
+      FinishLocked(auth);
+      return;
+    }
+    // Not under mu_: the hub calls Pump() under its own lock (lock order hub -> reactor).
+    // Until ready_ is set nothing finishes the call, so OnDone cannot run
+    // (and delete this) while the constructor is still using the object.
+    const uint64_t id = state_->hub->Subscribe([this] { Pump(); });
+    std::lock_guard<std::mutex> lock(mu_);
+    subscription_ = id;
+    subscribed_ = true;
+    ready_ = true;
+    PumpLocked();
+  }
+
+  void OnWriteDone(bool ok) override {
+    std::lock_guard<std::mutex> lock(mu_);
+    writing_ = false;
+    if (!ok) {
+      FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "stream closed"));
+      return;
+    }
+    last_sent_ = pending_.front().sequence();
+    pending_.pop_front();
+    PumpLocked();
+  }
+
+  void OnCancel() override {
+    std::lock_guard<std::mutex> lock(mu_);
+    cancelled_ = true;
+    if (ready_ && !writing_) FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "cancelled"));
+  }
+
+  void OnDone() override {
+    if (subscribed_) state_->hub->Unsubscribe(subscription_);
+    delete this;
+  }
+
+ private:
+  void Pump() {
+    std::lock_guard<std::mutex> lock(mu_);
+    PumpLocked();
+  }
+
+  void PumpLocked() {
+    if (!ready_ || finished_ || writing_) return;
+    if (cancelled_) {
+      FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "cancelled"));
+      return;
+    }
+    if (pending_.empty()) {
+      auto events = state_->hub->log()->ReadAfter(last_sent_, site_id_, kBatch);
+      if (!events.ok()) {
+        FinishLocked(ToGrpcStatus(events.status()));
+        return;
+      }
+      for (v1::AlertEvent& e : *events) pending_.push_back(std::move(e));
+    }
+    if (pending_.empty()) {
+      if (state_->draining.load()) {
+        FinishLocked(grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down"));
+      }
+      return;  // idle until the hub notifies
+    }
+    writing_ = true;
+    StartWrite(&pending_.front());
+  }
+
+  void FinishLocked(const grpc::Status& status) {
+    if (finished_) return;
+    finished_ = true;
+    Finish(status);
+  }
+
+  ServiceState* const state_;
+  std::mutex mu_;
+  uint64_t last_sent_;
+  const std::string site_id_;
+  std::deque<v1::AlertEvent> pending_;
+  bool writing_ = false;
+  bool finished_ = false;
+  bool cancelled_ = false;
+  bool subscribed_ = false;
+  bool ready_ = false;
+  uint64_t subscription_ = 0;
+};
+
+}  // namespace
+
+grpc::ServerWriteReactor<v1::AlertEvent>* NewWatchAlertsHandler(
+    ServiceState* state, grpc::CallbackServerContext* ctx, const v1::WatchAlertsRequest* request) {
+  return new WatchAlertsReactor(state, ctx, request);
+}
+
+}  // namespace floorwatch::server

@@ -1,0 +1,224 @@
+#include "server/service.h"
+
+#include <unistd.h>
+
+#include <fstream>
+
+#include "absl/strings/ascii.h"
+#include "absl/strings/match.h"
+#include "absl/strings/str_cat.h"
+#include "server/auth.h"
+#include "server/handlers/handlers.h"
+
+namespace floorwatch::server {
+
+// ---------------------------------------------------------------- AlertHub
+
+absl::StatusOr<std::vector<v1::AlertEvent>> AlertHub::Publish(
+    const std::vector<v1::AlertEvent>& events) {
+  std::vector<v1::AlertEvent> stored;
+  for (const v1::AlertEvent& e : events) {
+    auto s = log_->Append(e);
+    if (!s.ok()) return s.status();
+    stored.push_back(std::move(*s));
+  }
+  if (!stored.empty()) NotifyAll();
+  return stored;
+}
+
+uint64_t AlertHub::Subscribe(std::function<void()> notify) {
+  std::lock_guard<std::mutex> lock(mu_);
+  const uint64_t id = next_id_++;
+  subscribers_[id] = std::move(notify);
+  return id;
+}
+
+void AlertHub::Unsubscribe(uint64_t id) {
+  std::lock_guard<std::mutex> lock(mu_);
+  subscribers_.erase(id);
+}
+
+void AlertHub::NotifyAll() {
+  std::lock_guard<std::mutex> lock(mu_);
+  for (auto& [id, notify] : subscribers_) notify();
+}
+
+int AlertHub::subscribers() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return static_cast<int>(subscribers_.size());
+}
+
+// ---------------------------------------------------------------- ServiceState
+
+grpc::Status ServiceState::CheckServing() const {
+  if (!loaded.load()) {
+    return grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is loading models and maps");
+  }
+  if (draining.load()) return grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down");
+  return grpc::Status::OK;
+}
+
+grpc::Status ServiceState::CheckAuth(const grpc::CallbackServerContext* ctx) const {
+  return CheckBearerToken(tokens, ctx->client_metadata());
+}
+
+absl::StatusOr<std::vector<v1::AlertEvent>> ServiceState::PublishEvents(
+    const std::string& site_id, const std::vector<AlertEvent>& events) {
+  std::vector<v1::AlertEvent> out;
+  for (const AlertEvent& e : events) {
+    v1::AlertEvent a;
+    const std::string alert_id = absl::StrCat(site_id, "/", run_id, "/", e.person.id);
+    a.set_alert_id(alert_id);
+    switch (e.type) {
+      case AlertEventType::kConfirmed:
+        a.set_type(v1::AlertEvent::CONFIRMED);
+        a.set_event_id(absl::StrCat(alert_id, "/CONFIRMED"));
+        break;
+      case AlertEventType::kUpdated:
+        a.set_type(v1::AlertEvent::UPDATED);
+        a.set_event_id(absl::StrCat(alert_id, "/UPDATED/", e.person.validations));
+        break;
+      case AlertEventType::kCleared:
+        a.set_type(v1::AlertEvent::CLEARED);
+        a.set_event_id(absl::StrCat(alert_id, "/CLEARED"));
+        break;
+    }
+    a.set_site_id(site_id);
+    a.set_robot_id(e.robot_id);
+    a.mutable_position()->set_x(e.person.location.x());
+    a.mutable_position()->set_y(e.person.location.y());
+    a.mutable_position()->set_z(e.person.location.z());
+    a.set_num_detections(e.person.detection_count);
+    a.set_sensor_time_s(e.timestamp);
+    out.push_back(std::move(a));
+  }
+  if (out.empty()) return out;
+  auto stored = hub->Publish(out);
+  if (stored.ok()) counters.alerts_logged.fetch_add(stored->size());
+  return stored;
+}
+
+void ServiceState::FrameDone() {
+  if (in_flight.fetch_sub(1) == 1) {
+    std::lock_guard<std::mutex> lock(idle_mu);
+    idle_cv.notify_all();
+  }
+}
+
+// ---------------------------------------------------------------- service
+
+namespace {
+grpc::ServerUnaryReactor* Refuse(grpc::CallbackServerContext* ctx, const grpc::Status& status) {
+  grpc::ServerUnaryReactor* reactor = ctx->DefaultReactor();
+  reactor->Finish(status);
+  return reactor;
+}
+}  // namespace
+
+FallDetectorService::FallDetectorService(const ServerConfig& config)
+    : state_(std::make_unique<ServiceState>()) {
+  state_->config = config;
+  state_->started_unix_ms = NowUnixMs();
+  state_->run_id = absl::StrCat(state_->started_unix_ms);
+}
+
+absl::Status FallDetectorService::Load(ServiceDeps deps) {
+  ServiceState* state = state_.get();
+  const ServerConfig& config = state->config;
+  if (!deps.detector_factory) return absl::InvalidArgumentError("service: no detector factory");
+  state->models = std::move(deps.models);
+  for (int i = 0; i < config.workers(); ++i) {
+    auto d = deps.detector_factory();
+    if (!d.ok()) return d.status();
+    if (i == 0) state->detector_name = (*d)->name();
+    state->detectors.push_back(std::move(*d));
+  }
+  for (const SiteConfig& sc : config.sites()) {
+    auto site = Site::Create(sc.id(), sc.map(), config.fusion(), config.map_verification());
+    if (!site.ok()) return site.status();
+    state->sites[sc.id()] = std::move(*site);
+  }
+  if (deps.alert_log) {
+    state->alert_log = std::move(deps.alert_log);
+  } else {
+    auto log = OpenSqliteAlertLog(config.alert_db());
+    if (!log.ok()) return log.status();
+    state->alert_log = std::move(*log);
+  }
+  state->hub = std::make_unique<AlertHub>(state->alert_log.get());
+  if (!config.tokens_file().empty()) {
+    auto tokens = LoadTokensFile(config.tokens_file());
+    if (!tokens.ok()) return tokens.status();
+    state->tokens = std::move(*tokens);
+  }
+  state->pool = std::make_unique<WorkerPool>(config.workers(), config.max_queue());
+  state->loaded.store(true);
+  return absl::OkStatus();
+}
+
+FallDetectorService::~FallDetectorService() { StopWorkers(); }
+
+grpc::ServerBidiReactor<v1::PatrolRequest, v1::PatrolResponse>* FallDetectorService::Patrol(
+    grpc::CallbackServerContext* ctx) {
+  if (!state_->loaded.load()) {
+    return new RefusedBidiReactor<v1::PatrolRequest, v1::PatrolResponse>(state_->CheckServing());
+  }
+  return NewPatrolHandler(state_.get(), ctx);
+}
+
+grpc::ServerUnaryReactor* FallDetectorService::DetectFrame(grpc::CallbackServerContext* ctx,
+                                                           const v1::DetectFrameRequest* request,
+                                                           v1::DetectFrameResponse* response) {
+  if (!state_->loaded.load()) return Refuse(ctx, state_->CheckServing());
+  return HandleDetectFrame(state_.get(), ctx, request, response);
+}
+
+grpc::ServerWriteReactor<v1::AlertEvent>* FallDetectorService::WatchAlerts(
+    grpc::CallbackServerContext* ctx, const v1::WatchAlertsRequest* request) {
+  if (!state_->loaded.load()) {
+    class Refused final : public grpc::ServerWriteReactor<v1::AlertEvent> {
+     public:
+      explicit Refused(const grpc::Status& s) { Finish(s); }
+      void OnDone() override { delete this; }
+    };
+    return new Refused(state_->CheckServing());
+  }
+  return NewWatchAlertsHandler(state_.get(), ctx, request);
+}
+
+grpc::ServerUnaryReactor* FallDetectorService::ListAlerts(grpc::CallbackServerContext* ctx,
+                                                          const v1::ListAlertsRequest* request,
+                                                          v1::ListAlertsResponse* response) {
+  if (!state_->loaded.load()) return Refuse(ctx, state_->CheckServing());
+  return HandleListAlerts(state_.get(), ctx, request, response);
+}
+
+grpc::ServerUnaryReactor* FallDetectorService::GetServerInfo(
+    grpc::CallbackServerContext* ctx, const v1::GetServerInfoRequest* request,
+    v1::ServerInfo* response) {
+  if (!state_->loaded.load()) return Refuse(ctx, state_->CheckServing());
+  return HandleGetServerInfo(state_.get(), ctx, request, response);
+}
+
+void FallDetectorService::BeginDrain() {
+  state_->draining.store(true);
+  if (state_->hub) state_->hub->NotifyAll();
+}
+
+bool FallDetectorService::WaitIdle(std::chrono::steady_clock::time_point deadline) {
+  std::unique_lock<std::mutex> lock(state_->idle_mu);
+  return state_->idle_cv.wait_until(lock, deadline, [this] { return state_->in_flight.load() == 0; });
+}
+
+void FallDetectorService::StopWorkers() {
+  if (state_ && state_->pool) state_->pool->Stop();
+}
+
+uint64_t ResidentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  uint64_t size = 0, resident = 0;
+  if (!(statm >> size >> resident)) return 0;
+  return resident * static_cast<uint64_t>(sysconf(_SC_PAGESIZE));
+}
+
+}  // namespace floorwatch::server

@@ -1,0 +1,154 @@
+// The FallDetector service: the state shared by the RPC handlers (config,
+// worker pool with one detector per worker, sites, sessions, alert log and
+// its subscribers, counters) and the grpc::CallbackService that dispatches
+// each RPC to its handler in server/handlers/.
+//
+//   FW_ASSIGN_OR_RETURN(auto service, FallDetectorService::Create(config, deps));
+//   builder.RegisterService(service.get());
+//   ...
+//   service->BeginDrain();          // on SIGTERM: refuse new work
+//   service->WaitIdle(deadline);    // in-flight frames finish
+#ifndef FLOORWATCH_SERVER_SERVICE_H_
+#define FLOORWATCH_SERVER_SERVICE_H_
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <grpcpp/grpcpp.h>
+
+#include "absl/status/statusor.h"
+#include "core/detect/detection.h"
+#include "floorwatch/v1/detector.grpc.pb.h"
+#include "server/alert_log.h"
+#include "server/config.pb.h"
+#include "server/site.h"
+#include "server/worker_pool.h"
+
+namespace floorwatch::server {
+
+// Makes one detector; called once per worker thread at start.
+using DetectorFactory = std::function<absl::StatusOr<std::unique_ptr<DetectorInterface>>()>;
+
+// What the service is built from besides its config.
+struct ServiceDeps {
+  DetectorFactory detector_factory;
+  std::vector<v1::ModelInfo> models;      // reported by GetServerInfo
+  std::unique_ptr<AlertLogInterface> alert_log;  // null: opened from config.alert_db
+};
+
+// Alert subscribers: a WatchAlerts stream registers a callback that is run
+// (under the hub's lock, so it must only schedule work) after each append.
+class AlertHub {
+ public:
+  explicit AlertHub(AlertLogInterface* log) : log_(log) {}
+  // Appends the events (durably) then notifies every subscriber. Returns the
+  // stored events (sequence set); on error nothing more is appended.
+  absl::StatusOr<std::vector<v1::AlertEvent>> Publish(const std::vector<v1::AlertEvent>& events);
+  uint64_t Subscribe(std::function<void()> notify);
+  void Unsubscribe(uint64_t id);
+  // Calls every subscriber (used on drain so streams notice).
+  void NotifyAll();
+  int subscribers() const;
+  AlertLogInterface* log() const { return log_; }
+
+ private:
+  AlertLogInterface* log_;
+  mutable std::mutex mu_;
+  uint64_t next_id_ = 1;
+  std::map<uint64_t, std::function<void()>> subscribers_;
+};
+
+struct Counters {
+  std::atomic<uint64_t> sessions_created{0};
+  std::atomic<uint64_t> sessions_destroyed{0};
+  std::atomic<uint64_t> frames_processed{0};
+  std::atomic<uint64_t> frames_rejected{0};
+  std::atomic<uint64_t> detect_frame_calls{0};
+  std::atomic<uint64_t> alerts_logged{0};
+};
+
+// Everything the handlers share. Thread-safe as documented per member.
+struct ServiceState {
+  ServerConfig config;
+  std::string detector_name;
+  std::vector<v1::ModelInfo> models;
+  std::vector<std::unique_ptr<DetectorInterface>> detectors;  // one per worker, used by it only
+  std::map<std::string, std::unique_ptr<Site>> sites;         // fixed after start
+  std::unique_ptr<AlertLogInterface> alert_log;
+  std::unique_ptr<AlertHub> hub;
+  std::unique_ptr<WorkerPool> pool;
+  std::set<std::string> tokens;                               // empty = no auth
+  std::string run_id;          // distinguishes alert ids of server runs
+  int64_t started_unix_ms = 0;
+  Counters counters;
+  std::atomic<int> active_sessions{0};
+  std::atomic<uint64_t> next_session{1};
+  std::atomic<bool> loaded{false};
+  std::atomic<bool> draining{false};
+  std::atomic<int> in_flight{0};  // frames being processed (Patrol and DetectFrame)
+  std::mutex idle_mu;
+  std::condition_variable idle_cv;
+
+  // UNAUTHENTICATED unless tokens is empty or the call carries
+  // `authorization: Bearer <token>` with a known token.
+  grpc::Status CheckAuth(const grpc::CallbackServerContext* ctx) const;
+  // Converts the fusion's events to API events, publishes them durably.
+  absl::StatusOr<std::vector<v1::AlertEvent>> PublishEvents(const std::string& site_id,
+                                                            const std::vector<AlertEvent>& events);
+  // UNAVAILABLE while loading or draining, else OK.
+  grpc::Status CheckServing() const;
+  void FrameStarted() { in_flight.fetch_add(1); }
+  void FrameDone();
+};
+
+class FallDetectorService final : public v1::FallDetector::CallbackService {
+ public:
+  // An empty service: every RPC answers UNAVAILABLE until Load() succeeds
+  // (so the port and the health service can be up while models load).
+  explicit FallDetectorService(const ServerConfig& config);
+  // Loads the sites' maps, makes config.workers() detectors, opens the alert
+  // log and the tokens file. Errors name the file or field. Call once.
+  absl::Status Load(ServiceDeps deps);
+  ~FallDetectorService() override;
+
+  grpc::ServerBidiReactor<v1::PatrolRequest, v1::PatrolResponse>* Patrol(
+      grpc::CallbackServerContext* ctx) override;
+  grpc::ServerUnaryReactor* DetectFrame(grpc::CallbackServerContext* ctx,
+                                        const v1::DetectFrameRequest* request,
+                                        v1::DetectFrameResponse* response) override;
+  grpc::ServerWriteReactor<v1::AlertEvent>* WatchAlerts(
+      grpc::CallbackServerContext* ctx, const v1::WatchAlertsRequest* request) override;
+  grpc::ServerUnaryReactor* ListAlerts(grpc::CallbackServerContext* ctx,
+                                       const v1::ListAlertsRequest* request,
+                                       v1::ListAlertsResponse* response) override;
+  grpc::ServerUnaryReactor* GetServerInfo(grpc::CallbackServerContext* ctx,
+                                          const v1::GetServerInfoRequest* request,
+                                          v1::ServerInfo* response) override;
+
+  // New Patrol/DetectFrame calls get UNAVAILABLE; open streams end after
+  // their in-flight frame; alert streams end.
+  void BeginDrain();
+  // Waits until no frame is in flight or the deadline passes; true if idle.
+  bool WaitIdle(std::chrono::steady_clock::time_point deadline);
+  // Stops the worker pool (after the gRPC server has shut down).
+  void StopWorkers();
+  ServiceState& state() { return *state_; }
+
+ private:
+  std::unique_ptr<ServiceState> state_;
+};
+
+// Resident memory of this process, bytes (0 when unknown).
+uint64_t ResidentBytes();
+
+}  // namespace floorwatch::server
+
+#endif  // FLOORWATCH_SERVER_SERVICE_H_

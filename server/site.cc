@@ -1,0 +1,57 @@
+#include "server/site.h"
+
+#include "absl/strings/str_cat.h"
+
+namespace floorwatch::server {
+
+absl::StatusOr<std::unique_ptr<Site>> Site::Create(const std::string& id,
+                                                   const std::string& map_yaml,
+                                                   const v1::FusionOptions& fusion_options,
+                                                   const v1::MapVerificationOptions& map_options) {
+  auto map = LoadMapYaml(map_yaml);
+  if (!map.ok()) {
+    return absl::Status(map.status().code(),
+                        absl::StrCat("site '", id, "': ", map.status().message()));
+  }
+  std::unique_ptr<Site> site(new Site());
+  site->id_ = id;
+  site->map_path_ = map_yaml;
+  site->map_ = *map;
+  auto fusion = SiteFusion::Create(fusion_options, map_options, *map);
+  if (!fusion.ok()) {
+    return absl::Status(fusion.status().code(),
+                        absl::StrCat("site '", id, "': ", fusion.status().message()));
+  }
+  site->fusion_ = std::move(*fusion);
+  return site;
+}
+
+absl::StatusOr<SiteFrameOutput> Site::AddFrame(const std::string& robot_id, const Frame& frame,
+                                               const CameraIntrinsics& intrinsics,
+                                               std::vector<Detection> detections) {
+  FrameObservation obs;
+  obs.timestamp = frame.timestamp;
+  obs.in_map_frame = frame.T_map_camera.has_value();
+  obs.detections = std::move(detections);
+  auto view = MakeCameraView(frame, intrinsics);
+  if (view.ok()) obs.view = *view;
+  SiteFrameOutput out;
+  std::lock_guard<std::mutex> lock(mu_);
+  auto events = fusion_->AddFrame(robot_id, obs, &out.verified);
+  if (!events.ok()) return events.status();
+  out.events = std::move(*events);
+  out.people = fusion_->People();
+  return out;
+}
+
+void Site::Verify(std::vector<Detection>* detections) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (const MapVerifier* v = fusion_->map_verifier()) v->VerifyAll(detections);
+}
+
+std::vector<Person> Site::People() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return fusion_->People();
+}
+
+}  // namespace floorwatch::server

@@ -1,0 +1,70 @@
+// A site of the service: one static map and the multi-view fusion of every
+// robot patrolling it (core/fusion/fusion.h), behind a mutex so sessions on
+// several worker threads can feed it.
+//
+//   FW_ASSIGN_OR_RETURN(std::unique_ptr<Site> site,
+//                       Site::Create("home-1", "maps/home-1.yaml", fusion_opts, map_opts));
+//   FW_ASSIGN_OR_RETURN(SiteFrameOutput out,
+//                       site->AddFrame("robot-1", frame, intrinsics, result.detections));
+//   for (const AlertEvent& e : out.events) ...    // CONFIRMED / UPDATED / CLEARED
+#ifndef FLOORWATCH_SERVER_SITE_H_
+#define FLOORWATCH_SERVER_SITE_H_
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/detect/detection.h"
+#include "core/fusion/fusion.h"
+#include "core/geometry/types.h"
+#include "core/io/map_io.h"
+#include "floorwatch/v1/options.pb.h"
+
+namespace floorwatch::server {
+
+struct SiteFrameOutput {
+  std::vector<Detection> verified;   // the frame's detections with map_ok / map_reason set
+  std::vector<AlertEvent> events;    // events this frame caused, in order
+  std::vector<Person> people;        // the site's validated people after the frame
+};
+
+class Site {
+ public:
+  // Loads the map (NOT_FOUND / INVALID_ARGUMENT / DATA_LOSS as LoadMapYaml)
+  // and creates the site's fusion (INVALID_ARGUMENT for bad options).
+  static absl::StatusOr<std::unique_ptr<Site>> Create(const std::string& id,
+                                                      const std::string& map_yaml,
+                                                      const v1::FusionOptions& fusion_options,
+                                                      const v1::MapVerificationOptions& map_options);
+
+  // Feeds one frame of `robot_id` (map-frame detections of `frame`, which
+  // has a pose) to the fusion. INVALID_ARGUMENT as SiteFusion::AddFrame.
+  // Thread-safe; frames of different robots interleave in call order.
+  absl::StatusOr<SiteFrameOutput> AddFrame(const std::string& robot_id, const Frame& frame,
+                                           const CameraIntrinsics& intrinsics,
+                                           std::vector<Detection> detections);
+  // Map check only (for DetectFrame): sets map_ok / map_reason.
+  void Verify(std::vector<Detection>* detections) const;
+  std::vector<Person> People() const;
+
+  const std::string& id() const { return id_; }
+  const std::string& map_path() const { return map_path_; }
+  const OccupancyMap& map() const { return map_; }
+  std::atomic<int>& active_sessions() { return active_sessions_; }
+
+ private:
+  Site() = default;
+  std::string id_;
+  std::string map_path_;
+  OccupancyMap map_;
+  mutable std::mutex mu_;
+  std::unique_ptr<SiteFusion> fusion_;
+  std::atomic<int> active_sessions_{0};
+};
+
+}  // namespace floorwatch::server
+
+#endif  // FLOORWATCH_SERVER_SITE_H_

@@ -1,0 +1,460 @@
+// A real floorwatch server on a free loopback port (with the fake
+// detector) and a real gRPC client, for every RPC.
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include <grpcpp/generic/generic_stub.h>
+#include <gtest/gtest.h>
+
+#include "server/convert.h"
+#include "tests/server/server_test_util.h"
+#include "tests/testing/temp_dir.h"
+
+namespace floorwatch::testing {
+namespace {
+
+using server::FloorwatchServer;
+
+class ServiceTest : public ::testing::Test {
+ protected:
+  void StartServer(server::ServerConfig config, int delay_ms = 0) {
+    auto s = FloorwatchServer::Start(config, FakeDeps(delay_ms));
+    ASSERT_TRUE(s.ok()) << s.status();
+    server_ = std::move(*s);
+    stub_ = Connect(server_->port());
+  }
+  void SetUp() override { config_ = TestConfig(dir_.path()); }
+
+  v1::ServerInfo Info() {
+    grpc::ClientContext ctx;
+    v1::ServerInfo info;
+    EXPECT_TRUE(stub_->GetServerInfo(&ctx, v1::GetServerInfoRequest(), &info).ok());
+    return info;
+  }
+
+  // Opens a Patrol, sends `start` and each request in order, reading one
+  // response after each; returns the final status and collects responses.
+  grpc::Status RunPatrol(const v1::SessionStart* start,
+                         const std::vector<v1::PatrolRequest>& frames,
+                         std::vector<v1::PatrolResponse>* responses = nullptr) {
+    grpc::ClientContext ctx;
+    auto stream = stub_->Patrol(&ctx);
+    auto exchange = [&](const v1::PatrolRequest& req) {
+      if (!stream->Write(req)) return false;
+      v1::PatrolResponse resp;
+      if (!stream->Read(&resp)) return false;
+      if (responses) responses->push_back(resp);
+      return true;
+    };
+    bool ok = true;
+    if (start) {
+      v1::PatrolRequest r;
+      *r.mutable_start() = *start;
+      ok = exchange(r);
+    }
+    for (size_t i = 0; ok && i < frames.size(); ++i) ok = exchange(frames[i]);
+    stream->WritesDone();
+    return stream->Finish();
+  }
+
+  // Checks the server still serves a good session after a bad one.
+  void ExpectStillServing() {
+    const v1::SessionStart start = TestStart("robot-check");
+    std::vector<v1::PatrolResponse> responses;
+    grpc::Status s = RunPatrol(&start, {TestFrame(1000.0, 2000)}, &responses);
+    EXPECT_TRUE(s.ok()) << s.error_message();
+    ASSERT_EQ(responses.size(), 2u);
+    EXPECT_EQ(responses[1].frame().kept_size(), 1);
+  }
+
+  TempDir dir_;
+  server::ServerConfig config_;
+  std::unique_ptr<FloorwatchServer> server_;
+  std::unique_ptr<v1::FallDetector::Stub> stub_;
+};
+
+TEST_F(ServiceTest, GetServerInfoReportsSitesDetectorAndLimits) {
+  StartServer(config_);
+  const v1::ServerInfo info = Info();
+  EXPECT_EQ(info.detector(), "fake");
+  EXPECT_TRUE(info.serving());
+  ASSERT_EQ(info.sites_size(), 1);
+  EXPECT_EQ(info.sites(0).site_id(), "home");
+  EXPECT_EQ(info.sites(0).width(), 100);
+  EXPECT_EQ(info.workers(), 2);
+  EXPECT_GT(info.resident_bytes(), 0u);
+}
+
+TEST_F(ServiceTest, DetectFrameReturnsKeptAndMapRejectedDetections) {
+  StartServer(config_);
+  for (uint16_t centre : {2000, 4500}) {
+    v1::DetectFrameRequest req;
+    server::IntrinsicsToProto(TestIntrinsics(), req.mutable_intrinsics());
+    *req.mutable_frame() = TestFrame(1.0, centre).frame();
+    req.set_site_id("home");
+    grpc::ClientContext ctx;
+    v1::DetectFrameResponse resp;
+    grpc::Status s = stub_->DetectFrame(&ctx, req, &resp);
+    ASSERT_TRUE(s.ok()) << s.error_message();
+    EXPECT_EQ(resp.detector(), "fake");
+    if (centre == 2000) {
+      ASSERT_EQ(resp.result().kept_size(), 1);
+      EXPECT_NEAR(resp.result().kept(0).centroid().x(), 2.0, 1e-6);
+      EXPECT_EQ(resp.result().map_rejected_size(), 0);
+    } else {  // x = 4.5 m is inside the wall
+      EXPECT_EQ(resp.result().kept_size(), 0);
+      ASSERT_EQ(resp.result().map_rejected_size(), 1);
+      EXPECT_FALSE(resp.result().map_rejected(0).map_reason().empty());
+    }
+    EXPECT_GE(resp.result().timings().total_ms(), 0.0);
+  }
+}
+
+TEST_F(ServiceTest, DetectFrameWithoutPoseAnswersInCameraFrame) {
+  StartServer(config_);
+  v1::DetectFrameRequest req;
+  server::IntrinsicsToProto(TestIntrinsics(), req.mutable_intrinsics());
+  *req.mutable_frame() = TestFrame(1.0, 2500).frame();
+  req.mutable_frame()->clear_pose();
+  grpc::ClientContext ctx;
+  v1::DetectFrameResponse resp;
+  ASSERT_TRUE(stub_->DetectFrame(&ctx, req, &resp).ok());
+  ASSERT_EQ(resp.result().kept_size(), 1);
+  EXPECT_NEAR(resp.result().kept(0).centroid().z(), 2.5, 1e-6);
+}
+
+TEST_F(ServiceTest, PatrolValidatesPersonAndAlertsAreListedAndWatched) {
+  StartServer(config_);
+  const v1::SessionStart start = TestStart();
+  std::vector<v1::PatrolRequest> frames;
+  for (int i = 0; i < 25; ++i) frames.push_back(TestFrame(100.0 + 0.1 * i, 2000));
+  std::vector<v1::PatrolResponse> responses;
+  grpc::Status s = RunPatrol(&start, frames, &responses);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  ASSERT_EQ(responses.size(), frames.size() + 1);
+  ASSERT_TRUE(responses[0].has_started());
+  EXPECT_EQ(responses[0].started().site_id(), "home");
+  EXPECT_EQ(responses[0].started().detector(), "fake");
+  int confirmed = 0;
+  uint64_t events = 0;
+  for (size_t i = 1; i < responses.size(); ++i) {
+    const v1::FrameResult& f = responses[i].frame();
+    EXPECT_EQ(f.frame_index(), i - 1);
+    EXPECT_EQ(f.kept_size(), 1);
+    for (const v1::AlertEvent& e : f.alerts()) {
+      ++events;
+      EXPECT_NE(e.type(), v1::AlertEvent::CLEARED);
+      if (e.type() == v1::AlertEvent::CONFIRMED) ++confirmed;
+      EXPECT_GT(e.sequence(), 0u);
+    }
+  }
+  EXPECT_EQ(confirmed, 1);
+  const v1::FrameResult& last = responses.back().frame();
+  ASSERT_EQ(last.people_size(), 1);
+  EXPECT_NEAR(last.people(0).position().x(), 2.0, 1e-6);
+  EXPECT_NEAR(last.people(0).position().y(), 1.0, 1e-6);
+
+  grpc::ClientContext list_ctx;
+  v1::ListAlertsResponse list;
+  ASSERT_TRUE(stub_->ListAlerts(&list_ctx, v1::ListAlertsRequest(), &list).ok());
+  ASSERT_EQ(list.alerts_size(), 1);
+  EXPECT_TRUE(list.alerts(0).active());
+  EXPECT_EQ(list.alerts(0).alert_id(), last.people(0).alert_id());
+
+  grpc::ClientContext watch_ctx;
+  v1::WatchAlertsRequest wreq;
+  auto reader = stub_->WatchAlerts(&watch_ctx, wreq);
+  v1::AlertEvent event;
+  ASSERT_TRUE(reader->Read(&event));
+  EXPECT_EQ(event.type(), v1::AlertEvent::CONFIRMED);
+  EXPECT_EQ(event.sequence(), 1u);
+  EXPECT_EQ(event.site_id(), "home");
+  EXPECT_EQ(event.robot_id(), "robot-1");
+  watch_ctx.TryCancel();
+  reader->Finish();
+
+  const v1::ServerInfo info = Info();
+  EXPECT_EQ(info.counters().frames_processed(), frames.size());
+  EXPECT_EQ(info.counters().alerts_logged(), events);
+}
+
+TEST_F(ServiceTest, WatchAlertsDeliversLiveEventsThenClearedWithIncreasingSequence) {
+  StartServer(config_);
+  grpc::ClientContext watch_ctx;
+  auto reader = stub_->WatchAlerts(&watch_ctx, v1::WatchAlertsRequest());
+  std::thread patrol([&] {
+    const v1::SessionStart start = TestStart();
+    std::vector<v1::PatrolRequest> frames;
+    double t = 10.0;
+    for (int i = 0; i < 25; ++i, t += 0.1) frames.push_back(TestFrame(t, 2000));
+    // The place is then seen empty (no return at the centre pixel only).
+    for (int i = 0; i < 40; ++i, t += 0.1) frames.push_back(TestFrame(t, 0));
+    EXPECT_TRUE(RunPatrol(&start, frames).ok());
+  });
+  std::vector<v1::AlertEvent> events;
+  v1::AlertEvent e;
+  while (reader->Read(&e)) {
+    events.push_back(e);
+    if (e.type() == v1::AlertEvent::CLEARED) break;
+  }
+  patrol.join();
+  watch_ctx.TryCancel();
+  reader->Finish();
+  ASSERT_GE(events.size(), 2u);
+  EXPECT_EQ(events.front().type(), v1::AlertEvent::CONFIRMED);
+  EXPECT_EQ(events.back().type(), v1::AlertEvent::CLEARED);
+  EXPECT_EQ(events.front().alert_id(), events.back().alert_id());
+  for (size_t i = 1; i < events.size(); ++i) {
+    EXPECT_GT(events[i].sequence(), events[i - 1].sequence());
+  }
+  grpc::ClientContext list_ctx;
+  v1::ListAlertsRequest lreq;
+  lreq.set_recent_s(600);
+  v1::ListAlertsResponse list;
+  ASSERT_TRUE(stub_->ListAlerts(&list_ctx, lreq, &list).ok());
+  ASSERT_EQ(list.alerts_size(), 1);
+  EXPECT_FALSE(list.alerts(0).active());
+  EXPECT_GT(list.alerts(0).cleared_unix_ms(), 0);
+}
+
+// ---------------------------------------------------------------- bad input
+// Each stream below gets one status; the server keeps serving the others.
+
+TEST_F(ServiceTest, FrameBeforeSessionStartIsFailedPrecondition) {
+  StartServer(config_);
+  grpc::Status s = RunPatrol(nullptr, {TestFrame(1.0, 2000)});
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::FAILED_PRECONDITION) << s.error_message();
+  ExpectStillServing();
+}
+
+TEST_F(ServiceTest, IntrinsicsNotMatchingTheImageIsInvalidArgument) {
+  StartServer(config_);
+  v1::SessionStart start = TestStart();
+  start.mutable_intrinsics()->set_width(64);  // the frames are 32 pixels wide
+  grpc::Status s = RunPatrol(&start, {TestFrame(1.0, 2000)});
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << s.error_message();
+  EXPECT_NE(s.error_message().find("intrinsics"), std::string::npos) << s.error_message();
+  ExpectStillServing();
+}
+
+TEST_F(ServiceTest, NanPoseIsInvalidArgument) {
+  StartServer(config_);
+  const v1::SessionStart start = TestStart();
+  v1::PatrolRequest frame = TestFrame(1.0, 2000);
+  frame.mutable_frame()->mutable_pose()->mutable_translation()->set_x(
+      std::numeric_limits<double>::quiet_NaN());
+  grpc::Status s = RunPatrol(&start, {frame});
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << s.error_message();
+  ExpectStillServing();
+}
+
+TEST_F(ServiceTest, NonUnitQuaternionIsInvalidArgument) {
+  StartServer(config_);
+  const v1::SessionStart start = TestStart();
+  v1::PatrolRequest frame = TestFrame(1.0, 2000);
+  frame.mutable_frame()->mutable_pose()->mutable_rotation()->set_w(2.0);
+  grpc::Status s = RunPatrol(&start, {frame});
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << s.error_message();
+  EXPECT_NE(s.error_message().find("quaternion"), std::string::npos);
+  ExpectStillServing();
+}
+
+TEST_F(ServiceTest, TimestampGoingBackIsInvalidArgument) {
+  StartServer(config_);
+  const v1::SessionStart start = TestStart();
+  std::vector<v1::PatrolResponse> responses;
+  grpc::Status s = RunPatrol(&start, {TestFrame(5.0, 2000), TestFrame(4.0, 2000)}, &responses);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << s.error_message();
+  EXPECT_EQ(responses.size(), 2u);  // started + the first frame
+  ExpectStillServing();
+}
+
+TEST_F(ServiceTest, UnknownMapIdIsNotFound) {
+  StartServer(config_);
+  const v1::SessionStart start = TestStart("robot-1", "no-such-site");
+  grpc::Status s = RunPatrol(&start, {});
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::NOT_FOUND) << s.error_message();
+  ExpectStillServing();
+}
+
+TEST_F(ServiceTest, TruncatedImageDataIsInvalidArgument) {
+  StartServer(config_);
+  const v1::SessionStart start = TestStart();
+  v1::PatrolRequest frame = TestFrame(1.0, 2000);
+  std::string* data = frame.mutable_frame()->mutable_depth()->mutable_data();
+  data->resize(data->size() - 7);
+  grpc::Status s = RunPatrol(&start, {frame});
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << s.error_message();
+  EXPECT_NE(s.error_message().find("truncated"), std::string::npos) << s.error_message();
+  ExpectStillServing();
+}
+
+TEST_F(ServiceTest, OversizedFrameIsResourceExhausted) {
+  config_.set_max_frame_bytes(4096);  // a test frame is ~1.6 kB
+  StartServer(config_);
+  const v1::SessionStart start = TestStart();
+  v1::PatrolRequest frame = TestFrame(1.0, 2000);
+  frame.mutable_frame()->mutable_depth()->mutable_data()->append(8192, '\0');
+  grpc::Status s = RunPatrol(&start, {frame});
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << s.error_message();
+  ExpectStillServing();
+}
+
+TEST_F(ServiceTest, TooManySessionsIsResourceExhausted) {
+  config_.set_max_sessions(1);
+  StartServer(config_);
+  grpc::ClientContext ctx;
+  auto first = stub_->Patrol(&ctx);
+  v1::PatrolRequest start;
+  *start.mutable_start() = TestStart("robot-a");
+  ASSERT_TRUE(first->Write(start));
+  v1::PatrolResponse resp;
+  ASSERT_TRUE(first->Read(&resp));
+  const v1::SessionStart second = TestStart("robot-b");
+  grpc::Status s = RunPatrol(&second, {});
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << s.error_message();
+  first->WritesDone();
+  EXPECT_TRUE(first->Finish().ok());
+}
+
+TEST_F(ServiceTest, FrameRateAboveLimitIsResourceExhausted) {
+  config_.set_max_fps(2);  // bursts of 2 frames, then 2 per second
+  StartServer(config_);
+  const v1::SessionStart start = TestStart();
+  std::vector<v1::PatrolRequest> frames;
+  for (int i = 0; i < 10; ++i) frames.push_back(TestFrame(1.0 + 0.01 * i, 2000));
+  std::vector<v1::PatrolResponse> responses;
+  grpc::Status s = RunPatrol(&start, frames, &responses);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << s.error_message();
+  EXPECT_GE(responses.size(), 3u);  // started + the burst
+  EXPECT_LT(responses.size(), 11u);
+}
+
+TEST_F(ServiceTest, SecondSessionStartIsFailedPrecondition) {
+  StartServer(config_);
+  const v1::SessionStart start = TestStart();
+  v1::PatrolRequest again;
+  *again.mutable_start() = start;
+  grpc::Status s = RunPatrol(&start, {again});
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::FAILED_PRECONDITION) << s.error_message();
+}
+
+// ---------------------------------------------------------------- lifecycle
+
+TEST_F(ServiceTest, CancelledStreamCleansUpItsSession) {
+  StartServer(config_, /*delay_ms=*/50);
+  {
+    grpc::ClientContext ctx;
+    auto stream = stub_->Patrol(&ctx);
+    v1::PatrolRequest start;
+    *start.mutable_start() = TestStart();
+    ASSERT_TRUE(stream->Write(start));
+    v1::PatrolResponse resp;
+    ASSERT_TRUE(stream->Read(&resp));
+    ASSERT_TRUE(stream->Write(TestFrame(1.0, 2000)));
+    ASSERT_TRUE(stream->Read(&resp));
+    ASSERT_TRUE(stream->Write(TestFrame(1.1, 2000)));  // in flight when cancelled
+    ctx.TryCancel();
+    EXPECT_EQ(stream->Finish().error_code(), grpc::StatusCode::CANCELLED);
+  }
+  v1::ServerInfo info;
+  for (int i = 0; i < 100; ++i) {
+    info = Info();
+    if (info.active_sessions() == 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_EQ(info.active_sessions(), 0);
+  EXPECT_EQ(info.counters().sessions_created(), 1u);
+  EXPECT_EQ(info.counters().sessions_destroyed(), info.counters().sessions_created());
+}
+
+TEST_F(ServiceTest, ShutdownLetsTheInFlightFrameFinish) {
+  StartServer(config_, /*delay_ms=*/300);
+  grpc::ClientContext ctx;
+  auto stream = stub_->Patrol(&ctx);
+  v1::PatrolRequest start;
+  *start.mutable_start() = TestStart();
+  ASSERT_TRUE(stream->Write(start));
+  v1::PatrolResponse resp;
+  ASSERT_TRUE(stream->Read(&resp));
+  ASSERT_TRUE(stream->Write(TestFrame(1.0, 2000)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the frame is on a worker
+  std::thread stopper([&] { server_->Shutdown(); });
+  ASSERT_TRUE(stream->Read(&resp));  // answered despite the shutdown
+  EXPECT_EQ(resp.frame().kept_size(), 1);
+  grpc::Status s = stream->Finish();
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::UNAVAILABLE) << s.error_message();
+  stopper.join();
+}
+
+TEST_F(ServiceTest, BearerTokenIsRequiredWhenConfigured) {
+  WriteTextFile(dir_.file("tokens"), "# robots\nsecret-1\n\nsecret-2\n");
+  config_.set_tokens_file(dir_.file("tokens"));
+  StartServer(config_);
+  {
+    grpc::ClientContext ctx;
+    v1::ServerInfo info;
+    EXPECT_EQ(stub_->GetServerInfo(&ctx, {}, &info).error_code(),
+              grpc::StatusCode::UNAUTHENTICATED);
+  }
+  {
+    grpc::ClientContext ctx;
+    ctx.AddMetadata("authorization", "Bearer wrong");
+    v1::ServerInfo info;
+    EXPECT_EQ(stub_->GetServerInfo(&ctx, {}, &info).error_code(),
+              grpc::StatusCode::UNAUTHENTICATED);
+  }
+  {
+    grpc::ClientContext ctx;
+    ctx.AddMetadata("authorization", "Bearer secret-2");
+    v1::ServerInfo info;
+    EXPECT_TRUE(stub_->GetServerInfo(&ctx, {}, &info).ok());
+  }
+  grpc::ClientContext ctx;
+  auto stream = stub_->Patrol(&ctx);
+  stream->WritesDone();
+  EXPECT_EQ(stream->Finish().error_code(), grpc::StatusCode::UNAUTHENTICATED);
+}
+
+TEST_F(ServiceTest, NonLoopbackWithoutTlsIsRefused) {
+  config_.set_listen_address("0.0.0.0:0");
+  auto s = FloorwatchServer::Start(config_, FakeDeps());
+  EXPECT_EQ(s.status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+TEST_F(ServiceTest, HealthServiceReportsServing) {
+  StartServer(config_);
+  // grpc.health.v1.Health/Check with an empty request, by generic call.
+  auto channel = grpc::CreateChannel("127.0.0.1:" + std::to_string(server_->port()),
+                                     grpc::InsecureChannelCredentials());
+  grpc::GenericStub generic(channel);
+  grpc::ClientContext ctx;
+  grpc::ByteBuffer request, response;
+  grpc::Slice empty("");
+  request = grpc::ByteBuffer(&empty, 1);
+  std::mutex mu;
+  std::condition_variable cv;
+  bool done = false;
+  grpc::Status status;
+  generic.UnaryCall(&ctx, "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request,
+                    &response, [&](grpc::Status s) {
+                      std::lock_guard<std::mutex> lock(mu);
+                      status = s;
+                      done = true;
+                      cv.notify_all();
+                    });
+  std::unique_lock<std::mutex> lock(mu);
+  cv.wait(lock, [&] { return done; });
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  std::vector<grpc::Slice> slices;
+  ASSERT_TRUE(response.Dump(&slices).ok());
+  std::string bytes;
+  for (const grpc::Slice& s : slices) bytes.append(reinterpret_cast<const char*>(s.begin()), s.size());
+  // HealthCheckResponse{status = SERVING (1)} is the two bytes 08 01.
+  EXPECT_EQ(bytes, std::string("\x08\x01", 2));
+}
+
+}  // namespace
+}  // namespace floorwatch::testing

@@ -1,0 +1,162 @@
+#include "core/sim/sensor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/sim/random.h"
+
+namespace floorwatch::sim {
+
+DepthSensor::DepthSensor(const v1::SimSensorOptions& s, const v1::SimNoiseOptions& noise)
+    : intrinsics_{s.width(), s.height(), s.fx(), s.fy(), s.cx(), s.cy()}, noise_(noise) {}
+
+void DepthSensor::Capture(const Renderer& renderer, const Pose& T_map_camera, uint64_t seed,
+                          DepthImage* depth, LabelImage* labels) const {
+  const CameraIntrinsics& k = intrinsics_;
+  const size_t n = static_cast<size_t>(k.width) * k.height;
+  Rng rng(seed);
+  std::vector<float> z(n, 0.0f);      // depth before edge effects, metres
+  std::vector<float> ideal(n, 0.0f);  // first-surface depth, for edge detection
+  std::vector<uint16_t> lab(n, 0);
+
+  const Eigen::Matrix3f R = T_map_camera.linear().cast<float>();
+  const Eigen::Vector3f o = T_map_camera.translation().cast<float>();
+  const double deg = M_PI / 180.0;
+  const double cos_graze_start = std::cos(noise_.grazing_start_deg() * deg);
+  const double cos_graze_end = std::cos(noise_.grazing_end_deg() * deg);
+  const float far = static_cast<float>(noise_.far_range_m());
+  const bool noisy = noise_enabled_;
+
+  RayHit hit;
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 0; u < k.width; ++u) {
+      const size_t i = static_cast<size_t>(v) * k.width + u;
+      const Eigen::Vector3f d_cam(static_cast<float>((u - k.cx) / k.fx),
+                                  static_cast<float>((v - k.cy) / k.fy), 1.0f);
+      const Eigen::Vector3f d = R * d_cam;
+      const float dlen = d.norm();
+      // t is the depth z because d_cam.z == 1; range = t * |d|.
+      float t_near = 1e-3f;
+      float zt = 0.0f;
+      int geom = -1;
+      float cosi = 1.0f;
+      bool glass_noise = false;
+      for (int layer = 0; layer < 4; ++layer) {
+        if (!renderer.Intersect(o, d, t_near, far / dlen * 1.05f, &hit)) {
+          geom = -1;
+          break;
+        }
+        if (layer == 0) ideal[i] = hit.t;
+        const SurfaceInfo& s = renderer.surface(hit.geometry);
+        if (s.material == Material::kGlass && noisy) {
+          const double r = rng.Uniform();
+          if (r < noise_.glass_pass_probability()) {
+            t_near = hit.t + 0.01f;
+            continue;
+          }
+          if (r < noise_.glass_pass_probability() + noise_.glass_noise_probability()) {
+            zt = hit.t + static_cast<float>(rng.Uniform(-1.0, 1.0) * noise_.glass_noise_m());
+            geom = hit.geometry;
+            glass_noise = true;
+            break;
+          }
+          geom = -1;
+          break;
+        }
+        zt = hit.t;
+        geom = hit.geometry;
+        cosi = std::abs(hit.normal.dot(d)) / dlen;
+        break;
+      }
+      if (geom < 0 || zt <= 0.0f) continue;
+      const double range = zt * dlen;
+      if (range < noise_.min_range_m() || range > noise_.far_range_m()) continue;
+      double sigma_mult = 1.0;
+      if (noisy) {
+        if (range > noise_.max_range_m()) {
+          const double f = (range - noise_.max_range_m()) /
+                           std::max(1e-6, noise_.far_range_m() - noise_.max_range_m());
+          const double p = 1.0 - f * (1.0 - noise_.far_return_probability());
+          if (!rng.Bernoulli(p)) continue;
+          sigma_mult *= noise_.far_sigma_multiplier();
+        }
+        if (!glass_noise) {
+          if (cosi < cos_graze_end) continue;
+          if (cosi < cos_graze_start) {
+            const double f = (cos_graze_start - cosi) / std::max(1e-6, cos_graze_start - cos_graze_end);
+            if (rng.Bernoulli(f)) continue;
+          }
+        }
+        if (rng.Bernoulli(noise_.dropout_probability())) continue;
+        const Material m = renderer.surface(geom).material;
+        if (m == Material::kDark) {
+          if (rng.Bernoulli(noise_.dark_dropout_probability())) continue;
+          sigma_mult *= noise_.dark_sigma_multiplier();
+        } else if (m == Material::kSpecular) {
+          if (rng.Bernoulli(noise_.specular_dropout_probability())) continue;
+          if (rng.Bernoulli(noise_.specular_multipath_probability())) {
+            zt += static_cast<float>(rng.Uniform() * noise_.specular_error_m() / dlen);
+          }
+        }
+        const double c = std::max(0.1, static_cast<double>(cosi));
+        const double sigma_m = 1e-3 * noise_.sigma_1m_mm() * noise_scale_ *
+                               std::pow(range, noise_.sigma_exponent()) * sigma_mult /
+                               std::pow(c, noise_.incidence_exponent());
+        zt += static_cast<float>(rng.Normal() * sigma_m / dlen);
+      }
+      z[i] = zt;
+      lab[i] = glass_noise ? 0 : renderer.surface(geom).label;
+    }
+  }
+
+  // Flying pixels: mixes across depth edges of the first-surface depth.
+  if (noisy && noise_.flying_pixel_probability() > 0) {
+    const float edge = static_cast<float>(noise_.flying_edge_m());
+    std::vector<float> out = z;
+    for (int v = 1; v + 1 < k.height; ++v) {
+      for (int u = 1; u + 1 < k.width; ++u) {
+        const size_t i = static_cast<size_t>(v) * k.width + u;
+        if (z[i] <= 0.0f) continue;
+        const size_t nb[4] = {i - 1, i + 1, i - k.width, i + k.width};
+        float best = 0.0f;
+        float other = 0.0f;
+        for (size_t j : nb) {
+          if (ideal[j] <= 0.0f) continue;
+          const float diff = std::abs(ideal[j] - ideal[i]);
+          if (diff > edge && diff > best) {
+            best = diff;
+            other = ideal[j];
+          }
+        }
+        if (best <= 0.0f || !rng.Bernoulli(noise_.flying_pixel_probability())) continue;
+        const float a = static_cast<float>(rng.Uniform(0.1, 0.9));
+        out[i] = z[i] + a * (other - z[i]);
+        if (std::abs(out[i] - z[i]) > 0.05f) lab[i] = 0;
+      }
+    }
+    z.swap(out);
+  }
+
+  depth->intrinsics = k;
+  depth->depth_scale = 0.001;
+  depth->data.assign(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    if (z[i] <= 0.0f) {
+      lab[i] = 0;
+      continue;
+    }
+    const long mm = std::lround(static_cast<double>(z[i]) * 1000.0);
+    if (mm <= 0 || mm > 65535) {
+      lab[i] = 0;
+      continue;
+    }
+    depth->data[i] = static_cast<uint16_t>(mm);
+  }
+  if (labels) {
+    labels->width = k.width;
+    labels->height = k.height;
+    labels->data = std::move(lab);
+  }
+}
+
+}  // namespace floorwatch::sim

@@ -1,0 +1,194 @@
+// The renderer and the sensor model against analytic scenes.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/sim/mesh.h"
+#include "core/sim/patrol.h"
+#include "core/sim/renderer.h"
+#include "core/sim/sensor.h"
+
+namespace floorwatch::sim {
+namespace {
+
+CameraIntrinsics SmallCamera() { return {80, 60, 60.0, 60.0, 39.5, 29.5}; }
+
+v1::SimSensorOptions SmallSensor() {
+  v1::SimSensorOptions s;
+  const CameraIntrinsics k = SmallCamera();
+  s.set_width(k.width);
+  s.set_height(k.height);
+  s.set_fx(k.fx);
+  s.set_fy(k.fy);
+  s.set_cx(k.cx);
+  s.set_cy(k.cy);
+  return s;
+}
+
+// A camera at the origin looking along +x (map), level, 1 m up.
+Pose LevelCamera() { return CameraPose(0, 0, 0, 1.0, 0, 0); }
+
+// A large wall perpendicular to the optical axis at distance d.
+void AddWall(Renderer* r, double d, Material m = Material::kDiffuse) {
+  TriangleMesh wall = MakeBox({0.02f, 40.f, 40.f});
+  wall.Transform(Eigen::Affine3f(Eigen::Translation3f(static_cast<float>(d) + 0.01f, 0.f, 1.f)));
+  r->AddMesh(wall, m, 0);
+}
+
+TEST(RendererTest, PlaneAtKnownDistanceGivesThatDepthAtEveryPixel) {
+  Renderer r;
+  AddWall(&r, 2.5);
+  r.Commit();
+  const RayImage img = r.RenderIdeal(SmallCamera(), LevelCamera());
+  for (size_t i = 0; i < img.depth.size(); ++i) {
+    ASSERT_NEAR(img.depth[i], 2.5f, 1e-4f) << "pixel " << i;
+    ASSERT_GE(img.geometry[i], 0);
+  }
+  // The centre pixel looks straight at the wall.
+  EXPECT_NEAR(img.cos_incidence[29 * 80 + 39], 1.0f, 0.01f);
+}
+
+TEST(RendererTest, NoiselessSensorQuantisesThePlaneToMillimetres) {
+  Renderer r;
+  AddWall(&r, 1.8);
+  r.Commit();
+  DepthSensor sensor(SmallSensor(), v1::SimNoiseOptions());
+  sensor.set_noise_enabled(false);
+  DepthImage depth;
+  LabelImage labels;
+  sensor.Capture(r, LevelCamera(), 1, &depth, &labels);
+  ASSERT_EQ(depth.data.size(), 80u * 60u);
+  for (uint16_t v : depth.data) ASSERT_EQ(v, 1800);
+}
+
+TEST(RendererTest, BoxSilhouetteAndDepthMatchTheProjection) {
+  Renderer r;
+  // Box of 1.0 (y) x 0.5 (z) front face 2 m ahead, centred on the axis.
+  TriangleMesh box = MakeBox({0.4f, 1.0f, 0.5f});
+  box.Transform(Eigen::Affine3f(Eigen::Translation3f(2.2f, 0.f, 1.f)));
+  r.AddMesh(box, Material::kDiffuse, 7);
+  r.Commit();
+  const CameraIntrinsics k = SmallCamera();
+  const RayImage img = r.RenderIdeal(k, LevelCamera());
+  int inside = 0, outside = 0;
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 0; u < k.width; ++u) {
+      // Optical x right = map -y, optical y down = map -z: the face spans
+      // |x| < 0.5 and |y| < 0.25 at z = 2.
+      const double x = (u - k.cx) / k.fx * 2.0, y = (v - k.cy) / k.fy * 2.0;
+      const size_t i = static_cast<size_t>(v) * k.width + u;
+      if (std::abs(x) < 0.48 && std::abs(y) < 0.23) {
+        EXPECT_NEAR(img.depth[i], 2.0f, 1e-4f);
+        EXPECT_EQ(r.surface(img.geometry[i]).label, 7);
+        ++inside;
+      } else if (std::abs(x) > 0.52 || std::abs(y) > 0.27) {
+        EXPECT_EQ(img.geometry[i], -1) << u << "," << v;
+        EXPECT_EQ(img.depth[i], 0.0f);
+        ++outside;
+      }
+    }
+  }
+  EXPECT_GT(inside, 100);
+  EXPECT_GT(outside, 1000);
+}
+
+double DepthStdMm(double distance, const v1::SimNoiseOptions& noise) {
+  Renderer r;
+  AddWall(&r, distance);
+  r.Commit();
+  DepthSensor sensor(SmallSensor(), noise);
+  DepthImage depth;
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (int f = 0; f < 4; ++f) {
+    sensor.Capture(r, LevelCamera(), 100 + f, &depth, nullptr);
+    for (int v = 20; v < 40; ++v) {
+      for (int u = 30; u < 50; ++u) {
+        const uint16_t d = depth.at(u, v);
+        if (d == 0) continue;
+        // Depth error of a fronto-parallel plane, mm.
+        const double e = d - distance * 1000.0;
+        sum += e;
+        sum2 += e * e;
+        ++n;
+      }
+    }
+  }
+  const double mean = sum / n;
+  return std::sqrt(sum2 / n - mean * mean);
+}
+
+TEST(SensorTest, NoiseGrowsFromMillimetresAtOneMetreToCentimetresAtFour) {
+  v1::SimNoiseOptions noise;
+  noise.set_flying_pixel_probability(0);
+  const double s1 = DepthStdMm(1.0, noise);
+  const double s4 = DepthStdMm(4.2, noise);
+  EXPECT_GT(s1, 0.8);
+  EXPECT_LT(s1, 2.5);
+  EXPECT_GT(s4, 8.0);
+  EXPECT_LT(s4, 25.0);
+}
+
+TEST(SensorTest, NoReturnsNearerThanTheMinimumOrBeyondTheFarRange) {
+  for (double d : {0.3, 9.0}) {
+    Renderer r;
+    AddWall(&r, d);
+    r.Commit();
+    DepthSensor sensor(SmallSensor(), v1::SimNoiseOptions());
+    DepthImage depth;
+    sensor.Capture(r, LevelCamera(), 3, &depth, nullptr);
+    for (uint16_t v : depth.data) ASSERT_EQ(v, 0) << "distance " << d;
+  }
+}
+
+TEST(SensorTest, GlassGivesFewerAndWrongerReturnsThanAWall) {
+  Renderer glass, wall;
+  AddWall(&glass, 2.0, Material::kGlass);
+  AddWall(&wall, 2.0, Material::kDiffuse);
+  glass.Commit();
+  wall.Commit();
+  DepthSensor sensor(SmallSensor(), v1::SimNoiseOptions());
+  DepthImage dg, dw;
+  sensor.Capture(glass, LevelCamera(), 5, &dg, nullptr);
+  sensor.Capture(wall, LevelCamera(), 5, &dw, nullptr);
+  int valid_g = 0, valid_w = 0;
+  double err_g = 0;
+  for (size_t i = 0; i < dg.data.size(); ++i) {
+    valid_w += dw.data[i] > 0;
+    if (dg.data[i] > 0) {
+      ++valid_g;
+      err_g += std::abs(dg.data[i] - 2000.0);
+    }
+  }
+  EXPECT_GT(valid_w, static_cast<int>(0.95 * dw.data.size()));
+  EXPECT_LT(valid_g, static_cast<int>(0.6 * dg.data.size()));
+  ASSERT_GT(valid_g, 0);
+  EXPECT_GT(err_g / valid_g, 20.0);  // mm: glass returns are far off the pane
+}
+
+TEST(SensorTest, SameSeedSameImageOtherSeedOtherNoise) {
+  Renderer r;
+  AddWall(&r, 3.0);
+  r.Commit();
+  DepthSensor sensor(SmallSensor(), v1::SimNoiseOptions());
+  DepthImage a, b, c;
+  sensor.Capture(r, LevelCamera(), 11, &a, nullptr);
+  sensor.Capture(r, LevelCamera(), 11, &b, nullptr);
+  sensor.Capture(r, LevelCamera(), 12, &c, nullptr);
+  EXPECT_EQ(a.data, b.data);
+  EXPECT_NE(a.data, c.data);
+}
+
+TEST(CameraPoseTest, LevelCameraLooksAlongTheHeadingWithYDown) {
+  const Pose T = CameraPose(1.0, 2.0, M_PI / 2, 1.16, 0, 0);
+  EXPECT_NEAR(T.translation().z(), 1.16, 1e-12);
+  EXPECT_TRUE((T.linear() * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitY(), 1e-9));
+  EXPECT_TRUE((T.linear() * Eigen::Vector3d::UnitY()).isApprox(-Eigen::Vector3d::UnitZ(), 1e-9));
+  EXPECT_TRUE((T.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitX(), 1e-9));
+  // Negative pitch looks down.
+  const Pose D = CameraPose(0, 0, 0, 1.0, -10, 0);
+  EXPECT_LT((D.linear() * Eigen::Vector3d::UnitZ()).z(), -0.1);
+}
+
+}  // namespace
+}  // namespace floorwatch::sim

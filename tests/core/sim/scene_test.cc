@@ -1,0 +1,262 @@
+// Bodies, scenes, maps, patrols and whole sequences of the simulator.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "core/io/sequence.h"
+#include "core/sim/body.h"
+#include "core/sim/generator.h"
+#include "core/sim/patrol.h"
+#include "core/sim/scene.h"
+#include "core/sim/sensor.h"
+
+namespace floorwatch::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const BodyModel& Body() {
+  static const BodyModel* body = [] {
+    auto b = BodyModel::Load(std::string(FLOORWATCH_SHARED_DIR) + "/data/meshes/makehuman");
+    EXPECT_TRUE(b.ok()) << b.status();
+    return new BodyModel(std::move(*b));
+  }();
+  return *body;
+}
+
+// A small camera (1/4 of the Kinect v2 per axis) to keep the tests fast.
+v1::SimOptions SmallOptions() {
+  v1::SimOptions o;
+  auto* s = o.mutable_sensor();
+  s->set_width(128);
+  s->set_height(106);
+  s->set_fx(365.5 / 4);
+  s->set_fy(365.5 / 4);
+  s->set_cx(63.5);
+  s->set_cy(52.6);
+  return o;
+}
+
+TEST(BodyTest, StandingBodyHasTheRequestedHeight) {
+  for (double h : {1.45, 1.95}) {
+    const TriangleMesh m = Body().Posed({h, 1.0}, NominalAngles(BodyPose::kStanding));
+    const auto b = m.Bounds();
+    EXPECT_NEAR(b.min().z(), 0.0, 1e-5);
+    EXPECT_NEAR(b.max().z(), h, 0.06 * h);
+  }
+}
+
+TEST(BodyTest, GirthWidensTheBody) {
+  const auto thin = Body().Posed({1.7, 0.85}, NominalAngles(BodyPose::kSupineArmsBySide)).Bounds();
+  const auto wide = Body().Posed({1.7, 1.3}, NominalAngles(BodyPose::kSupineArmsBySide)).Bounds();
+  EXPECT_GT(wide.sizes().y(), thin.sizes().y() * 1.2);
+  EXPECT_GT(wide.sizes().z(), thin.sizes().z() * 1.2);
+}
+
+TEST(BodyTest, LyingPosesRestOnTheFloorAndStayLow) {
+  Rng rng(3);
+  for (BodyPose p : FloorPoses()) {
+    if (p == BodyPose::kHalfSitting) continue;
+    const JointAngles a = PerturbAngles(NominalAngles(p), 8.0, &rng);
+    const auto b = Body().Posed({1.75, 1.0}, a).Bounds();
+    EXPECT_NEAR(b.min().z(), 0.0, 1e-5) << BodyPoseName(p);
+    EXPECT_LT(b.max().z(), 0.75) << BodyPoseName(p);
+    EXPECT_GT(b.sizes().head<2>().maxCoeff(), 0.8) << BodyPoseName(p);
+  }
+}
+
+TEST(BodyTest, ArmsUpIsLongerThanArmsBySide) {
+  const auto up = Body().Posed({1.7, 1.0}, NominalAngles(BodyPose::kSupineArmsUp)).Bounds();
+  const auto side = Body().Posed({1.7, 1.0}, NominalAngles(BodyPose::kSupineArmsBySide)).Bounds();
+  EXPECT_GT(up.sizes().x(), side.sizes().x() + 0.3);  // head towards +x: hands beyond it
+}
+
+TEST(SceneTest, MapCellsMatchTheFootprintsOfTheStaticObjects) {
+  const v1::SimOptions o = SmallOptions();
+  auto scene = BuildScene(EnvironmentKind::kLabB, o, Body(), {}, 5);
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  const OccupancyMap map = BuildStaticMap(*scene, 0.05, o.patrol());
+  int furniture_cells = 0;
+  for (const auto& obj : scene->objects) {
+    const bool static_obj = obj.kind == ObjectKind::kStructure || obj.kind == ObjectKind::kFurniture;
+    for (const auto& fp : obj.footprints) {
+      if (fp.z_max < 0.05 || fp.z_min > 1.0) continue;
+      OccupancyMap mine = map;
+      std::fill(mine.data.begin(), mine.data.end(), 0);
+      RasterizeFootprint(fp, 1, &mine);
+      for (size_t i = 0; i < mine.data.size(); ++i) {
+        if (!mine.data[i]) continue;
+        if (static_obj) {
+          ASSERT_EQ(map.data[i], OccupancyMap::kOccupied) << obj.name;
+          ++furniture_cells;
+        }
+      }
+    }
+  }
+  EXPECT_GT(furniture_cells, 200);
+  // Inside the room away from every footprint: free; outside the walls: unknown.
+  const auto& room = scene->free_areas[0];
+  int free_cells = 0;
+  for (int r = 0; r < map.height; ++r) {
+    for (int c = 0; c < map.width; ++c) {
+      const Eigen::Vector2d p = map.CellCenter(c, r);
+      if (!room.contains(p)) {
+        if (p.x() < scene->bounds.min().x() - 0.06 || p.y() < scene->bounds.min().y() - 0.06 ||
+            p.x() > scene->bounds.max().x() + 0.06 || p.y() > scene->bounds.max().y() + 0.06) {
+          ASSERT_EQ(map.at(c, r), OccupancyMap::kUnknown);
+        }
+        continue;
+      }
+      free_cells += map.at(c, r) == OccupancyMap::kFree;
+    }
+  }
+  EXPECT_GT(free_cells, 0.3 * room.volume() / (0.05 * 0.05));
+}
+
+TEST(SceneTest, FallenPeopleAreNotInTheMapButHaveIds) {
+  const v1::SimOptions o = SmallOptions();
+  Rng rng(9);
+  std::vector<FallenSpec> specs = {RandomFallenSpec(o, &rng), RandomFallenSpec(o, &rng)};
+  auto scene = BuildScene(EnvironmentKind::kLabA, o, Body(), specs, 6);
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  ASSERT_EQ(scene->people.size(), 2u);
+  const OccupancyMap map = BuildStaticMap(*scene, 0.05, o.patrol());
+  for (const auto& p : scene->people) {
+    EXPECT_GE(p.id, 1);
+    // Not every person cell is free (tucked under tables), but their centroid
+    // is not on a wall and the map was not changed by them.
+    EXPECT_NE(map.ValueAt(p.x, p.y), OccupancyMap::kUnknown);
+  }
+  for (const auto& obj : scene->objects) {
+    if (obj.kind == ObjectKind::kFallenPerson) EXPECT_GE(obj.label, 1);
+    else EXPECT_EQ(obj.label, 0) << obj.name;
+  }
+}
+
+TEST(PatrolTest, PathIsCollisionFreeAndSpeedsAreWithinLimits) {
+  const v1::SimOptions o = SmallOptions();
+  auto scene = BuildScene(EnvironmentKind::kApartment, o, Body(), {}, 8);
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  const OccupancyMap grid = BuildObstacleGrid(*scene, 0.05, 1.4);
+  Rng rng(2);
+  auto plan = PlanPatrol(grid, {}, o.patrol(), 600, &rng);
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  ASSERT_EQ(plan->states.size(), 600u);
+  const OccupancyMap inflated = InflateObstacles(grid, o.patrol().robot_radius_m() - 0.06);
+  const double dt = 1.0 / o.patrol().frame_rate_hz();
+  for (size_t i = 0; i < plan->states.size(); ++i) {
+    const auto& s = plan->states[i];
+    ASSERT_EQ(inflated.ValueAt(s.x, s.y), 0) << "frame " << i;
+    if (i == 0) continue;
+    const auto& p = plan->states[i - 1];
+    EXPECT_NEAR(s.t - p.t, dt, 1e-9);
+    EXPECT_LE(std::hypot(s.x - p.x, s.y - p.y) / dt, o.patrol().max_speed_mps() + 1e-6);
+  }
+}
+
+std::string ReadAll(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+class SequenceTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("fw_sim_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(SequenceTest, SameSeedGivesByteIdenticalFiles) {
+  const v1::SimOptions o = SmallOptions();
+  ASSERT_TRUE(GeneratePatrol(EnvironmentKind::kLabB, 4, 6, (dir_ / "a").string(), "a", o, Body(), false, nullptr).ok());
+  ASSERT_TRUE(GeneratePatrol(EnvironmentKind::kLabB, 4, 6, (dir_ / "b").string(), "a", o, Body(), false, nullptr).ok());
+  ASSERT_TRUE(GeneratePatrol(EnvironmentKind::kLabB, 5, 6, (dir_ / "c").string(), "a", o, Body(), false, nullptr).ok());
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir_ / "a")) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), dir_ / "a");
+    ASSERT_TRUE(fs::exists(dir_ / "b" / rel)) << rel;
+    EXPECT_EQ(ReadAll(e.path()), ReadAll(dir_ / "b" / rel)) << rel;
+    ++files;
+  }
+  EXPECT_GE(files, 6 * 2 + 5);
+  EXPECT_NE(ReadAll(dir_ / "a" / "poses.txt"), ReadAll(dir_ / "c" / "poses.txt"));
+}
+
+TEST_F(SequenceTest, PatrolReadsBackWithFloorAtZeroCameraAtItsHeightAndConsistentLabels) {
+  v1::SimOptions o = SmallOptions();
+  o.mutable_sensor()->set_height_jitter_m(0.0);
+  const int frames = 20;
+  ASSERT_TRUE(GeneratePatrol(EnvironmentKind::kLabB, 7, frames, dir_.string(), "p", o, Body(), false, nullptr).ok());
+  auto seq = Sequence::Open(dir_.string());
+  ASSERT_TRUE(seq.ok()) << seq.status();
+  ASSERT_EQ(seq->size(), static_cast<size_t>(frames));
+  ASSERT_TRUE(seq->map().has_value());
+  EXPECT_EQ(seq->people().size(), static_cast<size_t>(o.patrol().people()));
+  int labelled = 0;
+  for (size_t i = 0; i < seq->size(); ++i) {
+    auto frame = seq->LoadFrame(i);
+    ASSERT_TRUE(frame.ok()) << frame.status();
+    ASSERT_TRUE(frame->T_map_camera.has_value());
+    EXPECT_NEAR(frame->T_map_camera->translation().z(), o.sensor().height_m(), 1e-6);
+    const PointCloud map_cloud = TransformCloud(FrameCloud(*frame), *frame->T_map_camera);
+    ASSERT_TRUE(map_cloud.has_labels());
+    int floor = 0, near_zero = 0;
+    for (size_t k = 0; k < map_cloud.size(); ++k) {
+      const auto& p = map_cloud.points[k];
+      if (map_cloud.labels[k] != 0) {
+        ASSERT_TRUE(IsFinite(p)) << "labelled pixel without depth";
+        EXPECT_LT(p.z(), 1.2f);  // bodies on the floor (half-sitting is the tallest)
+        EXPECT_GT(p.z(), -0.1f);
+        ++labelled;
+        bool known = false;
+        for (const auto& person : seq->people()) known |= person.id == static_cast<int>(map_cloud.labels[k]);
+        ASSERT_TRUE(known);
+      }
+      if (IsFinite(p) && std::abs(p.z()) < 0.15f) {
+        ++floor;
+        near_zero += std::abs(p.z()) < 0.03f;
+      }
+    }
+    if (floor > 500) EXPECT_GT(near_zero, 0.8 * floor) << "frame " << i;
+  }
+  (void)labelled;
+}
+
+TEST_F(SequenceTest, StaticFramesLabelOnePersonEachWithItsOwnId) {
+  v1::SimOptions o = SmallOptions();
+  auto st = o.mutable_static_frames();
+  st->set_subjects(1);
+  st->set_views(1);
+  ASSERT_TRUE(GenerateStatic(3, 4, dir_.string(), "s", o, Body(), false, nullptr).ok());
+  auto seq = Sequence::Open(dir_.string());
+  ASSERT_TRUE(seq.ok()) << seq.status();
+  ASSERT_EQ(seq->size(), 4u);
+  EXPECT_EQ(seq->poses().size(), 4u);
+  std::set<int> ids;
+  for (const auto& p : seq->people()) ids.insert(p.id);
+  EXPECT_EQ(ids.size(), seq->people().size());
+  std::set<int> seen;
+  for (size_t i = 0; i < seq->size(); ++i) {
+    auto frame = seq->LoadFrame(i);
+    ASSERT_TRUE(frame.ok());
+    std::set<int> here;
+    for (uint16_t l : frame->labels->data) if (l) here.insert(l);
+    EXPECT_LE(here.size(), 1u);
+    for (int id : here) {
+      EXPECT_TRUE(ids.count(id));
+      EXPECT_FALSE(seen.count(id)) << "id reused across frames";
+      seen.insert(id);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace floorwatch::sim

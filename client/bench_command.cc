@@ -1,17 +1,190 @@
-// floorwatch bench: placeholder until its issue lands.
+// floorwatch bench SEQUENCE [--json FILE] [--frames N] [--models DIR]
+//   [--reference-frames M] [--config FILE]
+// Measures the single-view detector on one thread, frame by frame: the
+// median and 99th percentile of every stage and the frame rate, and, in the
+// same run on the same frames, the stock-PCL reference build of the same
+// detector (crop -> SACSegmentation x2 -> StatisticalOutlierRemoval on the
+// full-resolution cloud -> SupervoxelClustering -> same classifiers) and the
+// speed-up. JSON per ../shared/docs/reports.md.
+#include <algorithm>
+#include <fstream>
 #include <iostream>
+#include <map>
+#include <memory>
 
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "client/commands.h"
+#include "core/classify/model_set.h"
+#include "core/common/options_io.h"
+#include "core/common/timer.h"
+#include "core/detect/detector.h"
+#include "core/io/sequence.h"
 
 namespace floorwatch::cli {
+namespace {
+
+struct BenchArgs {
+  std::string sequence;
+  std::string json;
+  std::string models = kDefaultModelsDir;
+  std::string config;
+  int frames = 100;
+  int reference_frames = 20;
+};
+
+const char* const kStages[] = {"preprocess",       "supervoxels", "patch_features", "patch_svm",
+                               "clustering",       "cluster_features", "cluster_svm", "total"};
+
+double StageMs(const StageTimings& t, int s) {
+  const double v[] = {t.preprocess_ms,  t.supervoxels_ms,       t.patch_features_ms,
+                      t.patch_svm_ms,   t.clustering_ms,        t.cluster_features_ms,
+                      t.cluster_svm_ms, t.total_ms};
+  return v[s];
+}
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const size_t lo = static_cast<size_t>(pos);
+  const size_t hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+struct RunStats {
+  int frames = 0;
+  double wall_ms = 0;
+  double fps = 0;
+  std::vector<std::vector<double>> stage_ms = std::vector<std::vector<double>>(8);
+  double patches = 0, roi_points = 0, detections = 0;
+};
+
+RunStats Run(DetectorInterface* det, const std::vector<Frame>& frames, int n) {
+  RunStats s;
+  if (!frames.empty()) (void)det->Detect(frames[0], DetectRequest{false, false, false});  // warm-up
+  for (int i = 0; i < n; ++i) {
+    const Frame& f = frames[i % frames.size()];
+    Stopwatch w;
+    auto r = det->Detect(f, DetectRequest{true, false, false});
+    s.wall_ms += w.ElapsedMs();
+    if (!r.ok()) continue;
+    ++s.frames;
+    for (int k = 0; k < 8; ++k) s.stage_ms[k].push_back(StageMs(r->timings, k));
+    s.patches += r->patches.size();
+    s.roi_points += r->roi_points;
+    s.detections += r->detections.size();
+  }
+  s.fps = s.wall_ms > 0 ? 1000.0 * s.frames / s.wall_ms : 0.0;
+  return s;
+}
+
+std::string StagesJson(const RunStats& s) {
+  std::vector<std::string> items;
+  for (int k = 0; k < 7; ++k) {
+    items.push_back(absl::StrFormat("\"%s\": {\"median_ms\": %.3f, \"p99_ms\": %.3f}", kStages[k],
+                                    Percentile(s.stage_ms[k], 0.5), Percentile(s.stage_ms[k], 0.99)));
+  }
+  return absl::StrFormat(
+      "{\"fps\": %.2f, \"frames\": %d, \"total\": {\"median_ms\": %.3f, \"p99_ms\": %.3f}, "
+      "\"mean_patches\": %.1f, \"mean_roi_points\": %.0f, \"stages\": {%s}}",
+      s.fps, s.frames, Percentile(s.stage_ms[7], 0.5), Percentile(s.stage_ms[7], 0.99),
+      s.frames ? s.patches / s.frames : 0.0, s.frames ? s.roi_points / s.frames : 0.0,
+      absl::StrJoin(items, ", "));
+}
+
+int RunBench(const BenchArgs& a) {
+  v1::DetectorOptions options;
+  if (!a.config.empty()) {
+    if (auto s = MergeOptionsFromYamlFile(a.config, &options); !s.ok()) {
+      std::cerr << "floorwatch bench: " << s.message() << "\n";
+      return 1;
+    }
+  }
+  ModelSet models;
+  if (auto m = LoadModelSet(a.models); m.ok()) {
+    models = *std::move(m);
+  } else {
+    std::cerr << "floorwatch bench: warning: no models (" << m.status().message()
+              << "): the SVM and cluster stages are not exercised\n";
+  }
+  auto dirs = FindSequences(a.sequence);
+  if (!dirs.ok()) {
+    std::cerr << "floorwatch bench: " << dirs.status().message() << "\n";
+    return 1;
+  }
+  std::vector<Frame> frames;
+  int width = 0, height = 0;
+  for (const std::string& dir : *dirs) {
+    auto seq = Sequence::Open(dir);
+    if (!seq.ok()) {
+      std::cerr << "floorwatch bench: " << seq.status().message() << "\n";
+      return 1;
+    }
+    for (size_t i = 0; i < seq->size() && static_cast<int>(frames.size()) < a.frames; ++i) {
+      auto f = seq->LoadFrame(i);
+      if (!f.ok()) {
+        std::cerr << "floorwatch bench: " << f.status().message() << "\n";
+        return 1;
+      }
+      width = seq->info().camera.width;
+      height = seq->info().camera.height;
+      frames.push_back(*std::move(f));
+    }
+  }
+  if (frames.empty()) {
+    std::cerr << "floorwatch bench: no frames in " << a.sequence << "\n";
+    return 1;
+  }
+  const int n = std::max<int>(a.frames, 1);
+  const int nref = std::max(1, std::min(a.reference_frames, n));
+  auto fast = CreateSupervoxelDetector(options, models);
+  auto ref = CreateReferenceDetector(options, models);
+  std::cout << absl::StrFormat("bench: %d distinct frames %dx%d, %d runs (reference %d), 1 thread\n",
+                               frames.size(), width, height, n, nref);
+  const RunStats ps = Run(fast.get(), frames, n);
+  const RunStats rs = Run(ref.get(), frames, nref);
+  const double speedup = rs.fps > 0 ? ps.fps / rs.fps : 0.0;
+  std::cout << absl::StrFormat("%-18s %12s %10s %12s %10s\n", "stage", "fast median", "fast p99",
+                               "ref median", "ref p99");
+  for (int k = 0; k < 8; ++k) {
+    std::cout << absl::StrFormat("%-18s %9.2f ms %7.2f ms %9.2f ms %7.2f ms\n", kStages[k],
+                                 Percentile(ps.stage_ms[k], 0.5), Percentile(ps.stage_ms[k], 0.99),
+                                 Percentile(rs.stage_ms[k], 0.5), Percentile(rs.stage_ms[k], 0.99));
+  }
+  std::cout << absl::StrFormat(
+      "fast: %.2f fps (%.0f roi points, %.1f patches, %.2f detections per frame)\n"
+      "reference: %.2f fps\nspeed-up: %.2fx\n",
+      ps.fps, ps.frames ? ps.roi_points / ps.frames : 0.0, ps.frames ? ps.patches / ps.frames : 0.0,
+      ps.frames ? ps.detections / ps.frames : 0.0, rs.fps, speedup);
+  if (!a.json.empty()) {
+    std::ofstream out(a.json, std::ios::trunc);
+    out << absl::StrFormat(
+        "{\"frames\": %d, \"width\": %d, \"height\": %d, \"threads\": 1, \"models\": \"%s\", "
+        "\"pipeline\": %s, \"reference\": %s, \"speedup\": %.3f}\n",
+        ps.frames, width, height, models.has_patch() ? a.models : "", StagesJson(ps),
+        StagesJson(rs), speedup);
+    if (!out) {
+      std::cerr << "floorwatch bench: cannot write " << a.json << "\n";
+      return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
 
 void RegisterBenchCommand(CLI::App& app, int* exit_code) {
-  auto* sub = app.add_subcommand("bench", "(not built yet)");
-  sub->allow_extras();
-  sub->callback([exit_code] {
-    std::cerr << "floorwatch bench: not available in this build yet\n";
-    *exit_code = 2;
-  });
+  auto args = std::make_shared<BenchArgs>();
+  auto* sub = app.add_subcommand("bench", "Measure the detector's speed against the stock-PCL build");
+  sub->add_option("sequence", args->sequence, "Sequence folder (or dataset)")->required();
+  sub->add_option("--json", args->json, "Write the figures as JSON to FILE");
+  sub->add_option("--frames", args->frames, "Frames to run (cycled if the sequence is shorter)");
+  sub->add_option("--reference-frames", args->reference_frames,
+                  "Frames for the (slow) reference, at most --frames");
+  sub->add_option("--models", args->models, "Models folder (default models/default)");
+  sub->add_option("--config", args->config, "YAML DetectorOptions");
+  sub->callback([args, exit_code] { *exit_code = RunBench(*args); });
 }
 
 }  // namespace floorwatch::cli

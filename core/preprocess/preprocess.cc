@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <unordered_map>
 
 #include <Eigen/Eigenvalues>
 #include <pcl/ModelCoefficients.h>
@@ -293,7 +294,38 @@ void RunOutlierFilter(const PointCloud& cloud, const v1::PreprocessOptions& o, O
              roi);
     return;
   }
-  KeepOnly(StockOutlierFilter(roi->points, o.outlier_mean_k(), o.outlier_stddev_mul()), roi);
+  if (filter == OutlierFilter::kStock) {
+    KeepOnly(StockOutlierFilter(roi->points, o.outlier_mean_k(), o.outlier_stddev_mul()), roi);
+    return;
+  }
+  // Unorganised cloud, fast path: the stock test on the centroids of
+  // outlier_voxel_m voxels, each voxel's verdict applied to its points.
+  const double inv = 1.0 / std::max(1e-3, o.outlier_voxel_m());
+  std::unordered_map<uint64_t, int> voxel_of;
+  std::vector<Eigen::Vector3d> sums;
+  std::vector<int> counts, voxel(roi->points.size());
+  for (size_t i = 0; i < roi->points.size(); ++i) {
+    const Eigen::Vector3f& p = roi->points[i];
+    const uint64_t key =
+        (static_cast<uint64_t>(static_cast<uint32_t>(std::floor(p.x() * inv)) & 0x1FFFFF) << 42) |
+        (static_cast<uint64_t>(static_cast<uint32_t>(std::floor(p.y() * inv)) & 0x1FFFFF) << 21) |
+        (static_cast<uint64_t>(static_cast<uint32_t>(std::floor(p.z() * inv)) & 0x1FFFFF));
+    auto [it, inserted] = voxel_of.emplace(key, static_cast<int>(sums.size()));
+    if (inserted) {
+      sums.emplace_back(Eigen::Vector3d::Zero());
+      counts.push_back(0);
+    }
+    sums[it->second] += p.cast<double>();
+    ++counts[it->second];
+    voxel[i] = it->second;
+  }
+  std::vector<Eigen::Vector3f> centroids(sums.size());
+  for (size_t v = 0; v < sums.size(); ++v) centroids[v] = (sums[v] / counts[v]).cast<float>();
+  const std::vector<bool> voxel_keep =
+      StockOutlierFilter(centroids, o.outlier_mean_k(), o.outlier_stddev_mul());
+  std::vector<bool> keep(roi->points.size());
+  for (size_t i = 0; i < keep.size(); ++i) keep[i] = voxel_keep[voxel[i]];
+  KeepOnly(keep, roi);
 }
 
 }  // namespace

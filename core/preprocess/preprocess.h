@@ -30,7 +30,8 @@
 // for among the ROI points of its (2r+1)^2 pixel window (r = 4: 80
 // candidates), which is where a depth image's nearest 3-D neighbours are;
 // the rest of the test (mean distance > global mean + 0.3 std => outlier) is
-// the stock one. Unorganised clouds fall back to the stock filter.
+// the stock one. Unorganised clouds: the stock test on the centroids of
+// outlier_voxel_m (2 cm) voxels, each voxel's verdict applied to its points.
 #ifndef FLOORWATCH_CORE_PREPROCESS_PREPROCESS_H_
 #define FLOORWATCH_CORE_PREPROCESS_PREPROCESS_H_
 

@@ -1,0 +1,244 @@
+#include "core/detect/detector.h"
+
+#include <filesystem>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/io/sequence.h"
+#include "tests/core/detect/synthetic_scene.h"
+
+namespace floorwatch {
+namespace {
+
+using testing::AddLyingPerson;
+using testing::LevelCamera;
+using testing::RenderFrame;
+using testing::Scene;
+
+bool HasDiagnostic(const DetectionResult& r) { return !r.diagnostics.empty(); }
+
+// Patch/cluster training samples from synthetic frames, as the training
+// code does it: patches by majority label, clusters by containing a person.
+void CollectSamples(DetectorInterface* det, const Frame& f, std::vector<std::vector<float>>* x,
+                    std::vector<int>* y) {
+  DetectRequest req;
+  req.keep_features = true;
+  auto r = det->Detect(f, req);
+  ASSERT_TRUE(r.ok()) << r.status();
+  for (size_t i = 0; i < r->patches.size(); ++i) {
+    x->push_back(r->patch_features[i]);
+    y->push_back(r->patches[i].label != 0 && r->patches[i].label_fraction > 0.5f ? 1 : -1);
+  }
+}
+
+std::vector<Frame> TrainingFrames() {
+  std::vector<Frame> frames;
+  for (int k = 0; k < 4; ++k) {
+    Scene s;
+    AddLyingPerson(&s, 2.0 + 0.4 * k, -0.3 + 0.2 * k, 1);
+    s.boxes.push_back({{1.6, 0.9, 0}, {2.1, 1.4, 0.45}, 0});         // a box
+    s.boxes.push_back({{3.0 - 0.2 * k, -1.6, 0}, {3.1 - 0.2 * k, -1.5, 0.66}, 0});  // a leg
+    s.boxes.push_back({{2.6, 1.2, 0.40}, {3.4, 1.9, 0.45}, 0});      // a table top
+    frames.push_back(RenderFrame(s, LevelCamera(1.16)));
+  }
+  return frames;
+}
+
+TEST(DetectorRobustnessTest, EmptyFrameGivesADiagnostic) {
+  auto det = CreateSupervoxelDetector({}, {});
+  Frame f;
+  DepthImage d;
+  d.intrinsics = CameraIntrinsics::KinectV2();
+  d.data.assign(512 * 424, 0);
+  f.depth = d;
+  f.T_map_camera = LevelCamera(1.16);
+  auto r = det->Detect(f);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_TRUE(r->detections.empty());
+  EXPECT_TRUE(HasDiagnostic(*r));
+  Frame none;
+  none.cloud = PointCloud{};
+  auto r2 = det->Detect(none);
+  ASSERT_TRUE(r2.ok());
+  EXPECT_TRUE(HasDiagnostic(*r2));
+}
+
+TEST(DetectorRobustnessTest, AllNanCloudGivesADiagnostic) {
+  PointCloud c;
+  c.width = 64;
+  c.height = 48;
+  c.points.assign(64 * 48, Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()));
+  Frame f;
+  f.cloud = c;
+  for (auto* det : {CreateSupervoxelDetector({}, {}).release(), CreateBaselineDetector({}).release(),
+                    CreateReferenceDetector({}, {}).release()}) {
+    std::unique_ptr<DetectorInterface> owned(det);
+    auto r = det->Detect(f);
+    ASSERT_TRUE(r.ok()) << det->name() << ": " << r.status();
+    EXPECT_TRUE(HasDiagnostic(*r)) << det->name();
+    f.T_map_camera = LevelCamera(1.0);
+  }
+}
+
+TEST(DetectorRobustnessTest, OnlyFloorLeavesNothingAboveIt) {
+  Scene s;
+  auto r = CreateSupervoxelDetector({}, {})->Detect(RenderFrame(s, LevelCamera(1.16)));
+  ASSERT_TRUE(r.ok());
+  EXPECT_LT(r->roi_points, 50u);  // the floor is removed
+  EXPECT_TRUE(r->detections.empty());
+  EXPECT_TRUE(HasDiagnostic(*r));
+  EXPECT_NEAR(r->floor.normal.z(), 1.0, 1e-3);
+  EXPECT_NEAR(r->floor.d, 0.0, 0.01);
+}
+
+TEST(DetectorRobustnessTest, WallThirtyCentimetresAwayDoesNotCrash) {
+  Scene s;
+  s.wall_x = 0.3;
+  auto r = CreateSupervoxelDetector({}, {})->Detect(RenderFrame(s, LevelCamera(1.16)));
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r->detections.empty());
+  EXPECT_TRUE(HasDiagnostic(*r));  // nothing within range: below min_range
+}
+
+TEST(DetectorRobustnessTest, PoseWithTheFloorOutOfViewGivesADiagnostic) {
+  Scene s;
+  AddLyingPerson(&s, 2.5, 0.0, 1);
+  // Pose claims the camera looks 70 degrees up: every point is far above
+  // the floor it implies.
+  Frame f = RenderFrame(s, LevelCamera(1.16));
+  f.T_map_camera = LevelCamera(1.16, -70.0);
+  auto r = CreateSupervoxelDetector({}, {})->Detect(f);
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r->detections.empty());
+  EXPECT_TRUE(HasDiagnostic(*r));
+}
+
+TEST(DetectorRobustnessTest, TenTimesThePointsFinishes) {
+  Scene s;
+  AddLyingPerson(&s, 2.5, 0.0, 1);
+  const Frame f = RenderFrame(s, LevelCamera(1.16));
+  const PointCloud base = FrameCloud(f);
+  PointCloud big;
+  big.width = static_cast<int>(base.size() * 10);
+  big.height = 1;
+  std::mt19937 rng(3);
+  std::normal_distribution<float> jitter(0.0f, 0.002f);
+  for (int k = 0; k < 10; ++k) {
+    for (const auto& p : base.points) {
+      big.points.push_back(p + Eigen::Vector3f(jitter(rng), jitter(rng), jitter(rng)));
+    }
+  }
+  Frame fb;
+  fb.cloud = big;
+  fb.T_map_camera = f.T_map_camera;
+  auto r = CreateSupervoxelDetector({}, {})->Detect(fb);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_GT(r->roi_points, 10000u);
+  EXPECT_FALSE(r->patches.empty());
+}
+
+TEST(DetectorRobustnessTest, FloorHiddenRealFrameGivesADiagnostic) {
+  auto seq = Sequence::Open(std::string(FLOORWATCH_SHARED_DIR) + "/data/real/pcl-real-floor-hidden");
+  ASSERT_TRUE(seq.ok()) << seq.status();
+  auto f = seq->LoadFrame(0);
+  ASSERT_TRUE(f.ok());
+  auto r = CreateSupervoxelDetector({}, {})->Detect(*f);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_TRUE(r->detections.empty());
+  EXPECT_TRUE(HasDiagnostic(*r));
+}
+
+TEST(DetectorTest, NoPoseFindsTheFloorAndReportsInTheCameraFrame) {
+  Scene s;
+  AddLyingPerson(&s, 2.5, 0.0, 1);
+  const Pose T = LevelCamera(1.16, 10.0);
+  auto r = CreateSupervoxelDetector({}, {})->Detect(RenderFrame(s, T, /*with_pose=*/false));
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r->in_map_frame);
+  // The floor in the camera frame is the map's z = 0 seen from T.
+  const Plane truth = Plane{Eigen::Vector3d::UnitZ(), 0.0}.Transformed(T.inverse());
+  EXPECT_GT(r->floor.normal.dot(truth.normal), std::cos(1.0 * M_PI / 180));
+  EXPECT_NEAR(r->floor.d, truth.d, 0.02);
+  EXPECT_FALSE(r->patches.empty());
+}
+
+TEST(DetectorTest, TrainedOnSyntheticFramesFindsTheLyingPerson) {
+  const std::vector<Frame> frames = TrainingFrames();
+  auto bare = CreateSupervoxelDetector({}, {});
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
+  ASSERT_GT(std::count(py.begin(), py.end(), 1), 10);
+  ModelSet models;
+  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
+  ASSERT_TRUE(patch.ok());
+  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+
+  // Clusters with the patch SVM only: positive when a person is within 1 m.
+  auto stage2 = CreateSupervoxelDetector({}, models);
+  std::vector<std::vector<float>> cx;
+  std::vector<int> cy;
+  for (int k = 0; k < 4; ++k) {
+    DetectRequest req;
+    req.keep_features = true;
+    auto r = stage2->Detect(frames[k], req);
+    ASSERT_TRUE(r.ok());
+    EXPECT_TRUE(r->detections.empty());
+    const Eigen::Vector3d person(2.0 + 0.4 * k, -0.3 + 0.2 * k, 0.1);
+    for (size_t c = 0; c < r->clusters.size(); ++c) {
+      cx.push_back(r->cluster_features[c]);
+      cy.push_back((r->clusters[c].centroid - person).head<2>().norm() < 1.0 ? 1 : -1);
+    }
+  }
+  ASSERT_GE(std::count(cy.begin(), cy.end(), 1), 3);
+  // A few negatives so the cluster SVM has two classes.
+  for (int k = 0; k < 3; ++k) {
+    cx.push_back({0.3f + 0.1f * k, 0.6f, 0.2f, 4, 0.3f, 3, 1, 0, 0});
+    cy.push_back(-1);
+  }
+  auto cluster = SvmClassifier::Train(cx, cy, 312.5, 0.05);
+  ASSERT_TRUE(cluster.ok());
+  models.cluster = std::make_shared<SvmClassifier>(*std::move(cluster));
+
+  Scene test;
+  AddLyingPerson(&test, 2.8, 0.4, 1);
+  auto r = CreateSupervoxelDetector({}, models)->Detect(RenderFrame(test, LevelCamera(1.16)));
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r->detections.size(), 1u);
+  EXPECT_NEAR(r->detections[0].centroid.x(), 2.8, 0.3);
+  EXPECT_NEAR(r->detections[0].centroid.y(), 0.4, 0.3);
+  EXPECT_GT(r->timings.total_ms, 0.0);
+}
+
+TEST(BaselineTest, AcceptsAPersonSizedLowBoxAndRejectsATallOne) {
+  Scene s;
+  AddLyingPerson(&s, 2.5, 0.0, 1);
+  s.boxes.push_back({{2.0, 1.5, 0.0}, {2.5, 2.0, 0.9}, 0});  // cabinet taller than the ROI
+  // The camera sees the boxes' front faces only (their tops are at grazing
+  // angles and thinned by the outlier filter), so the depth rule is relaxed.
+  v1::DetectorOptions options;
+  options.mutable_baseline()->set_min_width_m(0.03);
+  auto r = CreateBaselineDetector(options)->Detect(RenderFrame(s, LevelCamera(1.16)));
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r->clusters.size(), 2u);
+  ASSERT_EQ(r->detections.size(), 1u);
+  EXPECT_NEAR(r->detections[0].centroid.y(), 0.0, 0.3);
+  EXPECT_NEAR(r->detections[0].centroid.x(), 2.4, 0.3);
+  EXPECT_GT(r->detections[0].obb.extents.x(), 0.9);
+}
+
+TEST(ReferenceTest, MatchesTheFastPipelineOnPatchCount) {
+  Scene s;
+  AddLyingPerson(&s, 2.5, 0.0, 1);
+  const Frame f = RenderFrame(s, LevelCamera(1.16));
+  auto fast = CreateSupervoxelDetector({}, {})->Detect(f);
+  auto ref = CreateReferenceDetector({}, {})->Detect(f);
+  ASSERT_TRUE(fast.ok() && ref.ok());
+  ASSERT_GT(ref->patches.size(), 5u);
+  EXPECT_NEAR(static_cast<double>(fast->patches.size()), static_cast<double>(ref->patches.size()),
+              0.3 * ref->patches.size());
+}
+
+}  // namespace
+}  // namespace floorwatch

@@ -4,3 +4,14 @@ target_link_libraries(floorwatch_server_testing PUBLIC floorwatch::server floorw
 
 floorwatch_cc_test(NAME server_service_test SRCS service_test.cc
   DEPS floorwatch_server_testing LABELS server)
+floorwatch_cc_test(NAME server_alert_log_test SRCS alert_log_test.cc
+  DEPS floorwatch::server floorwatch::testing LABELS server)
+
+add_executable(floorwatch-test-server test_server_main.cc)
+target_link_libraries(floorwatch-test-server PRIVATE floorwatch_server_testing)
+
+floorwatch_cc_test(NAME server_restart_test SRCS restart_test.cc
+  DEPS floorwatch_server_testing LABELS server)
+target_compile_definitions(server_restart_test PRIVATE
+  FLOORWATCH_TEST_SERVER="$<TARGET_FILE:floorwatch-test-server>")
+add_dependencies(server_restart_test floorwatch-test-server)

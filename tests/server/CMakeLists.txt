@@ -15,3 +15,13 @@ floorwatch_cc_test(NAME server_restart_test SRCS restart_test.cc
 target_compile_definitions(server_restart_test PRIVATE
   FLOORWATCH_TEST_SERVER="$<TARGET_FILE:floorwatch-test-server>")
 add_dependencies(server_restart_test floorwatch-test-server)
+
+# The Python grpcio client (Debian's /usr/bin/python3 with python3-grpcio
+# and python3-grpc-tools; stubs generated at test time into the build dir).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME server_python_grpc_client_test
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/grpc_client_test.py
+            $<TARGET_FILE:floorwatch-test-server> ${PROJECT_SOURCE_DIR}/proto
+            ${CMAKE_CURRENT_BINARY_DIR}/python_stubs)
+  set_tests_properties(server_python_grpc_client_test PROPERTIES LABELS server TIMEOUT 120)
+endif()

@@ -8,6 +8,7 @@ add_executable(floorwatch
   train_command.cc
   eval_command.cc
   service_commands.cc
+  fuse_command.cc
 )
 target_compile_definitions(floorwatch PRIVATE FLOORWATCH_VERSION="${PROJECT_VERSION}"
   FLOORWATCH_GIT_REVISION="${FLOORWATCH_GIT_REVISION}")

@@ -15,6 +15,7 @@ void RegisterBenchCommand(CLI::App& app, int* exit_code);   // bench_command.cc
 void RegisterTrainCommand(CLI::App& app, int* exit_code);   // train_command.cc
 void RegisterEvalCommand(CLI::App& app, int* exit_code);    // eval_command.cc
 void RegisterServiceCommands(CLI::App& app, int* exit_code);  // stream/watch/status
+void RegisterFuseCommand(CLI::App& app, int* exit_code);    // fuse_command.cc
 
 }  // namespace floorwatch::cli
 

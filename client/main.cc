@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   floorwatch::cli::RegisterTrainCommand(app, &exit_code);
   floorwatch::cli::RegisterEvalCommand(app, &exit_code);
   floorwatch::cli::RegisterServiceCommands(app, &exit_code);
+  floorwatch::cli::RegisterFuseCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

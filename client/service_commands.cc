@@ -1,18 +1,650 @@
-// floorwatch stream/watch/status: placeholder until the service lands.
+// The service client commands of `floorwatch`:
+//
+//   floorwatch stream SEQUENCE --server ADDR [--site ID] [--robot ID] [--rate recorded|max]
+//       Streams a sequence (dataset format, with poses) as one Patrol
+//       session; shows a progress bar, prints each frame's detections and
+//       the site's validated people, and a latency summary.
+//   floorwatch watch --server ADDR [--after SEQ] [--site ID] [--state-file F] [--count N]
+//       Subscribes to alerts and prints one line per event; reconnects with
+//       backoff after a failure and resumes after the last sequence seen
+//       (kept in --state-file across runs when given).
+//   floorwatch status --server ADDR
+//       Server version, detector, sites, sessions, counters and alerts.
+//   floorwatch loadtest --server ADDR --robots N --seconds S --fps F [--sequence DIR]
+//       N concurrent Patrol streams on a loopback server; prints frames/s,
+//       p50/p99 frame latency and server memory per session.
+//
+// Common options: --token (or FLOORWATCH_TOKEN) sends `authorization:
+// Bearer <token>`; --tls-ca enables TLS with that CA, --tls-cert/--tls-key
+// present a client certificate (mTLS).
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <iostream>
+#include <mutex>
+#include <thread>
+#include <vector>
 
+#include <grpcpp/grpcpp.h>
+
+#include "absl/strings/match.h"
+#include "absl/strings/str_format.h"
 #include "client/commands.h"
+#include "core/io/sequence.h"
+#include "core/io/text_formats.h"
+#include "floorwatch/v1/detector.grpc.pb.h"
 
 namespace floorwatch::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Connection {
+  std::string server = "127.0.0.1:50051";
+  std::string token;
+  std::string tls_ca, tls_cert, tls_key;
+
+  void AddOptions(CLI::App* sub) {
+    sub->add_option("--server", server, "server address host:port")->capture_default_str();
+    sub->add_option("--token", token, "bearer token (default: $FLOORWATCH_TOKEN)");
+    sub->add_option("--tls-ca", tls_ca, "PEM CA of the server certificate (enables TLS)");
+    sub->add_option("--tls-cert", tls_cert, "PEM client certificate (mTLS)");
+    sub->add_option("--tls-key", tls_key, "PEM client key (mTLS)");
+  }
+
+  std::shared_ptr<grpc::Channel> Channel(std::string* error) const {
+    std::shared_ptr<grpc::ChannelCredentials> creds;
+    if (tls_ca.empty()) {
+      creds = grpc::InsecureChannelCredentials();
+    } else {
+      grpc::SslCredentialsOptions opts;
+      for (auto [path, out] : {std::pair{&tls_ca, &opts.pem_root_certs},
+                               std::pair{&tls_cert, &opts.pem_cert_chain},
+                               std::pair{&tls_key, &opts.pem_private_key}}) {
+        if (path->empty()) continue;
+        auto text = ReadFileToString(*path);
+        if (!text.ok()) {
+          *error = std::string(text.status().message());
+          return nullptr;
+        }
+        *out = *text;
+      }
+      creds = grpc::SslCredentials(opts);
+    }
+    grpc::ChannelArguments args;
+    args.SetMaxReceiveMessageSize(64 << 20);
+    return grpc::CreateCustomChannel(server, creds, args);
+  }
+
+  void Prepare(grpc::ClientContext* ctx) const {
+    std::string t = token;
+    if (t.empty()) {
+      if (const char* env = std::getenv("FLOORWATCH_TOKEN")) t = env;
+    }
+    if (!t.empty()) ctx->AddMetadata("authorization", "Bearer " + t);
+  }
+};
+
+std::string StatusText(const grpc::Status& s) {
+  static const char* kNames[] = {"OK", "CANCELLED", "UNKNOWN", "INVALID_ARGUMENT",
+                                 "DEADLINE_EXCEEDED", "NOT_FOUND", "ALREADY_EXISTS",
+                                 "PERMISSION_DENIED", "RESOURCE_EXHAUSTED", "FAILED_PRECONDITION",
+                                 "ABORTED", "OUT_OF_RANGE", "UNIMPLEMENTED", "INTERNAL",
+                                 "UNAVAILABLE", "DATA_LOSS", "UNAUTHENTICATED"};
+  const int code = static_cast<int>(s.error_code());
+  const char* name = code >= 0 && code <= 16 ? kNames[code] : "?";
+  return absl::StrFormat("%s: %s", name, s.error_message());
+}
+
+const char* TypeName(v1::AlertEvent::Type t) {
+  switch (t) {
+    case v1::AlertEvent::CONFIRMED: return "CONFIRMED";
+    case v1::AlertEvent::UPDATED: return "UPDATED";
+    case v1::AlertEvent::CLEARED: return "CLEARED";
+    default: return "UNSPECIFIED";
+  }
+}
+
+// ---------------------------------------------------------------- frames
+
+void SetPose(const Pose& pose, v1::Pose* out) {
+  const Eigen::Vector3d t = pose.translation();
+  const Eigen::Quaterniond q(pose.rotation());
+  out->mutable_translation()->set_x(t.x());
+  out->mutable_translation()->set_y(t.y());
+  out->mutable_translation()->set_z(t.z());
+  out->mutable_rotation()->set_x(q.x());
+  out->mutable_rotation()->set_y(q.y());
+  out->mutable_rotation()->set_z(q.z());
+  out->mutable_rotation()->set_w(q.w());
+}
+
+// The API frame of a core frame (little-endian bytes, see detector.proto).
+void SetFrame(const Frame& f, double timestamp, v1::Frame* out) {
+  out->set_timestamp_s(timestamp);
+  if (f.T_map_camera) SetPose(*f.T_map_camera, out->mutable_pose());
+  if (f.depth) {
+    std::string bytes(f.depth->data.size() * 2, '\0');
+    std::memcpy(bytes.data(), f.depth->data.data(), bytes.size());
+    out->mutable_depth()->set_data(std::move(bytes));
+  } else if (f.cloud) {
+    std::string bytes(f.cloud->points.size() * 12, '\0');
+    for (size_t i = 0; i < f.cloud->points.size(); ++i) {
+      const float xyz[3] = {f.cloud->points[i].x(), f.cloud->points[i].y(),
+                            f.cloud->points[i].z()};
+      std::memcpy(bytes.data() + 12 * i, xyz, 12);
+    }
+    out->mutable_cloud()->set_width(f.cloud->width);
+    out->mutable_cloud()->set_height(f.cloud->height);
+    out->mutable_cloud()->set_xyz(std::move(bytes));
+  }
+}
+
+v1::SessionStart MakeStart(const std::string& robot, const std::string& site,
+                           const CameraIntrinsics& k, double depth_scale) {
+  v1::SessionStart s;
+  s.set_robot_id(robot);
+  s.set_site_id(site);
+  v1::CameraIntrinsics* o = s.mutable_intrinsics();
+  o->set_width(k.width);
+  o->set_height(k.height);
+  o->set_fx(k.fx);
+  o->set_fy(k.fy);
+  o->set_cx(k.cx);
+  o->set_cy(k.cy);
+  s.set_depth_scale(depth_scale);
+  return s;
+}
+
+double Percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t i = std::min(v.size() - 1, static_cast<size_t>(std::ceil(p * v.size())) - 1);
+  return v[p <= 0 ? 0 : i];
+}
+
+void ProgressBar(size_t done, size_t total, double fps) {
+  const int width = 30;
+  const int filled = total ? static_cast<int>(width * done / total) : width;
+  std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] "
+            << done << "/" << total << absl::StrFormat("  %.1f fps ", fps) << std::flush;
+}
+
+// ---------------------------------------------------------------- stream
+
+struct StreamArgs {
+  Connection conn;
+  std::string sequence;
+  std::string site;
+  std::string robot = "robot-1";
+  std::string rate = "recorded";
+  bool quiet = false;
+};
+
+int RunStream(const StreamArgs& a) {
+  auto seq = Sequence::Open(a.sequence);
+  if (!seq.ok()) {
+    std::cerr << "floorwatch stream: " << seq.status().message() << "\n";
+    return 1;
+  }
+  if (a.rate != "recorded" && a.rate != "max") {
+    std::cerr << "floorwatch stream: --rate must be recorded or max\n";
+    return 2;
+  }
+  const std::string site = a.site.empty() ? seq->info().name : a.site;
+  std::string error;
+  auto channel = a.conn.Channel(&error);
+  if (!channel) {
+    std::cerr << "floorwatch stream: " << error << "\n";
+    return 1;
+  }
+  auto stub = v1::FallDetector::NewStub(channel);
+  grpc::ClientContext ctx;
+  a.conn.Prepare(&ctx);
+  auto stream = stub->Patrol(&ctx);
+  v1::PatrolRequest req;
+  *req.mutable_start() = MakeStart(a.robot, site, seq->info().camera, seq->info().depth_scale);
+  v1::PatrolResponse resp;
+  if (!stream->Write(req) || !stream->Read(&resp) || !resp.has_started()) {
+    stream->WritesDone();
+    std::cerr << "floorwatch stream: " << StatusText(stream->Finish()) << "\n";
+    return 1;
+  }
+  const double max_fps = resp.started().max_fps();
+  std::cerr << absl::StrFormat("session %s on site %s, detector %s, %zu frames\n",
+                               resp.started().session_id(), site, resp.started().detector(),
+                               seq->size());
+  std::vector<double> latencies;
+  v1::FrameResult last;
+  size_t alerts = 0;
+  const auto begin = Clock::now();
+  const double t0 = seq->size() ? seq->frames()[0].timestamp : 0.0;
+  auto next_send = Clock::now();
+  for (size_t i = 0; i < seq->size(); ++i) {
+    auto frame = seq->LoadFrame(i);
+    if (!frame.ok()) {
+      std::cerr << "\nfloorwatch stream: " << frame.status().message() << "\n";
+      break;
+    }
+    if (a.rate == "recorded") {
+      std::this_thread::sleep_until(
+          begin + std::chrono::duration_cast<Clock::duration>(
+                      std::chrono::duration<double>(frame->timestamp - t0)));
+    } else if (max_fps > 0) {  // as fast as the server's frame-rate limit allows
+      std::this_thread::sleep_until(next_send);
+      next_send = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(1.0 / max_fps));
+    }
+    req.Clear();
+    SetFrame(*frame, frame->timestamp, req.mutable_frame());
+    const auto sent = Clock::now();
+    if (!stream->Write(req) || !stream->Read(&resp)) break;
+    latencies.push_back(std::chrono::duration<double, std::milli>(Clock::now() - sent).count());
+    last = resp.frame();
+    const double elapsed = std::chrono::duration<double>(Clock::now() - begin).count();
+    if (!a.quiet) ProgressBar(i + 1, seq->size(), elapsed > 0 ? (i + 1) / elapsed : 0.0);
+    if (last.kept_size() + last.map_rejected_size() + last.alerts_size() > 0) {
+      if (!a.quiet) std::cerr << "\r" << std::string(60, ' ') << "\r";
+      std::cout << absl::StrFormat("frame %zu t=%.3f:", i, last.timestamp_s());
+      for (const v1::Detection& d : last.kept()) {
+        std::cout << absl::StrFormat(" person (%.2f, %.2f) score %.2f;", d.centroid().x(),
+                                     d.centroid().y(), d.score());
+      }
+      for (const v1::Detection& d : last.map_rejected()) {
+        std::cout << absl::StrFormat(" map-rejected (%.2f, %.2f) %s;", d.centroid().x(),
+                                     d.centroid().y(), d.map_reason());
+      }
+      for (const v1::AlertEvent& e : last.alerts()) {
+        ++alerts;
+        std::cout << absl::StrFormat(" ALERT %s %s at (%.2f, %.2f) #%d;", TypeName(e.type()),
+                                     e.alert_id(), e.position().x(), e.position().y(),
+                                     e.sequence());
+      }
+      std::cout << "\n";
+    }
+  }
+  stream->WritesDone();
+  grpc::Status status = stream->Finish();
+  if (!a.quiet) std::cerr << "\n";
+  const double secs = std::chrono::duration<double>(Clock::now() - begin).count();
+  std::cout << absl::StrFormat(
+      "streamed %zu/%zu frames in %.1f s (%.1f fps); latency p50 %.1f ms, p99 %.1f ms; %zu alert "
+      "events\n",
+      latencies.size(), seq->size(), secs, secs > 0 ? latencies.size() / secs : 0.0,
+      Percentile(latencies, 0.5), Percentile(latencies, 0.99), alerts);
+  std::cout << "validated people: " << last.people_size() << "\n";
+  for (const v1::ValidatedPerson& p : last.people()) {
+    std::cout << absl::StrFormat("  %s at (%.2f, %.2f) m, %d detections, seen %.1f..%.1f s\n",
+                                 p.alert_id(), p.position().x(), p.position().y(),
+                                 p.num_detections(), p.first_seen_s(), p.last_seen_s());
+  }
+  if (!status.ok()) {
+    std::cerr << "floorwatch stream: " << StatusText(status) << "\n";
+    return 1;
+  }
+  return latencies.size() == seq->size() ? 0 : 1;
+}
+
+// ---------------------------------------------------------------- watch
+
+struct WatchArgs {
+  Connection conn;
+  uint64_t after = 0;
+  std::string site;
+  std::string state_file;
+  int count = 0;       // stop after this many events (0 = never)
+  double give_up_s = 0;  // stop after this long without a connection (0 = never)
+};
+
+int RunWatch(const WatchArgs& a) {
+  uint64_t last = a.after;
+  if (!a.state_file.empty()) {
+    std::ifstream in(a.state_file);
+    uint64_t saved = 0;
+    if (in >> saved) last = std::max(last, saved);
+  }
+  std::string error;
+  auto channel = a.conn.Channel(&error);
+  if (!channel) {
+    std::cerr << "floorwatch watch: " << error << "\n";
+    return 1;
+  }
+  auto stub = v1::FallDetector::NewStub(channel);
+  int received = 0;
+  double backoff = 0.25;
+  auto disconnected_since = Clock::now();
+  for (;;) {
+    grpc::ClientContext ctx;
+    a.conn.Prepare(&ctx);
+    v1::WatchAlertsRequest req;
+    req.set_after_sequence(last);
+    req.set_site_id(a.site);
+    auto reader = stub->WatchAlerts(&ctx, req);
+    v1::AlertEvent e;
+    bool got_any = false;
+    while (reader->Read(&e)) {
+      got_any = true;
+      backoff = 0.25;
+      if (e.sequence() <= last) continue;  // at-least-once: drop a redelivery
+      last = e.sequence();
+      std::cout << absl::StrFormat("#%d %s %s site=%s robot=%s at (%.2f, %.2f) m detections=%d "
+                                   "t=%.3f event=%s\n",
+                                   e.sequence(), TypeName(e.type()), e.alert_id(), e.site_id(),
+                                   e.robot_id(), e.position().x(), e.position().y(),
+                                   e.num_detections(), e.sensor_time_s(), e.event_id())
+                << std::flush;
+      if (!a.state_file.empty()) WriteStringToFile(a.state_file, std::to_string(last)).IgnoreError();
+      if (a.count > 0 && ++received >= a.count) {
+        ctx.TryCancel();
+        reader->Finish();
+        return 0;
+      }
+    }
+    grpc::Status s = reader->Finish();
+    if (s.error_code() == grpc::StatusCode::UNAUTHENTICATED ||
+        s.error_code() == grpc::StatusCode::INVALID_ARGUMENT ||
+        s.error_code() == grpc::StatusCode::NOT_FOUND) {
+      std::cerr << "floorwatch watch: " << StatusText(s) << "\n";
+      return 1;
+    }
+    if (got_any) disconnected_since = Clock::now();
+    if (a.give_up_s > 0 &&
+        std::chrono::duration<double>(Clock::now() - disconnected_since).count() > a.give_up_s) {
+      std::cerr << "floorwatch watch: giving up: " << StatusText(s) << "\n";
+      return 1;
+    }
+    std::cerr << absl::StrFormat("floorwatch watch: %s; reconnecting in %.2f s after #%d\n",
+                                 StatusText(s), backoff, last);
+    std::this_thread::sleep_for(std::chrono::duration<double>(backoff));
+    backoff = std::min(5.0, backoff * 2);
+  }
+}
+
+// ---------------------------------------------------------------- status
+
+int RunStatus(const Connection& conn) {
+  std::string error;
+  auto channel = conn.Channel(&error);
+  if (!channel) {
+    std::cerr << "floorwatch status: " << error << "\n";
+    return 1;
+  }
+  auto stub = v1::FallDetector::NewStub(channel);
+  v1::ServerInfo info;
+  {
+    grpc::ClientContext ctx;
+    conn.Prepare(&ctx);
+    ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
+    grpc::Status s = stub->GetServerInfo(&ctx, {}, &info);
+    if (!s.ok()) {
+      std::cerr << "floorwatch status: " << StatusText(s) << "\n";
+      return 1;
+    }
+  }
+  std::cout << absl::StrFormat("floorwatch-server %s (%s) %s\n", info.version(),
+                               info.git_revision(), info.serving() ? "SERVING" : "NOT SERVING");
+  std::cout << absl::StrFormat("detector: %s; workers %d; limits: %d sessions, %d bytes/frame, "
+                               "%.1f fps\n",
+                               info.detector(), info.workers(), info.max_sessions(),
+                               info.max_frame_bytes(), info.max_fps());
+  for (const v1::ModelInfo& m : info.models()) {
+    std::cout << "model " << m.name() << ": " << m.path() << "\n";
+  }
+  for (const v1::SiteInfo& s : info.sites()) {
+    std::cout << absl::StrFormat("site %s: map %s (%dx%d @ %.3f m), %d sessions, %d validated\n",
+                                 s.site_id(), s.map_path(), s.width(), s.height(),
+                                 s.resolution_m(), s.active_sessions(), s.validated_people());
+  }
+  const v1::Counters& c = info.counters();
+  std::cout << absl::StrFormat(
+      "sessions: %d active, %d created, %d destroyed; frames: %d processed, %d rejected; "
+      "DetectFrame calls %d; alerts logged %d; watchers %d; resident %.1f MiB\n",
+      info.active_sessions(), c.sessions_created(), c.sessions_destroyed(), c.frames_processed(),
+      c.frames_rejected(), c.detect_frame_calls(), c.alerts_logged(), c.watchers(),
+      info.resident_bytes() / 1048576.0);
+  grpc::ClientContext ctx;
+  conn.Prepare(&ctx);
+  v1::ListAlertsRequest req;
+  req.set_recent_s(3600);
+  v1::ListAlertsResponse alerts;
+  grpc::Status s = stub->ListAlerts(&ctx, req, &alerts);
+  if (!s.ok()) {
+    std::cerr << "floorwatch status: " << StatusText(s) << "\n";
+    return 1;
+  }
+  std::cout << "alerts (active and cleared in the last hour), log at #" << alerts.last_sequence()
+            << ":\n";
+  for (const v1::Alert& a : alerts.alerts()) {
+    std::cout << absl::StrFormat("  %s %s at (%.2f, %.2f) m, %d detections\n", a.alert_id(),
+                                 a.active() ? "ACTIVE" : "cleared", a.position().x(),
+                                 a.position().y(), a.num_detections());
+  }
+  return 0;
+}
+
+// ---------------------------------------------------------------- loadtest
+
+struct LoadArgs {
+  Connection conn;
+  int robots = 2;
+  double seconds = 60;
+  double fps = 15;
+  std::string sequence;
+  std::string site;
+};
+
+bool IsLoopback(const std::string& a) {
+  return absl::StartsWith(a, "127.") || absl::StartsWith(a, "localhost:") ||
+         absl::StartsWith(a, "[::1]:") || absl::StartsWith(a, "unix:");
+}
+
+// A synthetic Kinect v2 frame of an empty floor: camera 1 m up, pitched
+// 30 degrees down, looking along map +x (enough for a load figure; a
+// sequence with people gives the real per-frame work).
+Frame SyntheticFloorFrame() {
+  Frame f;
+  DepthImage d;
+  d.intrinsics = CameraIntrinsics::KinectV2();
+  d.depth_scale = 0.001;
+  d.data.assign(static_cast<size_t>(d.width()) * d.height(), 0);
+  const double pitch = 30.0 * M_PI / 180.0, h = 1.0;
+  Eigen::Matrix3d base;  // optical z -> map x, optical x -> map -y, optical y -> map -z
+  base << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix() * base;
+  for (int v = 0; v < d.height(); ++v) {
+    for (int u = 0; u < d.width(); ++u) {
+      const Eigen::Vector3d ray((u - d.intrinsics.cx) / d.intrinsics.fx,
+                                (v - d.intrinsics.cy) / d.intrinsics.fy, 1.0);
+      const Eigen::Vector3d dir = R * ray;
+      if (dir.z() >= -1e-6) continue;
+      const double s = h / -dir.z();  // ray scale reaching the floor; z_optical = s
+      if (s > 4.5) continue;
+      d.data[static_cast<size_t>(v) * d.width() + u] = static_cast<uint16_t>(s * 1000.0);
+    }
+  }
+  Pose pose = Pose::Identity();
+  pose.linear() = R;
+  pose.translation() = Eigen::Vector3d(0.5, 1.0, h);
+  f.depth = std::move(d);
+  f.T_map_camera = pose;
+  return f;
+}
+
+int RunLoadtest(const LoadArgs& a) {
+  if (!IsLoopback(a.conn.server)) {
+    std::cerr << "floorwatch loadtest: only a loopback server (127.x, localhost, [::1])\n";
+    return 2;
+  }
+  if (a.robots < 1 || a.robots > 64 || a.seconds <= 0 || a.seconds > 600 || a.fps <= 0 ||
+      a.fps > 120) {
+    std::cerr << "floorwatch loadtest: robots 1..64, seconds (0, 600], fps (0, 120]\n";
+    return 2;
+  }
+  std::vector<Frame> frames;
+  CameraIntrinsics camera = CameraIntrinsics::KinectV2();
+  double depth_scale = 0.001;
+  std::string site = a.site;
+  if (!a.sequence.empty()) {
+    auto seq = Sequence::Open(a.sequence);
+    if (!seq.ok()) {
+      std::cerr << "floorwatch loadtest: " << seq.status().message() << "\n";
+      return 1;
+    }
+    camera = seq->info().camera;
+    depth_scale = seq->info().depth_scale;
+    if (site.empty()) site = seq->info().name;
+    for (size_t i = 0; i < seq->size() && i < 300; ++i) {
+      auto f = seq->LoadFrame(i);
+      if (f.ok() && f->T_map_camera) frames.push_back(std::move(*f));
+    }
+  } else {
+    frames.push_back(SyntheticFloorFrame());
+  }
+  if (frames.empty()) {
+    std::cerr << "floorwatch loadtest: no frames with poses\n";
+    return 1;
+  }
+  std::string error;
+  auto channel = a.conn.Channel(&error);
+  if (!channel) {
+    std::cerr << "floorwatch loadtest: " << error << "\n";
+    return 1;
+  }
+  auto stub = v1::FallDetector::NewStub(channel);
+  auto info = [&](v1::ServerInfo* out) {
+    grpc::ClientContext ctx;
+    a.conn.Prepare(&ctx);
+    return stub->GetServerInfo(&ctx, {}, out);
+  };
+  v1::ServerInfo before;
+  grpc::Status s = info(&before);
+  if (!s.ok()) {
+    std::cerr << "floorwatch loadtest: " << StatusText(s) << "\n";
+    return 1;
+  }
+  if (site.empty() && before.sites_size() > 0) site = before.sites(0).site_id();
+  // Encode each frame once.
+  std::vector<v1::PatrolRequest> encoded(frames.size());
+  for (size_t i = 0; i < frames.size(); ++i) SetFrame(frames[i], 0.0, encoded[i].mutable_frame());
+
+  std::mutex mu;
+  std::vector<double> latencies;
+  std::atomic<int> open_sessions{0};
+  std::atomic<uint64_t> failures{0};
+  std::string first_error;
+  const auto begin = Clock::now();
+  const auto end = begin + std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double>(a.seconds));
+  std::vector<std::thread> threads;
+  for (int r = 0; r < a.robots; ++r) {
+    threads.emplace_back([&, r] {
+      grpc::ClientContext ctx;
+      a.conn.Prepare(&ctx);
+      auto stream = stub->Patrol(&ctx);
+      v1::PatrolRequest req;
+      *req.mutable_start() =
+          MakeStart(absl::StrFormat("load-robot-%d", r), site, camera, depth_scale);
+      v1::PatrolResponse resp;
+      std::vector<double> mine;
+      if (stream->Write(req) && stream->Read(&resp)) {
+        open_sessions.fetch_add(1);
+        const auto period = std::chrono::duration_cast<Clock::duration>(
+            std::chrono::duration<double>(1.0 / a.fps));
+        auto next = Clock::now();
+        for (uint64_t i = 0; Clock::now() < end; ++i) {
+          v1::PatrolRequest& frame = encoded[i % encoded.size()];
+          v1::PatrolRequest copy = frame;
+          copy.mutable_frame()->set_timestamp_s(1.0 + static_cast<double>(i) / a.fps);
+          const auto sent = Clock::now();
+          if (!stream->Write(copy) || !stream->Read(&resp)) break;
+          mine.push_back(std::chrono::duration<double, std::milli>(Clock::now() - sent).count());
+          next += period;
+          std::this_thread::sleep_until(next);  // a late frame is sent at once (catch-up)
+        }
+      }
+      stream->WritesDone();
+      grpc::Status st = stream->Finish();
+      std::lock_guard<std::mutex> lock(mu);
+      if (!st.ok()) {
+        failures.fetch_add(1);
+        if (first_error.empty()) first_error = StatusText(st);
+      }
+      latencies.insert(latencies.end(), mine.begin(), mine.end());
+    });
+  }
+  // Server memory while every session is open (sampled mid-run).
+  std::this_thread::sleep_for(std::chrono::duration<double>(a.seconds / 2));
+  v1::ServerInfo during;
+  info(&during).ok();
+  for (std::thread& t : threads) t.join();
+  const double secs = std::chrono::duration<double>(Clock::now() - begin).count();
+  const double per_session =
+      (static_cast<double>(during.resident_bytes()) - static_cast<double>(before.resident_bytes())) /
+      std::max(1, during.active_sessions());
+  std::cout << absl::StrFormat(
+      "| robots | target fps/robot | seconds | frames | frames/s | p50 ms | p99 ms | max ms | "
+      "server RSS idle MiB | RSS under load MiB | per session MiB | failed streams |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+      "| %d | %.0f | %.0f | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f | %d |\n",
+      a.robots, a.fps, secs, latencies.size(), latencies.size() / secs,
+      Percentile(latencies, 0.5), Percentile(latencies, 0.99),
+      latencies.empty() ? 0.0 : *std::max_element(latencies.begin(), latencies.end()),
+      before.resident_bytes() / 1048576.0, during.resident_bytes() / 1048576.0,
+      per_session / 1048576.0, failures.load());
+  std::cout << absl::StrFormat("detector %s, %d server workers, %s frames\n", before.detector(),
+                               before.workers(),
+                               a.sequence.empty() ? "synthetic empty-floor 512x424" : a.sequence);
+  if (!first_error.empty()) std::cerr << "first stream error: " << first_error << "\n";
+  return failures.load() == 0 ? 0 : 1;
+}
+
+}  // namespace
 
 void RegisterServiceCommands(CLI::App& app, int* exit_code) {
-  for (const char* name : {"stream", "watch", "status"}) {
-    auto* sub = app.add_subcommand(name, "(not built yet)");
-    sub->allow_extras();
-    sub->callback([exit_code, name] {
-      std::cerr << "floorwatch " << name << ": not available in this build yet\n";
-      *exit_code = 2;
-    });
+  {
+    auto args = std::make_shared<StreamArgs>();
+    CLI::App* sub = app.add_subcommand("stream", "stream a sequence to a floorwatch-server");
+    sub->add_option("sequence", args->sequence, "sequence folder (with poses)")->required();
+    args->conn.AddOptions(sub);
+    sub->add_option("--site", args->site, "site/map id on the server (default: sequence name)");
+    sub->add_option("--robot", args->robot, "robot id")->capture_default_str();
+    sub->add_option("--rate", args->rate, "recorded (sensor timestamps) or max")
+        ->capture_default_str();
+    sub->add_flag("--quiet", args->quiet, "no progress bar");
+    sub->callback([args, exit_code] { *exit_code = RunStream(*args); });
+  }
+  {
+    auto args = std::make_shared<WatchArgs>();
+    CLI::App* sub = app.add_subcommand("watch", "subscribe to alerts (resumes after reconnects)");
+    args->conn.AddOptions(sub);
+    sub->add_option("--after", args->after, "start after this sequence number");
+    sub->add_option("--site", args->site, "only this site");
+    sub->add_option("--state-file", args->state_file, "keep the last sequence seen here");
+    sub->add_option("--count", args->count, "exit after this many events");
+    sub->add_option("--give-up", args->give_up_s, "exit after this many seconds disconnected");
+    sub->callback([args, exit_code] { *exit_code = RunWatch(*args); });
+  }
+  {
+    auto conn = std::make_shared<Connection>();
+    CLI::App* sub = app.add_subcommand("status", "server info, sessions, counters, alerts");
+    conn->AddOptions(sub);
+    sub->callback([conn, exit_code] { *exit_code = RunStatus(*conn); });
+  }
+  {
+    auto args = std::make_shared<LoadArgs>();
+    CLI::App* sub =
+        app.add_subcommand("loadtest", "N concurrent Patrol streams against a loopback server");
+    args->conn.AddOptions(sub);
+    sub->add_option("--robots", args->robots, "concurrent streams")->capture_default_str();
+    sub->add_option("--seconds", args->seconds, "duration")->capture_default_str();
+    sub->add_option("--fps", args->fps, "frames per second per robot")->capture_default_str();
+    sub->add_option("--sequence", args->sequence, "frames to send (default: synthetic floor)");
+    sub->add_option("--site", args->site, "site id (default: the server's first site)");
+    sub->callback([args, exit_code] { *exit_code = RunLoadtest(*args); });
   }
 }
 

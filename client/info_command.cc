@@ -14,20 +14,33 @@
 namespace floorwatch::cli {
 namespace {
 
-// Height (map z) of the most populated 1 cm bin between -0.5 and 0.5 m:
-// the floor, in a frame that sees the floor. NaN when too few points.
-double FloorPeakHeight(const PointCloud& map_cloud) {
+// Height (map z) of the floor: the lowest 1 cm bin between -0.5 and 0.5 m
+// holding at least 300 points and 1% of the frame's valid points (the floor
+// is the lowest large surface; furniture tops above it may hold more
+// points), refined as the median height of the points within 3 cm of it.
+// NaN when no such bin exists (the floor is not in view).
+double FloorHeight(const PointCloud& map_cloud) {
   constexpr int kBins = 100;
   int hist[kBins] = {0};
-  int total = 0;
+  size_t valid = 0;
   for (const auto& p : map_cloud.points) {
-    if (!IsFinite(p) || p.z() < -0.5f || p.z() >= 0.5f) continue;
+    if (!IsFinite(p)) continue;
+    ++valid;
+    if (p.z() < -0.5f || p.z() >= 0.5f) continue;
     ++hist[std::min(kBins - 1, static_cast<int>((p.z() + 0.5f) * 100.0f))];
-    ++total;
   }
-  const int best = static_cast<int>(std::max_element(hist, hist + kBins) - hist);
-  if (total < 100 || hist[best] < 50) return std::numeric_limits<double>::quiet_NaN();
-  return -0.5 + (best + 0.5) / 100.0;
+  const double need = std::max(300.0, 0.01 * valid);
+  for (int b = 0; b < kBins; ++b) {
+    if (hist[b] < need) continue;
+    const float centre = -0.5f + (b + 0.5f) / 100.0f;
+    std::vector<float> z;
+    for (const auto& p : map_cloud.points) {
+      if (IsFinite(p) && std::abs(p.z() - centre) <= 0.03f) z.push_back(p.z());
+    }
+    std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
+    return z[z.size() / 2];
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 int RunInfo(const std::vector<std::string>& paths) {
@@ -67,7 +80,7 @@ int RunInfo(const std::vector<std::string>& paths) {
                                            [](const Eigen::Vector3f& p) { return IsFinite(p); });
         std::string floor = "no pose";
         if (frame->T_map_camera) {
-          const double h = FloorPeakHeight(TransformCloud(cloud, *frame->T_map_camera));
+          const double h = FloorHeight(TransformCloud(cloud, *frame->T_map_camera));
           floor = std::isnan(h) ? std::string("floor not in view")
                                 : absl::StrFormat("floor at z = %+.3f m", h);
         }

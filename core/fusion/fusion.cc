@@ -105,6 +105,9 @@ SiteFusion::SiteFusion(const v1::FusionOptions& options, std::optional<MapVerifi
 void SiteFusion::RunValidation(double t, const std::string& robot_id,
                                std::vector<AlertEvent>* events) {
   ++validations_;
+  const size_t first_event = events->size();
+  std::map<uint64_t, Eigen::Vector3d> before;
+  for (const auto& [id, state] : people_) before[id] = state.person.location;
   // Several clusters of one validation that map to the same person (a person
   // whose detections spread over more than th) make one event: its location
   // is the detection-weighted mean of those clusters.
@@ -119,7 +122,11 @@ void SiteFusion::RunValidation(double t, const std::string& robot_id,
     PersonState* match = nullptr;
     double best = options_.same_person_distance_m();
     for (auto& [id, state] : people_) {  // id order: ties go to the lower id
-      const double d = PlanarDistance(state.person.location, v.location);
+      // People that existed before this validation are matched where they
+      // were, not where an earlier cluster of this validation moved them.
+      auto was = before.find(id);
+      const double d =
+          PlanarDistance(was != before.end() ? was->second : state.person.location, v.location);
       if (d < best) {
         best = d;
         match = &state;
@@ -177,6 +184,94 @@ void SiteFusion::RunValidation(double t, const std::string& robot_id,
     }
     e.person = p;
   }
+  MergeClosePeople(t, robot_id, first_event, before, events);
+}
+
+void SiteFusion::MergeClosePeople(double t, const std::string& robot_id, size_t first_event,
+                                  const std::map<uint64_t, Eigen::Vector3d>& before,
+                                  std::vector<AlertEvent>* events) {
+  const double limit = options_.same_person_distance_m();
+  std::vector<bool> drop(events->size(), false);
+  auto event_of = [&](uint64_t id) -> AlertEvent* {
+    for (size_t i = first_event; i < events->size(); ++i) {
+      if (!drop[i] && (*events)[i].person.id == id &&
+          (*events)[i].type != AlertEventType::kCleared) {
+        return &(*events)[i];
+      }
+    }
+    return nullptr;
+  };
+  bool merged = true;
+  while (merged) {
+    merged = false;
+    for (auto a = people_.begin(); a != people_.end() && !merged; ++a) {
+      for (auto b = std::next(a); b != people_.end(); ++b) {
+        Person& keep = a->second.person;
+        Person& gone = b->second.person;
+        if (!(PlanarDistance(keep.location, gone.location) < limit)) continue;
+        const int total = keep.detection_count + gone.detection_count;
+        keep.location = (keep.location * keep.detection_count +
+                         gone.location * gone.detection_count) /
+                        std::max(1, total);
+        keep.detection_count = total;
+        keep.validations += gone.validations;
+        keep.first_seen = std::min(keep.first_seen, gone.first_seen);
+        keep.last_seen = std::max(keep.last_seen, gone.last_seen);
+        keep.updated_at = t;
+        keep.confidence = Confidence(keep.detection_count, options_.min_detections());
+        MergeSorted(&keep.robot_ids, gone.robot_ids);
+        if (gone.looked_empty_s < keep.looked_empty_s) {
+          keep.looked_empty_s = gone.looked_empty_s;
+          a->second.last_empty_look = b->second.last_empty_look;
+        }
+        // The newer one: withdrawn if this validation confirmed it, else cleared.
+        AlertEvent* gone_event = event_of(gone.id);
+        if (gone_event != nullptr) {
+          // Its CONFIRMED or UPDATED of this validation is not reported.
+          drop[static_cast<size_t>(gone_event - events->data())] = true;
+        }
+        if (gone_event == nullptr || gone_event->type != AlertEventType::kConfirmed) {
+          AlertEvent e;
+          e.type = AlertEventType::kCleared;
+          e.timestamp = t;
+          e.robot_id = robot_id;
+          e.person = gone;
+          e.merged_into = keep.id;
+          events->push_back(std::move(e));
+          drop.push_back(false);
+        }
+        AlertEvent* keep_event = event_of(keep.id);
+        if (keep_event == nullptr) {
+          AlertEvent e;
+          e.type = AlertEventType::kUpdated;
+          e.timestamp = t;
+          e.robot_id = robot_id;
+          events->push_back(std::move(e));
+          drop.push_back(false);
+          keep_event = &events->back();
+        }
+        if (keep_event->type == AlertEventType::kUpdated) {
+          // Measured from where the person was before this validation (the
+          // older person always existed before it: it has the lower id).
+          auto it = before.find(keep.id);
+          keep_event->moved_m =
+              it == before.end() ? 0.0 : PlanarDistance(it->second, keep.location);
+          keep_event->moved = keep_event->moved_m > options_.moved_distance_m();
+        }
+        keep_event->person = keep;
+        people_.erase(b);
+        merged = true;
+        break;
+      }
+    }
+  }
+  size_t out = first_event;
+  for (size_t i = first_event; i < events->size(); ++i) {
+    if (drop[i]) continue;
+    if (out != i) (*events)[out] = std::move((*events)[i]);
+    ++out;
+  }
+  events->resize(out);
 }
 
 void SiteFusion::RunDueValidations(double t, const std::string& robot_id,

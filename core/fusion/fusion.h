@@ -35,13 +35,20 @@
 // and removed.
 //
 // People: a validated cluster within same_person_distance_m of an active
-// person (the nearest; ties to the lower id) is that person again: UPDATED
+// person (the nearest, measured from where the person was before this
+// validation; ties to the lower id) is that person again: UPDATED
 // (moved = farther than moved_distance_m from its previous location; the
 // location becomes the new cluster's mean). Otherwise a new person with the
 // next id (1, 2, ... per site) is CONFIRMED. Several clusters of one
 // validation that map to one person make one event (location: their
-// detection-weighted mean). A cleared person's id is never reused: a person
-// found again after a clear is a new alert.
+// detection-weighted mean). When, after a validation, two active people are
+// within same_person_distance_m of each other (partial views can place a
+// person's first clusters more than that apart), the newer is merged into the
+// older (lower id): UPDATED for the older, and CLEARED with merged_into for
+// the newer (or, when the newer was confirmed by this very validation, its
+// CONFIRMED is withdrawn and never reported, so ids may skip a number). A
+// cleared person's id is never reused: a person found again after a clear is
+// a new alert.
 //
 // Ordering and determinism: the events one call returns are sorted by
 // (timestamp, robot_id, person id), and calls happen in the caller's order;
@@ -116,6 +123,9 @@ struct AlertEvent {
   Person person;           // the person after the event
   bool moved = false;      // UPDATED: moved farther than moved_distance_m
   double moved_m = 0.0;    // UPDATED: distance from the previous location
+  // CLEARED: the person this one was merged into (it came within
+  // same_person_distance_m of an older alert), 0 when cleared by looking.
+  uint64_t merged_into = 0;
 };
 
 // A pending (not yet validated) cluster, for status pages and debugging.
@@ -176,6 +186,11 @@ class SiteFusion {
   SiteFusion(const v1::FusionOptions& options, std::optional<MapVerifier> verifier);
   void RunDueValidations(double t, const std::string& robot_id, std::vector<AlertEvent>* events);
   void RunValidation(double t, const std::string& robot_id, std::vector<AlertEvent>* events);
+  // Merges people that came within same_person_distance_m; `first_event` is
+  // the index of this validation's first event in `events`.
+  void MergeClosePeople(double t, const std::string& robot_id, size_t first_event,
+                        const std::map<uint64_t, Eigen::Vector3d>& before,
+                        std::vector<AlertEvent>* events);
 
   struct PersonState {
     Person person;

@@ -166,6 +166,53 @@ TEST(SiteFusionTest, ClustersOfOnePersonInOneValidationMakeOneEvent) {
   EXPECT_EQ(site->People().size(), 1u);
 }
 
+TEST(SiteFusionTest, PeopleThatComeCloseAreMergedIntoTheOlder) {
+  auto site = MakeSite();
+  std::vector<AlertEvent> events = FeedPerson(*site, 0, 10, 0.0, 0.0);      // A at x = 0
+  std::vector<AlertEvent> b = FeedPerson(*site, 10, 20, 1.1, 0.0);          // 1.1 m away
+  std::vector<AlertEvent> c = FeedPerson(*site, 20, 30, 0.7, 0.0);          // B moves closer
+  std::vector<AlertEvent> at30 = Add(*site, "r1", Obs(30));
+  ASSERT_EQ(b.size(), 1u);  // A confirmed at 10
+  ASSERT_EQ(c.size(), 1u);  // B confirmed at 20
+  EXPECT_EQ(c[0].type, AlertEventType::kConfirmed);
+  const uint64_t a_id = b[0].person.id, b_id = c[0].person.id;
+  ASSERT_LT(a_id, b_id);
+  // At 30 B's new cluster (x = 0.7) moves B within 1 m of A: one person left.
+  ASSERT_EQ(at30.size(), 2u);
+  EXPECT_EQ(at30[0].type, AlertEventType::kUpdated);
+  EXPECT_EQ(at30[0].person.id, a_id);
+  EXPECT_EQ(at30[0].person.detection_count, 30);
+  EXPECT_NEAR(at30[0].person.location.x(), 0.7 * 20 / 30, 1e-9);  // detection-weighted
+  EXPECT_TRUE(at30[0].moved);
+  EXPECT_EQ(at30[1].type, AlertEventType::kCleared);
+  EXPECT_EQ(at30[1].person.id, b_id);
+  EXPECT_EQ(at30[1].merged_into, a_id);
+  ASSERT_EQ(site->People().size(), 1u);
+  EXPECT_EQ(site->People()[0].id, a_id);
+}
+
+TEST(SiteFusionTest, APersonConfirmedAndMergedInOneValidationIsNeverReported) {
+  auto site = MakeSite();
+  FeedPerson(*site, 0, 10, 0.0, 0.0);  // P at (0, 0)
+  std::vector<AlertEvent> at10 = Add(*site, "r1", Obs(10));
+  ASSERT_EQ(at10.size(), 1u);
+  const uint64_t p_id = at10[0].person.id;
+  // Three clusters: X at (1.35, 0) (1.35 m from P: a new person), Y1 and Y2
+  // at (0.5, -+0.6) (0.78 m from P, 1.2 m from each other, 1.04 m from X).
+  // Both update P, which ends at (0.5, 0), 0.85 m from X: merged.
+  std::vector<AlertEvent> events;
+  for (int t = 11; t <= 20; ++t) {
+    std::vector<Detection> ds;
+    if (t < 20) ds = {At(1.35, 0.0), At(0.5, -0.6), At(0.5, 0.6)};
+    for (auto& e : Add(*site, "r1", Obs(t, ds))) events.push_back(e);
+  }
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].type, AlertEventType::kUpdated);
+  EXPECT_EQ(events[0].person.id, p_id);
+  EXPECT_EQ(events[0].person.detection_count, 10 + 9 + 9 + 9);
+  EXPECT_EQ(site->People().size(), 1u);
+}
+
 TEST(SiteFusionTest, AnotherPlaceIsAnotherPerson) {
   auto site = MakeSite();
   std::vector<AlertEvent> events;

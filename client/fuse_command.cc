@@ -57,7 +57,10 @@ std::string Describe(const AlertEvent& e) {
   if (e.type == AlertEventType::kUpdated) {
     s += absl::StrFormat("  moved %.2f m%s", e.moved_m, e.moved ? " (moved)" : "");
   }
-  if (e.type == AlertEventType::kCleared) {
+  if (e.type == AlertEventType::kCleared && e.merged_into != 0) {
+    s += absl::StrFormat("  merged into person %llu",
+                         static_cast<unsigned long long>(e.merged_into));
+  } else if (e.type == AlertEventType::kCleared) {
     s += absl::StrFormat("  last seen t=%.3f, looked at for %.1f s", p.last_seen,
                          p.looked_empty_s);
   }

@@ -45,6 +45,13 @@ find_library(LIBSVM_LIBRARY NAMES svm REQUIRED)
 find_path(LIBSVM_INCLUDE_DIR NAMES libsvm/svm.h REQUIRED)
 add_library(floorwatch_libsvm INTERFACE)
 target_link_libraries(floorwatch_libsvm INTERFACE ${LIBSVM_LIBRARY})
+# PCL's libpcl_ml carries its own, older copy of libsvm with the same symbol
+# names and other struct layouts; the dynamic loader binds svm_* to whichever
+# library comes first in the executable's NEEDED list. Putting libsvm first
+# on every link line (and keeping it even where --as-needed would drop it)
+# makes Debian's libsvm 3.24, whose headers we compile against, win.
+# tests/core/eval/libsvm_binding_test.cc checks it.
+link_libraries("-Wl,--push-state,--no-as-needed" ${LIBSVM_LIBRARY} "-Wl,--pop-state")
 target_include_directories(floorwatch_libsvm SYSTEM INTERFACE ${LIBSVM_INCLUDE_DIR})
 
 # PCL as one imported-style interface target with its include dirs as SYSTEM

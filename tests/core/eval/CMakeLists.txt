@@ -1,2 +1,3 @@
 floorwatch_cc_test(NAME eval_matching_test SRCS matching_test.cc DEPS floorwatch::eval)
 floorwatch_cc_test(NAME eval_training_test SRCS training_test.cc DEPS floorwatch::eval)
+floorwatch_cc_test(NAME eval_libsvm_binding_test SRCS libsvm_binding_test.cc DEPS floorwatch::eval ${CMAKE_DL_LIBS})

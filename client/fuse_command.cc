@@ -261,8 +261,14 @@ int RunFuse(const FuseArgs& a) {
         static_cast<unsigned long long>(p.id), p.location.x(), p.location.y(), p.first_seen,
         p.last_seen, p.detection_count, p.confidence, absl::StrJoin(p.robot_ids, ","));
   }
+  std::vector<std::pair<double, double>> printed;  // a site's people, once
   for (const RobotSequence& r : robots) {
     for (const PersonLocation& gt : r.sequence.people()) {
+      if (std::find(printed.begin(), printed.end(), std::make_pair(gt.x, gt.y)) !=
+          printed.end()) {
+        continue;
+      }
+      printed.emplace_back(gt.x, gt.y);
       double best = std::numeric_limits<double>::infinity();
       for (const Person& p : snap.people) {
         best = std::min(best, std::hypot(p.location.x() - gt.x, p.location.y() - gt.y));

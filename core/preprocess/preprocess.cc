@@ -192,10 +192,16 @@ Candidates Crop(const PointCloud& cloud, const v1::PreprocessOptions& o, Roi* ro
 // work frame's z = 0).
 void FitFloors(const Candidates& c, const v1::PreprocessOptions& o, Roi* roi) {
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  // The floor under the camera, from the pose (or the prior): a refitted
+  // plane must pass within floor_max_offset_m of it, so low furniture or a
+  // ramp of clutter at long range is never taken for the floor.
+  const Eigen::Vector3d t = roi->T_work_camera.translation();
+  const Eigen::Vector3d foot(t.x(), t.y(), 0.0);
   auto fit = [&](const std::vector<Eigen::Vector3f>& pts, uint32_t seed) {
     auto f = FitFloorPlane(Subsample(pts, o.floor_ransac_max_samples()), up,
                            o.floor_ransac_threshold_m(), o.floor_ransac_iterations(),
-                           o.floor_max_tilt_deg(), o.floor_min_inliers(), seed);
+                           o.floor_max_tilt_deg(), o.floor_min_inliers(), seed, &foot,
+                           o.floor_max_offset_m());
     return f.ok() ? *f : FloorFit{};
   };
   roi->near_floor = fit(c.near_floor, o.random_seed());
@@ -290,7 +296,7 @@ void RunOutlierFilter(const PointCloud& cloud, const v1::PreprocessOptions& o, O
     for (size_t i = 0; i < roi->pixel.size(); ++i) index_image[roi->pixel[i]] = static_cast<int>(i);
     KeepOnly(WindowOutlierFilter(roi->points, index_image, cloud.width, cloud.height,
                                  o.outlier_mean_k(), o.outlier_stddev_mul(),
-                                 o.outlier_window_radius_px()),
+                                 o.outlier_window_radius_px(), o.outlier_window_step_px()),
              roi);
     return;
   }
@@ -333,10 +339,13 @@ void RunOutlierFilter(const PointCloud& cloud, const v1::PreprocessOptions& o, O
 absl::StatusOr<FloorFit> FitFloorPlane(const std::vector<Eigen::Vector3f>& points,
                                        const Eigen::Vector3d& up, double threshold,
                                        int iterations, double max_tilt_deg, int min_inliers,
-                                       uint32_t seed) {
+                                       uint32_t seed, const Eigen::Vector3d* anchor,
+                                       double max_anchor_distance) {
   const Eigen::Vector3d u = up.normalized();
-  FloorFit fit = Ransac(points, u, threshold, iterations, seed,
-                        [&](const Plane& p) { return TiltDeg(p, u) <= max_tilt_deg; });
+  FloorFit fit = Ransac(points, u, threshold, iterations, seed, [&](const Plane& p) {
+    if (TiltDeg(p, u) > max_tilt_deg) return false;
+    return anchor == nullptr || std::abs(p.SignedDistance(*anchor)) <= max_anchor_distance;
+  });
   if (!fit.fitted || fit.inliers < min_inliers) {
     return absl::NotFoundError(absl::StrCat("floor plane: ", fit.inliers, " inliers among ",
                                             points.size(), " candidates, need ", min_inliers));
@@ -398,45 +407,66 @@ absl::StatusOr<Eigen::Isometry3d> FindFloorFromPrior(const PointCloud& cloud,
 
 std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points,
                                       const std::vector<int>& index_image, int width, int height,
-                                      int k, double stddev_mul, int radius_px) {
+                                      int k, double stddev_mul, int radius_px, int step_px) {
   const size_t n = points.size();
   std::vector<bool> keep(n, true);
   if (n == 0 || k <= 0) return keep;
+  const int r = std::max(1, radius_px);
+  // A padded dense image of the points (x = NaN where there is none), so the
+  // window loop reads contiguous memory without bounds checks.
+  const int pw = width + 2 * r, ph = height + 2 * r;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<float> img(static_cast<size_t>(pw) * ph * 3, nan);
   std::vector<int> pixel_of(n, -1);
   for (size_t px = 0; px < index_image.size(); ++px) {
-    if (index_image[px] >= 0) pixel_of[index_image[px]] = static_cast<int>(px);
+    const int i = index_image[px];
+    if (i < 0) continue;
+    pixel_of[i] = static_cast<int>(px);
+    const int u = static_cast<int>(px % width) + r, v = static_cast<int>(px / width) + r;
+    float* dst = &img[(static_cast<size_t>(v) * pw + u) * 3];
+    dst[0] = points[i].x();
+    dst[1] = points[i].y();
+    dst[2] = points[i].z();
   }
-  const int r = std::max(1, radius_px);
-  std::vector<float> d2;
-  d2.reserve((2 * r + 1) * (2 * r + 1));
+  const int side = 2 * r + 1;
+  const int step = std::clamp(step_px, 1, r);
+  // The sampled window offsets (row-major), and the share of them the k
+  // nearest stand for: k of the full window's (2r+1)^2 - 1 neighbours.
+  std::vector<std::ptrdiff_t> offsets;
+  for (int dv = -r; dv <= r; dv += step) {
+    for (int du = -r; du <= r; du += step) {
+      if (du != 0 || dv != 0) offsets.push_back((static_cast<std::ptrdiff_t>(dv) * pw + du) * 3);
+    }
+  }
+  const int full = side * side - 1;
+  const int k_eff = std::max(1, static_cast<int>(std::lround(static_cast<double>(k) *
+                                                              offsets.size() / full)));
+  std::vector<float> d2(offsets.size());
   std::vector<float> mean_dist(n, std::numeric_limits<float>::infinity());
   double sum = 0, sum2 = 0;
   size_t valid = 0;
   for (size_t i = 0; i < n; ++i) {
     const int px = pixel_of[i];
     if (px < 0) continue;
-    const int u = px % width, v = px / width;
-    const Eigen::Vector3f& p = points[i];
-    d2.clear();
-    const int v0 = std::max(0, v - r), v1 = std::min(height - 1, v + r);
-    const int u0 = std::max(0, u - r), u1 = std::min(width - 1, u + r);
-    for (int vv = v0; vv <= v1; ++vv) {
-      const int* row = &index_image[static_cast<size_t>(vv) * width];
-      for (int uu = u0; uu <= u1; ++uu) {
-        const int j = row[uu];
-        if (j < 0 || j == static_cast<int>(i)) continue;
-        d2.push_back((points[j] - p).squaredNorm());
-      }
+    const int u = px % width + r, v = px / width + r;
+    const float x = points[i].x(), y = points[i].y(), z = points[i].z();
+    size_t m = 0;
+    const float* centre = &img[(static_cast<size_t>(v) * pw + u) * 3];
+    for (const std::ptrdiff_t off : offsets) {
+      const float* q = centre + off;
+      const float dx = q[0] - x, dy = q[1] - y, dz = q[2] - z;
+      const float dd = dx * dx + dy * dy + dz * dz;
+      if (dd == dd) d2[m++] = dd;  // skips NaN (no point there)
     }
-    if (d2.empty()) continue;
-    const size_t kk = std::min<size_t>(k, d2.size());
-    if (kk < d2.size()) std::nth_element(d2.begin(), d2.begin() + (kk - 1), d2.end());
-    double s = 0;
+    if (m == 0) continue;
+    const size_t kk = std::min<size_t>(k_eff, m);
+    if (kk < m) std::nth_element(d2.begin(), d2.begin() + (kk - 1), d2.begin() + m);
+    float s = 0;
     for (size_t a = 0; a < kk; ++a) s += std::sqrt(d2[a]);
-    const double m = s / static_cast<double>(kk);
-    mean_dist[i] = static_cast<float>(m);
-    sum += m;
-    sum2 += m * m;
+    const double mean = s / static_cast<double>(kk);
+    mean_dist[i] = static_cast<float>(mean);
+    sum += mean;
+    sum2 += mean * mean;
     ++valid;
   }
   if (valid == 0) {
@@ -554,6 +584,8 @@ absl::StatusOr<Roi> PreprocessReference(const PointCloud& cloud,
       const double nrm = p.normal.norm();
       p.normal /= nrm;
       p.d /= nrm;
+      const Eigen::Vector3d foot(cam.x(), cam.y(), 0.0);
+      if (std::abs(p.SignedDistance(foot)) > o.floor_max_offset_m()) return;
       out->plane = p.OrientedTowards(Eigen::Vector3d::UnitZ());
       out->fitted = true;
       out->inliers = static_cast<int>(in.indices.size());
@@ -574,13 +606,6 @@ absl::StatusOr<Roi> PreprocessReference(const PointCloud& cloud,
     auto floor = std::make_shared<pcl::PointIndices>();
     floor->indices = near_in;
     floor->indices.insert(floor->indices.end(), far_in.begin(), far_in.end());
-    auto crop_idx = std::make_shared<pcl::Indices>(cropped);
-    pcl::PointCloud<pcl::PointXYZ> cropped_cloud;
-    pcl::ExtractIndices<pcl::PointXYZ> crop_extract;
-    crop_extract.setInputCloud(full);
-    crop_extract.setIndices(crop_idx);
-    std::vector<char> is_floor(full->size(), 0);
-    for (auto i : floor->indices) is_floor[i] = 1;
     pcl::ExtractIndices<pcl::PointXYZ> extract;
     extract.setInputCloud(full);
     extract.setIndices(floor);

@@ -107,19 +107,23 @@ absl::StatusOr<Eigen::Isometry3d> FindFloorFromPrior(const PointCloud& cloud,
                                                      const v1::PreprocessOptions& options);
 
 // Fits a plane to `points` with RANSAC (threshold metres, iterations, fixed
-// seed) constrained to normals within max_tilt_deg of `up`, then refines it
-// by least squares on its inliers. NOT_FOUND when fewer than min_inliers.
+// seed) constrained to normals within max_tilt_deg of `up` and, when
+// `anchor` is given, to pass within max_anchor_distance metres of it; then
+// refines it by least squares on its inliers. NOT_FOUND when fewer than
+// min_inliers.
 absl::StatusOr<FloorFit> FitFloorPlane(const std::vector<Eigen::Vector3f>& points,
                                        const Eigen::Vector3d& up, double threshold,
                                        int iterations, double max_tilt_deg, int min_inliers,
-                                       uint32_t seed);
+                                       uint32_t seed, const Eigen::Vector3d* anchor = nullptr,
+                                       double max_anchor_distance = 0.0);
 
 // The fast statistical outlier test on an organised layout: `index_image`
 // (width*height, -1 = no point) holds indices into `points`. Returns a keep
 // flag per point. Exposed for tests.
 std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points,
                                       const std::vector<int>& index_image, int width, int height,
-                                      int k, double stddev_mul, int radius_px);
+                                      int k, double stddev_mul, int radius_px,
+                                      int step_px = 1);
 
 }  // namespace floorwatch
 

@@ -3,3 +3,8 @@ floorwatch_cc_test(
   SRCS svm_test.cc
   DEPS floorwatch::classify
 )
+floorwatch_cc_test(
+  NAME spatial_test
+  SRCS spatial_test.cc
+  DEPS floorwatch::classify
+)

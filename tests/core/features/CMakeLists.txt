@@ -1,0 +1,5 @@
+floorwatch_cc_test(
+  NAME features_test
+  SRCS features_test.cc
+  DEPS floorwatch::features
+)

@@ -1,0 +1,145 @@
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/features/cluster_features.h"
+#include "core/features/obb.h"
+#include "core/features/patch_features.h"
+
+namespace floorwatch {
+namespace {
+
+std::vector<int> All(size_t n) {
+  std::vector<int> v(n);
+  for (size_t i = 0; i < n; ++i) v[i] = static_cast<int>(i);
+  return v;
+}
+
+TEST(EigenvalueTest, PlaneHasZeroSmallestEigenvalueAndItsNormal) {
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 21; ++i) {
+    for (int j = 0; j < 21; ++j) pts.emplace_back(0.01f * i, 0.005f * j, 0.3f);  // 0.2 x 0.1 m
+  }
+  const Eigenvalues ev = ScatterEigenvalues(pts, All(pts.size()));
+  EXPECT_NEAR(ev.l0, 0.0, 1e-10);
+  // Uniform grid over [0, L]: variance L^2/12 * (n+1)/(n-1).
+  EXPECT_NEAR(ev.l2, 0.2 * 0.2 / 12 * 22 / 20, 1e-6);
+  EXPECT_NEAR(ev.l1, 0.1 * 0.1 / 12 * 22 / 20, 1e-6);
+  EXPECT_NEAR(std::abs(ev.normal.z()), 1.0, 1e-6);
+}
+
+TEST(EigenvalueTest, LineHasOneNonZeroEigenvalue) {
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i <= 10; ++i) pts.emplace_back(0.1f * i, 0.1f * i, 0.0f);
+  const Eigenvalues ev = ScatterEigenvalues(pts, All(pts.size()));
+  EXPECT_NEAR(ev.l0, 0.0, 1e-10);
+  EXPECT_NEAR(ev.l1, 0.0, 1e-10);
+  // Points at t*(1,1,0)/sqrt2 * sqrt2 ... spread along the diagonal: 11 points,
+  // spacing 0.1*sqrt2, population variance (n^2-1)/12 * h^2.
+  EXPECT_NEAR(ev.l2, (121.0 - 1) / 12 * 0.02, 1e-6);
+}
+
+TEST(ObbTest, BoxRotatedAboutTheVerticalGivesItsSides) {
+  std::vector<Eigen::Vector3f> pts;
+  const double yaw = 0.6;
+  const Eigen::Matrix3f R = Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()).toRotationMatrix();
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> ux(-0.9f, 0.9f), uy(-0.25f, 0.25f), uz(0.0f, 0.3f);
+  for (int i = 0; i < 3000; ++i) pts.push_back(R * Eigen::Vector3f(ux(rng), uy(rng), uz(rng)) + Eigen::Vector3f(2, 1, 0));
+  // The corners too, so the extents are exact.
+  for (float x : {-0.9f, 0.9f}) for (float y : {-0.25f, 0.25f}) for (float z : {0.0f, 0.3f})
+    pts.push_back(R * Eigen::Vector3f(x, y, z) + Eigen::Vector3f(2, 1, 0));
+  const OrientedBox box = GravityAlignedObb(pts, Eigen::Vector3d::UnitZ());
+  // PCA axes of random samples are within ~2 degrees of the true sides.
+  EXPECT_NEAR(box.extents.x(), 1.8, 0.03);   // width: the longer horizontal side
+  EXPECT_NEAR(box.extents.y(), 0.5, 0.04);   // depth
+  EXPECT_NEAR(box.extents.z(), 0.3, 1e-5);   // height
+  EXPECT_NEAR(box.center.x(), 2.0, 0.01);
+  EXPECT_NEAR(box.center.y(), 1.0, 0.01);
+  EXPECT_NEAR(box.center.z(), 0.15, 1e-5);
+  EXPECT_NEAR(std::abs(box.axes.col(0).dot(R.col(0).cast<double>())), 1.0, 1e-3 + 1 - std::cos(2 * M_PI / 180));
+  EXPECT_NEAR(box.axes.determinant(), 1.0, 1e-9);
+  EXPECT_TRUE(ObbContains(box, Eigen::Vector3d(2, 1, 0.1)));
+  EXPECT_FALSE(ObbContains(box, Eigen::Vector3d(2, 1, 0.5)));
+}
+
+TEST(PatchFeaturesTest, HorizontalSquarePatch) {
+  Patch p;
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<float> h;
+  for (int i = 0; i <= 10; ++i) {
+    for (int j = 0; j <= 5; ++j) {
+      pts.emplace_back(0.01f * i, 0.01f * j, 0.2f);
+      h.push_back(0.2f);
+    }
+  }
+  p.points = All(pts.size());
+  p.voxel_normals = {Eigen::Vector3f::UnitZ(), -Eigen::Vector3f::UnitZ()};
+  const std::vector<float> f = PatchFeatures(pts, h, p, Eigen::Vector3d::UnitZ());
+  ASSERT_EQ(f.size(), static_cast<size_t>(kPatchFeatureCount));
+  EXPECT_NEAR(f[0], 0.0f, 1e-9);         // compactness of a plane
+  EXPECT_NEAR(f[3], 0.0f, 1e-3);         // parallel to the floor (sign of normals ignored)
+  EXPECT_NEAR(f[4], 0.0f, 1e-3);
+  EXPECT_NEAR(f[5], 0.2f, 1e-6);         // top
+  EXPECT_NEAR(f[6], 0.2f, 1e-6);         // bottom
+  EXPECT_NEAR(f[7], 0.10f, 1e-4);        // W
+  EXPECT_NEAR(f[8], 0.0f, 1e-6);         // H
+  EXPECT_NEAR(f[9], 0.05f, 1e-4);        // D
+  EXPECT_NEAR(f[12], 0.005f, 1e-5);      // W*D
+  EXPECT_NEAR(f[14], 0.5f, 1e-3);        // D/W
+  for (float v : f) EXPECT_TRUE(std::isfinite(v));
+}
+
+TEST(PatchFeaturesTest, VerticalPatchIsAtNinetyDegrees) {
+  Patch p;
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i <= 10; ++i) for (int j = 0; j <= 10; ++j) pts.emplace_back(1.0f, 0.01f * i, 0.1f + 0.01f * j);
+  p.points = All(pts.size());
+  p.voxel_normals = {Eigen::Vector3f::UnitX()};
+  const std::vector<float> f = PatchFeatures(pts, {}, p, Eigen::Vector3d::UnitZ());
+  EXPECT_NEAR(f[3], 90.0f, 1e-3);
+  EXPECT_NEAR(f[5], 0.2f, 1e-5);
+  EXPECT_NEAR(f[6], 0.1f, 1e-5);
+  EXPECT_NEAR(f[8], 0.1f, 1e-5);
+}
+
+TEST(ClusterFeaturesTest, HistogramBinsFollowThePaper) {
+  EXPECT_EQ(DecisionBin(0.0), 0);
+  EXPECT_EQ(DecisionBin(0.2499), 0);
+  EXPECT_EQ(DecisionBin(0.25), 1);
+  EXPECT_EQ(DecisionBin(0.4999), 1);
+  EXPECT_EQ(DecisionBin(0.5), 2);
+  EXPECT_EQ(DecisionBin(0.999), 2);
+  EXPECT_EQ(DecisionBin(1.0), 3);
+  EXPECT_EQ(DecisionBin(7.0), 3);
+  EXPECT_EQ(DecisionBin(-0.1), 0);
+}
+
+TEST(ClusterFeaturesTest, CountsSharesAndBins) {
+  // Five patches of one point each on a line; members 0..3, patch 4 inside
+  // the box (negative), far patch 5 outside.
+  std::vector<Eigen::Vector3f> pts = {{0, 0, 0.1f}, {0.4f, 0, 0.1f}, {0.8f, 0, 0.1f}, {1.2f, 0, 0.2f},
+                                      {0.6f, 0, 0.15f}, {5, 5, 0.1f}};
+  std::vector<Patch> patches(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) {
+    patches[i].points = {static_cast<int>(i)};
+    patches[i].centroid = pts[i];
+  }
+  std::vector<float> dec = {0.1f, 0.3f, 0.7f, 1.5f, -1.0f, -1.0f};
+  ClusterFeatureInput in{&pts, &patches, &dec, Eigen::Vector3d::UnitZ()};
+  const ClusterDescription c = DescribeCluster(in, {0, 1, 2, 3});
+  ASSERT_EQ(c.features.size(), static_cast<size_t>(kClusterFeatureCount));
+  EXPECT_NEAR(c.features[0], 1.2f, 1e-5);  // W
+  EXPECT_NEAR(c.features[1], 0.1f, 1e-5);  // H
+  EXPECT_NEAR(c.features[3], 4.0f, 0);
+  EXPECT_EQ(c.num_patches, 5);
+  EXPECT_NEAR(c.features[4], 0.8f, 1e-6);
+  EXPECT_EQ(c.features[5], 1.0f);
+  EXPECT_EQ(c.features[6], 1.0f);
+  EXPECT_EQ(c.features[7], 1.0f);
+  EXPECT_EQ(c.features[8], 1.0f);
+}
+
+}  // namespace
+}  // namespace floorwatch

@@ -1,0 +1,144 @@
+#include "core/preprocess/preprocess.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace floorwatch {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+TEST(FitFloorPlaneTest, FindsATiltedPlaneAmongClutter) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<float> u(-2.0f, 2.0f);
+  std::normal_distribution<float> noise(0.0f, 0.005f);
+  const Eigen::Vector3d n = Eigen::AngleAxisd(4 * kDeg, Eigen::Vector3d::UnitX()) * Eigen::Vector3d::UnitZ();
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 3000; ++i) {
+    const float x = u(rng), y = u(rng);
+    const float z = static_cast<float>(-(n.x() * x + n.y() * y + 0.02) / n.z()) + noise(rng);
+    pts.emplace_back(x, y, z);
+  }
+  for (int i = 0; i < 1000; ++i) pts.emplace_back(u(rng), u(rng), 0.3f + 0.1f * u(rng));  // clutter
+  auto fit = FitFloorPlane(pts, Eigen::Vector3d::UnitZ(), 0.02, 100, 8.0, 300, 1);
+  ASSERT_TRUE(fit.ok()) << fit.status();
+  EXPECT_GT(fit->plane.normal.dot(n), std::cos(0.3 * kDeg));
+  EXPECT_NEAR(fit->plane.d, 0.02, 0.005);
+  // Too tilted for the limit: refused.
+  EXPECT_FALSE(FitFloorPlane(pts, Eigen::Vector3d::UnitZ(), 0.02, 100, 2.0, 1500, 1).ok());
+  // Anchored far from the plane: refused.
+  const Eigen::Vector3d anchor(0, 0, 0.5);
+  EXPECT_FALSE(FitFloorPlane(pts, Eigen::Vector3d::UnitZ(), 0.02, 100, 8.0, 1500, 1, &anchor, 0.08).ok());
+}
+
+// An organised cloud of a floor seen from a camera 1.2 m up, pitched down
+// 20 degrees, plus a 0.3 m cube, in the optical frame.
+PointCloud FloorCloud(Pose* T_map_camera, bool with_cube) {
+  const int w = 160, h = 120;
+  const double f = 120;
+  Eigen::Matrix3d R;
+  R.col(0) = Eigen::Vector3d(0, -1, 0);
+  R.col(1) = Eigen::Vector3d(0, 0, -1);
+  R.col(2) = Eigen::Vector3d(1, 0, 0);
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::AngleAxisd(20 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix() * R;
+  T.translation() = Eigen::Vector3d(0, 0, 1.2);
+  *T_map_camera = T;
+  PointCloud c;
+  c.width = w;
+  c.height = h;
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const Eigen::Vector3d ray((u - w / 2.0) / f, (v - h / 2.0) / f, 1.0);
+      const Eigen::Vector3d d = T.linear() * ray;
+      double t = d.z() < 0 ? -1.2 / d.z() : -1;
+      if (with_cube && d.x() > 0) {
+        const double tc = (2.0 - 0.0) / d.x();  // front face x = 2
+        const Eigen::Vector3d p = T.translation() + tc * d;
+        if (std::abs(p.y()) < 0.15 && p.z() >= 0 && p.z() <= 0.3 && (t < 0 || tc < t)) t = tc;
+      }
+      c.points.push_back(t > 0 && t < 6 ? Eigen::Vector3f((t * ray).cast<float>())
+                                        : Eigen::Vector3f::Constant(NAN));
+    }
+  }
+  return c;
+}
+
+TEST(PreprocessTest, RemovesTheFloorAndKeepsTheObjectWithHeights) {
+  Pose T;
+  const PointCloud c = FloorCloud(&T, true);
+  auto roi = Preprocess(c, T, v1::PreprocessOptions());
+  ASSERT_TRUE(roi.ok()) << roi.status();
+  EXPECT_TRUE(roi->near_floor.fitted);
+  EXPECT_GT(roi->floor_points, 1000u);
+  ASSERT_GT(roi->points.size(), 50u);
+  for (size_t i = 0; i < roi->points.size(); ++i) {
+    EXPECT_NEAR(roi->points[i].x(), 2.0f, 0.02f);
+    EXPECT_GT(roi->height[i], 0.03f);
+    EXPECT_LE(roi->height[i], 0.66f);
+    EXPECT_NEAR(roi->height[i], roi->points[i].z(), 0.01f);
+  }
+}
+
+TEST(PreprocessTest, ToleratesAPitchErrorOfThePose) {
+  Pose T;
+  const PointCloud c = FloorCloud(&T, true);
+  // The pose is 2 degrees off in pitch: far floor points are ~0.1 m off.
+  Pose wrong = T;
+  wrong.linear() = Eigen::AngleAxisd(2 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix() * T.linear();
+  auto roi = Preprocess(c, wrong, v1::PreprocessOptions());
+  ASSERT_TRUE(roi.ok());
+  EXPECT_TRUE(roi->near_floor.fitted);
+  // The floor is refitted: no floor point survives, the cube does.
+  EXPECT_GT(roi->points.size(), 50u);
+  for (size_t i = 0; i < roi->points.size(); ++i) EXPECT_GT(roi->height[i], 0.03f);
+  size_t near_cube = 0;
+  for (const auto& p : roi->points) near_cube += std::abs(p.x() - 2.0f) < 0.15f;
+  EXPECT_GT(near_cube, roi->points.size() * 9 / 10);
+}
+
+TEST(PreprocessTest, WithoutPoseFindsTheFloorFromTheLevelPrior) {
+  Pose T;
+  const PointCloud c = FloorCloud(&T, true);
+  auto roi = Preprocess(c, std::nullopt, v1::PreprocessOptions());
+  ASSERT_TRUE(roi.ok());
+  EXPECT_TRUE(roi->floor_found);
+  EXPECT_FALSE(roi->has_pose);
+  // Camera height above the found floor.
+  EXPECT_NEAR(roi->T_work_camera.translation().z(), 1.2, 0.02);
+  EXPECT_GT(roi->points.size(), 50u);
+}
+
+TEST(PreprocessTest, ReferenceAgreesWithTheFastPath) {
+  Pose T;
+  const PointCloud c = FloorCloud(&T, true);
+  auto fast = Preprocess(c, T, v1::PreprocessOptions());
+  auto ref = PreprocessReference(c, T, v1::PreprocessOptions());
+  ASSERT_TRUE(fast.ok() && ref.ok());
+  EXPECT_TRUE(ref->near_floor.fitted);
+  EXPECT_NEAR(static_cast<double>(fast->points.size()), static_cast<double>(ref->points.size()),
+              0.25 * ref->points.size());
+}
+
+TEST(WindowOutlierFilterTest, DropsAnIsolatedPointAndKeepsASurface) {
+  const int w = 40, h = 40;
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<int> index(w * h, -1);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      index[v * w + u] = static_cast<int>(pts.size());
+      pts.emplace_back(0.005f * u, 0.005f * v, 2.0f);
+    }
+  }
+  pts[20 * w + 20].z() = 1.5f;  // a flying pixel in the middle
+  const auto keep = WindowOutlierFilter(pts, index, w, h, 50, 0.3, 6, 3);
+  EXPECT_FALSE(keep[20 * w + 20]);
+  int kept = 0;
+  for (bool k : keep) kept += k;
+  EXPECT_GT(kept, w * h * 3 / 4);
+}
+
+}  // namespace
+}  // namespace floorwatch

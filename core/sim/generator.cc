@@ -348,8 +348,12 @@ absl::Status RunPreset(const SimRequest& req, std::ostream* out) {
   if (req.preset == "demo") {
     const int frames = req.frames > 0 ? req.frames : 150;
     Progress p(out, frames);
+    // The demo tilts the sensor down a little (unless the configuration
+    // sets a pitch) so that the floor is in view in the small room.
+    v1::SimOptions demo = o;
+    if (!demo.sensor().has_pitch_deg()) demo.mutable_sensor()->set_pitch_deg(-8.0);
     FW_RETURN_IF_ERROR(GeneratePatrol(EnvironmentKind::kLabB, DeriveSeed(req.seed, "demo"), frames, req.out,
-                                      "demo_lab_b_patrol", o, body, req.preview, &p));
+                                      "demo_lab_b_patrol", demo, body, req.preview, &p));
     p.Done();
     return absl::OkStatus();
   }

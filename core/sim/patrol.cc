@@ -65,6 +65,17 @@ std::vector<Cell> AStar(const OccupancyMap& g, Cell s, Cell t) {
   return path;
 }
 
+// Free distance from p along direction `heading` in the raw grid, up to max_m.
+double SightDistance(const OccupancyMap& g, const Eigen::Vector2d& p, double heading, double max_m) {
+  const Eigen::Vector2d d(std::cos(heading), std::sin(heading));
+  for (double s = 0; s < max_m; s += g.resolution) {
+    const Eigen::Vector2d q = p + d * s;
+    int c, r;
+    if (!g.WorldToCell(q.x(), q.y(), &c, &r) || g.at(c, r) != 0) return s;
+  }
+  return max_m;
+}
+
 double WrapAngle(double a) {
   while (a > M_PI) a -= 2 * M_PI;
   while (a < -M_PI) a += 2 * M_PI;
@@ -170,13 +181,42 @@ absl::StatusOr<PatrolPlan> PlanPatrol(const OccupancyMap& grid,
     }
     return random_cell();
   };
+  // A level sensor 1.16 m up sees the floor only beyond about 2 m: prefer
+  // goals the robot reaches looking into open space, not at a near wall.
+  auto pick_goal = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& target) {
+    int best_cell = -1;
+    double best_score = -1;
+    for (int k = 0; k < 30; ++k) {
+      const int i = std::isnan(target.x()) ? random_cell() : near_cell(target);
+      const Eigen::Vector2d c = centre(i);
+      if ((c - from).norm() < 0.8) continue;
+      const double heading = std::atan2(c.y() - from.y(), c.x() - from.x());
+      const double score = std::min(SightDistance(grid, c, heading, 6.0), 3.5) + rng->Uniform(0, 0.2);
+      if (score > best_score) {
+        best_score = score;
+        best_cell = i;
+      }
+    }
+    return best_cell;
+  };
 
   PatrolPlan plan;
   const double dt = 1.0 / opt.frame_rate_hz();
   const double duration = frames * dt;
+  // Start where the robot looks into the most open space.
   int cur = random_cell();
+  double yaw = 0.0, best_sight = -1.0;
+  for (int k = 0; k < 40; ++k) {
+    const int i = random_cell();
+    const double h = rng->Uniform(-M_PI, M_PI);
+    const double sight = SightDistance(grid, centre(i), h, 6.0);
+    if (sight > best_sight) {
+      best_sight = sight;
+      cur = i;
+      yaw = h;
+    }
+  }
   Eigen::Vector2d pos = centre(cur);
-  double yaw = rng->Uniform(-M_PI, M_PI);
   double t = 0.0;
   // Keyframes of piecewise-linear motion.
   std::vector<RobotState> keys = {{0.0, pos.x(), pos.y(), yaw, false}};
@@ -192,8 +232,8 @@ absl::StatusOr<PatrolPlan> PlanPatrol(const OccupancyMap& grid,
     }
     const Eigen::Vector2d target = pending.back();
     pending.pop_back();
-    const int goal = std::isnan(target.x()) ? random_cell() : near_cell(target);
-    if ((centre(goal) - pos).norm() < 0.8) {
+    const int goal = pick_goal(pos, target);
+    if (goal < 0) {
       ++failures;
       continue;
     }

@@ -97,6 +97,53 @@ bool Renderer::Intersect(const Eigen::Vector3f& origin, const Eigen::Vector3f& d
   return true;
 }
 
+void Renderer::CastPrimary(const CameraIntrinsics& k, const Pose& T_map_camera, float max_depth,
+                           std::vector<RayHit>* hits) const {
+  hits->assign(static_cast<size_t>(k.width) * k.height, RayHit());
+  const Eigen::Matrix3f R = T_map_camera.linear().cast<float>();
+  const Eigen::Vector3f o = T_map_camera.translation().cast<float>();
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  alignas(64) int valid[16];
+  alignas(64) RTCRayHit16 rh;
+  for (int v0 = 0; v0 < k.height; v0 += 4) {
+    for (int u0 = 0; u0 < k.width; u0 += 4) {
+      for (int j = 0; j < 16; ++j) {
+        const int u = u0 + (j & 3), v = v0 + (j >> 2);
+        valid[j] = (u < k.width && v < k.height) ? -1 : 0;
+        const Eigen::Vector3f d = R * Eigen::Vector3f(static_cast<float>((u - k.cx) / k.fx),
+                                                      static_cast<float>((v - k.cy) / k.fy), 1.0f);
+        rh.ray.org_x[j] = o.x();
+        rh.ray.org_y[j] = o.y();
+        rh.ray.org_z[j] = o.z();
+        rh.ray.dir_x[j] = d.x();
+        rh.ray.dir_y[j] = d.y();
+        rh.ray.dir_z[j] = d.z();
+        rh.ray.tnear[j] = 1e-3f;
+        rh.ray.tfar[j] = max_depth;
+        rh.ray.time[j] = 0.0f;
+        rh.ray.mask[j] = 0xFFFFFFFFu;
+        rh.ray.id[j] = static_cast<unsigned>(j);
+        rh.ray.flags[j] = 0;
+        rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect16(valid, Scn(scene_), &ctx, &rh);
+      for (int j = 0; j < 16; ++j) {
+        if (!valid[j] || rh.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) continue;
+        const int u = u0 + (j & 3), v = v0 + (j >> 2);
+        RayHit& h = (*hits)[static_cast<size_t>(v) * k.width + u];
+        h.t = rh.ray.tfar[j];
+        h.geometry = static_cast<int>(rh.hit.geomID[j]);
+        Eigen::Vector3f n(rh.hit.Ng_x[j], rh.hit.Ng_y[j], rh.hit.Ng_z[j]);
+        const float len = n.norm();
+        h.normal = len > 0 ? Eigen::Vector3f(n / len) : Eigen::Vector3f(0, 0, 1);
+      }
+    }
+  }
+}
+
 RayImage Renderer::RenderIdeal(const CameraIntrinsics& k, const Pose& T_map_camera,
                                float max_depth) const {
   RayImage img;
@@ -107,19 +154,18 @@ RayImage Renderer::RenderIdeal(const CameraIntrinsics& k, const Pose& T_map_came
   img.geometry.assign(n, -1);
   img.cos_incidence.assign(n, 0.0f);
   const Eigen::Matrix3f R = T_map_camera.linear().cast<float>();
-  const Eigen::Vector3f o = T_map_camera.translation().cast<float>();
-  RayHit hit;
+  std::vector<RayHit> hits;
+  CastPrimary(k, T_map_camera, max_depth, &hits);
   for (int v = 0; v < k.height; ++v) {
     for (int u = 0; u < k.width; ++u) {
-      const Eigen::Vector3f d_cam(static_cast<float>((u - k.cx) / k.fx),
-                                  static_cast<float>((v - k.cy) / k.fy), 1.0f);
-      const Eigen::Vector3f d = R * d_cam;
-      // With d_cam.z == 1 the ray parameter t is the depth z itself.
-      if (!Intersect(o, d, 1e-3f, max_depth, &hit)) continue;
       const size_t i = static_cast<size_t>(v) * k.width + u;
-      img.depth[i] = hit.t;
-      img.geometry[i] = hit.geometry;
-      img.cos_incidence[i] = std::abs(hit.normal.dot(d)) / d.norm();
+      if (hits[i].geometry < 0) continue;
+      const Eigen::Vector3f d = R * Eigen::Vector3f(static_cast<float>((u - k.cx) / k.fx),
+                                                    static_cast<float>((v - k.cy) / k.fy), 1.0f);
+      // With d_cam.z == 1 the ray parameter t is the depth z itself.
+      img.depth[i] = hits[i].t;
+      img.geometry[i] = hits[i].geometry;
+      img.cos_incidence[i] = std::abs(hits[i].normal.dot(d)) / d.norm();
     }
   }
   return img;

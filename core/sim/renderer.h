@@ -70,6 +70,11 @@ class Renderer {
   int num_geometries() const { return static_cast<int>(surfaces_.size()); }
   size_t num_triangles() const { return num_triangles_; }
 
+  // The first hit of every pixel's ray (row-major), cast in coherent 4x4
+  // packets (rtcIntersect16). Rays as in RenderIdeal; hit.t is the depth z.
+  void CastPrimary(const CameraIntrinsics& k, const Pose& T_map_camera, float max_depth,
+                   std::vector<RayHit>* hits) const;
+
   // Noise-free pinhole render. Pixel (u, v) looks along
   // ((u - cx) / fx, (v - cy) / fy, 1) in the optical frame (the convention of
   // DepthToCloud), so depth * that ray is the 3D point.

@@ -15,9 +15,20 @@ void DepthSensor::Capture(const Renderer& renderer, const Pose& T_map_camera, ui
   const CameraIntrinsics& k = intrinsics_;
   const size_t n = static_cast<size_t>(k.width) * k.height;
   Rng rng(seed);
-  std::vector<float> z(n, 0.0f);      // depth before edge effects, metres
-  std::vector<float> ideal(n, 0.0f);  // first-surface depth, for edge detection
+  // Reused buffers (fresh 1 MB allocations per frame cost page faults).
+  thread_local std::vector<float> z, ideal, out;
+  thread_local std::vector<RayHit> primary;
+  z.assign(n, 0.0f);      // depth before edge effects, metres
+  ideal.assign(n, 0.0f);  // first-surface depth, for edge detection
   std::vector<uint16_t> lab(n, 0);
+  const double sig_exp = noise_.sigma_exponent();
+  const double inc_exp = noise_.incidence_exponent();
+  auto pow_range = [sig_exp](double r) {
+    return sig_exp == 1.5 ? r * std::sqrt(r) : (sig_exp == 2.0 ? r * r : std::pow(r, sig_exp));
+  };
+  auto pow_cos = [inc_exp](double c) {
+    return inc_exp == 0.5 ? std::sqrt(c) : (inc_exp == 1.0 ? c : std::pow(c, inc_exp));
+  };
 
   const Eigen::Matrix3f R = T_map_camera.linear().cast<float>();
   const Eigen::Vector3f o = T_map_camera.translation().cast<float>();
@@ -27,6 +38,7 @@ void DepthSensor::Capture(const Renderer& renderer, const Pose& T_map_camera, ui
   const float far = static_cast<float>(noise_.far_range_m());
   const bool noisy = noise_enabled_;
 
+  renderer.CastPrimary(k, T_map_camera, far * 1.05f, &primary);
   RayHit hit;
   for (int v = 0; v < k.height; ++v) {
     for (int u = 0; u < k.width; ++u) {
@@ -42,7 +54,13 @@ void DepthSensor::Capture(const Renderer& renderer, const Pose& T_map_camera, ui
       float cosi = 1.0f;
       bool glass_noise = false;
       for (int layer = 0; layer < 4; ++layer) {
-        if (!renderer.Intersect(o, d, t_near, far / dlen * 1.05f, &hit)) {
+        if (layer == 0) {
+          hit = primary[i];
+          if (hit.geometry < 0 || hit.t * dlen > far * 1.05f) {
+            geom = -1;
+            break;
+          }
+        } else if (!renderer.Intersect(o, d, t_near, far / dlen * 1.05f, &hit)) {
           geom = -1;
           break;
         }
@@ -100,8 +118,7 @@ void DepthSensor::Capture(const Renderer& renderer, const Pose& T_map_camera, ui
         }
         const double c = std::max(0.1, static_cast<double>(cosi));
         const double sigma_m = 1e-3 * noise_.sigma_1m_mm() * noise_scale_ *
-                               std::pow(range, noise_.sigma_exponent()) * sigma_mult /
-                               std::pow(c, noise_.incidence_exponent());
+                               pow_range(range) * sigma_mult / pow_cos(c);
         zt += static_cast<float>(rng.Normal() * sigma_m / dlen);
       }
       z[i] = zt;
@@ -112,7 +129,7 @@ void DepthSensor::Capture(const Renderer& renderer, const Pose& T_map_camera, ui
   // Flying pixels: mixes across depth edges of the first-surface depth.
   if (noisy && noise_.flying_pixel_probability() > 0) {
     const float edge = static_cast<float>(noise_.flying_edge_m());
-    std::vector<float> out = z;
+    out = z;
     for (int v = 1; v + 1 < k.height; ++v) {
       for (int u = 1; u + 1 < k.width; ++u) {
         const size_t i = static_cast<size_t>(v) * k.width + u;

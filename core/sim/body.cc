@@ -15,6 +15,7 @@ namespace {
 
 constexpr float kDeg = static_cast<float>(M_PI / 180.0);
 constexpr float kBaseHeightM = 1.67f;  // crown y 8.4, feet y -8.3 decimetres
+constexpr double kRestElbowFlexDeg = 46.0;  // forearm of the A-pose, forward
 
 Eigen::Matrix3f Rx(double deg) { return Eigen::AngleAxisf(deg * kDeg, Eigen::Vector3f::UnitX()).matrix(); }
 Eigen::Matrix3f Ry(double deg) { return Eigen::AngleAxisf(deg * kDeg, Eigen::Vector3f::UnitY()).matrix(); }
@@ -135,20 +136,20 @@ JointAngles NominalAngles(BodyPose pose) {
       both(a.knee_lat, -10, 5);
       a.spine_lat = 8;
       break;
-    case BodyPose::kOnSide:
+    case BodyPose::kOnSide:  // left side down: the left arm lies in front, the right on top
       a.orientation = BodyOrientation::kSide;
       both(a.hip_flex, 25, 50);
       both(a.knee_flex, 35, 70);
-      both(a.shoulder_abd, 20, 40);
-      both(a.shoulder_flex, 70, 50);
-      both(a.elbow_flex, 40, 60);
+      both(a.shoulder_abd, 5, 8);
+      both(a.shoulder_flex, 85, 45);
+      both(a.elbow_flex, 60, 40);
       break;
     case BodyPose::kFoetal:
       a.orientation = BodyOrientation::kSide;
       both(a.hip_flex, 95, 90);
       both(a.knee_flex, 120, 115);
-      both(a.shoulder_abd, 15, 20);
-      both(a.shoulder_flex, 70, 75);
+      both(a.shoulder_abd, 5, 8);
+      both(a.shoulder_flex, 85, 75);
       both(a.elbow_flex, 110, 100);
       a.spine_flex = 35;
       a.neck_flex = 25;
@@ -314,7 +315,21 @@ TriangleMesh BodyModel::Posed(const BodyShape& shape, const JointAngles& a) cons
     set("upperleg01" + side, Rz(m * a.hip_abd[s]) * Rx(-a.hip_flex[s]));
     set("lowerleg01" + side, Rz(m * a.knee_lat[s]) * Rx(a.knee_flex[s]));
     set("upperarm01" + side, Rx(-a.shoulder_flex[s]) * Rz(m * (a.shoulder_abd[s] - 40.0)));
-    set("lowerarm01" + side, Rz(m * a.elbow_lat[s]) * Rx(-a.elbow_flex[s]));
+    // The rest A-pose has the forearm bent forward by about 46 degrees;
+    // elbow_flex is anatomical (0 = straight arm).
+    // Flexion turns the forearm forward about the axis normal to the upper
+    // arm in the body's frontal plane (u x z).
+    const int sh = BoneIndex("upperarm01" + side), el = BoneIndex("lowerarm01" + side);
+    Eigen::Vector3f axis = Eigen::Vector3f::UnitX();
+    if (sh >= 0 && el >= 0) {
+      const Eigen::Vector3f u = (bones_[el].head - bones_[sh].head).cwiseProduct(scale);
+      const Eigen::Vector3f c = u.cross(Eigen::Vector3f::UnitZ());
+      if (c.norm() > 1e-6f) axis = c.normalized();
+    }
+    set("lowerarm01" + side,
+        Rz(m * a.elbow_lat[s]) *
+            Eigen::AngleAxisf(static_cast<float>((a.elbow_flex[s] - kRestElbowFlexDeg) * kDeg), axis)
+                .matrix());
   }
   for (const char* sp : {"spine05", "spine04", "spine03", "spine02", "spine01"}) {
     set(sp, Rz(a.spine_lat / 5.0) * Rx(a.spine_flex / 5.0));

@@ -25,3 +25,9 @@ if(EXISTS /usr/bin/python3)
             ${CMAKE_CURRENT_BINARY_DIR}/python_stubs)
   set_tests_properties(server_python_grpc_client_test PROPERTIES LABELS server TIMEOUT 120)
 endif()
+
+find_program(FLOORWATCH_OPENSSL openssl)
+if(FLOORWATCH_OPENSSL)
+  floorwatch_cc_test(NAME server_tls_test SRCS tls_test.cc
+    DEPS floorwatch_server_testing LABELS server)
+endif()

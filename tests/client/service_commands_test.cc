@@ -1,0 +1,181 @@
+// The `floorwatch` service commands against a real server process
+// (floorwatch-test-server: fake detector, test site "home"): stream a
+// sequence, print status, and watch alerts across a server restart.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <regex>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "core/io/sequence.h"
+#include "tests/server/server_test_util.h"
+#include "tests/testing/temp_dir.h"
+
+namespace floorwatch::testing {
+namespace {
+
+class ServerProcess {
+ public:
+  ServerProcess(const std::string& dir, int port) : dir_(dir) {
+    std::remove((dir + "/port").c_str());
+    const std::string port_arg = std::to_string(port);
+    pid_ = fork();
+    if (pid_ == 0) {
+      execl(FLOORWATCH_TEST_SERVER, FLOORWATCH_TEST_SERVER, dir.c_str(), port_arg.c_str(),
+            nullptr);
+      _exit(127);
+    }
+  }
+  ~ServerProcess() { Stop(SIGKILL); }
+  int WaitPort() {
+    for (int i = 0; i < 500; ++i) {
+      std::ifstream in(dir_ + "/port");
+      int port = 0;
+      if (in >> port && port > 0) return port;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return 0;
+  }
+  void Stop(int sig) {
+    if (pid_ <= 0) return;
+    kill(pid_, sig);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
+
+ private:
+  std::string dir_;
+  pid_t pid_ = -1;
+};
+
+// Runs a shell command; returns its exit status and stdout.
+int RunCommand(const std::string& cmd, std::string* out) {
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return -1;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out->append(buf.data(), n);
+  const int status = pclose(p);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A patrol sequence in the test camera: `n` frames at 10 Hz from t0, the
+// "person" (centre pixel) at x = centre_mm / 1000 m.
+std::string WriteSequence(const std::string& dir, int n, double t0, uint16_t centre_mm) {
+  SequenceInfo info;
+  info.name = "home";
+  info.kind = SequenceKind::kPatrol;
+  info.camera = TestIntrinsics();
+  auto w = SequenceWriter::Create(dir, info);
+  if (!w.ok()) return "";
+  const Pose pose = TestPose();
+  for (int i = 0; i < n; ++i) {
+    if (!w->AddFrame(t0 + 0.1 * i, TestDepth(centre_mm), nullptr, &pose).ok()) return "";
+  }
+  if (!w->Finish().ok()) return "";
+  return dir;
+}
+
+std::string Floorwatch() { return FLOORWATCH_CLI; }
+
+TEST(ServiceCommandsTest, StreamPrintsDetectionsAndValidatedPeopleThenStatus) {
+  TempDir dir;
+  ServerProcess server(dir.path(), 0);
+  const int port = server.WaitPort();
+  ASSERT_GT(port, 0);
+  const std::string seq = WriteSequence(dir.file("seq"), 25, 10.0, 2000);
+  ASSERT_FALSE(seq.empty());
+  std::string out;
+  const std::string addr = "127.0.0.1:" + std::to_string(port);
+  ASSERT_EQ(RunCommand(Floorwatch() + " stream " + seq + " --server " + addr +
+                    " --rate max --quiet 2>/dev/null",
+                &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("streamed 25/25 frames"), std::string::npos) << out;
+  EXPECT_NE(out.find("person (2.00, 1.00)"), std::string::npos) << out;
+  EXPECT_NE(out.find("ALERT CONFIRMED"), std::string::npos) << out;
+  EXPECT_NE(out.find("validated people: 1"), std::string::npos) << out;
+
+  std::string status;
+  ASSERT_EQ(RunCommand(Floorwatch() + " status --server " + addr, &status), 0) << status;
+  EXPECT_NE(status.find("detector: fake"), std::string::npos) << status;
+  EXPECT_NE(status.find("site home"), std::string::npos) << status;
+  EXPECT_NE(status.find("25 processed"), std::string::npos) << status;
+  EXPECT_NE(status.find("ACTIVE"), std::string::npos) << status;
+}
+
+TEST(ServiceCommandsTest, StreamToUnknownSiteFailsWithNotFound) {
+  TempDir dir;
+  ServerProcess server(dir.path(), 0);
+  const int port = server.WaitPort();
+  ASSERT_GT(port, 0);
+  const std::string seq = WriteSequence(dir.file("seq"), 3, 1.0, 2000);
+  std::string out;
+  EXPECT_EQ(RunCommand(Floorwatch() + " stream " + seq + " --server 127.0.0.1:" + std::to_string(port) +
+                    " --site nowhere --quiet 2>&1",
+                &out),
+            1);
+  EXPECT_NE(out.find("NOT_FOUND"), std::string::npos) << out;
+}
+
+TEST(ServiceCommandsTest, WatchResumesAfterServerRestartWithoutLoss) {
+  TempDir dir;
+  int port = 0;
+  const std::string seq1 = WriteSequence(dir.file("seq1"), 25, 10.0, 2000);
+  const std::string seq2 = WriteSequence(dir.file("seq2"), 25, 50.0, 3000);
+  std::string out;
+  auto first = std::make_unique<ServerProcess>(dir.path(), 0);
+  port = first->WaitPort();
+  ASSERT_GT(port, 0);
+  const std::string addr = "127.0.0.1:" + std::to_string(port);
+  // The watcher follows the first server, sees its events, then the server
+  // dies; it retries until the second server is up and resumes after the
+  // last sequence it saw.
+  const std::string watch_out = dir.file("watch.txt");
+  std::thread watcher([&] {
+    std::string ignored;
+    RunCommand(Floorwatch() + " watch --server " + addr + " --count 4 --give-up 30 --state-file " +
+            dir.file("watch.state") + " > " + watch_out + " 2>/dev/null",
+        &ignored);
+  });
+  ASSERT_EQ(RunCommand(Floorwatch() + " stream " + seq1 + " --server " + addr +
+                    " --rate max --quiet >/dev/null 2>&1",
+                &out),
+            0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the watcher prints #1, #2
+  first->Stop(SIGKILL);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ServerProcess second(dir.path(), port);
+  ASSERT_EQ(second.WaitPort(), port);
+  ASSERT_EQ(RunCommand(Floorwatch() + " stream " + seq2 + " --server " + addr +
+                    " --rate max --quiet >/dev/null 2>&1",
+                &out),
+            0);
+  watcher.join();
+  std::ifstream in(watch_out);
+  std::string line;
+  std::vector<int> sequences;
+  const std::regex re("^#([0-9]+) (CONFIRMED|UPDATED|CLEARED) ");
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_search(line, m, re)) sequences.push_back(std::stoi(m[1]));
+  }
+  ASSERT_EQ(sequences.size(), 4u);
+  for (size_t i = 0; i < sequences.size(); ++i) EXPECT_EQ(sequences[i], static_cast<int>(i) + 1);
+  std::ifstream state(dir.file("watch.state"));
+  int saved = 0;
+  state >> saved;
+  EXPECT_EQ(saved, 4);
+}
+
+}  // namespace
+}  // namespace floorwatch::testing

@@ -431,6 +431,33 @@ TEST(SiteFusionTest, RejectsBadFramesWithoutChangingState) {
   EXPECT_TRUE(site->AddFrame("b", Obs(4.0)).ok());
 }
 
+TEST(SiteFusionTest, ALaggingRobotStillContributesUnlessItsFramesAreTooOld) {
+  // Robot a runs at t = 100.., robot b's frames arrive 70 s behind: older
+  // than now - max_age_s, so they are counted but not clustered.
+  auto site = MakeSite();
+  std::vector<AlertEvent> events;
+  for (int i = 0; i <= 10; ++i) {
+    for (auto& e : Add(*site, "a", Obs(100 + i))) events.push_back(e);
+    for (auto& e : Add(*site, "b", Obs(30 + i, {At(2.0, 0.0)}))) events.push_back(e);
+  }
+  EXPECT_TRUE(events.empty());
+  EXPECT_EQ(site->Snapshot().detections, 11u);
+  EXPECT_TRUE(site->Snapshot().clusters.empty());
+
+  // 2 s behind: its detections join the clusters with their own timestamps.
+  auto recent = MakeSite();
+  std::vector<AlertEvent> found;
+  for (int i = 0; i <= 12; ++i) {
+    for (auto& e : Add(*recent, "a", Obs(100 + i))) found.push_back(e);
+    for (auto& e : Add(*recent, "b", Obs(98 + i, {At(2.0, 0.0)}))) found.push_back(e);
+  }
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].type, AlertEventType::kConfirmed);
+  EXPECT_DOUBLE_EQ(found[0].timestamp, 110.0);
+  EXPECT_EQ(found[0].robot_id, "a");  // a's frame at 110 triggered the validation
+  EXPECT_DOUBLE_EQ(found[0].person.first_seen, 98.0);
+}
+
 TEST(SiteFusionTest, InvalidOptionsNameTheField) {
   v1::FusionOptions options;
   options.set_min_detections(0);

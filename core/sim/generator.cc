@@ -297,8 +297,11 @@ absl::Status GenerateStatic(uint64_t seed, int frames, const std::string& dir, c
         if (!free.WorldToCell(p.x(), p.y(), &c, &r) || free.at(c, r) != 0) continue;
         const Eigen::Vector2d to = target - p;
         const double yaw = std::atan2(to.y(), to.x()) + frng.Uniform(-1, 1) * st.max_off_axis_deg() * deg;
-        // Downward pitch so that a near body is in view (pedestal tilt).
-        const double pitch = mount.pitch_deg - frng.Uniform(0.0, 1.0) * std::max(0.0, 25.0 - 6.0 * dist);
+        // Pedestal tilt: a near body lies below a level camera's view (the
+        // ray to it is atan(h / d) below the horizon, the view 29 degrees),
+        // so tilt down until it is 5-25 degrees below the optical axis.
+        const double below = std::atan2(mount.height_m, dist) / deg;
+        const double pitch = mount.pitch_deg - std::max(0.0, below - frng.Uniform(5.0, 25.0));
         const Pose T = CameraPose(p.x(), p.y(), yaw, mount.height_m, pitch, mount.roll_deg);
         if (item.positive) {
           // Cheap visibility test first: a ray to the body centroid.

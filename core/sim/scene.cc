@@ -389,6 +389,8 @@ class Layout {
   OccupancyMap map_, solid_, free_, people_;
 };
 
+bool InsideConvex(const std::vector<Vec2>& poly, const Vec2& p);
+
 // A place against a wall or a piece of furniture: point and inward normal.
 struct Anchor {
   Vec2 point;
@@ -807,6 +809,18 @@ struct Builder {
     return out;
   }
 
+  bool InMapFootprint(const Vec2& p) const {
+    const auto& po = opt.patrol();
+    for (const auto& o : scene.objects) {
+      if (o.kind != ObjectKind::kStructure && o.kind != ObjectKind::kFurniture) continue;
+      for (const auto& fp : o.footprints) {
+        if (fp.z_max < po.map_min_height_m() || fp.z_min > po.map_max_height_m()) continue;
+        if (InsideConvex(fp.polygon, p)) return true;
+      }
+    }
+    return false;
+  }
+
   bool PlaceFallen(const FallenSpec& spec, int id) {
     const double tucked = opt.scene().tucked_probability();
     const double sigma = opt.body().joint_sigma_deg();
@@ -847,6 +861,9 @@ struct Builder {
       }
       cx /= placed.vertices.size();
       cy /= placed.vertices.size();
+      // Partly under a table is fine, but the centroid (the ground truth
+      // position) must not be in the map's occupied space.
+      if (InMapFootprint(Vec2(cx, cy))) continue;
       SceneObject o = BodyObject(std::move(placed), "fallen_person", ObjectKind::kFallenPerson, mat,
                                  static_cast<uint16_t>(id));
       layout->ClaimPerson(o);

@@ -69,20 +69,28 @@ absl::StatusOr<std::vector<v1::AlertEvent>> ServiceState::PublishEvents(
     v1::AlertEvent a;
     const std::string alert_id = absl::StrCat(site_id, "/", run_id, "/", e.person.id);
     a.set_alert_id(alert_id);
+    // The n-th event of this alert in this run: unique, and the same on a
+    // retried append of the same event.
+    int n = 0;
+    {
+      std::lock_guard<std::mutex> lock(event_counts_mu);
+      n = ++event_counts[alert_id];
+    }
+    const char* type = "CONFIRMED";
     switch (e.type) {
       case AlertEventType::kConfirmed:
         a.set_type(v1::AlertEvent::CONFIRMED);
-        a.set_event_id(absl::StrCat(alert_id, "/CONFIRMED"));
         break;
       case AlertEventType::kUpdated:
         a.set_type(v1::AlertEvent::UPDATED);
-        a.set_event_id(absl::StrCat(alert_id, "/UPDATED/", e.person.validations));
+        type = "UPDATED";
         break;
       case AlertEventType::kCleared:
         a.set_type(v1::AlertEvent::CLEARED);
-        a.set_event_id(absl::StrCat(alert_id, "/CLEARED"));
+        type = "CLEARED";
         break;
     }
+    a.set_event_id(absl::StrCat(alert_id, "/", n, "/", type));
     a.set_site_id(site_id);
     a.set_robot_id(e.robot_id);
     a.mutable_position()->set_x(e.person.location.x());

@@ -94,6 +94,8 @@ struct ServiceState {
   std::atomic<bool> loaded{false};
   std::atomic<bool> draining{false};
   std::atomic<int> in_flight{0};  // frames being processed (Patrol and DetectFrame)
+  std::mutex event_counts_mu;
+  std::map<std::string, int> event_counts;  // alert id -> events published this run
   std::mutex idle_mu;
   std::condition_variable idle_cv;
 

@@ -2,6 +2,8 @@ add_executable(floorwatch
   main.cc
   commands.h
   info_command.cc
+  patrol_png.h
+  patrol_png.cc
   sim_command.cc
   detect_command.cc
   bench_command.cc

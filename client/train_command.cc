@@ -92,13 +92,17 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--neg-ratio", a->neg_ratio, "Negatives kept per positive")->check(CLI::PositiveNumber);
   sub->add_option("--threads", a->threads, "Worker threads")->check(CLI::Range(1, 64));
   sub->add_option("--seed", a->seed, "Random seed (subsampling, folds)");
-  sub->callback([a, exit_code, &app] {
+  sub->callback([a, exit_code] {
     std::string cmd = "floorwatch train";
     for (const auto& d : a->data) cmd += " --data " + d;
     cmd += " --out " + a->out;
     if (a->stride != 1) cmd += " --stride " + std::to_string(a->stride);
     if (a->max_frames) cmd += " --max-frames " + std::to_string(a->max_frames);
     if (a->no_search) cmd += " --no-search";
+    if (a->folds != 10) cmd += " --folds " + std::to_string(a->folds);
+    if (a->cv_samples != 3000) cmd += " --cv-samples " + std::to_string(a->cv_samples);
+    if (a->neg_ratio != 1.0) cmd += " --neg-ratio " + std::to_string(a->neg_ratio);
+    if (!a->config.empty()) cmd += " --config " + a->config;
     cmd += " --seed " + std::to_string(a->seed);
     *exit_code = RunTrain(*a, cmd);
   });

@@ -6,6 +6,8 @@
 // detector (crop -> SACSegmentation x2 -> StatisticalOutlierRemoval on the
 // full-resolution cloud -> SupervoxelClustering -> same classifiers) and the
 // speed-up. JSON per ../shared/docs/reports.md.
+#include <time.h>
+
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -52,10 +54,25 @@ double Percentile(std::vector<double> v, double q) {
   return v[lo] + (pos - lo) * (v[hi] - v[lo]);
 }
 
+double ThreadCpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+double LoadAverage() {
+  std::ifstream in("/proc/loadavg");
+  double l = 0;
+  in >> l;
+  return l;
+}
+
 struct RunStats {
   int frames = 0;
   double wall_ms = 0;
+  double cpu_ms = 0;
   double fps = 0;
+  double cpu_fps = 0;
   std::vector<std::vector<double>> stage_ms = std::vector<std::vector<double>>(8);
   double patches = 0, roi_points = 0, detections = 0;
 };
@@ -66,7 +83,9 @@ RunStats Run(DetectorInterface* det, const std::vector<Frame>& frames, int n) {
   for (int i = 0; i < n; ++i) {
     const Frame& f = frames[i % frames.size()];
     Stopwatch w;
+    const double c0 = ThreadCpuMs();
     auto r = det->Detect(f, DetectRequest{true, false, false});
+    s.cpu_ms += ThreadCpuMs() - c0;
     s.wall_ms += w.ElapsedMs();
     if (!r.ok()) continue;
     ++s.frames;
@@ -76,6 +95,7 @@ RunStats Run(DetectorInterface* det, const std::vector<Frame>& frames, int n) {
     s.detections += r->detections.size();
   }
   s.fps = s.wall_ms > 0 ? 1000.0 * s.frames / s.wall_ms : 0.0;
+  s.cpu_fps = s.cpu_ms > 0 ? 1000.0 * s.frames / s.cpu_ms : 0.0;
   return s;
 }
 
@@ -86,9 +106,9 @@ std::string StagesJson(const RunStats& s) {
                                     Percentile(s.stage_ms[k], 0.5), Percentile(s.stage_ms[k], 0.99)));
   }
   return absl::StrFormat(
-      "{\"fps\": %.2f, \"frames\": %d, \"total\": {\"median_ms\": %.3f, \"p99_ms\": %.3f}, "
+      "{\"fps\": %.2f, \"cpu_fps\": %.2f, \"frames\": %d, \"total\": {\"median_ms\": %.3f, \"p99_ms\": %.3f}, "
       "\"mean_patches\": %.1f, \"mean_roi_points\": %.0f, \"stages\": {%s}}",
-      s.fps, s.frames, Percentile(s.stage_ms[7], 0.5), Percentile(s.stage_ms[7], 0.99),
+      s.fps, s.cpu_fps, s.frames, Percentile(s.stage_ms[7], 0.5), Percentile(s.stage_ms[7], 0.99),
       s.frames ? s.patches / s.frames : 0.0, s.frames ? s.roi_points / s.frames : 0.0,
       absl::StrJoin(items, ", "));
 }
@@ -140,11 +160,15 @@ int RunBench(const BenchArgs& a) {
   const int nref = std::max(1, std::min(a.reference_frames, n));
   auto fast = CreateSupervoxelDetector(options, models);
   auto ref = CreateReferenceDetector(options, models);
-  std::cout << absl::StrFormat("bench: %d distinct frames %dx%d, %d runs (reference %d), 1 thread\n",
-                               frames.size(), width, height, n, nref);
+  const double load_before = LoadAverage();
+  std::cout << absl::StrFormat(
+      "bench: %d distinct frames %dx%d, %d runs (reference %d), 1 thread, load average %.2f\n",
+      frames.size(), width, height, n, nref, load_before);
   const RunStats ps = Run(fast.get(), frames, n);
   const RunStats rs = Run(ref.get(), frames, nref);
   const double speedup = rs.fps > 0 ? ps.fps / rs.fps : 0.0;
+  const double cpu_speedup = rs.cpu_fps > 0 ? ps.cpu_fps / rs.cpu_fps : 0.0;
+  const double load_after = LoadAverage();
   std::cout << absl::StrFormat("%-18s %12s %10s %12s %10s\n", "stage", "fast median", "fast p99",
                                "ref median", "ref p99");
   for (int k = 0; k < 8; ++k) {
@@ -153,17 +177,21 @@ int RunBench(const BenchArgs& a) {
                                  Percentile(rs.stage_ms[k], 0.5), Percentile(rs.stage_ms[k], 0.99));
   }
   std::cout << absl::StrFormat(
-      "fast: %.2f fps (%.0f roi points, %.1f patches, %.2f detections per frame)\n"
-      "reference: %.2f fps\nspeed-up: %.2fx\n",
-      ps.fps, ps.frames ? ps.roi_points / ps.frames : 0.0, ps.frames ? ps.patches / ps.frames : 0.0,
-      ps.frames ? ps.detections / ps.frames : 0.0, rs.fps, speedup);
+      "fast: %.2f fps wall, %.2f fps of thread CPU time (%.0f roi points, %.1f patches, %.2f "
+      "detections per frame)\n"
+      "reference: %.2f fps wall, %.2f fps CPU\nspeed-up: %.2fx wall, %.2fx CPU\n"
+      "load average %.2f -> %.2f (wall figures include waiting for a core on a busy machine)\n",
+      ps.fps, ps.cpu_fps, ps.frames ? ps.roi_points / ps.frames : 0.0,
+      ps.frames ? ps.patches / ps.frames : 0.0, ps.frames ? ps.detections / ps.frames : 0.0, rs.fps,
+      rs.cpu_fps, speedup, cpu_speedup, load_before, load_after);
   if (!a.json.empty()) {
     std::ofstream out(a.json, std::ios::trunc);
     out << absl::StrFormat(
         "{\"frames\": %d, \"width\": %d, \"height\": %d, \"threads\": 1, \"models\": \"%s\", "
-        "\"pipeline\": %s, \"reference\": %s, \"speedup\": %.3f}\n",
+        "\"pipeline\": %s, \"reference\": %s, \"speedup\": %.3f, \"cpu_speedup\": %.3f, "
+        "\"load_average\": [%.2f, %.2f]}\n",
         ps.frames, width, height, models.has_patch() ? a.models : "", StagesJson(ps),
-        StagesJson(rs), speedup);
+        StagesJson(rs), speedup, cpu_speedup, load_before, load_after);
     if (!out) {
       std::cerr << "floorwatch bench: cannot write " << a.json << "\n";
       return 1;

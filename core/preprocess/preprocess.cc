@@ -416,7 +416,8 @@ std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points
   // window loop reads contiguous memory without bounds checks.
   const int pw = width + 2 * r, ph = height + 2 * r;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  std::vector<float> img(static_cast<size_t>(pw) * ph * 3, nan);
+  thread_local std::vector<float> img;  // reused between frames (no page faults)
+  img.assign(static_cast<size_t>(pw) * ph * 3, nan);
   std::vector<int> pixel_of(n, -1);
   for (size_t px = 0; px < index_image.size(); ++px) {
     const int i = index_image[px];
@@ -441,7 +442,7 @@ std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points
   const int full = side * side - 1;
   const int k_eff = std::max(1, static_cast<int>(std::lround(static_cast<double>(k) *
                                                               offsets.size() / full)));
-  std::vector<float> d2(offsets.size());
+  std::vector<float> d2(offsets.size() + 1);
   std::vector<float> mean_dist(n, std::numeric_limits<float>::infinity());
   double sum = 0, sum2 = 0;
   size_t valid = 0;
@@ -450,17 +451,33 @@ std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points
     if (px < 0) continue;
     const int u = px % width + r, v = px / width + r;
     const float x = points[i].x(), y = points[i].y(), z = points[i].z();
+    // The k_eff smallest squared distances, kept sorted in d2[0..m).
     size_t m = 0;
+    const size_t kk_max = static_cast<size_t>(k_eff);
     const float* centre = &img[(static_cast<size_t>(v) * pw + u) * 3];
     for (const std::ptrdiff_t off : offsets) {
       const float* q = centre + off;
       const float dx = q[0] - x, dy = q[1] - y, dz = q[2] - z;
       const float dd = dx * dx + dy * dy + dz * dz;
-      if (dd == dd) d2[m++] = dd;  // skips NaN (no point there)
+      if (!(dd == dd)) continue;  // NaN: no point there
+      if (m < kk_max) {
+        size_t j = m++;
+        while (j > 0 && d2[j - 1] > dd) {
+          d2[j] = d2[j - 1];
+          --j;
+        }
+        d2[j] = dd;
+      } else if (dd < d2[m - 1]) {
+        size_t j = m - 1;
+        while (j > 0 && d2[j - 1] > dd) {
+          d2[j] = d2[j - 1];
+          --j;
+        }
+        d2[j] = dd;
+      }
     }
     if (m == 0) continue;
-    const size_t kk = std::min<size_t>(k_eff, m);
-    if (kk < m) std::nth_element(d2.begin(), d2.begin() + (kk - 1), d2.begin() + m);
+    const size_t kk = m;
     float s = 0;
     for (size_t a = 0; a < kk; ++a) s += std::sqrt(d2[a]);
     const double mean = s / static_cast<double>(kk);

@@ -12,7 +12,9 @@
 //       Server version, detector, sites, sessions, counters and alerts.
 //   floorwatch loadtest --server ADDR --robots N --seconds S --fps F [--sequence DIR]
 //       N concurrent Patrol streams on a loopback server; prints frames/s,
-//       p50/p99 frame latency and server memory per session.
+//       p50/p99 frame latency and server memory per session. Each robot is a
+//       camera at F fps: a frame due while the previous one is still in
+//       flight is skipped (counted), never sent late in a burst.
 //
 // Common options: --token (or FLOORWATCH_TOKEN) sends `authorization:
 // Bearer <token>`; --tls-ca enables TLS with that CA, --tls-cert/--tls-key
@@ -535,6 +537,7 @@ int RunLoadtest(const LoadArgs& a) {
   std::vector<double> latencies;
   std::atomic<int> open_sessions{0};
   std::atomic<uint64_t> failures{0};
+  std::atomic<uint64_t> skipped{0};
   std::string first_error;
   const auto begin = Clock::now();
   const auto end = begin + std::chrono::duration_cast<Clock::duration>(
@@ -562,8 +565,16 @@ int RunLoadtest(const LoadArgs& a) {
           const auto sent = Clock::now();
           if (!stream->Write(copy) || !stream->Read(&resp)) break;
           mine.push_back(std::chrono::duration<double, std::milli>(Clock::now() - sent).count());
+          // A camera at `fps`: frames that came while this one was in flight
+          // are skipped (sent late in a burst they would only queue up).
           next += period;
-          std::this_thread::sleep_until(next);  // a late frame is sent at once (catch-up)
+          const auto now = Clock::now();
+          if (now > next) {
+            const auto behind = (now - next) / period + 1;
+            skipped.fetch_add(static_cast<uint64_t>(behind));
+            next += behind * period;
+          }
+          std::this_thread::sleep_until(next);
         }
       }
       stream->WritesDone();
@@ -587,14 +598,15 @@ int RunLoadtest(const LoadArgs& a) {
       std::max(1, during.active_sessions());
   std::cout << absl::StrFormat(
       "| robots | target fps/robot | seconds | frames | frames/s | p50 ms | p99 ms | max ms | "
-      "server RSS idle MiB | RSS under load MiB | per session MiB | failed streams |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
-      "| %d | %.0f | %.0f | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f | %d |\n",
+      "server RSS idle MiB | RSS under load MiB | per session MiB | skipped frames | failed "
+      "streams |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+      "| %d | %.0f | %.0f | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f | %d | %d |\n",
       a.robots, a.fps, secs, latencies.size(), latencies.size() / secs,
       Percentile(latencies, 0.5), Percentile(latencies, 0.99),
       latencies.empty() ? 0.0 : *std::max_element(latencies.begin(), latencies.end()),
       before.resident_bytes() / 1048576.0, during.resident_bytes() / 1048576.0,
-      per_session / 1048576.0, failures.load());
+      per_session / 1048576.0, skipped.load(), failures.load());
   std::cout << absl::StrFormat("detector %s, %d server workers, %s frames\n", before.detector(),
                                before.workers(),
                                a.sequence.empty() ? "synthetic empty-floor 512x424" : a.sequence);

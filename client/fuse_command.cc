@@ -230,6 +230,19 @@ int RunFuse(const FuseArgs& a) {
       std::cout << absl::StrFormat("t=%9.3f  %s frame %d: %s\n", frame->timestamp, rs.robot_id,
                                    item.frame, absl::StrJoin(ds, " "));
     }
+    if (a.verbose && obs.view.has_value()) {
+      std::vector<std::string> seen;
+      for (const Person& p : (*site)->People()) {
+        seen.push_back(absl::StrFormat(
+            "person %llu %s (looked %.1f s)", static_cast<unsigned long long>(p.id),
+            VisibilityName(ObservePoint(*obs.view, p.location, fusion_options)),
+            p.looked_empty_s));
+      }
+      if (!seen.empty()) {
+        std::cout << absl::StrFormat("t=%9.3f  %s view: %s\n", frame->timestamp, rs.robot_id,
+                                     absl::StrJoin(seen, ", "));
+      }
+    }
     for (const AlertEvent& e : *out) {
       std::cout << Describe(e) << "\n";
       ++events;
@@ -299,7 +312,9 @@ void RegisterFuseCommand(CLI::App& app, int* exit_code) {
                   "--method labels: fewest visible points of a person to detect it (500)");
   sub->add_option("--config", args->config, "DetectorOptions YAML");
   sub->add_option("--fusion-config", args->fusion_config, "FusionOptions YAML");
-  sub->add_flag("--verbose", args->verbose, "Also print each frame's detections and map verdicts");
+  sub->add_flag("--verbose", args->verbose,
+                "Also print each frame's detections with their map verdicts, and whether "
+                "each active person's place is observed by the frame");
   sub->callback([args, exit_code] { *exit_code = RunFuse(*args); });
 }
 

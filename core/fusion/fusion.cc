@@ -361,17 +361,19 @@ absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AddFrame(const std::string& 
   std::vector<bool> detected_near(people_.size(), false);
   for (const Detection& d : detections) {
     ++detections_;
-    if (!d.map_ok) {
-      ++rejected_;
-      continue;
-    }
-    if (too_old) continue;
-    analyser_.Add({d.centroid, t, robot_id, d.score});
+    if (!d.map_ok) ++rejected_;
+    // A map-rejected detection (in the map frame) is not clustered, but near a
+    // confirmed person it still holds the alert: something person-like is
+    // still there, and clearing a real fall is the costly mistake (a person
+    // lying against furniture is often detected on its footprint).
+    const bool holds = d.map_ok || (frame.in_map_frame && d.centroid.allFinite());
+    if (too_old || !holds) continue;
+    if (d.map_ok) analyser_.Add({d.centroid, t, robot_id, d.score});
     size_t i = 0;
     for (auto& [id, state] : people_) {
       if (PlanarDistance(state.person.location, d.centroid) < options_.same_person_distance_m()) {
         detected_near[i] = true;
-        state.person.last_seen = std::max(state.person.last_seen, t);
+        if (d.map_ok) state.person.last_seen = std::max(state.person.last_seen, t);
         state.person.looked_empty_s = 0.0;
         state.last_empty_look.reset();
       }

@@ -26,8 +26,10 @@
 // (e.g. at the end of a replay).
 //
 // Per frame: each detection is map-verified (when the site has a map) and
-// flagged; accepted ones go to the analyser and reset the clearing timer of
-// any person within same_person_distance_m; then, if the frame has a view,
+// flagged; accepted ones go to the analyser; accepted ones and map-rejected
+// ones (in the map frame) reset the clearing timer of any person within
+// same_person_distance_m (a rejected detection is not clustered, but it is
+// evidence that the person is still there); then, if the frame has a view,
 // every person the view observes (view.h) without an accepted detection
 // near it accumulates "looked-at-empty" time. The time between two such
 // looks counts, capped at max_view_gap_s (glimpses far apart do not add up

@@ -356,6 +356,41 @@ TEST_F(ClearingTest, ADetectionThereRestartsTheClock) {
   EXPECT_EQ(site_->People().size(), 1u);
 }
 
+TEST_F(ClearingTest, AMapRejectedDetectionThereHoldsTheAlert) {
+  // The same site with a map where the person's place is on furniture.
+  OccupancyMap map;
+  map.width = 200;
+  map.height = 200;
+  map.resolution = 0.05;
+  map.origin_x = -5;
+  map.origin_y = -5;
+  map.data.assign(40000, OccupancyMap::kFree);
+  int col = 0, row = 0;
+  ASSERT_TRUE(map.WorldToCell(2.3, 0.0, &col, &row));
+  map.at(col, row) = 100;
+  auto site = MakeSite({}, map);
+  FeedPerson(*site, 0, 11, 2.0, 0.0);
+  ASSERT_EQ(site->People().size(), 1u);
+  auto floor_behind = ConstantDepth(5.0);
+  for (double t = 11; t < 40; t += 0.5) {
+    FrameObservation o = Obs(t, {At(2.3, 0.0)});  // on the furniture: rejected
+    o.view = MakeView(t, LookingAlong({0, 0, 0.5}, 0.0), floor_behind.get());
+    std::vector<Detection> verified;
+    absl::StatusOr<std::vector<AlertEvent>> r = site->AddFrame("r1", o, &verified);
+    ASSERT_TRUE(r.ok());
+    ASSERT_EQ(verified.size(), 1u);
+    EXPECT_FALSE(verified[0].map_ok);
+    for (const AlertEvent& e : *r) EXPECT_NE(e.type, AlertEventType::kCleared);
+  }
+  ASSERT_EQ(site->People().size(), 1u);
+  EXPECT_DOUBLE_EQ(site->People()[0].last_seen, 10.0);  // accepted detections only
+  // The rejected detections are not clustered: only the accepted one of t = 10
+  // (added after the validation at 10) is pending.
+  ASSERT_EQ(site->Snapshot().clusters.size(), 1u);
+  EXPECT_EQ(site->Snapshot().clusters[0].num_detections, 1);
+  EXPECT_EQ(site->Snapshot().rejected_detections, 58u);
+}
+
 TEST_F(ClearingTest, SeparateGlimpsesDoNotAddUpToALongLook) {
   auto floor_behind = ConstantDepth(5.0);
   // One look every 5 s: each gap counts max_view_gap_s = 1 s.

@@ -208,6 +208,9 @@ SvmClassifier::SvmClassifier(SvmClassifier&& o) noexcept
       sign_(o.sign_),
       C_(o.C_),
       gamma_(o.gamma_) {
+  dense_sv_ = std::move(o.dense_sv_);
+  dense_coef_ = std::move(o.dense_coef_);
+  rho_ = o.rho_;
   o.model_ = nullptr;
 }
 
@@ -221,8 +224,27 @@ SvmClassifier& SvmClassifier::operator=(SvmClassifier&& o) noexcept {
     sign_ = o.sign_;
     C_ = o.C_;
     gamma_ = o.gamma_;
+    dense_sv_ = std::move(o.dense_sv_);
+    dense_coef_ = std::move(o.dense_coef_);
+    rho_ = o.rho_;
   }
   return *this;
+}
+
+void SvmClassifier::BuildDense() {
+  dense_sv_.clear();
+  dense_coef_.clear();
+  if (model_ == nullptr) return;
+  const int dims = scaling_.dimensions();
+  dense_sv_.assign(static_cast<size_t>(model_->l) * dims, 0.0);
+  dense_coef_.assign(model_->l, 0.0);
+  for (int i = 0; i < model_->l; ++i) {
+    for (const svm_node* p = model_->SV[i]; p->index != -1; ++p) {
+      if (p->index >= 1 && p->index <= dims) dense_sv_[static_cast<size_t>(i) * dims + p->index - 1] = p->value;
+    }
+    dense_coef_[i] = model_->sv_coef[0][i];
+  }
+  rho_ = model_->rho[0];
 }
 
 int SvmClassifier::num_support_vectors() const { return model_ ? model_->l : 0; }
@@ -285,6 +307,7 @@ absl::StatusOr<SvmClassifier> SvmClassifier::Train(const std::vector<std::vector
   out.sign_ = (out.model_->label != nullptr && out.model_->label[0] == 1) ? 1.0 : -1.0;
   out.C_ = C;
   out.gamma_ = gamma;
+  out.BuildDense();
   return out;
 }
 
@@ -309,10 +332,33 @@ double SvmClassifier::DecisionValue(const float* x, int n) const {
     scaled = heap_scaled.data();
   }
   scaling_.Apply(x, scaled);
+  (void)nodes;
+  // sum_i coef_i exp(-gamma |x - sv_i|^2) - rho, as libsvm's RBF C-SVC.
+  const double g = model_->param.gamma;
+  const size_t l = dense_coef_.size();
+  const double* sv = dense_sv_.data();
+  double sum = 0.0;
+  for (size_t i = 0; i < l; ++i, sv += dims) {
+    double d2 = 0.0;
+    for (int j = 0; j < dims; ++j) {
+      const double t = scaled[j] - sv[j];
+      d2 += t * t;
+    }
+    sum += dense_coef_[i] * std::exp(-g * d2);
+  }
+  return sign_ * (sum - rho_);
+}
+
+double SvmClassifier::LibsvmDecisionValue(const std::vector<float>& x) const {
+  if (model_ == nullptr) return 0.0;
+  const int dims = scaling_.dimensions();
+  std::vector<double> scaled(dims);
+  std::vector<svm_node> nodes(dims + 1);
+  scaling_.Apply(x.data(), scaled.data());
   for (int j = 0; j < dims; ++j) nodes[j] = svm_node{j + 1, scaled[j]};
   nodes[dims] = svm_node{-1, 0.0};
   double dec = 0.0;
-  svm_predict_values(model_, nodes, &dec);
+  svm_predict_values(model_, nodes.data(), &dec);
   return sign_ * dec;
 }
 
@@ -372,6 +418,7 @@ absl::StatusOr<SvmClassifier> SvmClassifier::Load(const std::string& model_path,
   out.sign_ = m->label[0] == 1 ? 1.0 : -1.0;
   out.C_ = m->param.C;  // not stored by libsvm (0 after load)
   out.gamma_ = m->param.gamma;
+  out.BuildDense();
   return out;
 }
 

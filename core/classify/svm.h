@@ -94,6 +94,8 @@ class SvmClassifier {
   // entries (aborts otherwise: a programmer error). 0 when not trained.
   double DecisionValue(const std::vector<float>& x) const;
   double DecisionValue(const float* x, int n) const;
+  // The same through libsvm's svm_predict_values (for tests).
+  double LibsvmDecisionValue(const std::vector<float>& x) const;
   std::vector<double> DecisionValues(const std::vector<std::vector<float>>& features) const;
   // +1 / -1 by DecisionValue >= threshold.
   int Predict(const std::vector<float>& x, double threshold = 0.0) const {
@@ -118,6 +120,13 @@ class SvmClassifier {
 
  private:
   struct Storage;  // the training nodes a freshly trained model points into
+  // Dense copy of the support vectors (row-major, dimensions() per SV) and
+  // their coefficients, for a faster RBF evaluation than libsvm's sparse one;
+  // the same sum, so the same decision value up to rounding.
+  void BuildDense();
+  std::vector<double> dense_sv_;
+  std::vector<double> dense_coef_;
+  double rho_ = 0;
   svm_model* model_ = nullptr;
   std::shared_ptr<Storage> storage_;
   FeatureScaling scaling_;

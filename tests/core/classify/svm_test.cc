@@ -57,6 +57,17 @@ TEST(SvmClassifierTest, SeparatesToyBlobsWithPositiveMeaningClassPlusOne) {
   EXPECT_LT(svm->DecisionValue({-3.0f, 0.0f, 0.0f, 0.0f}), 0.0);
 }
 
+TEST(SvmClassifierTest, DenseEvaluationEqualsLibsvm) {
+  std::vector<std::vector<float>> x;
+  std::vector<int> y;
+  MakeBlobs(150, 6, 9, &x, &y);
+  auto svm = SvmClassifier::Train(x, y, 62.5, 0.51);
+  ASSERT_TRUE(svm.ok());
+  for (size_t i = 0; i < x.size(); i += 5) {
+    EXPECT_NEAR(svm->DecisionValue(x[i]), svm->LibsvmDecisionValue(x[i]), 1e-9);
+  }
+}
+
 TEST(SvmClassifierTest, SignDoesNotDependOnWhichLabelComesFirst) {
   std::vector<std::vector<float>> x;
   std::vector<int> y;
@@ -69,6 +80,7 @@ TEST(SvmClassifierTest, SignDoesNotDependOnWhichLabelComesFirst) {
   ASSERT_TRUE(svm.ok());
   EXPECT_GT(svm->DecisionValue({3.0f, 0.0f, 0.0f}), 0.0);
   EXPECT_LT(svm->DecisionValue({-3.0f, 0.0f, 0.0f}), 0.0);
+  EXPECT_NEAR(svm->DecisionValue({1.0f, 0.0f, 0.0f}), svm->LibsvmDecisionValue({1.0f, 0.0f, 0.0f}), 1e-9);
 }
 
 TEST(SvmClassifierTest, SaveAndLoadGiveTheSameDecisionValuesUnderACommaLocale) {

@@ -539,6 +539,10 @@ int RunLoadtest(const LoadArgs& a) {
   std::atomic<uint64_t> failures{0};
   std::atomic<uint64_t> skipped{0};
   std::string first_error;
+  // Robot ids unique per run: a site's fusion keeps each robot's clock.
+  const long long run_id = std::chrono::duration_cast<std::chrono::seconds>(
+                               std::chrono::system_clock::now().time_since_epoch())
+                               .count();
   const auto begin = Clock::now();
   const auto end = begin + std::chrono::duration_cast<Clock::duration>(
                                std::chrono::duration<double>(a.seconds));
@@ -550,7 +554,7 @@ int RunLoadtest(const LoadArgs& a) {
       auto stream = stub->Patrol(&ctx);
       v1::PatrolRequest req;
       *req.mutable_start() =
-          MakeStart(absl::StrFormat("load-robot-%d", r), site, camera, depth_scale);
+          MakeStart(absl::StrFormat("load-%d-robot-%d", run_id, r), site, camera, depth_scale);
       v1::PatrolResponse resp;
       std::vector<double> mine;
       if (stream->Write(req) && stream->Read(&resp)) {

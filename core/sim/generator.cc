@@ -164,18 +164,35 @@ absl::Status GeneratePatrol(EnvironmentKind kind, uint64_t seed, int frames, con
   FW_RETURN_IF_ERROR(ValidateOptions(options));
   if (frames <= 0) return absl::InvalidArgumentError("patrol: frames must be > 0");
   Rng rng(DeriveSeed(seed, "patrol"));
-  std::vector<FallenSpec> specs;
-  for (int i = 0; i < options.patrol().people(); ++i) specs.push_back(RandomFallenSpec(options, &rng));
-  FW_ASSIGN_OR_RETURN(Scene scene, BuildScene(kind, options, body, specs, DeriveSeed(seed, "scene")));
+  // A scene whose free space is too fragmented to patrol is replaced by the
+  // next one of the same seed (a few tries).
+  Scene scene;
+  OccupancyMap map, grid;
+  absl::StatusOr<PatrolPlan> planned = absl::UnknownError("not planned");
+  for (int attempt = 0; attempt < 6; ++attempt) {
+    std::vector<FallenSpec> specs;
+    for (int i = 0; i < options.patrol().people(); ++i) specs.push_back(RandomFallenSpec(options, &rng));
+    FW_ASSIGN_OR_RETURN(scene, BuildScene(kind, options, body, specs, DeriveSeed(seed, "scene", attempt)));
+    const double res = options.patrol().map_resolution_m();
+    map = BuildStaticMap(scene, res, options.patrol());
+    grid = BuildObstacleGrid(scene, res, options.patrol().robot_height_m());
+    std::vector<Eigen::Vector2d> poi;
+    for (const auto& p : scene.people) poi.emplace_back(p.x, p.y);
+    planned = PlanPatrol(grid, poi, options.patrol(), frames, &rng);
+    if (planned.ok() || planned.status().code() != absl::StatusCode::kFailedPrecondition) break;
+  }
+  if (!planned.ok()) {
+    // Leave the obstacle grid behind to see why.
+    if (MakeDirs(dir + "/preview").ok()) {
+      WritePng(dir + "/preview/obstacles.png", PatrolPreview(grid, {}, scene.people)).IgnoreError();
+      WriteStringToFile(dir + "/scene.txt", DescribeScene(scene)).IgnoreError();
+    }
+    return Annotate(planned.status(), dir);
+  }
+  PatrolPlan plan = std::move(*planned);
   Renderer renderer;
   AddSceneToRenderer(scene, &renderer);
   renderer.Commit();
-  const double res = options.patrol().map_resolution_m();
-  const OccupancyMap map = BuildStaticMap(scene, res, options.patrol());
-  const OccupancyMap grid = BuildObstacleGrid(scene, res, options.patrol().robot_height_m());
-  std::vector<Eigen::Vector2d> poi;
-  for (const auto& p : scene.people) poi.emplace_back(p.x, p.y);
-  FW_ASSIGN_OR_RETURN(PatrolPlan plan, PlanPatrol(grid, poi, options.patrol(), frames, &rng));
   const Mount mount = DrawMount(options, &rng);
   DepthSensor sensor = MakeSensor(options, mount);
   FW_ASSIGN_OR_RETURN(SequenceWriter writer,

@@ -167,8 +167,8 @@ absl::StatusOr<PatrolPlan> PlanPatrol(const OccupancyMap& grid,
     members.push_back(std::move(cells));
     ++n_comp;
   }
-  if (best < 0 || best_size * g.resolution * g.resolution < 1.0) {
-    return absl::FailedPreconditionError("patrol: less than 1 m^2 of reachable free space");
+  if (best < 0 || best_size * g.resolution * g.resolution < 3.0) {
+    return absl::FailedPreconditionError("patrol: less than 3 m^2 of reachable free space");
   }
   const std::vector<int>& free_cells = members[best];
   auto centre = [&](int i) { return g.CellCenter(i % W, i / W); };
@@ -191,7 +191,9 @@ absl::StatusOr<PatrolPlan> PlanPatrol(const OccupancyMap& grid,
       const Eigen::Vector2d c = centre(i);
       if ((c - from).norm() < 0.8) continue;
       const double heading = std::atan2(c.y() - from.y(), c.x() - from.x());
-      const double score = std::min(SightDistance(grid, c, heading, 6.0), 3.5) + rng->Uniform(0, 0.2);
+      // Open view on arrival, and a real move rather than a shuffle.
+      const double score = std::min(SightDistance(grid, c, heading, 6.0), 3.5) +
+                           0.5 * std::min((c - from).norm(), 3.0) + rng->Uniform(0, 0.2);
       if (score > best_score) {
         best_score = score;
         best_cell = i;

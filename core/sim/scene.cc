@@ -1135,6 +1135,14 @@ OccupancyMap BuildObstacleGrid(const Scene& scene, double resolution, double max
   for (const auto& a : scene.free_areas) FillBox(a, 0, &m);
   for (const auto& o : scene.objects) {
     if (o.name == "floor" || o.name == "ceiling" || o.name == "rug" || o.name == "corridor_floor") continue;
+    if (o.kind == ObjectKind::kFallenPerson || o.kind == ObjectKind::kUprightPerson) {
+      // The cells the body covers (its convex hull would close passages).
+      for (const auto& v : o.mesh.vertices) {
+        int c, r;
+        if (v.z() <= max_height_m && m.WorldToCell(v.x(), v.y(), &c, &r)) m.at(c, r) = OccupancyMap::kOccupied;
+      }
+      continue;
+    }
     for (const auto& fp : o.footprints) {
       if (fp.z_min > max_height_m || fp.z_max < 0.02) continue;
       RasterizeFootprint(fp, OccupancyMap::kOccupied, &m);

@@ -7,7 +7,7 @@
 // Map frame: z up, floor z = 0, metres. Environments:
 //   kLabA      large (about 10 x 8 m) sparse laboratory: desks, cabinets,
 //              pillars, a workbench, a planter; the full sensor range.
-//   kLabB      small cluttered domestic room (about 5.5 x 4.5 m): sofa,
+//   kLabB      small cluttered domestic room (about 6 x 5 m): sofa,
 //              coffee and dining tables with chairs, shelves, a bed, glass
 //              cabinets and a glass door (noisy returns).
 //   kApartment 2 to 4 rooms with doorways (living room, bedroom, kitchen,

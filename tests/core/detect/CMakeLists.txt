@@ -3,3 +3,10 @@ floorwatch_cc_test(
   SRCS detector_test.cc
   DEPS floorwatch::detect floorwatch::io
 )
+if(TARGET floorwatch_sim)
+  floorwatch_cc_test(
+    NAME detector_sim_test
+    SRCS detector_sim_test.cc
+    DEPS floorwatch::detect floorwatch::sim floorwatch::io
+  )
+endif()

@@ -36,6 +36,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_format.h"
 #include "client/commands.h"
+#include "client/patrol_png.h"
 #include "core/io/sequence.h"
 #include "core/io/text_formats.h"
 #include "floorwatch/v1/detector.grpc.pb.h"
@@ -185,6 +186,7 @@ struct StreamArgs {
   std::string robot = "robot-1";
   std::string rate = "recorded";
   bool quiet = false;
+  std::string png;  // picture of the patrol (needs the sequence's map)
 };
 
 int RunStream(const StreamArgs& a) {
@@ -221,6 +223,7 @@ int RunStream(const StreamArgs& a) {
                                resp.started().session_id(), site, resp.started().detector(),
                                seq->size());
   std::vector<double> latencies;
+  PatrolPicture picture;
   v1::FrameResult last;
   size_t alerts = 0;
   const auto begin = Clock::now();
@@ -247,6 +250,11 @@ int RunStream(const StreamArgs& a) {
     if (!stream->Write(req) || !stream->Read(&resp)) break;
     latencies.push_back(std::chrono::duration<double, std::milli>(Clock::now() - sent).count());
     last = resp.frame();
+    if (frame->T_map_camera) picture.path.push_back(frame->T_map_camera->translation().head<2>());
+    for (const v1::Detection& d : last.kept()) picture.kept.emplace_back(d.centroid().x(), d.centroid().y());
+    for (const v1::Detection& d : last.map_rejected()) {
+      picture.rejected.emplace_back(d.centroid().x(), d.centroid().y());
+    }
     const double elapsed = std::chrono::duration<double>(Clock::now() - begin).count();
     if (!a.quiet) ProgressBar(i + 1, seq->size(), elapsed > 0 ? (i + 1) / elapsed : 0.0);
     if (last.kept_size() + last.map_rejected_size() + last.alerts_size() > 0) {
@@ -283,6 +291,22 @@ int RunStream(const StreamArgs& a) {
     std::cout << absl::StrFormat("  %s at (%.2f, %.2f) m, %d detections, seen %.1f..%.1f s\n",
                                  p.alert_id(), p.position().x(), p.position().y(),
                                  p.num_detections(), p.first_seen_s(), p.last_seen_s());
+  }
+  if (!a.png.empty()) {
+    if (!seq->map()) {
+      std::cerr << "floorwatch stream: --png needs a sequence with a map\n";
+    } else {
+      for (const v1::ValidatedPerson& p : last.people()) {
+        picture.validated.emplace_back(p.position().x(), p.position().y());
+      }
+      picture.truth = seq->people();
+      const absl::Status written = WritePatrolPng(a.png, *seq->map(), picture);
+      if (!written.ok()) {
+        std::cerr << "floorwatch stream: " << written.message() << "\n";
+      } else {
+        std::cout << "picture written to " << a.png << "\n";
+      }
+    }
   }
   if (!status.ok()) {
     std::cerr << "floorwatch stream: " << StatusText(status) << "\n";
@@ -631,6 +655,8 @@ void RegisterServiceCommands(CLI::App& app, int* exit_code) {
     sub->add_option("--rate", args->rate, "recorded (sensor timestamps) or max")
         ->capture_default_str();
     sub->add_flag("--quiet", args->quiet, "no progress bar");
+    sub->add_option("--png", args->png,
+                     "write a picture of the patrol: map, path, detections, validated people");
     sub->callback([args, exit_code] { *exit_code = RunStream(*args); });
   }
   {

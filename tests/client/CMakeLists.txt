@@ -7,3 +7,11 @@ if(TARGET floorwatch AND TARGET floorwatch-test-server)
     FLOORWATCH_CLI="$<TARGET_FILE:floorwatch>")
   add_dependencies(client_service_commands_test floorwatch floorwatch-test-server)
 endif()
+
+# A tiny end-to-end train -> eval on a few simulated frames (the full
+# training runs offline: scripts/train-default-models.sh).
+if(TARGET floorwatch)
+  add_test(NAME client_train_eval_end_to_end
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_eval_test.sh $<TARGET_FILE:floorwatch>)
+  set_tests_properties(client_train_eval_end_to_end PROPERTIES LABELS client TIMEOUT 300)
+endif()

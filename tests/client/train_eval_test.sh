@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# End to end on a few simulated frames: sim -> train -> eval, through the
+# floorwatch program, checking that the models load and the eval JSON has
+# the keys of ../shared/docs/reports.md with consistent counts.
+# Usage: train_eval_test.sh FLOORWATCH_BINARY
+set -euo pipefail
+fw="$1"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+"$fw" sim --preset part1 --seed 7 --frames 16 --out "$work/train" 2>/dev/null
+"$fw" sim --preset demo --seed 8 --frames 24 --out "$work/test" 2>/dev/null
+"$fw" train --data "$work/train" --out "$work/models" --no-search --threads 2 >"$work/train.log" 2>&1 \
+  || { cat "$work/train.log"; exit 1; }
+for f in patch.svm patch.scale cluster.svm cluster.scale metadata.yaml; do
+  [ -s "$work/models/$f" ] || { echo "missing $f"; exit 1; }
+done
+grep -q "^command: \"floorwatch train" "$work/models/metadata.yaml" || { echo "metadata lacks the command"; exit 1; }
+"$fw" eval --data "$work/test" --models "$work/models" --json "$work/eval.json" \
+  --report "$work/eval.md" --pr-plot "$work/pr.png" >"$work/eval.log" 2>&1 || { cat "$work/eval.log"; exit 1; }
+/usr/bin/python3 - "$work/eval.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert "models" in j and len(j["datasets"]) == 1, j.keys()
+d = j["datasets"][0]
+assert d["frames"] == 24, d["frames"]
+for m in ("baseline", "single_view", "single_view_map"):
+    r = d["methods"][m]
+    for k in ("accuracy", "precision", "recall", "f05", "tp", "fp", "fn", "tn"):
+        assert k in r, (m, k)
+    assert r["tn"] <= d["frames"], r
+    total = r["tp"] + r["fp"] + r["fn"] + r["tn"]
+    assert total > 0, r
+    assert abs(r["accuracy"] - (r["tp"] + r["tn"]) / total) < 1e-9, r
+assert len(d["multi_view"]) == 1 and d["multi_view"][0]["p"] == 4, d["multi_view"]
+assert "patch" in j["classifiers"] and "cluster" in j["classifiers"]
+print("train -> eval ok:", {m: round(d["methods"][m]["f05"], 3) for m in d["methods"]})
+PY
+[ -s "$work/pr.png" ] || { echo "no PR plot"; exit 1; }

@@ -25,4 +25,8 @@ endforeach()
 if(TARGET floorwatch_api_proto)
   target_link_libraries(floorwatch PRIVATE floorwatch::api_proto)
 endif()
+# The API's frame encoding (server/convert.h), shared with the server.
+if(TARGET floorwatch_server_convert)
+  target_link_libraries(floorwatch PRIVATE floorwatch::server_convert floorwatch::common)
+endif()
 floorwatch_warnings(floorwatch)

@@ -8,11 +8,13 @@
 //       Subscribes to alerts and prints one line per event; reconnects with
 //       backoff after a failure and resumes after the last sequence seen
 //       (kept in --state-file across runs when given).
-//   floorwatch status --server ADDR
-//       Server version, detector, sites, sessions, counters and alerts.
+//   floorwatch status --server ADDR [--health]
+//       Server version, detector, sites, sessions, counters and alerts; with
+//       --health only the standard health check (exit 0 when SERVING).
 //   floorwatch loadtest --server ADDR --robots N --seconds S --fps F [--sequence DIR]
 //       N concurrent Patrol streams on a loopback server; prints frames/s,
-//       p50/p99 frame latency and server memory per session. Each robot is a
+//       p50/p99 frame latency (nearest rank, core/common/percentile.h) and
+//       server memory per session. Each robot is a
 //       camera at F fps: a frame due while the previous one is still in
 //       flight is skipped (counted), never sent late in a burst.
 //
@@ -23,23 +25,26 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <mutex>
 #include <thread>
 #include <vector>
 
+#include <grpcpp/generic/generic_stub.h>
 #include <grpcpp/grpcpp.h>
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_format.h"
 #include "client/commands.h"
 #include "client/patrol_png.h"
+#include "core/common/percentile.h"
 #include "core/io/sequence.h"
 #include "core/io/text_formats.h"
 #include "floorwatch/v1/detector.grpc.pb.h"
+#include "server/convert.h"
 
 namespace floorwatch::cli {
 namespace {
@@ -112,62 +117,21 @@ const char* TypeName(v1::AlertEvent::Type t) {
   }
 }
 
+// " merged into <alert>" for an alert cleared by a merge, else "".
+std::string MergedNote(const std::string& merged_into) {
+  return merged_into.empty() ? "" : " merged into " + merged_into;
+}
+
 // ---------------------------------------------------------------- frames
-
-void SetPose(const Pose& pose, v1::Pose* out) {
-  const Eigen::Vector3d t = pose.translation();
-  const Eigen::Quaterniond q(pose.rotation());
-  out->mutable_translation()->set_x(t.x());
-  out->mutable_translation()->set_y(t.y());
-  out->mutable_translation()->set_z(t.z());
-  out->mutable_rotation()->set_x(q.x());
-  out->mutable_rotation()->set_y(q.y());
-  out->mutable_rotation()->set_z(q.z());
-  out->mutable_rotation()->set_w(q.w());
-}
-
-// The API frame of a core frame (little-endian bytes, see detector.proto).
-void SetFrame(const Frame& f, double timestamp, v1::Frame* out) {
-  out->set_timestamp_s(timestamp);
-  if (f.T_map_camera) SetPose(*f.T_map_camera, out->mutable_pose());
-  if (f.depth) {
-    std::string bytes(f.depth->data.size() * 2, '\0');
-    std::memcpy(bytes.data(), f.depth->data.data(), bytes.size());
-    out->mutable_depth()->set_data(std::move(bytes));
-  } else if (f.cloud) {
-    std::string bytes(f.cloud->points.size() * 12, '\0');
-    for (size_t i = 0; i < f.cloud->points.size(); ++i) {
-      const float xyz[3] = {f.cloud->points[i].x(), f.cloud->points[i].y(),
-                            f.cloud->points[i].z()};
-      std::memcpy(bytes.data() + 12 * i, xyz, 12);
-    }
-    out->mutable_cloud()->set_width(f.cloud->width);
-    out->mutable_cloud()->set_height(f.cloud->height);
-    out->mutable_cloud()->set_xyz(std::move(bytes));
-  }
-}
 
 v1::SessionStart MakeStart(const std::string& robot, const std::string& site,
                            const CameraIntrinsics& k, double depth_scale) {
   v1::SessionStart s;
   s.set_robot_id(robot);
   s.set_site_id(site);
-  v1::CameraIntrinsics* o = s.mutable_intrinsics();
-  o->set_width(k.width);
-  o->set_height(k.height);
-  o->set_fx(k.fx);
-  o->set_fy(k.fy);
-  o->set_cx(k.cx);
-  o->set_cy(k.cy);
+  server::IntrinsicsToProto(k, s.mutable_intrinsics());
   s.set_depth_scale(depth_scale);
   return s;
-}
-
-double Percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t i = std::min(v.size() - 1, static_cast<size_t>(std::ceil(p * v.size())) - 1);
-  return v[p <= 0 ? 0 : i];
 }
 
 void ProgressBar(size_t done, size_t total, double fps) {
@@ -245,7 +209,7 @@ int RunStream(const StreamArgs& a) {
                                      std::chrono::duration<double>(1.0 / max_fps));
     }
     req.Clear();
-    SetFrame(*frame, frame->timestamp, req.mutable_frame());
+    server::FrameToProto(*frame, req.mutable_frame());
     const auto sent = Clock::now();
     if (!stream->Write(req) || !stream->Read(&resp)) break;
     latencies.push_back(std::chrono::duration<double, std::milli>(Clock::now() - sent).count());
@@ -270,9 +234,9 @@ int RunStream(const StreamArgs& a) {
       }
       for (const v1::AlertEvent& e : last.alerts()) {
         ++alerts;
-        std::cout << absl::StrFormat(" ALERT %s %s at (%.2f, %.2f) #%d;", TypeName(e.type()),
+        std::cout << absl::StrFormat(" ALERT %s %s at (%.2f, %.2f) #%d%s;", TypeName(e.type()),
                                      e.alert_id(), e.position().x(), e.position().y(),
-                                     e.sequence());
+                                     e.sequence(), MergedNote(e.merged_into()));
       }
       std::cout << "\n";
     }
@@ -285,7 +249,7 @@ int RunStream(const StreamArgs& a) {
       "streamed %zu/%zu frames in %.1f s (%.1f fps); latency p50 %.1f ms, p99 %.1f ms; %zu alert "
       "events\n",
       latencies.size(), seq->size(), secs, secs > 0 ? latencies.size() / secs : 0.0,
-      Percentile(latencies, 0.5), Percentile(latencies, 0.99), alerts);
+      NearestRankPercentile(latencies, 0.5), NearestRankPercentile(latencies, 0.99), alerts);
   std::cout << "validated people: " << last.people_size() << "\n";
   for (const v1::ValidatedPerson& p : last.people()) {
     std::cout << absl::StrFormat("  %s at (%.2f, %.2f) m, %d detections, seen %.1f..%.1f s\n",
@@ -358,10 +322,11 @@ int RunWatch(const WatchArgs& a) {
       if (e.sequence() <= last) continue;  // at-least-once: drop a redelivery
       last = e.sequence();
       std::cout << absl::StrFormat("#%d %s %s site=%s robot=%s at (%.2f, %.2f) m detections=%d "
-                                   "t=%.3f event=%s\n",
+                                   "t=%.3f event=%s%s\n",
                                    e.sequence(), TypeName(e.type()), e.alert_id(), e.site_id(),
                                    e.robot_id(), e.position().x(), e.position().y(),
-                                   e.num_detections(), e.sensor_time_s(), e.event_id())
+                                   e.num_detections(), e.sensor_time_s(), e.event_id(),
+                                   e.merged_into().empty() ? "" : " merged_into=" + e.merged_into())
                 << std::flush;
       if (!a.state_file.empty()) WriteStringToFile(a.state_file, std::to_string(last)).IgnoreError();
       if (a.count > 0 && ++received >= a.count) {
@@ -391,6 +356,59 @@ int RunWatch(const WatchArgs& a) {
 }
 
 // ---------------------------------------------------------------- status
+
+// The standard health service (grpc.health.v1.Health/Check for the whole
+// server, ""): prints SERVING / NOT_SERVING and returns 0 only for SERVING.
+// Needs no bearer token (the server leaves health open), so it is the
+// container's health check. The message is written by hand: an empty
+// HealthCheckRequest is zero bytes, HealthCheckResponse{status} is field 1
+// as a varint (SERVING = 1, NOT_SERVING = 2).
+int RunHealth(const Connection& conn, double timeout_s) {
+  std::string error;
+  auto channel = conn.Channel(&error);
+  if (!channel) {
+    std::cerr << "floorwatch status: " << error << "\n";
+    return 1;
+  }
+  grpc::GenericStub generic(channel);
+  grpc::ClientContext ctx;
+  ctx.set_deadline(std::chrono::system_clock::now() +
+                   std::chrono::duration_cast<std::chrono::system_clock::duration>(
+                       std::chrono::duration<double>(timeout_s)));
+  grpc::Slice empty("");
+  grpc::ByteBuffer request(&empty, 1), response;
+  std::mutex mu;
+  std::condition_variable cv;
+  bool done = false;
+  grpc::Status status;
+  generic.UnaryCall(&ctx, "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request,
+                    &response, [&](grpc::Status s) {
+                      std::lock_guard<std::mutex> lock(mu);
+                      status = std::move(s);
+                      done = true;
+                      cv.notify_all();
+                    });
+  {
+    std::unique_lock<std::mutex> lock(mu);
+    cv.wait(lock, [&] { return done; });
+  }
+  if (!status.ok()) {
+    std::cerr << "floorwatch status: health check: " << StatusText(status) << "\n";
+    return 1;
+  }
+  std::vector<grpc::Slice> slices;
+  std::string bytes;
+  if (response.Dump(&slices).ok()) {
+    for (const grpc::Slice& sl : slices) {
+      bytes.append(reinterpret_cast<const char*>(sl.begin()), sl.size());
+    }
+  }
+  // Field 1, varint; absent = UNKNOWN (0).
+  const int code = bytes.size() >= 2 && bytes[0] == '\x08' ? static_cast<unsigned char>(bytes[1]) : 0;
+  static const char* kNames[] = {"UNKNOWN", "SERVING", "NOT_SERVING", "SERVICE_UNKNOWN"};
+  std::cout << (code >= 0 && code <= 3 ? kNames[code] : "UNKNOWN") << "\n";
+  return code == 1 ? 0 : 1;
+}
 
 int RunStatus(const Connection& conn) {
   std::string error;
@@ -445,9 +463,10 @@ int RunStatus(const Connection& conn) {
   std::cout << "alerts (active and cleared in the last hour), log at #" << alerts.last_sequence()
             << ":\n";
   for (const v1::Alert& a : alerts.alerts()) {
-    std::cout << absl::StrFormat("  %s %s at (%.2f, %.2f) m, %d detections\n", a.alert_id(),
+    std::cout << absl::StrFormat("  %s %s at (%.2f, %.2f) m, %d detections%s\n", a.alert_id(),
                                  a.active() ? "ACTIVE" : "cleared", a.position().x(),
-                                 a.position().y(), a.num_detections());
+                                 a.position().y(), a.num_detections(),
+                                 MergedNote(a.merged_into()));
   }
   return 0;
 }
@@ -555,7 +574,7 @@ int RunLoadtest(const LoadArgs& a) {
   if (site.empty() && before.sites_size() > 0) site = before.sites(0).site_id();
   // Encode each frame once.
   std::vector<v1::PatrolRequest> encoded(frames.size());
-  for (size_t i = 0; i < frames.size(); ++i) SetFrame(frames[i], 0.0, encoded[i].mutable_frame());
+  for (size_t i = 0; i < frames.size(); ++i) server::FrameToProto(frames[i], encoded[i].mutable_frame());
 
   std::mutex mu;
   std::vector<double> latencies;
@@ -631,7 +650,7 @@ int RunLoadtest(const LoadArgs& a) {
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
       "| %d | %.0f | %.0f | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f | %d | %d |\n",
       a.robots, a.fps, secs, latencies.size(), latencies.size() / secs,
-      Percentile(latencies, 0.5), Percentile(latencies, 0.99),
+      NearestRankPercentile(latencies, 0.5), NearestRankPercentile(latencies, 0.99),
       latencies.empty() ? 0.0 : *std::max_element(latencies.begin(), latencies.end()),
       before.resident_bytes() / 1048576.0, during.resident_bytes() / 1048576.0,
       per_session / 1048576.0, skipped.load(), failures.load());
@@ -672,9 +691,18 @@ void RegisterServiceCommands(CLI::App& app, int* exit_code) {
   }
   {
     auto conn = std::make_shared<Connection>();
+    auto health = std::make_shared<bool>(false);
+    auto timeout = std::make_shared<double>(5.0);
     CLI::App* sub = app.add_subcommand("status", "server info, sessions, counters, alerts");
     conn->AddOptions(sub);
-    sub->callback([conn, exit_code] { *exit_code = RunStatus(*conn); });
+    sub->add_flag("--health", *health,
+                  "only the standard health check: print SERVING/NOT_SERVING, exit 0 if SERVING "
+                  "(no token needed; for container and systemd health checks)");
+    sub->add_option("--timeout", *timeout, "--health: seconds to wait for the answer")
+        ->capture_default_str();
+    sub->callback([conn, health, timeout, exit_code] {
+      *exit_code = *health ? RunHealth(*conn, *timeout) : RunStatus(*conn);
+    });
   }
   {
     auto args = std::make_shared<LoadArgs>();

@@ -29,7 +29,8 @@ CREATE TABLE IF NOT EXISTS events (
   x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL,
   num_detections INTEGER NOT NULL,
   sensor_time_s REAL NOT NULL,
-  created_unix_ms INTEGER NOT NULL);
+  created_unix_ms INTEGER NOT NULL,
+  merged_into TEXT NOT NULL DEFAULT '');
 CREATE INDEX IF NOT EXISTS events_site ON events(site_id, sequence);
 CREATE TABLE IF NOT EXISTS alerts (
   alert_id TEXT PRIMARY KEY,
@@ -40,12 +41,20 @@ CREATE TABLE IF NOT EXISTS alerts (
   confirmed_unix_ms INTEGER NOT NULL,
   updated_unix_ms INTEGER NOT NULL,
   cleared_unix_ms INTEGER NOT NULL,
-  last_sequence INTEGER NOT NULL);
+  last_sequence INTEGER NOT NULL,
+  merged_into TEXT NOT NULL DEFAULT '');
 )sql";
+
+// Columns added after the first schema: (table, column, definition). A log
+// written before them gets them with ALTER TABLE on open (old rows: '').
+constexpr const char* kAddedColumns[][3] = {
+    {"events", "merged_into", "TEXT NOT NULL DEFAULT ''"},
+    {"alerts", "merged_into", "TEXT NOT NULL DEFAULT ''"},
+};
 
 constexpr char kEventColumns[] =
     "sequence, event_id, type, alert_id, site_id, robot_id, x, y, z, num_detections, "
-    "sensor_time_s, created_unix_ms";
+    "sensor_time_s, created_unix_ms, merged_into";
 
 // A prepared statement, finalised on scope exit.
 class Stmt {
@@ -83,6 +92,7 @@ v1::AlertEvent EventFromRow(sqlite3_stmt* s) {
   e.set_num_detections(sqlite3_column_int(s, 9));
   e.set_sensor_time_s(sqlite3_column_double(s, 10));
   e.set_created_unix_ms(sqlite3_column_int64(s, 11));
+  e.set_merged_into(Text(s, 12));
   return e;
 }
 
@@ -103,6 +113,7 @@ class SqliteAlertLog final : public AlertLogInterface {
       FW_TRY(Exec(pragma), path);
     }
     FW_TRY(Exec(kSchema), path);
+    for (const auto& added : kAddedColumns) FW_TRY(AddColumnIfMissing(added), path);
     return absl::OkStatus();
   }
 
@@ -112,6 +123,11 @@ class SqliteAlertLog final : public AlertLogInterface {
     }
     if (event.type() == v1::AlertEvent::TYPE_UNSPECIFIED) {
       return absl::InvalidArgumentError("alert event: type is TYPE_UNSPECIFIED");
+    }
+    if (!event.merged_into().empty() && event.type() != v1::AlertEvent::CLEARED) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("alert event ", event.event_id(), ": merged_into is set on a ",
+                       v1::AlertEvent::Type_Name(event.type()), " event (CLEARED only)"));
     }
     std::lock_guard<std::mutex> lock(mu_);
     {
@@ -161,7 +177,8 @@ class SqliteAlertLog final : public AlertLogInterface {
     std::lock_guard<std::mutex> lock(mu_);
     std::string sql =
         "SELECT alert_id, site_id, active, x, y, z, num_detections, confirmed_unix_ms, "
-        "updated_unix_ms, cleared_unix_ms, last_sequence FROM alerts WHERE (active = 1 OR "
+        "updated_unix_ms, cleared_unix_ms, last_sequence, merged_into FROM alerts WHERE "
+        "(active = 1 OR "
         "cleared_unix_ms >= ?1)";
     if (!site_id.empty()) sql += " AND site_id = ?2";
     sql += " ORDER BY last_sequence;";
@@ -185,6 +202,7 @@ class SqliteAlertLog final : public AlertLogInterface {
       a.set_updated_unix_ms(sqlite3_column_int64(s, 8));
       a.set_cleared_unix_ms(sqlite3_column_int64(s, 9));
       a.set_last_sequence(static_cast<uint64_t>(sqlite3_column_int64(s, 10)));
+      a.set_merged_into(Text(s, 11));
       out.push_back(std::move(a));
     }
     if (rc != SQLITE_DONE) return Error("list alerts");
@@ -217,6 +235,19 @@ class SqliteAlertLog final : public AlertLogInterface {
     return absl::OkStatus();
   }
 
+  // ALTER TABLE <table> ADD COLUMN <column> <definition> unless it exists.
+  absl::Status AddColumnIfMissing(const char* const (&added)[3]) {
+    Stmt st(db_, absl::StrCat("PRAGMA table_info(", added[0], ");"));
+    if (!st.ok()) return Error(absl::StrCat("read the columns of ", added[0]));
+    int rc;
+    while ((rc = st.Step()) == SQLITE_ROW) {
+      if (Text(st.get(), 1) == added[1]) return absl::OkStatus();
+    }
+    if (rc != SQLITE_DONE) return Error(absl::StrCat("read the columns of ", added[0]));
+    return Exec(absl::StrCat("ALTER TABLE ", added[0], " ADD COLUMN ", added[1], " ", added[2], ";")
+                    .c_str());
+  }
+
   absl::StatusOr<std::optional<v1::AlertEvent>> FindLocked(const std::string& event_id) const {
     Stmt st(db_, absl::StrCat("SELECT ", kEventColumns, " FROM events WHERE event_id = ?1;"));
     if (!st.ok()) return Error("find event");
@@ -230,8 +261,8 @@ class SqliteAlertLog final : public AlertLogInterface {
   absl::Status InsertLocked(v1::AlertEvent* e) {
     Stmt st(db_,
             "INSERT INTO events (event_id, type, alert_id, site_id, robot_id, x, y, z, "
-            "num_detections, sensor_time_s, created_unix_ms) VALUES (?1, ?2, ?3, ?4, ?5, ?6, "
-            "?7, ?8, ?9, ?10, ?11);");
+            "num_detections, sensor_time_s, created_unix_ms, merged_into) VALUES (?1, ?2, ?3, "
+            "?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12);");
     if (!st.ok()) return Error("insert event");
     st.Bind(1, e->event_id());
     st.Bind(2, static_cast<int64_t>(e->type()));
@@ -244,6 +275,7 @@ class SqliteAlertLog final : public AlertLogInterface {
     st.Bind(9, static_cast<int64_t>(e->num_detections()));
     st.Bind(10, e->sensor_time_s());
     st.Bind(11, e->created_unix_ms());
+    st.Bind(12, e->merged_into());
     if (st.Step() != SQLITE_DONE) return Error("insert event");
     e->set_sequence(static_cast<uint64_t>(sqlite3_last_insert_rowid(db_)));
     return absl::OkStatus();
@@ -253,10 +285,10 @@ class SqliteAlertLog final : public AlertLogInterface {
     const bool cleared = e.type() == v1::AlertEvent::CLEARED;
     Stmt st(db_,
             "INSERT INTO alerts (alert_id, site_id, active, x, y, z, num_detections, "
-            "confirmed_unix_ms, updated_unix_ms, cleared_unix_ms, last_sequence) VALUES "
-            "(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?8, ?9, ?10) ON CONFLICT(alert_id) DO UPDATE SET "
-            "active = ?3, x = ?4, y = ?5, z = ?6, num_detections = ?7, updated_unix_ms = ?8, "
-            "cleared_unix_ms = ?9, last_sequence = ?10;");
+            "confirmed_unix_ms, updated_unix_ms, cleared_unix_ms, last_sequence, merged_into) "
+            "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?8, ?9, ?10, ?11) ON CONFLICT(alert_id) DO "
+            "UPDATE SET active = ?3, x = ?4, y = ?5, z = ?6, num_detections = ?7, "
+            "updated_unix_ms = ?8, cleared_unix_ms = ?9, last_sequence = ?10, merged_into = ?11;");
     if (!st.ok()) return Error("update alert");
     st.Bind(1, e.alert_id());
     st.Bind(2, e.site_id());
@@ -268,6 +300,7 @@ class SqliteAlertLog final : public AlertLogInterface {
     st.Bind(8, e.created_unix_ms());
     st.Bind(9, static_cast<int64_t>(cleared ? e.created_unix_ms() : 0));
     st.Bind(10, static_cast<int64_t>(e.sequence()));
+    st.Bind(11, e.merged_into());
     if (st.Step() != SQLITE_DONE) return Error("update alert");
     return absl::OkStatus();
   }

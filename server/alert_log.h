@@ -4,13 +4,15 @@
 //
 //   FW_ASSIGN_OR_RETURN(std::unique_ptr<AlertLogInterface> log,
 //                       OpenSqliteAlertLog("/var/lib/floorwatch/alerts.db"));
-//   v1::AlertEvent e;  e.set_event_id("site:run:7:CONFIRMED:1"); ...
+//   v1::AlertEvent e;  e.set_event_id("home/1765756800000/7/1/CONFIRMED"); ...
 //   FW_ASSIGN_OR_RETURN(v1::AlertEvent logged, log->Append(e));   // sequence set
 //   FW_ASSIGN_OR_RETURN(auto events, log->ReadAfter(0, "", 100));
 //
 // Sequences start at 1 and strictly increase across restarts. Append is
 // idempotent on event_id: appending an id already in the log returns the
-// stored event (same sequence) and changes nothing.
+// stored event (same sequence) and changes nothing. Every AlertEvent field
+// is stored and read back, `merged_into` included (a log written before that
+// column existed gets it, empty for the old rows, when it is opened).
 #ifndef FLOORWATCH_SERVER_ALERT_LOG_H_
 #define FLOORWATCH_SERVER_ALERT_LOG_H_
 
@@ -29,8 +31,10 @@ class AlertLogInterface {
   virtual ~AlertLogInterface() = default;
   // Stores the event (sequence and created_unix_ms are assigned here, other
   // fields kept) and updates the alert's state; returns the stored event.
-  // INVALID_ARGUMENT for an empty event_id/alert_id or TYPE_UNSPECIFIED,
-  // INTERNAL for a database error.
+  // INVALID_ARGUMENT for an empty event_id/alert_id, TYPE_UNSPECIFIED, or
+  // merged_into on an event that is not CLEARED; INTERNAL for a database
+  // error. A CLEARED event sets the alert inactive and stores its
+  // merged_into on the alert (v1::Alert.merged_into).
   virtual absl::StatusOr<v1::AlertEvent> Append(const v1::AlertEvent& event) = 0;
   // Events with sequence > after, oldest first, at most `limit`; site_id
   // empty = every site.

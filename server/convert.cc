@@ -145,6 +145,18 @@ std::string EncodeCloud(const PointCloud& cloud) {
   return out;
 }
 
+void FrameToProto(const Frame& f, v1::Frame* out) {
+  out->set_timestamp_s(f.timestamp);
+  if (f.T_map_camera) PoseToProto(*f.T_map_camera, out->mutable_pose());
+  if (f.depth) {
+    out->mutable_depth()->set_data(EncodeDepth(*f.depth));
+  } else if (f.cloud) {
+    out->mutable_cloud()->set_width(f.cloud->width);
+    out->mutable_cloud()->set_height(f.cloud->height);
+    out->mutable_cloud()->set_xyz(EncodeCloud(*f.cloud));
+  }
+}
+
 void DetectionToProto(const Detection& d, v1::Detection* out) {
   out->mutable_centroid()->set_x(d.centroid.x());
   out->mutable_centroid()->set_y(d.centroid.y());

@@ -1,11 +1,23 @@
 // Translation between the API messages (floorwatch/v1/detector.proto) and
-// core types, and absl::Status -> grpc::Status. The server translates; core
-// computes: nothing here runs a detector.
+// core types, and absl::Status -> grpc::Status: the one implementation of
+// the wire format of frames, used by the server (decoding) and by the
+// `floorwatch` client and the tests (encoding). Library
+// floorwatch::server_convert (no server code in it). Nothing here runs a
+// detector.
 //
+//   // client
+//   v1::PatrolRequest req;
+//   FrameToProto(frame, req.mutable_frame());       // pose, depth or XYZ bytes
+//   // server
 //   FW_ASSIGN_OR_RETURN(CameraIntrinsics k, IntrinsicsFromProto(start.intrinsics()));
 //   FW_ASSIGN_OR_RETURN(Frame f, FrameFromProto(request.frame(), k, 0.001, /*require_pose=*/true));
 //   DetectionToProto(result.detections[0], response.add_kept());
 //   return ToGrpcStatus(status);
+//
+// Units and frames are those of core/geometry/types.h: metres, camera
+// optical frame for clouds, T_map_camera for poses; depth bytes are
+// little-endian uint16 (value * depth_scale metres), cloud bytes
+// little-endian float32 x, y, z.
 #ifndef FLOORWATCH_SERVER_CONVERT_H_
 #define FLOORWATCH_SERVER_CONVERT_H_
 
@@ -41,6 +53,11 @@ absl::StatusOr<Frame> FrameFromProto(const v1::Frame& frame, const CameraIntrins
 std::string EncodeDepth(const DepthImage& depth);
 // Encodes an XYZ cloud as the API's little-endian float32 triplets.
 std::string EncodeCloud(const PointCloud& cloud);
+// The API frame of a core frame (client side): timestamp_s, the pose when
+// T_map_camera is set, and the depth image or, without one, the cloud
+// (width/height kept). FrameFromProto(FrameToProto(f)) gives f back.
+// want_patches is left unset.
+void FrameToProto(const Frame& frame, v1::Frame* out);
 
 void DetectionToProto(const Detection& d, v1::Detection* out);
 // Detections split into kept / map_rejected, patches (when `patches`),

@@ -12,7 +12,16 @@ add_library(floorwatch_server_config_proto STATIC ${_fw_srv_gen}/server/config.p
 target_include_directories(floorwatch_server_config_proto PUBLIC ${_fw_srv_gen})
 target_link_libraries(floorwatch_server_config_proto PUBLIC floorwatch::options_proto)
 
-set(_fw_server_deps floorwatch::api_proto floorwatch_server_config_proto floorwatch::io
+# proto <-> core conversions, shared by the server and the floorwatch client.
+floorwatch_cc_library(
+  NAME server_convert
+  HDRS convert.h
+  SRCS convert.cc
+  DEPS floorwatch::api_proto floorwatch::geometry gRPC::grpc++ absl::status absl::statusor
+       absl::strings
+)
+
+set(_fw_server_deps floorwatch::server_convert floorwatch::api_proto floorwatch_server_config_proto floorwatch::io
     floorwatch::geometry floorwatch::common floorwatch::map floorwatch::fusion gRPC::grpc++ gRPC::grpc++_reflection
     SQLite::SQLite3 absl::status absl::statusor absl::strings absl::str_format
     absl::synchronization Threads::Threads)
@@ -28,9 +37,9 @@ endforeach()
 
 floorwatch_cc_library(
   NAME server
-  HDRS config.h alert_log.h detector_factory.h convert.h worker_pool.h site.h service.h server.h auth.h
+  HDRS config.h alert_log.h detector_factory.h worker_pool.h site.h service.h server.h auth.h
        handlers/handlers.h
-  SRCS config.cc alert_log.cc detector_factory.cc convert.cc worker_pool.cc site.cc service.cc server.cc auth.cc
+  SRCS config.cc alert_log.cc detector_factory.cc worker_pool.cc site.cc service.cc server.cc auth.cc
        handlers/patrol_handler.cc handlers/detect_frame_handler.cc
        handlers/watch_alerts_handler.cc handlers/list_alerts_handler.cc
        handlers/server_info_handler.cc

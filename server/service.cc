@@ -62,12 +62,16 @@ grpc::Status ServiceState::CheckAuth(const grpc::CallbackServerContext* ctx) con
   return CheckBearerToken(tokens, ctx->client_metadata());
 }
 
+std::string ServiceState::AlertId(const std::string& site_id, uint64_t person_id) const {
+  return absl::StrCat(site_id, "/", run_id, "/", person_id);
+}
+
 absl::StatusOr<std::vector<v1::AlertEvent>> ServiceState::PublishEvents(
     const std::string& site_id, const std::vector<AlertEvent>& events) {
   std::vector<v1::AlertEvent> out;
   for (const AlertEvent& e : events) {
     v1::AlertEvent a;
-    const std::string alert_id = absl::StrCat(site_id, "/", run_id, "/", e.person.id);
+    const std::string alert_id = AlertId(site_id, e.person.id);
     a.set_alert_id(alert_id);
     // The n-th event of this alert in this run: unique, and the same on a
     // retried append of the same event.
@@ -88,6 +92,7 @@ absl::StatusOr<std::vector<v1::AlertEvent>> ServiceState::PublishEvents(
       case AlertEventType::kCleared:
         a.set_type(v1::AlertEvent::CLEARED);
         type = "CLEARED";
+        if (e.merged_into != 0) a.set_merged_into(AlertId(site_id, e.merged_into));
         break;
     }
     a.set_event_id(absl::StrCat(alert_id, "/", n, "/", type));

@@ -102,7 +102,12 @@ struct ServiceState {
   // UNAUTHENTICATED unless tokens is empty or the call carries
   // `authorization: Bearer <token>` with a known token.
   grpc::Status CheckAuth(const grpc::CallbackServerContext* ctx) const;
-  // Converts the fusion's events to API events, publishes them durably.
+  // `<site>/<run>/<person>`: the alert id of a site's person in this run.
+  std::string AlertId(const std::string& site_id, uint64_t person_id) const;
+  // Converts the fusion's events to API events (a merge's CLEARED gets
+  // merged_into = the surviving person's alert id) and publishes them
+  // durably. Called under the site's lock (Site::AddFrame's sink), so the
+  // log has each site's events in the fusion's order.
   absl::StatusOr<std::vector<v1::AlertEvent>> PublishEvents(const std::string& site_id,
                                                             const std::vector<AlertEvent>& events);
   // UNAVAILABLE while loading or draining, else OK.

@@ -28,7 +28,8 @@ absl::StatusOr<std::unique_ptr<Site>> Site::Create(const std::string& id,
 
 absl::StatusOr<SiteFrameOutput> Site::AddFrame(const std::string& robot_id, const Frame& frame,
                                                const CameraIntrinsics& intrinsics,
-                                               std::vector<Detection> detections) {
+                                               std::vector<Detection> detections,
+                                               const SiteEventSink& sink) {
   FrameObservation obs;
   obs.timestamp = frame.timestamp;
   obs.in_map_frame = frame.T_map_camera.has_value();
@@ -41,6 +42,10 @@ absl::StatusOr<SiteFrameOutput> Site::AddFrame(const std::string& robot_id, cons
   if (!events.ok()) return events.status();
   out.events = std::move(*events);
   out.people = fusion_->People();
+  if (sink) {
+    absl::Status s = sink(out.events);
+    if (!s.ok()) return s;
+  }
   return out;
 }
 

@@ -5,12 +5,16 @@
 //   FW_ASSIGN_OR_RETURN(std::unique_ptr<Site> site,
 //                       Site::Create("home-1", "maps/home-1.yaml", fusion_opts, map_opts));
 //   FW_ASSIGN_OR_RETURN(SiteFrameOutput out,
-//                       site->AddFrame("robot-1", frame, intrinsics, result.detections));
+//                       site->AddFrame("robot-1", frame, intrinsics, result.detections,
+//                                      [&](const std::vector<AlertEvent>& events) {
+//                                        return LogAndSend(events);  // under the site's lock
+//                                      }));
 //   for (const AlertEvent& e : out.events) ...    // CONFIRMED / UPDATED / CLEARED
 #ifndef FLOORWATCH_SERVER_SITE_H_
 #define FLOORWATCH_SERVER_SITE_H_
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -31,6 +35,11 @@ struct SiteFrameOutput {
   std::vector<Person> people;        // the site's validated people after the frame
 };
 
+// Receives the events of one frame while the site is still locked, so that
+// what it does with them (the service appends them to the alert log) happens
+// in the fusion's order even when several sessions feed the site at once.
+using SiteEventSink = std::function<absl::Status(const std::vector<AlertEvent>& events)>;
+
 class Site {
  public:
   // Loads the map (NOT_FOUND / INVALID_ARGUMENT / DATA_LOSS as LoadMapYaml)
@@ -41,11 +50,16 @@ class Site {
                                                       const v1::MapVerificationOptions& map_options);
 
   // Feeds one frame of `robot_id` (map-frame detections of `frame`, which
-  // has a pose) to the fusion. INVALID_ARGUMENT as SiteFusion::AddFrame.
-  // Thread-safe; frames of different robots interleave in call order.
+  // has a pose) to the fusion, then, still under the site's lock, passes
+  // the frame's events (possibly none) to `sink` when given. Thread-safe;
+  // frames of different robots interleave in call order, and the sink sees
+  // the events of successive calls in that same order. INVALID_ARGUMENT as
+  // SiteFusion::AddFrame (state unchanged); an error of the sink is
+  // returned as is (the fusion state has then already advanced).
   absl::StatusOr<SiteFrameOutput> AddFrame(const std::string& robot_id, const Frame& frame,
                                            const CameraIntrinsics& intrinsics,
-                                           std::vector<Detection> detections);
+                                           std::vector<Detection> detections,
+                                           const SiteEventSink& sink = nullptr);
   // Map check only (for DetectFrame): sets map_ok / map_reason.
   void Verify(std::vector<Detection>* detections) const;
   std::vector<Person> People() const;

@@ -1,6 +1,6 @@
 floorwatch_cc_library(
   NAME common
-  HDRS status_macros.h timer.h options_io.h
-  SRCS options_io.cc
+  HDRS status_macros.h timer.h options_io.h percentile.h
+  SRCS options_io.cc percentile.cc
   DEPS absl::status absl::statusor absl::strings floorwatch::options_proto yaml-cpp
 )

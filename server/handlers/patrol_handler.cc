@@ -246,17 +246,25 @@ class PatrolReactor final
     auto result = state_->detectors[worker]->Detect(*frame, request);
     if (!result.ok()) return ToGrpcStatus(result.status());
     const double detect_ms = watch.Lap();
-    auto fused = site_->AddFrame(robot_id_, *frame, intrinsics_, result->detections);
+    // The events are logged under the site's lock: with several robots on
+    // one site, the log keeps the fusion's order (a person's CONFIRMED is
+    // never logged after its CLEARED).
+    std::vector<v1::AlertEvent> logged;
+    auto fused = site_->AddFrame(robot_id_, *frame, intrinsics_, result->detections,
+                                 [&](const std::vector<AlertEvent>& events) -> absl::Status {
+                                   auto stored = state_->PublishEvents(site_->id(), events);
+                                   if (!stored.ok()) return stored.status();
+                                   logged = std::move(*stored);
+                                   return absl::OkStatus();
+                                 });
     if (!fused.ok()) return ToGrpcStatus(fused.status());
-    const double fusion_ms = watch.Lap();
+    const double fusion_ms = watch.Lap();  // includes logging this frame's alert events
     result->detections = std::move(fused->verified);
     DetectionResultToProto(*result, in.want_patches(), out);
     out->set_frame_index(frame_index_++);
-    auto events = state_->PublishEvents(site_->id(), fused->events);
-    if (!events.ok()) return ToGrpcStatus(events.status());
-    for (v1::AlertEvent& e : *events) *out->add_alerts() = std::move(e);
+    for (v1::AlertEvent& e : logged) *out->add_alerts() = std::move(e);
     for (const Person& p : fused->people) {
-      PersonToProto(p, absl::StrCat(site_->id(), "/", state_->run_id, "/", p.id), out->add_people());
+      PersonToProto(p, state_->AlertId(site_->id(), p.id), out->add_people());
     }
     v1::StageTimings* t = out->mutable_timings();
     t->set_decode_ms(decode_ms);

@@ -1,6 +1,7 @@
 // The `floorwatch` service commands against a real server process
 // (floorwatch-test-server: fake detector, test site "home"): stream a
-// sequence, print status, and watch alerts across a server restart.
+// sequence, print status, watch alerts across a server restart, a merge of
+// two alerts as each command shows it, and the health check.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -86,6 +87,26 @@ std::string WriteSequence(const std::string& dir, int n, double t0, uint16_t cen
 
 std::string Floorwatch() { return FLOORWATCH_CLI; }
 
+// A patrol that validates one person as two alerts and then merges them
+// (tests/server/alert_merge_test.cc has the timeline): detections alternate
+// between x = 2.0 and 3.2 m for 1 s, then stay at 2.5 m. No background
+// returns, so nobody is cleared by looking.
+std::string WriteMergingSequence(const std::string& dir) {
+  SequenceInfo info;
+  info.name = "home";
+  info.kind = SequenceKind::kPatrol;
+  info.camera = TestIntrinsics();
+  auto w = SequenceWriter::Create(dir, info);
+  if (!w.ok()) return "";
+  const Pose pose = TestPose();
+  for (int i = 0; i < 23; ++i) {
+    const uint16_t centre = i >= 10 ? 2500 : (i % 2 == 0 ? 2000 : 3200);
+    if (!w->AddFrame(1.0 + 0.1 * i, TestDepth(centre, 0), nullptr, &pose).ok()) return "";
+  }
+  if (!w->Finish().ok()) return "";
+  return dir;
+}
+
 TEST(ServiceCommandsTest, StreamPrintsDetectionsAndValidatedPeopleThenStatus) {
   TempDir dir;
   ServerProcess server(dir.path(), 0);
@@ -111,6 +132,64 @@ TEST(ServiceCommandsTest, StreamPrintsDetectionsAndValidatedPeopleThenStatus) {
   EXPECT_NE(status.find("site home"), std::string::npos) << status;
   EXPECT_NE(status.find("25 processed"), std::string::npos) << status;
   EXPECT_NE(status.find("ACTIVE"), std::string::npos) << status;
+}
+
+TEST(ServiceCommandsTest, StreamWatchAndStatusShowAMergeOfTwoAlerts) {
+  TempDir dir;
+  ServerProcess server(dir.path(), 0);
+  const int port = server.WaitPort();
+  ASSERT_GT(port, 0);
+  const std::string addr = "127.0.0.1:" + std::to_string(port);
+  const std::string seq = WriteMergingSequence(dir.file("seq"));
+  ASSERT_FALSE(seq.empty());
+  std::string out;
+  ASSERT_EQ(RunCommand(Floorwatch() + " stream " + seq + " --server " + addr +
+                           " --rate max --quiet 2>/dev/null",
+                       &out),
+            0)
+      << out;
+  const std::regex merged_alert(R"(ALERT CLEARED (home/[0-9]+/2) at \S+ \S+ #4 merged into (home/[0-9]+/1);)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, merged_alert)) << out;
+  const std::string gone = m[1], kept = m[2];
+  EXPECT_NE(out.find("validated people: 1\n  " + kept + " "), std::string::npos) << out;
+
+  std::string watched;
+  ASSERT_EQ(RunCommand(Floorwatch() + " watch --server " + addr + " --count 4 --give-up 10", &watched),
+            0)
+      << watched;
+  EXPECT_NE(watched.find("#3 UPDATED " + kept), std::string::npos) << watched;
+  EXPECT_NE(watched.find("#4 CLEARED " + gone), std::string::npos) << watched;
+  EXPECT_NE(watched.find("merged_into=" + kept + "\n"), std::string::npos) << watched;
+
+  std::string status;
+  ASSERT_EQ(RunCommand(Floorwatch() + " status --server " + addr, &status), 0) << status;
+  EXPECT_NE(status.find(gone + " cleared at"), std::string::npos) << status;
+  EXPECT_NE(status.find("merged into " + kept), std::string::npos) << status;
+  EXPECT_NE(status.find(kept + " ACTIVE"), std::string::npos) << status;
+}
+
+TEST(ServiceCommandsTest, StatusHealthIsZeroOnlyWhenServing) {
+  TempDir dir;
+  int port = 0;
+  {
+    ServerProcess server(dir.path(), 0);
+    port = server.WaitPort();
+    ASSERT_GT(port, 0);
+    std::string out;
+    EXPECT_EQ(RunCommand(Floorwatch() + " status --health --server 127.0.0.1:" +
+                             std::to_string(port),
+                         &out),
+              0);
+    EXPECT_EQ(out, "SERVING\n");
+    server.Stop(SIGKILL);
+  }
+  std::string out;
+  EXPECT_EQ(RunCommand(Floorwatch() + " status --health --timeout 1 --server 127.0.0.1:" +
+                           std::to_string(port) + " 2>&1",
+                       &out),
+            1);
+  EXPECT_NE(out.find("health check"), std::string::npos) << out;
 }
 
 TEST(ServiceCommandsTest, StreamToUnknownSiteFailsWithNotFound) {

@@ -6,6 +6,10 @@ floorwatch_cc_test(NAME server_service_test SRCS service_test.cc
   DEPS floorwatch_server_testing LABELS server)
 floorwatch_cc_test(NAME server_alert_log_test SRCS alert_log_test.cc
   DEPS floorwatch::server floorwatch::testing LABELS server)
+floorwatch_cc_test(NAME server_alert_merge_test SRCS alert_merge_test.cc
+  DEPS floorwatch_server_testing LABELS server)
+floorwatch_cc_test(NAME server_convert_test SRCS convert_test.cc
+  DEPS floorwatch::server_convert LABELS server)
 
 add_executable(floorwatch-test-server test_server_main.cc)
 target_link_libraries(floorwatch-test-server PRIVATE floorwatch_server_testing)

@@ -1,5 +1,7 @@
 #include "server/alert_log.h"
 
+#include <sqlite3.h>
+
 #include <gtest/gtest.h>
 
 #include "tests/testing/temp_dir.h"
@@ -85,6 +87,91 @@ TEST(SqliteAlertLogTest, RejectsEventsWithoutIdsOrType) {
             absl::StatusCode::kInvalidArgument);
   EXPECT_EQ((*log)->Append(Event("e", v1::AlertEvent::TYPE_UNSPECIFIED)).status().code(),
             absl::StatusCode::kInvalidArgument);
+}
+
+TEST(SqliteAlertLogTest, MergedIntoIsStoredOnTheEventAndTheAlertAndReadBack) {
+  testing::TempDir dir;
+  const std::string path = dir.file("alerts.db");
+  {
+    auto log = OpenSqliteAlertLog(path);
+    ASSERT_TRUE(log.ok());
+    ASSERT_TRUE((*log)->Append(Event("c", v1::AlertEvent::CONFIRMED)).ok());
+    v1::AlertEvent merge = Event("m", v1::AlertEvent::CLEARED);
+    merge.set_merged_into("home/run/0");
+    auto stored = (*log)->Append(merge);
+    ASSERT_TRUE(stored.ok()) << stored.status();
+    EXPECT_EQ(stored->merged_into(), "home/run/0");
+  }
+  auto log = OpenSqliteAlertLog(path);  // read back by a new connection
+  ASSERT_TRUE(log.ok());
+  auto events = (*log)->ReadAfter(0, "", 10);
+  ASSERT_TRUE(events.ok());
+  ASSERT_EQ(events->size(), 2u);
+  EXPECT_EQ((*events)[0].merged_into(), "");
+  EXPECT_EQ((*events)[1].merged_into(), "home/run/0");
+  auto alerts = (*log)->ListAlerts("", 0);
+  ASSERT_TRUE(alerts.ok());
+  ASSERT_EQ(alerts->size(), 1u);
+  EXPECT_FALSE((*alerts)[0].active());
+  EXPECT_EQ((*alerts)[0].merged_into(), "home/run/0");
+}
+
+TEST(SqliteAlertLogTest, MergedIntoOnlyOnClearedEvents) {
+  testing::TempDir dir;
+  auto log = OpenSqliteAlertLog(dir.file("alerts.db"));
+  ASSERT_TRUE(log.ok());
+  v1::AlertEvent e = Event("u", v1::AlertEvent::UPDATED);
+  e.set_merged_into("home/run/0");
+  auto s = (*log)->Append(e);
+  EXPECT_EQ(s.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(s.status().message().find("merged_into"), std::string::npos);
+  EXPECT_EQ((*log)->LastSequence(), 0u);
+}
+
+TEST(SqliteAlertLogTest, LogWrittenBeforeMergedIntoGetsTheColumnOnOpen) {
+  testing::TempDir dir;
+  const std::string path = dir.file("old.db");
+  {  // The first schema, with one event and its alert.
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    const char* sql = R"sql(
+      CREATE TABLE events (sequence INTEGER PRIMARY KEY AUTOINCREMENT,
+        event_id TEXT NOT NULL UNIQUE, type INTEGER NOT NULL, alert_id TEXT NOT NULL,
+        site_id TEXT NOT NULL, robot_id TEXT NOT NULL, x REAL NOT NULL, y REAL NOT NULL,
+        z REAL NOT NULL, num_detections INTEGER NOT NULL, sensor_time_s REAL NOT NULL,
+        created_unix_ms INTEGER NOT NULL);
+      CREATE TABLE alerts (alert_id TEXT PRIMARY KEY, site_id TEXT NOT NULL,
+        active INTEGER NOT NULL, x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL,
+        num_detections INTEGER NOT NULL, confirmed_unix_ms INTEGER NOT NULL,
+        updated_unix_ms INTEGER NOT NULL, cleared_unix_ms INTEGER NOT NULL,
+        last_sequence INTEGER NOT NULL);
+      INSERT INTO events (event_id, type, alert_id, site_id, robot_id, x, y, z,
+        num_detections, sensor_time_s, created_unix_ms)
+        VALUES ('old/1/CONFIRMED', 1, 'old', 'home', 'r', 1, 2, 0, 5, 10.0, 1000);
+      INSERT INTO alerts VALUES ('old', 'home', 1, 1, 2, 0, 5, 1000, 1000, 0, 1);
+    )sql";
+    ASSERT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+    sqlite3_close(db);
+  }
+  auto log = OpenSqliteAlertLog(path);
+  ASSERT_TRUE(log.ok()) << log.status();
+  EXPECT_EQ((*log)->LastSequence(), 1u);
+  auto old = (*log)->ReadAfter(0, "", 10);
+  ASSERT_TRUE(old.ok()) << old.status();
+  ASSERT_EQ(old->size(), 1u);
+  EXPECT_EQ((*old)[0].event_id(), "old/1/CONFIRMED");
+  EXPECT_EQ((*old)[0].merged_into(), "");
+  v1::AlertEvent merge = Event("old/2/CLEARED", v1::AlertEvent::CLEARED);
+  merge.set_alert_id("old");
+  merge.set_merged_into("home/run/0");
+  auto stored = (*log)->Append(merge);
+  ASSERT_TRUE(stored.ok()) << stored.status();
+  EXPECT_EQ(stored->sequence(), 2u);
+  auto alerts = (*log)->ListAlerts("", 0);
+  ASSERT_TRUE(alerts.ok());
+  ASSERT_EQ(alerts->size(), 1u);
+  EXPECT_EQ((*alerts)[0].merged_into(), "home/run/0");
+  EXPECT_FALSE((*alerts)[0].active());
 }
 
 TEST(SqliteAlertLogTest, UnopenablePathIsInternal) {

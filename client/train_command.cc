@@ -1,6 +1,7 @@
 // floorwatch train --data DIR... --out MODELS_DIR: the two SVMs of the
 // single-view detector from labelled sequences (see core/eval/training.h).
 #include <iostream>
+#include <sstream>
 
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
@@ -24,7 +25,23 @@ struct TrainArgs {
   uint64_t seed = 1;
   size_t cv_samples = 3000;
   double neg_ratio = 1.0;
+  int crossfit_folds = 3;
+  int group_frames = 150;
+  double select_tolerance = 0.01;
+  bool ungrouped = false;
+  std::string log2c = "-5:13:2";
+  std::string log2g = "-15:3:2";
 };
+
+// "MIN:MAX:STEP" -> the three numbers; false when malformed.
+bool ParseRange(const std::string& text, double* lo, double* hi, double* step) {
+  char c1 = 0, c2 = 0;
+  std::istringstream in(text);
+  if (!(in >> *lo >> c1 >> *hi >> c2 >> *step) || c1 != ':' || c2 != ':') return false;
+  std::string rest;
+  if (in >> rest) return false;
+  return *step > 0 && *hi >= *lo;
+}
 
 void PrintSummary(const char* name, const SvmTrainingSummary& s) {
   std::cout << absl::StrFormat("%s SVM: %d samples (%d positive), trained on %d (%d positive), C=%.4g gamma=%.4g\n",
@@ -32,8 +49,12 @@ void PrintSummary(const char* name, const SvmTrainingSummary& s) {
   if (!s.search.grid.empty()) {
     const CvMetrics& m = s.search.best.cv;
     std::cout << absl::StrFormat(
-        "  %d-point grid, %d-sample cross-validation: best accuracy %.3f precision %.3f recall %.3f F0.5 %.3f\n",
-        s.search.grid.size(), s.search.cv_samples, m.accuracy, m.precision, m.recall, m.f05);
+        "  %d-point grid, %d-sample %s cross-validation: chosen accuracy %.3f precision %.3f "
+        "recall %.3f F0.5 %.3f (top F0.5 %.3f at C=%.4g gamma=%.4g)\n",
+        s.search.grid.size(), s.search.cv_samples,
+        s.search.grouped ? absl::StrFormat("%d-group", s.search.cv_groups) : std::string("sample-wise"),
+        m.accuracy, m.precision, m.recall, m.f05, s.search.top.cv.f05, s.search.top.C,
+        s.search.top.gamma);
   }
 }
 
@@ -49,6 +70,16 @@ int RunTrain(const TrainArgs& a, const std::string& command_line) {
   opts.threads = a.threads;
   opts.seed = a.seed;
   opts.negatives_per_positive = a.neg_ratio;
+  opts.crossfit_folds = a.crossfit_folds;
+  opts.cv_group_frames = a.group_frames;
+  opts.grid.select_tolerance = a.select_tolerance;
+  opts.grid.grouped = !a.ungrouped;
+  if (!ParseRange(a.log2c, &opts.grid.log2c_min, &opts.grid.log2c_max, &opts.grid.log2c_step) ||
+      !ParseRange(a.log2g, &opts.grid.log2g_min, &opts.grid.log2g_max, &opts.grid.log2g_step)) {
+    std::cerr << "floorwatch train: --log2c/--log2g must be MIN:MAX:STEP with MIN <= MAX and STEP > 0"
+                 " (got '" << a.log2c << "', '" << a.log2g << "')\n";
+    return 2;
+  }
   opts.command_line = command_line;
   if (!a.config.empty()) {
     const absl::Status s = MergeOptionsFromYamlFile(a.config, &opts.detector);
@@ -92,6 +123,18 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--neg-ratio", a->neg_ratio, "Negatives kept per positive")->check(CLI::PositiveNumber);
   sub->add_option("--threads", a->threads, "Worker threads")->check(CLI::Range(1, 64));
   sub->add_option("--seed", a->seed, "Random seed (subsampling, folds)");
+  sub->add_option("--crossfit-folds", a->crossfit_folds,
+                  "Folds of frame groups for the patch SVMs that make the cluster samples (1 = none)")
+      ->check(CLI::Range(1, 20));
+  sub->add_option("--group-frames", a->group_frames,
+                  "Frames of one sequence per cross-validation group")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--ungrouped", a->ungrouped, "Sample-wise cross-validation folds (not by frame group)");
+  sub->add_option("--select-tolerance", a->select_tolerance,
+                  "Choose the simplest grid point within this F0.5 of the best")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--log2c", a->log2c, "C grid, log2 MIN:MAX:STEP");
+  sub->add_option("--log2g", a->log2g, "gamma grid, log2 MIN:MAX:STEP");
   sub->callback([a, exit_code] {
     std::string cmd = "floorwatch train";
     for (const auto& d : a->data) cmd += " --data " + d;
@@ -103,6 +146,12 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
     if (a->cv_samples != 3000) cmd += " --cv-samples " + std::to_string(a->cv_samples);
     if (a->neg_ratio != 1.0) cmd += " --neg-ratio " + std::to_string(a->neg_ratio);
     if (!a->config.empty()) cmd += " --config " + a->config;
+    if (a->crossfit_folds != 3) cmd += " --crossfit-folds " + std::to_string(a->crossfit_folds);
+    if (a->group_frames != 150) cmd += " --group-frames " + std::to_string(a->group_frames);
+    if (a->ungrouped) cmd += " --ungrouped";
+    if (a->select_tolerance != 0.01) cmd += " --select-tolerance " + std::to_string(a->select_tolerance);
+    if (a->log2c != "-5:13:2") cmd += " --log2c " + a->log2c;
+    if (a->log2g != "-15:3:2") cmd += " --log2g " + a->log2g;
     cmd += " --seed " + std::to_string(a->seed);
     *exit_code = RunTrain(*a, cmd);
   });

@@ -1,21 +1,31 @@
 #!/usr/bin/env bash
-# Makes models/default from scratch: simulates the training and test splits
-# with fixed seeds, trains both SVMs with 10-fold cross-validation, and scores
-# the held-out test split. The paper's split: training sees Part-1-like static
-# frames and Lab-A-like patrols (and training apartments); Lab B and the test
-# apartments are never used for training.
+# Makes models/default from scratch: simulates the training, validation and
+# test splits with fixed seeds (docs/simulator.md: training seeds 1-999,
+# validation 1000-1999, test 2000+), trains both SVMs with 10-fold
+# cross-validation grouped by sequence, and scores the held-out test split.
 #
-# Usage: scripts/train-default-models.sh [OUT_DIR]   (default out/default-models)
+# The paper's split: training sees Part-1-like static frames and Lab-A-like
+# patrols (plus training apartments); Lab B and the test apartments are never
+# used for training or for choosing anything. For generalisation a share of
+# the training data comes from two other sensor set-ups (scripts/sim/*.yaml:
+# a Kinect v1-like structured-light camera on a low mount, a noisier ToF on a
+# high mount).
+#
+# Usage: scripts/train-default-models.sh [OUT_DIR] [data|train|eval|all]
+#   OUT_DIR defaults to out/default-models; the step to all.
+#   FLOORWATCH_TRAIN_ARGS adds flags to `floorwatch train`.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$here/scripts/build.sh" >/dev/null
 fw="${FLOORWATCH_BUILD_DIR:-$here/build}/client/floorwatch"
 out="${1:-$here/out/default-models}"
+step="${2:-all}"
 data="$out/data"
+cfg="$here/scripts/sim"
 mkdir -p "$data"
 
-sim() {  # preset seed folder [extra args]
-  local preset=$1 seed=$2 dir=$3; shift 3
+sim() {  # folder preset seed [extra args]; skipped when already complete
+  local dir=$1 preset=$2 seed=$3; shift 3
   if [ ! -f "$dir/.complete" ]; then
     rm -rf "$dir"
     "$fw" sim --preset "$preset" --seed "$seed" --out "$dir" "$@"
@@ -23,16 +33,51 @@ sim() {  # preset seed folder [extra args]
   fi
 }
 
-# Training split (seeds 100..199).
-sim part1      101 "$data/train/part1"
-sim lab-a      111 "$data/train/lab-a"
-sim apartments 121 "$data/train/apartments"
-# Test split (seeds 900..999): never seen in training.
-sim lab-b      901 "$data/test/lab-b"
-sim apartments 911 "$data/test/apartments"
+train_dirs=(part1 part1-k1 part1-noisy lab-a lab-a-noisy apartments apartments-k1)
 
-"$fw" train --data "$data/train/part1" --data "$data/train/lab-a" --data "$data/train/apartments" \
-  --out "$out/models" --seed 1 ${FLOORWATCH_TRAIN_ARGS:-}
-"$fw" eval --models "$out/models" --data "$data/test/lab-b" --data "$data/test/apartments" \
-  --json "$out/eval.json" --report "$out/eval.md" --pr-plot "$out/pr.png"
-echo "models in $out/models; copy them to models/default to ship them"
+make_data() {
+  # Training split (seeds 1..999), two lanes in parallel.
+  (
+    sim "$data/train/part1"         part1 11
+    sim "$data/train/part1-k1"      part1 12 --frames 300 --config "$cfg/kinect-v1.yaml"
+    sim "$data/train/part1-noisy"   part1 13 --frames 300 --config "$cfg/noisy-v2.yaml"
+    sim "$data/train/apartments-k1" apartments 32 --sequences 2 --frames 300 --config "$cfg/kinect-v1.yaml"
+  ) &
+  local lane=$!
+  sim "$data/train/lab-a"       lab-a 21 --sequences 2 --frames 450
+  sim "$data/train/lab-a-noisy" lab-a 22 --sequences 1 --frames 450 --config "$cfg/noisy-v2.yaml"
+  sim "$data/train/apartments"  apartments 31 --sequences 3 --frames 300
+  wait "$lane"
+  # Validation split (seeds 1000..1999): for looking at errors, never for
+  # training.
+  sim "$data/val/lab-a"      lab-a 1001 --sequences 1 --frames 450 &
+  lane=$!
+  sim "$data/val/apartments" apartments 1011 --sequences 2 --frames 300
+  wait "$lane"
+  # Test split (seeds 2000+): Lab-B-like patrols and apartments never seen.
+  sim "$data/test/lab-b"      lab-b 2001 --sequences 4 --frames 450 &
+  lane=$!
+  sim "$data/test/apartments" apartments 2011 --sequences 3 --frames 300
+  wait "$lane"
+}
+
+train() {
+  local args=()
+  for d in "${train_dirs[@]}"; do args+=(--data "$data/train/$d"); done
+  # shellcheck disable=SC2086
+  "$fw" train "${args[@]}" --out "$out/models" --seed 1 ${FLOORWATCH_TRAIN_ARGS:-}
+}
+
+evaluate() {
+  "$fw" eval --models "$out/models" --data "$data/test/lab-b" --data "$data/test/apartments" \
+    --json "$out/eval.json" --report "$out/eval.md" --pr-plot "$out/pr.png"
+}
+
+case "$step" in
+  data) make_data ;;
+  train) train ;;
+  eval) evaluate ;;
+  all) make_data; train; evaluate
+       echo "models in $out/models; copy them to models/default to ship them" ;;
+  *) echo "unknown step '$step' (data|train|eval|all)" >&2; exit 2 ;;
+esac

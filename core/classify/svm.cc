@@ -3,6 +3,7 @@
 #include <libsvm/svm.h>
 
 #include <algorithm>
+#include <map>
 #include <clocale>
 #include <cstdlib>
 #include <limits>
@@ -424,6 +425,40 @@ absl::StatusOr<SvmClassifier> SvmClassifier::Load(const std::string& model_path,
 
 // ---------------------------------------------------------------- CV
 
+namespace {
+
+// Trains on every fold but one and scores the held-out one, for each fold.
+absl::StatusOr<CvMetrics> RunFolds(const std::vector<std::vector<float>>& features,
+                                   const std::vector<int>& labels, const std::vector<int>& fold_of,
+                                   int folds, double C, double gamma) {
+  CvMetrics total;
+  for (int f = 0; f < folds; ++f) {
+    std::vector<std::vector<float>> train_x, test_x;
+    std::vector<int> train_y, test_y;
+    for (size_t i = 0; i < labels.size(); ++i) {
+      if (fold_of[i] == f) {
+        test_x.push_back(features[i]);
+        test_y.push_back(labels[i]);
+      } else {
+        train_x.push_back(features[i]);
+        train_y.push_back(labels[i]);
+      }
+    }
+    if (test_y.empty()) continue;
+    auto model = SvmClassifier::Train(train_x, train_y, C, gamma);
+    if (!model.ok()) return model.status();
+    const CvMetrics m = ScoreDecisions(model->DecisionValues(test_x), test_y);
+    total.tp += m.tp;
+    total.fp += m.fp;
+    total.fn += m.fn;
+    total.tn += m.tn;
+  }
+  total.Finish();
+  return total;
+}
+
+}  // namespace
+
 absl::StatusOr<CvMetrics> CrossValidate(const std::vector<std::vector<float>>& features,
                                         const std::vector<int>& labels, double C, double gamma,
                                         int folds, uint64_t seed) {
@@ -441,30 +476,39 @@ absl::StatusOr<CvMetrics> CrossValidate(const std::vector<std::vector<float>>& f
   std::vector<int> fold_of(labels.size());
   for (size_t k = 0; k < pos.size(); ++k) fold_of[pos[k]] = static_cast<int>(k % folds);
   for (size_t k = 0; k < neg.size(); ++k) fold_of[neg[k]] = static_cast<int>(k % folds);
+  return RunFolds(features, labels, fold_of, folds, C, gamma);
+}
 
-  CvMetrics total;
-  for (int f = 0; f < folds; ++f) {
-    std::vector<std::vector<float>> train_x, test_x;
-    std::vector<int> train_y, test_y;
-    for (size_t i = 0; i < labels.size(); ++i) {
-      if (fold_of[i] == f) {
-        test_x.push_back(features[i]);
-        test_y.push_back(labels[i]);
-      } else {
-        train_x.push_back(features[i]);
-        train_y.push_back(labels[i]);
-      }
-    }
-    auto model = SvmClassifier::Train(train_x, train_y, C, gamma);
-    if (!model.ok()) return model.status();
-    const CvMetrics m = ScoreDecisions(model->DecisionValues(test_x), test_y);
-    total.tp += m.tp;
-    total.fp += m.fp;
-    total.fn += m.fn;
-    total.tn += m.tn;
+absl::StatusOr<CvMetrics> CrossValidateGrouped(const std::vector<std::vector<float>>& features,
+                                               const std::vector<int>& labels,
+                                               const std::vector<int64_t>& groups, double C,
+                                               double gamma, int folds, uint64_t seed) {
+  if (absl::Status s = ValidateTrainingSet(features, labels); !s.ok()) return s;
+  if (folds < 2) return absl::InvalidArgumentError(absl::StrCat("cv: folds must be >= 2, got ", folds));
+  if (groups.size() != labels.size()) {
+    return absl::InvalidArgumentError(absl::StrCat("cv: ", groups.size(), " group ids for ",
+                                                   labels.size(), " samples"));
   }
-  total.Finish();
-  return total;
+  std::map<int64_t, std::vector<size_t>> members;
+  for (size_t i = 0; i < groups.size(); ++i) members[groups[i]].push_back(i);
+  if (static_cast<int>(members.size()) < folds) {
+    return absl::InvalidArgumentError(absl::StrCat("cv: ", members.size(),
+                                                   " groups cannot fill ", folds, " folds"));
+  }
+  std::vector<const std::vector<size_t>*> order;
+  for (const auto& [g, idx] : members) order.push_back(&idx);
+  std::mt19937_64 rng(seed);
+  std::shuffle(order.begin(), order.end(), rng);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto* a, const auto* b) { return a->size() > b->size(); });
+  std::vector<size_t> fill(folds, 0);
+  std::vector<int> fold_of(labels.size());
+  for (const auto* idx : order) {
+    const int f = static_cast<int>(std::min_element(fill.begin(), fill.end()) - fill.begin());
+    fill[f] += idx->size();
+    for (size_t i : *idx) fold_of[i] = f;
+  }
+  return RunFolds(features, labels, fold_of, folds, C, gamma);
 }
 
 }  // namespace floorwatch

@@ -144,6 +144,18 @@ absl::StatusOr<CvMetrics> CrossValidate(const std::vector<std::vector<float>>& f
                                         const std::vector<int>& labels, double C, double gamma,
                                         int folds, uint64_t seed);
 
+// The same with the folds made of whole groups (`groups[i]` = the group of
+// sample i, e.g. a stretch of frames of one sequence): every group is in
+// exactly one fold, groups dealt largest first into the fold with the fewest
+// samples after a seeded shuffle. This measures generalisation to unseen
+// scenes, where sample-wise folds let neighbouring patches of one frame sit
+// on both sides of a split. INVALID_ARGUMENT when there are fewer groups than
+// folds or `groups` does not match `labels` in size.
+absl::StatusOr<CvMetrics> CrossValidateGrouped(const std::vector<std::vector<float>>& features,
+                                               const std::vector<int>& labels,
+                                               const std::vector<int64_t>& groups, double C,
+                                               double gamma, int folds, uint64_t seed);
+
 // Scores already-computed decision values against +1/-1 labels.
 CvMetrics ScoreDecisions(const std::vector<double>& decisions, const std::vector<int>& labels,
                          double threshold = 0.0);

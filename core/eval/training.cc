@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <map>
 #include <mutex>
 #include <numeric>
 #include <random>
@@ -29,6 +30,7 @@ size_t SampleSet::positives() const {
 void SampleSet::Append(const SampleSet& other) {
   x.insert(x.end(), other.x.begin(), other.x.end());
   y.insert(y.end(), other.y.begin(), other.y.end());
+  group.insert(group.end(), other.group.begin(), other.group.end());
 }
 
 namespace {
@@ -46,7 +48,7 @@ std::vector<size_t> Subsample(std::vector<size_t> indices, size_t n, std::mt1993
 SampleSet Select(const SampleSet& s, const std::vector<size_t>& idx) {
   SampleSet out;
   out.x.reserve(idx.size());
-  for (size_t i : idx) out.Add(s.x[i], s.y[i]);
+  for (size_t i : idx) out.Add(s.x[i], s.y[i], i < s.group.size() ? s.group[i] : 0);
   return out;
 }
 
@@ -68,7 +70,24 @@ bool Better(const GridPoint& a, const GridPoint& b) {
   if (a.cv.f05 != b.cv.f05) return a.cv.f05 > b.cv.f05;
   if (a.cv.accuracy != b.cv.accuracy) return a.cv.accuracy > b.cv.accuracy;
   if (a.C != b.C) return a.C < b.C;
-  return a.gamma > b.gamma;
+  return a.gamma < b.gamma;
+}
+
+// The simplest point within `tolerance` of the top F0.5.
+GridPoint SelectSimplest(const std::vector<GridPoint>& grid, const GridPoint& top,
+                         double tolerance) {
+  GridPoint best = top;
+  for (const GridPoint& p : grid) {
+    if (p.cv.f05 + 1e-12 < top.cv.f05 - tolerance) continue;
+    if (p.C < best.C || (p.C == best.C && p.gamma < best.gamma)) best = p;
+  }
+  return best;
+}
+
+size_t DistinctGroups(const SampleSet& s) {
+  std::vector<int64_t> g = s.group;
+  std::sort(g.begin(), g.end());
+  return static_cast<size_t>(std::unique(g.begin(), g.end()) - g.begin());
 }
 
 }  // namespace
@@ -104,10 +123,15 @@ absl::StatusOr<GridSearchResult> GridSearch(const SampleSet& samples,
   }
   const SampleSet cv = StratifiedSubsample(samples, options.max_cv_samples, options.seed);
   result.cv_samples = cv.y.size();
+  result.cv_groups = cv.group.size() == cv.y.size() ? DistinctGroups(cv) : 0;
+  result.grouped = options.grouped && result.cv_groups >= static_cast<size_t>(options.folds);
+  auto cross_validate = [&](double C, double gamma) {
+    return result.grouped
+               ? CrossValidateGrouped(cv.x, cv.y, cv.group, C, gamma, options.folds, options.seed)
+               : CrossValidate(cv.x, cv.y, C, gamma, options.folds, options.seed);
+  };
   // Fail fast on data that cannot be cross-validated.
-  FW_RETURN_IF_ERROR(
-      CrossValidate(cv.x, cv.y, result.grid[0].C, result.grid[0].gamma, options.folds, options.seed)
-          .status());
+  FW_RETURN_IF_ERROR(cross_validate(result.grid[0].C, result.grid[0].gamma).status());
   std::atomic<size_t> next{0}, done{0};
   std::mutex mu;
   std::vector<absl::Status> errors(result.grid.size());
@@ -115,8 +139,7 @@ absl::StatusOr<GridSearchResult> GridSearch(const SampleSet& samples,
     for (;;) {
       const size_t i = next.fetch_add(1);
       if (i >= result.grid.size()) break;
-      auto m = CrossValidate(cv.x, cv.y, result.grid[i].C, result.grid[i].gamma, options.folds,
-                             options.seed);
+      auto m = cross_validate(result.grid[i].C, result.grid[i].gamma);
       if (m.ok()) {
         result.grid[i].cv = *m;
       } else {
@@ -134,10 +157,11 @@ absl::StatusOr<GridSearchResult> GridSearch(const SampleSet& samples,
   worker();
   for (auto& t : pool) t.join();
   for (const auto& s : errors) FW_RETURN_IF_ERROR(s);
-  result.best = result.grid[0];
+  result.top = result.grid[0];
   for (const GridPoint& p : result.grid) {
-    if (Better(p, result.best)) result.best = p;
+    if (Better(p, result.top)) result.top = p;
   }
+  result.best = SelectSimplest(result.grid, result.top, options.select_tolerance);
   return result;
 }
 
@@ -172,9 +196,16 @@ namespace {
 using CollectFn = std::function<void(const OpenedSequence&, const Frame&, const DetectionResult&,
                                      SampleSet*)>;
 
+// The cross-validation group of a frame (TrainingOptions::cv_group_frames).
+int64_t GroupOf(const FrameRef& ref, int group_frames) {
+  return static_cast<int64_t>(ref.sequence) * 1000000 +
+         static_cast<int64_t>(ref.frame / static_cast<size_t>(std::max(1, group_frames)));
+}
+
 absl::StatusOr<SampleSet> CollectSamples(
     const std::vector<std::unique_ptr<OpenedSequence>>& seqs, const std::vector<FrameRef>& refs,
-    int threads, const std::function<std::unique_ptr<DetectorInterface>()>& make_detector,
+    int threads, int group_frames,
+    const std::function<std::unique_ptr<DetectorInterface>()>& make_detector,
     const CollectFn& collect, const ProgressFn& progress, const std::string& stage) {
   threads = std::max(1, threads);
   std::vector<std::unique_ptr<DetectorInterface>> detectors;
@@ -189,6 +220,7 @@ absl::StatusOr<SampleSet> CollectSamples(
         auto r = detectors[thread]->Detect(frame, request);
         if (!r.ok()) return Annotate(r.status(), frame.source);
         collect(seq, frame, *r, &per_frame[i]);
+        per_frame[i].group.assign(per_frame[i].y.size(), GroupOf(refs[i], group_frames));
         return absl::OkStatus();
       },
       progress, stage));
@@ -236,10 +268,14 @@ std::string SummaryYaml(const std::string& name, const SvmTrainingSummary& s) {
   if (!s.search.grid.empty()) {
     absl::StrAppendFormat(&out,
                           "  cross_validation:\n    samples: %d\n    best: {C: %.6g, gamma: %.6g, "
-                          "accuracy: %.4f, precision: %.4f, recall: %.4f, f05: %.4f}\n    grid:\n",
+                          "accuracy: %.4f, precision: %.4f, recall: %.4f, f05: %.4f}\n"
+                          "    top: {C: %.6g, gamma: %.6g, f05: %.4f}\n"
+                          "    groups: %d\n    grouped: %s\n    grid:\n",
                           s.search.cv_samples, s.search.best.C, s.search.best.gamma,
                           s.search.best.cv.accuracy, s.search.best.cv.precision,
-                          s.search.best.cv.recall, s.search.best.cv.f05);
+                          s.search.best.cv.recall, s.search.best.cv.f05, s.search.top.C,
+                          s.search.top.gamma, s.search.top.cv.f05, s.search.cv_groups,
+                          s.search.grouped ? "true" : "false");
     for (const GridPoint& p : s.search.grid) {
       absl::StrAppendFormat(&out, "      - {log2c: %.2f, log2g: %.2f, accuracy: %.4f, f05: %.4f}\n",
                             std::log2(p.C), std::log2(p.gamma), p.cv.accuracy, p.cv.f05);
@@ -268,7 +304,7 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
   FW_ASSIGN_OR_RETURN(
       SampleSet patch_samples,
       CollectSamples(
-          seqs, refs, options.threads,
+          seqs, refs, options.threads, options.cv_group_frames,
           [&] { return CreateSupervoxelDetector(det_options, ModelSet{}); },
           [&](const OpenedSequence&, const Frame&, const DetectionResult& r, SampleSet* out) {
             CollectPatchSamples(r, options.patch_positive_fraction,
@@ -280,21 +316,68 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
                               options.seed, progress, "patch SVM", &report.patch,
                               patch_model.get()));
 
-  // 2. Cluster samples: the pipeline with the trained patch SVM gives the
-  //    clusters of positive patches and their features.
-  ModelSet with_patch;
-  with_patch.patch = patch_model;
-  with_patch.feature_version = kFeatureVersion;
-  FW_ASSIGN_OR_RETURN(
-      SampleSet cluster_samples,
-      CollectSamples(
-          seqs, refs, options.threads,
-          [&] { return CreateSupervoxelDetector(det_options, with_patch); },
-          [&](const OpenedSequence& seq, const Frame& frame, const DetectionResult& r,
-              SampleSet* out) {
-            CollectClusterSamples(r, VisiblePeopleXY(seq.sequence, frame, options.visibility), out);
-          },
-          progress, "cluster samples"));
+  // 2. Cluster samples: the pipeline with a patch SVM gives the clusters of
+  //    positive patches and their features. Cross-fitting: the frames are
+  //    split into folds of whole groups, and each fold's clusters come from a
+  //    patch SVM (the chosen C and gamma) trained without that fold.
+  std::vector<int64_t> groups;
+  for (const FrameRef& r : refs) groups.push_back(GroupOf(r, options.cv_group_frames));
+  std::vector<int64_t> distinct = groups;
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  int folds = std::max(1, options.crossfit_folds);
+  if (static_cast<int>(distinct.size()) < folds) folds = 1;
+  report.crossfit_folds = folds;
+  std::map<int64_t, int> fold_of_group;
+  {
+    std::mt19937_64 rng(options.seed + 7);
+    std::shuffle(distinct.begin(), distinct.end(), rng);
+    for (size_t k = 0; k < distinct.size(); ++k) fold_of_group[distinct[k]] = static_cast<int>(k % folds);
+  }
+  SampleSet cluster_samples;
+  for (int f = 0; f < folds; ++f) {
+    std::shared_ptr<SvmClassifier> fold_model = patch_model;
+    std::vector<FrameRef> fold_refs;
+    for (size_t i = 0; i < refs.size(); ++i) {
+      if (fold_of_group[groups[i]] == f) fold_refs.push_back(refs[i]);
+    }
+    if (fold_refs.empty()) continue;
+    if (folds > 1) {
+      std::vector<size_t> keep;
+      for (size_t i = 0; i < patch_samples.y.size(); ++i) {
+        if (fold_of_group[patch_samples.group[i]] != f) keep.push_back(i);
+      }
+      const SampleSet rest = Select(patch_samples, keep);
+      if (rest.positives() == 0 || rest.negatives() == 0) {
+        return absl::FailedPreconditionError(absl::StrCat(
+            "patch SVM cross-fit fold ", f + 1, " of ", folds,
+            ": the other folds lack a class; use fewer --crossfit-folds"));
+      }
+      const SampleSet balanced = Balance(rest, options.negatives_per_positive,
+                                         options.max_patch_positives, options.seed + 11 + f);
+      if (progress) progress(absl::StrCat("patch SVM cross-fit ", f + 1, "/", folds), 0, 1);
+      FW_ASSIGN_OR_RETURN(SvmClassifier m, SvmClassifier::Train(balanced.x, balanced.y,
+                                                                report.patch.C, report.patch.gamma));
+      fold_model = std::make_shared<SvmClassifier>(std::move(m));
+    }
+    ModelSet with_patch;
+    with_patch.patch = fold_model;
+    with_patch.feature_version = kFeatureVersion;
+    FW_ASSIGN_OR_RETURN(
+        SampleSet fold_samples,
+        CollectSamples(
+            seqs, fold_refs, options.threads, options.cv_group_frames,
+            [&] { return CreateSupervoxelDetector(det_options, with_patch); },
+            [&](const OpenedSequence& seq, const Frame& frame, const DetectionResult& r,
+                SampleSet* out) {
+              CollectClusterSamples(r, VisiblePeopleXY(seq.sequence, frame, options.visibility),
+                                    out);
+            },
+            progress,
+            folds > 1 ? absl::StrCat("cluster samples (fold ", f + 1, "/", folds, ")")
+                      : std::string("cluster samples")));
+    cluster_samples.Append(fold_samples);
+  }
   auto cluster_model = std::make_shared<SvmClassifier>();
   FW_RETURN_IF_ERROR(TrainOne(cluster_samples, options, 312.5, 2.25e-3,
                               options.max_cluster_positives, options.seed + 1, progress,
@@ -323,6 +406,12 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
                         "negatives_per_positive: %.2f}\n",
                         options.patch_positive_fraction, options.patch_negative_fraction,
                         options.negatives_per_positive);
+  absl::StrAppendFormat(&meta,
+                        "cross_validation: {folds: %d, grouped: %s, group_frames: %d, "
+                        "select_tolerance: %.4f, cluster_crossfit_folds: %d}\n",
+                        options.grid.folds, options.grid.grouped ? "true" : "false",
+                        options.cv_group_frames, options.grid.select_tolerance,
+                        report.crossfit_folds);
   absl::StrAppend(&meta, SummaryYaml("patch", report.patch), SummaryYaml("cluster", report.cluster));
   models->metadata_yaml = meta;
   return report;

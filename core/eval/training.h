@@ -41,12 +41,14 @@ namespace floorwatch {
 
 struct SampleSet {
   std::vector<std::vector<float>> x;
-  std::vector<int> y;  // +1 / -1
+  std::vector<int> y;          // +1 / -1
+  std::vector<int64_t> group;  // cross-validation group per sample (see TrainingOptions)
   size_t positives() const;
   size_t negatives() const { return y.size() - positives(); }
-  void Add(std::vector<float> features, int label) {
+  void Add(std::vector<float> features, int label, int64_t group_id = 0) {
     x.push_back(std::move(features));
     y.push_back(label);
+    group.push_back(group_id);
   }
   void Append(const SampleSet& other);
 };
@@ -58,14 +60,22 @@ SampleSet Balance(const SampleSet& samples, double negatives_per_positive, size_
 
 // The log2 grid of C and gamma, libsvm grid.py style.
 struct GridSearchOptions {
-  double log2c_min = -3, log2c_max = 11, log2c_step = 2;
-  double log2g_min = -13, log2g_max = 3, log2g_step = 2;
+  double log2c_min = -5, log2c_max = 13, log2c_step = 2;
+  double log2g_min = -15, log2g_max = 3, log2g_step = 2;
   int folds = 10;
   uint64_t seed = 1;
   int threads = 2;
   // Cross-validation runs on at most this many samples (stratified
   // subsample); the final model is trained on the whole balanced set.
   size_t max_cv_samples = 3000;
+  // Folds made of whole sample groups (CrossValidateGrouped) when the
+  // samples carry at least `folds` distinct groups; sample-wise otherwise.
+  bool grouped = true;
+  // Model selection: among the grid points whose cross-validated F0.5 is
+  // within this of the best, the simplest one (smallest C, then smallest
+  // gamma) is chosen -- the one-standard-error rule of thumb, which prefers
+  // the smoother model when the data cannot tell them apart.
+  double select_tolerance = 0.01;
 };
 
 struct GridPoint {
@@ -76,8 +86,11 @@ struct GridPoint {
 
 struct GridSearchResult {
   std::vector<GridPoint> grid;  // every point, C-major order
-  GridPoint best;               // highest F0.5, then accuracy, then smaller C, larger gamma
+  GridPoint best;               // see GridSearchOptions::select_tolerance
+  GridPoint top;                // the highest F0.5 (then accuracy)
   size_t cv_samples = 0;
+  size_t cv_groups = 0;         // distinct groups among the CV samples
+  bool grouped = false;         // folds were made of whole groups
 };
 
 // INVALID_ARGUMENT when the samples cannot be cross-validated (one class,
@@ -97,6 +110,16 @@ struct TrainingOptions {
   size_t max_patch_positives = 6000;
   size_t max_cluster_positives = 3000;
   bool search = true;          // cross-validate the grid; false: the paper's C and gamma
+  // Cross-validation groups: frames frame/cv_group_frames of one sequence
+  // form a group (150 frames = 10 s of a 15 Hz patrol), so folds hold out
+  // whole stretches of patrol rather than single patches of shared frames.
+  int cv_group_frames = 150;
+  // The cluster SVM is trained on clusters made with patch SVMs that did not
+  // see the frame (cross-fitting over this many folds of groups): the final
+  // patch SVM is near-perfect on its own training frames, so clusters made
+  // with it would teach the cluster SVM a patch decision-value histogram it
+  // never sees on new data. 1 = no cross-fitting.
+  int crossfit_folds = 3;
   GridSearchOptions grid;
   v1::DetectorOptions detector;
   VisibilityOptions visibility;
@@ -120,6 +143,7 @@ struct TrainingReport {
   size_t frames = 0;
   SvmTrainingSummary patch;
   SvmTrainingSummary cluster;
+  int crossfit_folds = 1;  // patch SVMs used to make the cluster samples
   double seconds = 0;
 };
 

@@ -156,6 +156,27 @@ TEST(CrossValidateTest, IsReproducibleBySeedAndScoresSeparableDataHigh) {
   EXPECT_FALSE(CrossValidate(x, y, 10, 0.5, 1, 7).ok());
 }
 
+TEST(CrossValidateGroupedTest, KeepsEachGroupInOneFoldAndRejectsTooFewGroups) {
+  std::vector<std::vector<float>> x;
+  std::vector<int> y;
+  MakeBlobs(200, 3, 4, &x, &y);
+  std::vector<int64_t> groups;
+  for (size_t i = 0; i < y.size(); ++i) groups.push_back(static_cast<int64_t>(i / 10));  // 20 groups
+  auto a = CrossValidateGrouped(x, y, groups, 10, 0.5, 10, 7);
+  auto b = CrossValidateGrouped(x, y, groups, 10, 0.5, 10, 7);
+  ASSERT_TRUE(a.ok() && b.ok()) << a.status();
+  EXPECT_EQ(a->tp, b->tp);
+  EXPECT_EQ(a->tp + a->fp + a->fn + a->tn, 200);  // every sample scored once
+  EXPECT_GE(a->accuracy, 0.95);
+  std::vector<int64_t> few(y.size());
+  for (size_t i = 0; i < y.size(); ++i) few[i] = static_cast<int64_t>(i % 3);
+  auto c = CrossValidateGrouped(x, y, few, 10, 0.5, 10, 7);
+  EXPECT_EQ(c.status().code(), absl::StatusCode::kInvalidArgument);
+  std::vector<int64_t> short_groups(5, 0);
+  EXPECT_EQ(CrossValidateGrouped(x, y, short_groups, 10, 0.5, 10, 7).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
 TEST(CvMetricsTest, FHalfOnHandComputedCounts) {
   CvMetrics m;
   m.tp = 6;

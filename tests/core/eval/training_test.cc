@@ -1,5 +1,6 @@
 #include "core/eval/training.h"
 
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -52,7 +53,77 @@ TEST(GridSearchTest, IsReproducibleBySeedAndFindsASeparatingModel) {
   EXPECT_EQ(a->best.C, b->best.C);
   EXPECT_EQ(a->best.gamma, b->best.gamma);
   EXPECT_GT(a->best.cv.f05, 0.9);
-  for (const GridPoint& p : a->grid) EXPECT_LE(p.cv.f05, a->best.cv.f05);
+  for (const GridPoint& p : a->grid) EXPECT_LE(p.cv.f05, a->top.cv.f05);
+  // The chosen point is within the tolerance of the top, and no simpler
+  // point (smaller C, or the same C and a smaller gamma) is.
+  EXPECT_GE(a->best.cv.f05, a->top.cv.f05 - g.select_tolerance - 1e-12);
+  for (const GridPoint& p : a->grid) {
+    const bool simpler = p.C < a->best.C || (p.C == a->best.C && p.gamma < a->best.gamma);
+    if (simpler) EXPECT_LT(p.cv.f05, a->top.cv.f05 - g.select_tolerance);
+  }
+}
+
+TEST(GridSearchTest, ToleranceZeroPicksTheTopAndToleranceOnePicksTheSimplest) {
+  const SampleSet s = TwoBlobs(60, 60, 5);
+  GridSearchOptions g;
+  g.log2c_min = -1;
+  g.log2c_max = 5;
+  g.log2c_step = 3;
+  g.log2g_min = -3;
+  g.log2g_max = 1;
+  g.log2g_step = 2;
+  g.folds = 5;
+  g.select_tolerance = 0.0;
+  auto top = GridSearch(s, g);
+  ASSERT_TRUE(top.ok()) << top.status();
+  EXPECT_EQ(top->best.cv.f05, top->top.cv.f05);
+  g.select_tolerance = 1.0;
+  auto simplest = GridSearch(s, g);
+  ASSERT_TRUE(simplest.ok());
+  EXPECT_DOUBLE_EQ(simplest->best.C, std::exp2(-1.0));
+  EXPECT_DOUBLE_EQ(simplest->best.gamma, std::exp2(-3.0));
+}
+
+// Groups of near-copies with a random label per group: a sample-wise split
+// puts copies of every group on both sides and "learns" the labels; a split
+// by group cannot, and scores near chance. This is the leak grouped
+// cross-validation exists to remove (neighbouring patches of one frame).
+TEST(GridSearchTest, GroupedFoldsDoNotLeakNearCopiesOfAGroup) {
+  std::mt19937_64 rng(9);
+  std::normal_distribution<float> centre(0.0f, 1.0f), jitter(0.0f, 0.01f);
+  SampleSet s;
+  for (int g = 0; g < 60; ++g) {
+    const int label = g % 2 == 0 ? 1 : -1;
+    const float cx = centre(rng), cy = centre(rng);
+    for (int k = 0; k < 8; ++k) s.Add({cx + jitter(rng), cy + jitter(rng)}, label, g);
+  }
+  GridSearchOptions g;
+  g.log2c_min = g.log2c_max = 5;
+  g.log2g_min = g.log2g_max = 5;  // narrow kernel: memorises each group
+  g.folds = 5;
+  g.grouped = false;
+  auto leaky = GridSearch(s, g);
+  ASSERT_TRUE(leaky.ok()) << leaky.status();
+  EXPECT_FALSE(leaky->grouped);
+  EXPECT_GT(leaky->best.cv.accuracy, 0.95);
+  g.grouped = true;
+  auto honest = GridSearch(s, g);
+  ASSERT_TRUE(honest.ok()) << honest.status();
+  EXPECT_TRUE(honest->grouped);
+  EXPECT_EQ(honest->cv_groups, 60u);
+  EXPECT_LT(honest->best.cv.accuracy, 0.75);
+}
+
+TEST(GridSearchTest, FewerGroupsThanFoldsFallsBackToSampleWiseFolds) {
+  SampleSet s = TwoBlobs(40, 40, 2);  // every sample in group 0
+  GridSearchOptions g;
+  g.log2c_min = g.log2c_max = 1;
+  g.log2g_min = g.log2g_max = -1;
+  g.folds = 5;
+  auto r = GridSearch(s, g);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_FALSE(r->grouped);
+  EXPECT_EQ(r->cv_groups, 1u);
 }
 
 TEST(GridSearchTest, OneClassIsAnError) {

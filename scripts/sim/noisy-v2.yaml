@@ -1,0 +1,6 @@
+# A noisier, differently mounted time-of-flight sensor: a second noise level
+# for training (more axial noise, more flying pixels and dropouts, a higher
+# and more pitched mount than the presets).
+sensor: {height_m: 1.30, height_jitter_m: 0.12, pitch_deg: -8, pitch_jitter_deg: 5}
+noise: {sigma_1m_mm: 3.0, sigma_exponent: 1.7, flying_pixel_probability: 0.8,
+        dropout_probability: 0.01, dark_dropout_probability: 0.5, noise_scale_jitter: 0.5}

@@ -4,9 +4,11 @@
 #include <iostream>
 
 #include "client/commands.h"
+#include "core/common/allocator.h"
 
 int main(int argc, char** argv) {
   std::setlocale(LC_NUMERIC, "C");
+  floorwatch::KeepFreedMemoryForReuse();
   CLI::App app{"floorwatch: fallen-person detection from a robot's depth sensor"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("floorwatch ") + FLOORWATCH_VERSION);

@@ -13,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/common/allocator.h"
 #include "server/config.h"
 #include "server/detector_factory.h"
 #include "server/server.h"
@@ -113,5 +114,6 @@ int Run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   std::setlocale(LC_NUMERIC, "C");
+  floorwatch::KeepFreedMemoryForReuse();
   return Run(argc, argv);
 }

@@ -25,7 +25,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -33,7 +32,6 @@
 #include <thread>
 #include <vector>
 
-#include <grpcpp/generic/generic_stub.h>
 #include <grpcpp/grpcpp.h>
 
 #include "absl/strings/match.h"
@@ -45,6 +43,7 @@
 #include "core/io/text_formats.h"
 #include "floorwatch/v1/detector.grpc.pb.h"
 #include "server/convert.h"
+#include "server/health_check.h"
 
 namespace floorwatch::cli {
 namespace {
@@ -357,12 +356,9 @@ int RunWatch(const WatchArgs& a) {
 
 // ---------------------------------------------------------------- status
 
-// The standard health service (grpc.health.v1.Health/Check for the whole
-// server, ""): prints SERVING / NOT_SERVING and returns 0 only for SERVING.
-// Needs no bearer token (the server leaves health open), so it is the
-// container's health check. The message is written by hand: an empty
-// HealthCheckRequest is zero bytes, HealthCheckResponse{status} is field 1
-// as a varint (SERVING = 1, NOT_SERVING = 2).
+// The standard health service for the whole server (server/health_check.h):
+// prints SERVING / NOT_SERVING and returns 0 only for SERVING. Needs no
+// bearer token (the server leaves health open): the container's health check.
 int RunHealth(const Connection& conn, double timeout_s) {
   std::string error;
   auto channel = conn.Channel(&error);
@@ -370,44 +366,13 @@ int RunHealth(const Connection& conn, double timeout_s) {
     std::cerr << "floorwatch status: " << error << "\n";
     return 1;
   }
-  grpc::GenericStub generic(channel);
-  grpc::ClientContext ctx;
-  ctx.set_deadline(std::chrono::system_clock::now() +
-                   std::chrono::duration_cast<std::chrono::system_clock::duration>(
-                       std::chrono::duration<double>(timeout_s)));
-  grpc::Slice empty("");
-  grpc::ByteBuffer request(&empty, 1), response;
-  std::mutex mu;
-  std::condition_variable cv;
-  bool done = false;
-  grpc::Status status;
-  generic.UnaryCall(&ctx, "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request,
-                    &response, [&](grpc::Status s) {
-                      std::lock_guard<std::mutex> lock(mu);
-                      status = std::move(s);
-                      done = true;
-                      cv.notify_all();
-                    });
-  {
-    std::unique_lock<std::mutex> lock(mu);
-    cv.wait(lock, [&] { return done; });
-  }
-  if (!status.ok()) {
-    std::cerr << "floorwatch status: health check: " << StatusText(status) << "\n";
+  absl::StatusOr<server::HealthStatus> health = server::CheckHealth(channel, timeout_s);
+  if (!health.ok()) {
+    std::cerr << "floorwatch status: " << health.status() << "\n";
     return 1;
   }
-  std::vector<grpc::Slice> slices;
-  std::string bytes;
-  if (response.Dump(&slices).ok()) {
-    for (const grpc::Slice& sl : slices) {
-      bytes.append(reinterpret_cast<const char*>(sl.begin()), sl.size());
-    }
-  }
-  // Field 1, varint; absent = UNKNOWN (0).
-  const int code = bytes.size() >= 2 && bytes[0] == '\x08' ? static_cast<unsigned char>(bytes[1]) : 0;
-  static const char* kNames[] = {"UNKNOWN", "SERVING", "NOT_SERVING", "SERVICE_UNKNOWN"};
-  std::cout << (code >= 0 && code <= 3 ? kNames[code] : "UNKNOWN") << "\n";
-  return code == 1 ? 0 : 1;
+  std::cout << server::HealthStatusName(*health) << "\n";
+  return *health == server::HealthStatus::kServing ? 0 : 1;
 }
 
 int RunStatus(const Connection& conn) {

@@ -12,11 +12,12 @@ add_library(floorwatch_server_config_proto STATIC ${_fw_srv_gen}/server/config.p
 target_include_directories(floorwatch_server_config_proto PUBLIC ${_fw_srv_gen})
 target_link_libraries(floorwatch_server_config_proto PUBLIC floorwatch::options_proto)
 
-# proto <-> core conversions, shared by the server and the floorwatch client.
+# The API's wire helpers shared by the server, the floorwatch client and the
+# tests: proto <-> core conversions, the health-service client.
 floorwatch_cc_library(
   NAME server_convert
-  HDRS convert.h
-  SRCS convert.cc
+  HDRS convert.h health_check.h
+  SRCS convert.cc health_check.cc
   DEPS floorwatch::api_proto floorwatch::geometry gRPC::grpc++ absl::status absl::statusor
        absl::strings
 )

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <regex>
 #include <thread>
@@ -68,9 +69,12 @@ int RunCommand(const std::string& cmd, std::string* out) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// A patrol sequence in the test camera: `n` frames at 10 Hz from t0, the
-// "person" (centre pixel) at x = centre_mm / 1000 m.
-std::string WriteSequence(const std::string& dir, int n, double t0, uint16_t centre_mm) {
+// A patrol sequence in the test camera: `n` frames at 10 Hz from t0; in
+// frame i the "person" (centre pixel) is at x = centre_mm(i) / 1000 m and
+// every other pixel is at background_mm (0 = no return).
+std::string WriteSequence(const std::string& dir, int n, double t0,
+                          const std::function<uint16_t(int)>& centre_mm,
+                          uint16_t background_mm = 2000) {
   SequenceInfo info;
   info.name = "home";
   info.kind = SequenceKind::kPatrol;
@@ -79,10 +83,15 @@ std::string WriteSequence(const std::string& dir, int n, double t0, uint16_t cen
   if (!w.ok()) return "";
   const Pose pose = TestPose();
   for (int i = 0; i < n; ++i) {
-    if (!w->AddFrame(t0 + 0.1 * i, TestDepth(centre_mm), nullptr, &pose).ok()) return "";
+    if (!w->AddFrame(t0 + 0.1 * i, TestDepth(centre_mm(i), background_mm), nullptr, &pose).ok()) {
+      return "";
+    }
   }
   if (!w->Finish().ok()) return "";
   return dir;
+}
+std::string WriteSequence(const std::string& dir, int n, double t0, uint16_t centre_mm) {
+  return WriteSequence(dir, n, t0, [centre_mm](int) { return centre_mm; });
 }
 
 std::string Floorwatch() { return FLOORWATCH_CLI; }
@@ -92,19 +101,10 @@ std::string Floorwatch() { return FLOORWATCH_CLI; }
 // between x = 2.0 and 3.2 m for 1 s, then stay at 2.5 m. No background
 // returns, so nobody is cleared by looking.
 std::string WriteMergingSequence(const std::string& dir) {
-  SequenceInfo info;
-  info.name = "home";
-  info.kind = SequenceKind::kPatrol;
-  info.camera = TestIntrinsics();
-  auto w = SequenceWriter::Create(dir, info);
-  if (!w.ok()) return "";
-  const Pose pose = TestPose();
-  for (int i = 0; i < 23; ++i) {
-    const uint16_t centre = i >= 10 ? 2500 : (i % 2 == 0 ? 2000 : 3200);
-    if (!w->AddFrame(1.0 + 0.1 * i, TestDepth(centre, 0), nullptr, &pose).ok()) return "";
-  }
-  if (!w->Finish().ok()) return "";
-  return dir;
+  return WriteSequence(
+      dir, 23, 1.0,
+      [](int i) -> uint16_t { return i >= 10 ? 2500 : (i % 2 == 0 ? 2000 : 3200); },
+      /*background_mm=*/0);
 }
 
 TEST(ServiceCommandsTest, StreamPrintsDetectionsAndValidatedPeopleThenStatus) {

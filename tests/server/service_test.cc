@@ -5,10 +5,10 @@
 #include <limits>
 #include <thread>
 
-#include <grpcpp/generic/generic_stub.h>
 #include <gtest/gtest.h>
 
 #include "server/convert.h"
+#include "server/health_check.h"
 #include "tests/server/server_test_util.h"
 #include "tests/testing/temp_dir.h"
 
@@ -426,34 +426,19 @@ TEST_F(ServiceTest, NonLoopbackWithoutTlsIsRefused) {
 
 TEST_F(ServiceTest, HealthServiceReportsServing) {
   StartServer(config_);
-  // grpc.health.v1.Health/Check with an empty request, by generic call.
   auto channel = grpc::CreateChannel("127.0.0.1:" + std::to_string(server_->port()),
                                      grpc::InsecureChannelCredentials());
-  grpc::GenericStub generic(channel);
-  grpc::ClientContext ctx;
-  grpc::ByteBuffer request, response;
-  grpc::Slice empty("");
-  request = grpc::ByteBuffer(&empty, 1);
-  std::mutex mu;
-  std::condition_variable cv;
-  bool done = false;
-  grpc::Status status;
-  generic.UnaryCall(&ctx, "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request,
-                    &response, [&](grpc::Status s) {
-                      std::lock_guard<std::mutex> lock(mu);
-                      status = s;
-                      done = true;
-                      cv.notify_all();
-                    });
-  std::unique_lock<std::mutex> lock(mu);
-  cv.wait(lock, [&] { return done; });
-  ASSERT_TRUE(status.ok()) << status.error_message();
-  std::vector<grpc::Slice> slices;
-  ASSERT_TRUE(response.Dump(&slices).ok());
-  std::string bytes;
-  for (const grpc::Slice& s : slices) bytes.append(reinterpret_cast<const char*>(s.begin()), s.size());
-  // HealthCheckResponse{status = SERVING (1)} is the two bytes 08 01.
-  EXPECT_EQ(bytes, std::string("\x08\x01", 2));
+  auto whole = server::CheckHealth(channel, 10);
+  ASSERT_TRUE(whole.ok()) << whole.status();
+  EXPECT_EQ(*whole, server::HealthStatus::kServing);
+  auto detector = server::CheckHealth(channel, 10, "floorwatch.v1.FallDetector");
+  ASSERT_TRUE(detector.ok()) << detector.status();
+  EXPECT_EQ(*detector, server::HealthStatus::kServing);
+  EXPECT_EQ(server::CheckHealth(channel, 10, "no.such.Service").status().code(),
+            absl::StatusCode::kNotFound);
+  server_->Shutdown();  // draining: NOT_SERVING or no longer answering
+  auto after = server::CheckHealth(channel, 2);
+  EXPECT_TRUE(!after.ok() || *after == server::HealthStatus::kNotServing);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/io/text_formats.h"
+#include "grpc/health/v1/health.pb.h"
 #include "server/config.h"
 
 namespace floorwatch::server {
@@ -42,6 +43,11 @@ absl::StatusOr<std::unique_ptr<FloorwatchServer>> FloorwatchServer::Start(
   server->config_ = config;
   server->service_ = std::make_unique<FallDetectorService>(config);
   grpc::EnableDefaultHealthCheckService(true);
+  // Reflection answers from the generated descriptor pool: naming the health
+  // messages links their descriptors in, so reflection clients (grpcurl,
+  // buf curl) can describe and call grpc.health.v1.Health (gRPC's built-in
+  // health service carries no descriptors of its own).
+  (void)grpc::health::v1::HealthCheckRequest::descriptor();
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
   builder.AddListeningPort(config.listen_address(), *creds, &server->port_);

@@ -8,7 +8,15 @@ add_custom_command(
   ARGS --cpp_out=${_fw_srv_gen} -I ${PROJECT_SOURCE_DIR} -I ${PROJECT_SOURCE_DIR}/proto
        ${CMAKE_CURRENT_SOURCE_DIR}/config.proto
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/config.proto protobuf::protoc)
-add_library(floorwatch_server_config_proto STATIC ${_fw_srv_gen}/server/config.pb.cc)
+# grpc.health.v1 descriptors, only for server reflection (server/proto/...).
+add_custom_command(
+  OUTPUT ${_fw_srv_gen}/grpc/health/v1/health.pb.cc ${_fw_srv_gen}/grpc/health/v1/health.pb.h
+  COMMAND protobuf::protoc
+  ARGS --cpp_out=${_fw_srv_gen} -I ${CMAKE_CURRENT_SOURCE_DIR}/proto
+       ${CMAKE_CURRENT_SOURCE_DIR}/proto/grpc/health/v1/health.proto
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/proto/grpc/health/v1/health.proto protobuf::protoc)
+add_library(floorwatch_server_config_proto STATIC ${_fw_srv_gen}/server/config.pb.cc
+  ${_fw_srv_gen}/grpc/health/v1/health.pb.cc)
 target_include_directories(floorwatch_server_config_proto PUBLIC ${_fw_srv_gen})
 target_link_libraries(floorwatch_server_config_proto PUBLIC floorwatch::options_proto)
 

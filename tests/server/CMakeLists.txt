@@ -28,6 +28,20 @@ if(EXISTS /usr/bin/python3)
             $<TARGET_FILE:floorwatch-test-server> ${PROJECT_SOURCE_DIR}/proto
             ${CMAKE_CURRENT_BINARY_DIR}/python_stubs)
   set_tests_properties(server_python_grpc_client_test PROPERTIES LABELS server TIMEOUT 120)
+  # docs/service.md's grpcurl commands, checked against the server's
+  # reflection (grpcurl itself is not installable here), and its buf curl
+  # commands run with buf when it is installed (else skipped: exit 77).
+  foreach(_fw_cli grpcurl buf)
+    set(_fw_name server_${_fw_cli}_commands_test)
+    if(_fw_cli STREQUAL "buf")
+      set(_fw_name server_buf_curl_commands_test)
+    endif()
+    add_test(NAME ${_fw_name}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/doc_commands_test.py ${_fw_cli}
+              $<TARGET_FILE:floorwatch-test-server> ${PROJECT_SOURCE_DIR}/proto
+              ${CMAKE_CURRENT_BINARY_DIR}/python_stubs_${_fw_cli} ${PROJECT_SOURCE_DIR}/docs/service.md)
+    set_tests_properties(${_fw_name} PROPERTIES LABELS server TIMEOUT 120 SKIP_RETURN_CODE 77)
+  endforeach()
 endif()
 
 find_program(FLOORWATCH_OPENSSL openssl)

@@ -9,34 +9,15 @@ loopback port, and checks DetectFrame, Patrol, WatchAlerts, ListAlerts,
 GetServerInfo and server reflection.
 """
 import os
-import shutil
-import signal
 import struct
-import subprocess
 import sys
-import tempfile
-import time
 import unittest
 
 TEST_SERVER, PROTO_DIR, OUT_DIR = sys.argv[1:4]
-HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import testlib  # noqa: E402
 
-
-def generate_stubs():
-    from grpc_tools import protoc
-    import grpc_tools
-    include = os.path.join(os.path.dirname(grpc_tools.__file__), "_proto")
-    os.makedirs(OUT_DIR, exist_ok=True)
-    for root, name in ((PROTO_DIR, "floorwatch/v1/detector.proto"),
-                       (os.path.join(HERE, "protos"), "grpc_reflection_v1alpha/reflection.proto")):
-        args = ["protoc", "-I", root, "-I", include, "--python_out=" + OUT_DIR,
-                "--grpc_python_out=" + OUT_DIR, os.path.join(root, name)]
-        if protoc.main(args) != 0:
-            raise RuntimeError("protoc failed for " + name)
-    sys.path.insert(0, OUT_DIR)
-
-
-generate_stubs()
+testlib.generate_stubs(PROTO_DIR, OUT_DIR)
 import grpc  # noqa: E402
 from floorwatch.v1 import detector_pb2 as pb  # noqa: E402
 from floorwatch.v1 import detector_pb2_grpc as pb_grpc  # noqa: E402
@@ -68,29 +49,14 @@ def frame(t, centre_mm):
 class GrpcClientTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.dir = tempfile.mkdtemp(prefix="floorwatch-py-")
-        cls.proc = subprocess.Popen([TEST_SERVER, cls.dir])
-        port_file = os.path.join(cls.dir, "port")
-        cls.port = 0
-        for _ in range(500):
-            if os.path.exists(port_file):
-                with open(port_file) as f:
-                    text = f.read().strip()
-                if text:
-                    cls.port = int(text)
-                    break
-            time.sleep(0.02)
-        if not cls.port:
-            raise RuntimeError("test server did not start")
-        cls.channel = grpc.insecure_channel("127.0.0.1:%d" % cls.port)
+        cls.server = testlib.TestServer(TEST_SERVER)
+        cls.channel = grpc.insecure_channel(cls.server.address)
         cls.stub = pb_grpc.FallDetectorStub(cls.channel)
 
     @classmethod
     def tearDownClass(cls):
         cls.channel.close()
-        cls.proc.send_signal(signal.SIGTERM)
-        cls.proc.wait(timeout=20)
-        shutil.rmtree(cls.dir, ignore_errors=True)
+        cls.server.stop()
 
     def test_detect_frame(self):
         reply = self.stub.DetectFrame(pb.DetectFrameRequest(
@@ -150,6 +116,11 @@ class GrpcClientTest(unittest.TestCase):
         files = list(stub.ServerReflectionInfo(iter([reflection_pb2.ServerReflectionRequest(
             file_containing_symbol="floorwatch.v1.FallDetector")]), timeout=10))
         self.assertTrue(files[0].file_descriptor_response.file_descriptor_proto)
+        # The health service is described too (server/proto/grpc/health/v1).
+        health = list(stub.ServerReflectionInfo(iter([reflection_pb2.ServerReflectionRequest(
+            file_containing_symbol="grpc.health.v1.Health")]), timeout=10))
+        self.assertFalse(health[0].HasField("error_response"))
+        self.assertTrue(health[0].file_descriptor_response.file_descriptor_proto)
 
 
 if __name__ == "__main__":

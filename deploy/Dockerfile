@@ -1,23 +1,51 @@
-# floorwatch-server on Debian 12 with the distribution's packages only.
-# Not built by the tests; the runtime package list follows Debian 12 names.
+# floorwatch-server (and the floorwatch client) on Debian 12, from Debian's
+# packages only. NOT BUILT YET: docker is not available where this project
+# is developed (see deploy/README.md for what was checked instead).
+#
+# Build from the repository root (the context is the whole checkout;
+# deploy/Dockerfile.dockerignore keeps build trees and out/ out of it):
+#   docker build -f deploy/Dockerfile -t floorwatch-server .
+# Run (maps and the alert log in a volume; see deploy/README.md):
+#   docker run -p 50051:50051 -v floorwatch:/var/lib/floorwatch floorwatch-server \
+#       --site home=/var/lib/floorwatch/maps/home.yaml --allow-insecure-remote
+
 FROM debian:12 AS build
 COPY scripts/install-deps.sh /tmp/install-deps.sh
-RUN bash /tmp/install-deps.sh
+RUN bash /tmp/install-deps.sh && rm -rf /var/lib/apt/lists/*
 COPY . /src
 RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release \
- && ninja -C /build floorwatch-server floorwatch
+ && ninja -C /build floorwatch-server floorwatch \
+ && bash /src/deploy/runtime-packages.sh /build/server/floorwatch-server /build/client/floorwatch \
+      > /build/runtime-packages.txt
 
 FROM debian:12
-RUN apt-get update && apt-get install -y --no-install-recommends \
-      libgrpc++1.51 libprotobuf32 libsqlite3-0 libyaml-cpp0.7 libpcl-common1.13 \
-      libpcl-io1.13 libpcl-filters1.13 libpcl-segmentation1.13 libpcl-features1.13 \
-      libpcl-kdtree1.13 libpcl-search1.13 libpcl-sample-consensus1.13 libpcl-octree1.13 \
-      libsvm3 libpng16-16 libembree3-3 \
- && rm -rf /var/lib/apt/lists/*
+# Exactly the packages whose libraries the two programs load (ldd + dpkg in
+# the build stage), so the list cannot drift from the build.
+COPY --from=build /build/runtime-packages.txt /tmp/runtime-packages.txt
+RUN export DEBIAN_FRONTEND=noninteractive \
+ && apt-get update \
+ && xargs -a /tmp/runtime-packages.txt apt-get install -y --no-install-recommends \
+ && rm -rf /var/lib/apt/lists/* /tmp/runtime-packages.txt \
+ && useradd --system --home-dir /var/lib/floorwatch --shell /usr/sbin/nologin floorwatch \
+ && mkdir -p /var/lib/floorwatch/maps \
+ && chown -R floorwatch:floorwatch /var/lib/floorwatch
 COPY --from=build /build/server/floorwatch-server /build/client/floorwatch /usr/local/bin/
 COPY --from=build /src/models /opt/floorwatch/models
-# Listens on all interfaces inside the container: put TLS in the config, or
-# pass --allow-insecure-remote only on a private network.
+COPY deploy/container.yaml /etc/floorwatch/floorwatch-server.yaml
+USER floorwatch
+WORKDIR /var/lib/floorwatch
+VOLUME /var/lib/floorwatch
 EXPOSE 50051
-ENTRYPOINT ["/usr/local/bin/floorwatch-server"]
-CMD ["--config", "/etc/floorwatch/floorwatch-server.yaml"]
+# SIGTERM drains (in-flight frames finish, up to drain_timeout_s = 8 s in
+# container.yaml), inside docker stop's default 10 s.
+STOPSIGNAL SIGTERM
+# The standard health service (no token needed); plaintext on loopback.
+# With TLS, set FLOORWATCH_HEALTH_ARGS="--tls-ca /etc/floorwatch/tls/ca.crt"
+# (the server certificate must then name 127.0.0.1).
+ENV FLOORWATCH_HEALTH_ARGS=""
+HEALTHCHECK --interval=30s --timeout=10s --start-period=60s --retries=3 \
+  CMD floorwatch status --health --timeout 5 --server 127.0.0.1:50051 $FLOORWATCH_HEALTH_ARGS
+# Arguments given to `docker run` are added after the config (flags
+# override the file): --site ID=MAP_YAML, --tls-cert/--tls-key,
+# --tokens-file, --allow-insecure-remote, ...
+ENTRYPOINT ["/usr/local/bin/floorwatch-server", "--config", "/etc/floorwatch/floorwatch-server.yaml"]

@@ -1,8 +1,11 @@
-# floorwatch-server configuration (every key is a field of
-# server/config.proto; an unknown key is an error). Relative paths are
-# relative to this file. Flags on the command line override these values.
+# floorwatch-server configuration for an installed server (the systemd unit
+# deploy/floorwatch-server.service reads it as
+# /etc/floorwatch/floorwatch-server.yaml; the layout is in deploy/README.md).
+# Every key is a field of server/config.proto; an unknown key is an error.
+# Relative paths are relative to this file. Flags on the command line
+# override these values.
 listen_address: "127.0.0.1:50051"   # loopback unless TLS (or allow_insecure_remote)
-models_dir: "../models/default"
+models_dir: "/opt/floorwatch/models/default"
 sites:
   - id: "home"
     map: "/var/lib/floorwatch/maps/home.yaml"

@@ -20,6 +20,14 @@ target_compile_definitions(server_restart_test PRIVATE
   FLOORWATCH_TEST_SERVER="$<TARGET_FILE:floorwatch-test-server>")
 add_dependencies(server_restart_test floorwatch-test-server)
 
+# deploy/: the configs, the Dockerfile and the unit checked without docker
+# or systemd; runtime-packages.sh run on a built program.
+floorwatch_cc_test(NAME server_deploy_test SRCS deploy_test.cc
+  DEPS floorwatch::server LABELS server)
+target_compile_definitions(server_deploy_test PRIVATE
+  FLOORWATCH_TEST_SERVER="$<TARGET_FILE:floorwatch-test-server>")
+add_dependencies(server_deploy_test floorwatch-test-server)
+
 # The Python grpcio client (Debian's /usr/bin/python3 with python3-grpcio
 # and python3-grpc-tools; stubs generated at test time into the build dir).
 if(EXISTS /usr/bin/python3)

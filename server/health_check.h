@@ -13,10 +13,10 @@
 #ifndef FLOORWATCH_SERVER_HEALTH_CHECK_H_
 #define FLOORWATCH_SERVER_HEALTH_CHECK_H_
 
+#include <grpcpp/grpcpp.h>
+
 #include <memory>
 #include <string>
-
-#include <grpcpp/grpcpp.h>
 
 #include "absl/status/statusor.h"
 

@@ -32,8 +32,8 @@ double InterpolatedPercentile(std::vector<double> values, double q) {
   const double low = ValueOfRank(values, lo);
   if (lo + 1 >= values.size() || pos == static_cast<double>(lo)) return low;
   // After nth_element every value past `lo` is >= low: the next rank is their minimum.
-  const double high = *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(lo) + 1,
-                                        values.end());
+  const double high =
+      *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(lo) + 1, values.end());
   return low + (pos - static_cast<double>(lo)) * (high - low);
 }
 

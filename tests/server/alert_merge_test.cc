@@ -3,14 +3,14 @@
 // validates one person as two alerts and then brings them together, a live
 // WatchAlerts subscriber, the SQLite log read directly, and a second server
 // run on the same log that replays the merge to a resuming subscriber.
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <map>
 #include <set>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_split.h"

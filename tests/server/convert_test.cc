@@ -3,11 +3,11 @@
 // checks on what a client sends.
 #include "server/convert.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstring>
 #include <limits>
-
-#include <gtest/gtest.h>
 
 namespace floorwatch::server {
 namespace {
@@ -15,8 +15,9 @@ namespace {
 CameraIntrinsics SmallCamera() { return {4, 3, 5.0, 6.0, 1.5, 1.0}; }
 
 Pose SomePose() {
-  return MakePose(Eigen::Vector3d(1.0, -2.0, 0.5),
-                  Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())));
+  return MakePose(
+      Eigen::Vector3d(1.0, -2.0, 0.5),
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())));
 }
 
 TEST(ConvertTest, DepthFrameRoundTripsThroughTheWireFormat) {
@@ -53,8 +54,8 @@ TEST(ConvertTest, CloudFrameRoundTripsWithNaNsAndShape) {
   c.width = 4;
   c.height = 3;
   for (int i = 0; i < 12; ++i) {
-    c.points.emplace_back(0.1f * i, -0.2f * i, i == 5 ? std::numeric_limits<float>::quiet_NaN()
-                                                      : 1.0f + i);
+    c.points.emplace_back(0.1f * i, -0.2f * i,
+                          i == 5 ? std::numeric_limits<float>::quiet_NaN() : 1.0f + i);
   }
   f.cloud = c;
   v1::Frame wire;

@@ -3,14 +3,14 @@
 // without them: the configurations load and validate as their comments
 // say, and the Dockerfile and the unit name files and paths that exist
 // and agree with each other and with the build.
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <fstream>
 #include <regex>
 #include <set>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "server/config.h"
 
@@ -112,8 +112,8 @@ TEST(DeployTest, DockerfilePathsAgreeWithTheRepoTheBuildAndTheConfig) {
   EXPECT_NE(docker.find("\nUSER floorwatch"), std::string::npos);
   EXPECT_NE(docker.find("\nVOLUME /var/lib/floorwatch"), std::string::npos);
   EXPECT_NE(docker.find("floorwatch status --health"), std::string::npos);
-  EXPECT_NE(docker.find("--server 127.0.0.1:" + config.listen_address().substr(
-                            config.listen_address().rfind(':') + 1)),
+  EXPECT_NE(docker.find("--server 127.0.0.1:" +
+                        config.listen_address().substr(config.listen_address().rfind(':') + 1)),
             std::string::npos);
   EXPECT_NE(docker.find("\nEXPOSE 50051"), std::string::npos);
   EXPECT_NE(config.listen_address().find(":50051"), std::string::npos);
@@ -148,10 +148,10 @@ TEST(DeployTest, RuntimePackagesOfABuiltProgramAreDebianPackages) {
     EXPECT_TRUE(std::regex_match(pkg, std::regex("[a-z0-9][a-z0-9+.-]+"))) << pkg;
   }
   // A missing program fails.
-  EXPECT_NE(std::system(("bash " + kRepo +
-                         "/deploy/runtime-packages.sh /nonexistent >/dev/null 2>&1")
-                            .c_str()),
-            0);
+  EXPECT_NE(
+      std::system(
+          ("bash " + kRepo + "/deploy/runtime-packages.sh /nonexistent >/dev/null 2>&1").c_str()),
+      0);
 }
 
 }  // namespace

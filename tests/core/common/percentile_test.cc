@@ -1,11 +1,11 @@
 #include "core/common/percentile.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace floorwatch {
 namespace {
@@ -61,7 +61,8 @@ TEST(PercentileTest, MatchesTheSortedDefinitionsOnRandomSamples) {
     std::vector<double> v(1 + rng() % 50);
     for (double& x : v) x = trial % 3 == 0 ? std::floor(value(rng) / 20) : value(rng);  // ties too
     for (double q : {0.0, 0.01, 0.1, 0.25, 0.5, 0.9, 0.95, 0.99, 1.0}) {
-      EXPECT_EQ(NearestRankPercentile(v, q), SortedNearestRank(v, q)) << "n " << v.size() << " q " << q;
+      EXPECT_EQ(NearestRankPercentile(v, q), SortedNearestRank(v, q))
+          << "n " << v.size() << " q " << q;
       EXPECT_NEAR(InterpolatedPercentile(v, q), SortedInterpolated(v, q), 1e-12)
           << "n " << v.size() << " q " << q;
     }

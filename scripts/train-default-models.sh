@@ -16,8 +16,8 @@
 #   FLOORWATCH_TRAIN_ARGS adds flags to `floorwatch train`.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-bash "$here/scripts/build.sh" >/dev/null
-fw="${FLOORWATCH_BUILD_DIR:-$here/build}/client/floorwatch"
+[ -n "${FLOORWATCH_BIN:-}" ] || bash "$here/scripts/build.sh" >/dev/null  # FLOORWATCH_BIN: use that binary, no build
+fw="${FLOORWATCH_BIN:-${FLOORWATCH_BUILD_DIR:-$here/build}/client/floorwatch}"
 out="${1:-$here/out/default-models}"
 step="${2:-all}"
 data="$out/data"

@@ -26,6 +26,7 @@ struct Scored {
 // What evaluation keeps of one frame.
 struct FrameOutcome {
   std::vector<Eigen::Vector2d> people;   // visible people, map x, y
+  std::vector<int> people_pixels;        // their visible pixels
   std::vector<Detection> sv;             // single-view detections
   std::vector<Scored> sv_clusters;       // every classified cluster, for the PR sweep
   std::vector<Detection> baseline;
@@ -122,7 +123,7 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
         seqs, refs, threads,
         [&](int thread, size_t i, const OpenedSequence& seq, const Frame& frame) -> absl::Status {
           FrameOutcome& o = outcomes[i];
-          o.people = VisiblePeopleXY(seq.sequence, frame, options.visibility);
+          o.people = VisiblePeopleXY(seq.sequence, frame, options.visibility, &o.people_pixels);
           auto r = sv[thread]->Detect(frame, request);
           if (!r.ok()) return Annotate(r.status(), frame.source);
           o.sv = r->detections;
@@ -176,6 +177,20 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
       if (!o.people.empty()) ++dr.frames_with_people;
       ScoreFrame(XY(o.baseline), o.people, options.match_distance_m, &dr.baseline);
       ScoreFrame(XY(o.sv), o.people, options.match_distance_m, &dr.single_view);
+      {
+        std::vector<int> match;
+        MatchOneToOne(XY(o.sv), o.people, options.match_distance_m, &match);
+        std::vector<bool> found(o.people.size(), false);
+        for (int m : match) {
+          if (m >= 0) found[m] = true;
+        }
+        for (size_t p = 0; p < o.people.size() && p < o.people_pixels.size(); ++p) {
+          const int n = o.people_pixels[p];
+          const int b = n < 1000 ? 0 : n < 3000 ? 1 : n < 10000 ? 2 : 3;
+          ++dr.bucket_people[b];
+          dr.bucket_found[b] += found[p];
+        }
+      }
       std::vector<Detection> kept = o.sv;
       if (verifiers[refs[i].sequence]) {
         verifiers[refs[i].sequence]->VerifyAll(&kept);
@@ -268,6 +283,12 @@ std::string ReportTables(const EvaluationReport& r) {
                               m.score.fp);
       }
     }
+    const char* kBucket[] = {"200-1k px", "1k-3k px", "3k-10k px", ">=10k px"};
+    absl::StrAppend(&out, "  Single-view recall by visible pixels of the person:");
+    for (int b = 0; b < DatasetReport::kPixelBuckets; ++b) {
+      absl::StrAppendFormat(&out, "  %s %d/%d", kBucket[b], d.bucket_found[b], d.bucket_people[b]);
+    }
+    absl::StrAppend(&out, "\n");
     absl::StrAppend(&out, "\n");
   }
   absl::StrAppend(&out, "Runtime of the single-view detector (one thread per frame)\n");
@@ -291,6 +312,12 @@ std::string ReportJson(const EvaluationReport& r) {
     dj["methods"] = {{"baseline", MetricsJson(d.baseline, true)},
                      {"single_view", MetricsJson(d.single_view, true)},
                      {"single_view_map", MetricsJson(d.single_view_map, true)}};
+    dj["recall_by_visible_pixels"] = nlohmann::json::array();
+    const int kLow[] = {200, 1000, 3000, 10000};
+    for (int b = 0; b < DatasetReport::kPixelBuckets; ++b) {
+      dj["recall_by_visible_pixels"].push_back(
+          {{"min_pixels", kLow[b]}, {"people", d.bucket_people[b]}, {"found", d.bucket_found[b]}});
+    }
     dj["multi_view"] = nlohmann::json::array();
     for (const MultiViewRow& m : d.multi_view) {
       dj["multi_view"].push_back({{"sequence", m.sequence}, {"p", m.score.p}, {"tp", m.score.tp},

@@ -64,6 +64,12 @@ struct DatasetReport {
   DetectionMetrics baseline, single_view, single_view_map;
   std::vector<MultiViewRow> multi_view;
   std::vector<PrPoint> pr_single_view, pr_baseline;
+  // Single-view recall by how much of the person is in view (valid
+  // in-range labelled pixels): visible people and those found, per bucket
+  // [200, 1000), [1000, 3000), [3000, 10000), [10000, inf).
+  static constexpr int kPixelBuckets = 4;
+  int bucket_people[kPixelBuckets] = {0, 0, 0, 0};
+  int bucket_found[kPixelBuckets] = {0, 0, 0, 0};
 };
 
 struct EvaluationReport {

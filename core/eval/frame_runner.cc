@@ -81,12 +81,16 @@ absl::Status ForEachFrame(const std::vector<std::unique_ptr<OpenedSequence>>& se
 }
 
 std::vector<Eigen::Vector2d> VisiblePeopleXY(const Sequence& seq, const Frame& frame,
-                                             const VisibilityOptions& options) {
+                                             const VisibilityOptions& options,
+                                             std::vector<int>* pixels) {
   std::vector<Eigen::Vector2d> xy;
+  if (pixels) pixels->clear();
   const PointCloud cloud = FrameCloud(frame);
-  for (int id : VisiblePeople(cloud, options)) {
+  for (const auto& [id, n] : VisiblePeopleWithPixels(cloud, options)) {
     for (const PersonLocation& p : seq.people()) {
-      if (p.id == id) xy.emplace_back(p.x, p.y);
+      if (p.id != id) continue;
+      xy.emplace_back(p.x, p.y);
+      if (pixels) pixels->push_back(n);
     }
   }
   return xy;

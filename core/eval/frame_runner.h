@@ -57,7 +57,8 @@ absl::Status ForEachFrame(const std::vector<std::unique_ptr<OpenedSequence>>& se
 // The map-frame (x, y) of the people visible in a frame (labels, see
 // VisiblePeople) that people.txt locates.
 std::vector<Eigen::Vector2d> VisiblePeopleXY(const Sequence& seq, const Frame& frame,
-                                             const VisibilityOptions& options);
+                                             const VisibilityOptions& options,
+                                             std::vector<int>* pixels = nullptr);
 
 // A progress bar on stderr ("stage [#####     ] 42/100"), redrawn in place
 // when stderr is a terminal and every 10% otherwise.

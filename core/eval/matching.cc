@@ -59,6 +59,13 @@ int MatchOneToOne(const std::vector<Eigen::Vector2d>& detections,
 
 std::vector<int> VisiblePeople(const PointCloud& cloud, const VisibilityOptions& options) {
   std::vector<int> ids;
+  for (const auto& [id, n] : VisiblePeopleWithPixels(cloud, options)) ids.push_back(id);
+  return ids;
+}
+
+std::vector<std::pair<int, int>> VisiblePeopleWithPixels(const PointCloud& cloud,
+                                                         const VisibilityOptions& options) {
+  std::vector<std::pair<int, int>> ids;
   if (!cloud.has_labels()) return ids;
   std::map<uint32_t, int> counts;
   const double min2 = options.min_range_m * options.min_range_m;
@@ -73,7 +80,7 @@ std::vector<int> VisiblePeople(const PointCloud& cloud, const VisibilityOptions&
     ++counts[id];
   }
   for (const auto& [id, n] : counts) {
-    if (n >= options.min_pixels) ids.push_back(static_cast<int>(id));
+    if (n >= options.min_pixels) ids.emplace_back(static_cast<int>(id), n);
   }
   return ids;
 }

@@ -45,6 +45,10 @@ struct VisibilityOptions {
 // the camera. Empty when the frame has no labels.
 std::vector<int> VisiblePeople(const PointCloud& camera_cloud, const VisibilityOptions& options = {});
 
+// The same with each visible person's count of valid in-range pixels, by id.
+std::vector<std::pair<int, int>> VisiblePeopleWithPixels(const PointCloud& camera_cloud,
+                                                         const VisibilityOptions& options = {});
+
 // Detection counts with accuracy, precision, recall and F0.5 (the paper's
 // formulas; see CvMetrics::Finish).
 using DetectionMetrics = CvMetrics;

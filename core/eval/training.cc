@@ -186,7 +186,22 @@ void CollectClusterSamples(const DetectionResult& result,
   for (size_t i = 0; i < n; ++i) xy.push_back(result.clusters[i].centroid.head<2>());
   std::vector<int> match;
   MatchOneToOne(xy, people_xy, 1.0, &match);
-  for (size_t i = 0; i < n; ++i) out->Add(result.cluster_features[i], match[i] >= 0 ? 1 : -1);
+  for (size_t i = 0; i < n; ++i) {
+    // A cluster whose footprint (grown by 0.3 m) holds two or more people
+    // is several bodies merged: neither a person nor a non-person example,
+    // so it is not used (as a positive it would teach that a 3 m blob of
+    // positive patches is one person).
+    const OrientedBox& box = result.clusters[i].obb;
+    int inside = 0;
+    for (const Eigen::Vector2d& p : people_xy) {
+      const Eigen::Vector3d local =
+          box.axes.transpose() * (Eigen::Vector3d(p.x(), p.y(), box.center.z()) - box.center);
+      inside += std::abs(local.x()) <= box.extents.x() / 2 + 0.3 &&
+                std::abs(local.y()) <= box.extents.y() / 2 + 0.3;
+    }
+    if (inside >= 2) continue;
+    out->Add(result.cluster_features[i], match[i] >= 0 ? 1 : -1);
+  }
 }
 
 namespace {

@@ -16,7 +16,9 @@
 //  * a cluster (of positive patches, found with the trained patch SVM) is
 //    positive when it is matched one-to-one to a visible person within
 //    1.0 m, negative otherwise (a second cluster on the same body counts as
-//    a false detection in evaluation, so it is a negative here too).
+//    a false detection in evaluation, so it is a negative here too); a
+//    cluster whose footprint (grown by 0.3 m) holds two or more people is
+//    not used (merged bodies are neither class);
 // Balancing: negatives are subsampled to `negatives_per_positive` times the
 // positives (the paper balances "the number of positive and negative
 // samples"); both classes are capped so that training stays tractable.

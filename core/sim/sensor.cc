@@ -126,6 +126,47 @@ void DepthSensor::Capture(const Renderer& renderer, const Pose& T_map_camera, ui
     }
   }
 
+  // Correlated error: two octaves of a bilinearly interpolated Gaussian grid
+  // over the image (cells of c and 3c pixels), scaled like the axial noise.
+  if (noisy && noise_.correlated_sigma_1m_mm() > 0) {
+    const int c0 = std::max(2, noise_.correlated_cell_px());
+    thread_local std::vector<float> field;
+    field.assign(n, 0.0f);
+    const int cells[2] = {c0, 3 * c0};
+    const float weight[2] = {0.8f, 0.6f};  // sum of squares 1: unit variance
+    for (int oct = 0; oct < 2; ++oct) {
+      const int c = cells[oct];
+      const int gw = k.width / c + 2, gh = k.height / c + 2;
+      std::vector<float> grid(static_cast<size_t>(gw) * gh);
+      for (float& g : grid) g = static_cast<float>(rng.Normal());
+      for (int v = 0; v < k.height; ++v) {
+        const float fv = static_cast<float>(v) / c;
+        const int gv = static_cast<int>(fv);
+        const float av = fv - gv;
+        for (int u = 0; u < k.width; ++u) {
+          const float fu = static_cast<float>(u) / c;
+          const int gu = static_cast<int>(fu);
+          const float au = fu - gu;
+          const float* g0 = &grid[static_cast<size_t>(gv) * gw + gu];
+          const float* g1 = g0 + gw;
+          const float val = (1 - av) * ((1 - au) * g0[0] + au * g0[1]) + av * ((1 - au) * g1[0] + au * g1[1]);
+          field[static_cast<size_t>(v) * k.width + u] += weight[oct] * val;
+        }
+      }
+    }
+    const double base = 1e-3 * noise_.correlated_sigma_1m_mm() * noise_scale_;
+    for (int v = 0; v < k.height; ++v) {
+      for (int u = 0; u < k.width; ++u) {
+        const size_t i = static_cast<size_t>(v) * k.width + u;
+        if (z[i] <= 0.0f) continue;
+        const double x = (u - k.cx) / k.fx, y = (v - k.cy) / k.fy;
+        const double dlen = std::sqrt(x * x + y * y + 1.0);
+        const double range = z[i] * dlen;
+        z[i] += static_cast<float>(field[i] * base * pow_range(range) / dlen);
+      }
+    }
+  }
+
   // Flying pixels: mixes across depth edges of the first-surface depth.
   if (noisy && noise_.flying_pixel_probability() > 0) {
     const float edge = static_cast<float>(noise_.flying_edge_m());
@@ -152,6 +193,16 @@ void DepthSensor::Capture(const Renderer& renderer, const Pose& T_map_camera, ui
       }
     }
     z.swap(out);
+  }
+
+  // Structured-light quantisation: 1/z in steps of equal disparity.
+  if (noisy && noise_.disparity_step_per_m() > 0) {
+    const double q = noise_.disparity_step_per_m();
+    for (size_t i = 0; i < n; ++i) {
+      if (z[i] <= 0.0f) continue;
+      const double steps = std::round(1.0 / (q * z[i]));
+      z[i] = steps > 0 ? static_cast<float>(1.0 / (steps * q)) : 0.0f;
+    }
   }
 
   depth->intrinsics = k;

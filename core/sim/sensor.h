@@ -8,7 +8,10 @@
 //   * dropouts at grazing incidence, on dark and specular materials
 //     (specular ones also give multipath errors), isolated random dropouts;
 //   * glass: the ray passes through, or returns a noisy depth, or nothing;
-//   * flying pixels at depth edges (a mix of the two depths).
+//   * flying pixels at depth edges (a mix of the two depths);
+//   * a spatially correlated error field (surfaces are not perfectly flat
+//     in real depth images) and, optionally, structured-light disparity
+//     quantisation.
 //
 // Output: DepthImage (uint16 mm, z along the optical axis, 0 = no return)
 // and LabelImage (the label of the surface that produced each return; 0

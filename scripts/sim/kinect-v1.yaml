@@ -5,4 +5,5 @@
 sensor: {width: 640, height: 480, fx: 525, fy: 525, cx: 319.5, cy: 239.5,
          height_m: 0.95, height_jitter_m: 0.15, pitch_deg: -10, pitch_jitter_deg: 6}
 noise: {sigma_1m_mm: 2.8, sigma_exponent: 2.0, max_range_m: 4.0,
-        flying_pixel_probability: 0.7, dropout_probability: 0.01, noise_scale_jitter: 0.4}
+        flying_pixel_probability: 0.7, dropout_probability: 0.01, noise_scale_jitter: 0.4,
+        correlated_sigma_1m_mm: 2.0, correlated_cell_px: 10, disparity_step_per_m: 0.0029}

@@ -165,5 +165,24 @@ TEST(CollectTest, ClustersArePositiveOnlyWhenMatchedOneToOne) {
   EXPECT_EQ(s.y[2], -1);
 }
 
+TEST(CollectTest, AClusterOverTwoPeopleIsNotUsed) {
+  DetectionResult r;
+  Detection merged;  // 3 m x 0.6 m along x, over people at x = -0.8 and x = +0.8
+  merged.centroid = Eigen::Vector3d(0, 0, 0.2);
+  merged.obb.center = merged.centroid;
+  merged.obb.extents = Eigen::Vector3d(3.0, 0.6, 0.4);
+  r.clusters.push_back(merged);
+  r.cluster_features.push_back({1.0f});
+  Detection single = merged;  // the same box over one person only
+  single.centroid = single.obb.center = Eigen::Vector3d(10, 0, 0.2);
+  r.clusters.push_back(single);
+  r.cluster_features.push_back({2.0f});
+  SampleSet s;
+  CollectClusterSamples(r, {{-0.8, 0.0}, {0.8, 0.0}, {10.3, 0.1}}, &s);
+  ASSERT_EQ(s.y.size(), 1u);
+  EXPECT_EQ(s.x[0][0], 2.0f);
+  EXPECT_EQ(s.y[0], 1);
+}
+
 }  // namespace
 }  // namespace floorwatch

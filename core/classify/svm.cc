@@ -2,6 +2,8 @@
 
 #include <libsvm/svm.h>
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <map>
 #include <clocale>
@@ -211,6 +213,9 @@ SvmClassifier::SvmClassifier(SvmClassifier&& o) noexcept
       gamma_(o.gamma_) {
   dense_sv_ = std::move(o.dense_sv_);
   dense_coef_ = std::move(o.dense_coef_);
+  sv_f_ = std::move(o.sv_f_);
+  sv_norm_f_ = std::move(o.sv_norm_f_);
+  coef_f_ = std::move(o.coef_f_);
   rho_ = o.rho_;
   o.model_ = nullptr;
 }
@@ -227,6 +232,9 @@ SvmClassifier& SvmClassifier::operator=(SvmClassifier&& o) noexcept {
     gamma_ = o.gamma_;
     dense_sv_ = std::move(o.dense_sv_);
     dense_coef_ = std::move(o.dense_coef_);
+    sv_f_ = std::move(o.sv_f_);
+    sv_norm_f_ = std::move(o.sv_norm_f_);
+    coef_f_ = std::move(o.coef_f_);
     rho_ = o.rho_;
   }
   return *this;
@@ -246,6 +254,14 @@ void SvmClassifier::BuildDense() {
     dense_coef_[i] = model_->sv_coef[0][i];
   }
   rho_ = model_->rho[0];
+  sv_f_.assign(dense_sv_.begin(), dense_sv_.end());
+  coef_f_.assign(dense_coef_.begin(), dense_coef_.end());
+  sv_norm_f_.assign(model_->l, 0.0f);
+  for (int i = 0; i < model_->l; ++i) {
+    float s = 0;
+    for (int j = 0; j < dims; ++j) s += sv_f_[static_cast<size_t>(i) * dims + j] * sv_f_[static_cast<size_t>(i) * dims + j];
+    sv_norm_f_[i] = s;
+  }
 }
 
 int SvmClassifier::num_support_vectors() const { return model_ ? model_->l : 0; }
@@ -368,9 +384,43 @@ double SvmClassifier::DecisionValue(const std::vector<float>& x) const {
 }
 
 std::vector<double> SvmClassifier::DecisionValues(const std::vector<std::vector<float>>& features) const {
-  std::vector<double> out;
-  out.reserve(features.size());
-  for (const auto& f : features) out.push_back(DecisionValue(f));
+  std::vector<double> out(features.size(), 0.0);
+  if (model_ == nullptr || features.empty()) return out;
+  const int dims = scaling_.dimensions();
+  const int l = static_cast<int>(coef_f_.size());
+  if (l == 0) {  // no support vectors: the sum is empty
+    std::fill(out.begin(), out.end(), -sign_ * rho_);
+    return out;
+  }
+  using RowMat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::Map<const RowMat> sv(sv_f_.data(), l, dims);
+  const Eigen::Map<const Eigen::RowVectorXf> sv_norm(sv_norm_f_.data(), l);
+  const Eigen::Map<const Eigen::VectorXf> coef(coef_f_.data(), l);
+  const float g = static_cast<float>(model_->param.gamma);
+  constexpr int kBlock = 32;  // samples per block: the block's kernel row fits in L2
+  std::vector<double> scaled(dims);
+  RowMat x(kBlock, dims);
+  Eigen::VectorXf x_norm(kBlock);
+  RowMat k(kBlock, l);
+  for (size_t start = 0; start < features.size(); start += kBlock) {
+    const int m = static_cast<int>(std::min<size_t>(kBlock, features.size() - start));
+    for (int r = 0; r < m; ++r) {
+      const std::vector<float>& f = features[start + r];
+      if (static_cast<int>(f.size()) != dims) {  // programmer error, as DecisionValue
+        std::fprintf(stderr, "SvmClassifier: feature vector of %zu for a model of %d\n", f.size(), dims);
+        std::abort();
+      }
+      scaling_.Apply(f.data(), scaled.data());
+      for (int j = 0; j < dims; ++j) x(r, j) = static_cast<float>(scaled[j]);
+      x_norm(r) = x.row(r).squaredNorm();
+    }
+    auto kb = k.topRows(m);
+    kb.noalias() = x.topRows(m) * sv.transpose();
+    kb = ((kb * -2.0f).rowwise() + sv_norm).colwise() + x_norm.head(m);
+    kb = (kb.array().max(0.0f) * -g).exp().matrix();
+    const Eigen::VectorXf sums = kb * coef;
+    for (int r = 0; r < m; ++r) out[start + r] = sign_ * (static_cast<double>(sums(r)) - rho_);
+  }
   return out;
 }
 

@@ -94,8 +94,9 @@ class SupervoxelDetector final : public DetectorInterface {
     std::vector<bool> positive(patches.size(), false);
     const bool have_patch = models_.has_patch();
     if (have_patch) {
+      const std::vector<double> values = models_.patch->DecisionValues(features);
       for (size_t i = 0; i < patches.size(); ++i) {
-        decision[i] = static_cast<float>(models_.patch->DecisionValue(features[i]));
+        decision[i] = static_cast<float>(values[i]);
         positive[i] = decision[i] >= patch_threshold_;
       }
     } else {

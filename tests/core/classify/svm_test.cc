@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -66,6 +67,37 @@ TEST(SvmClassifierTest, DenseEvaluationEqualsLibsvm) {
   for (size_t i = 0; i < x.size(); i += 5) {
     EXPECT_NEAR(svm->DecisionValue(x[i]), svm->LibsvmDecisionValue(x[i]), 1e-9);
   }
+}
+
+TEST(SvmClassifierTest, BatchedFloatEvaluationMatchesOneAtATime) {
+  std::vector<std::vector<float>> x;
+  std::vector<int> y;
+  MakeBlobs(400, 16, 12, &x, &y);  // 16 features as the patch SVM
+  for (const double C : {0.5, 62.5}) {
+    auto trained = SvmClassifier::Train(x, y, C, 0.51);
+    ASSERT_TRUE(trained.ok());
+    // Through a move assignment, as models are held.
+    std::optional<SvmClassifier> svm(std::in_place);
+    *svm = std::move(*trained);
+    // 77 samples: two full blocks of 32 and a partial one; also new points.
+    std::vector<std::vector<float>> q(x.begin(), x.begin() + 70);
+    std::mt19937 rng(3);
+    std::normal_distribution<float> n(0.0f, 2.0f);
+    for (int i = 0; i < 7; ++i) {
+      std::vector<float> f(16);
+      for (float& v : f) v = n(rng);
+      q.push_back(f);
+    }
+    const std::vector<double> batch = svm->DecisionValues(q);
+    ASSERT_EQ(batch.size(), q.size());
+    for (size_t i = 0; i < q.size(); ++i) {
+      const double one = svm->DecisionValue(q[i]);
+      EXPECT_NEAR(one, svm->LibsvmDecisionValue(q[i]), 1e-9);
+      EXPECT_NEAR(batch[i], one, 1e-3 * std::max(1.0, std::abs(one))) << "sample " << i << " C " << C;
+      if (std::abs(one) > 1e-2) EXPECT_EQ(batch[i] > 0, one > 0);
+    }
+  }
+  EXPECT_TRUE(SvmClassifier().DecisionValues({{1.0f}}).size() == 1);
 }
 
 TEST(SvmClassifierTest, SignDoesNotDependOnWhichLabelComesFirst) {

@@ -17,6 +17,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "client/commands.h"
+#include "core/common/percentile.h"
 #include "core/classify/model_set.h"
 #include "core/common/options_io.h"
 #include "core/common/timer.h"
@@ -45,14 +46,7 @@ double StageMs(const StageTimings& t, int s) {
   return v[s];
 }
 
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const size_t lo = static_cast<size_t>(pos);
-  const size_t hi = std::min(v.size() - 1, lo + 1);
-  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
-}
+double Percentile(const std::vector<double>& v, double q) { return InterpolatedPercentile(v, q); }
 
 double ThreadCpuMs() {
   timespec ts;

@@ -20,6 +20,7 @@ struct EvalArgs {
   int stride = 1;
   size_t max_frames = 0;
   int threads = 2;
+  bool reference = false;
 };
 
 int RunEval(const EvalArgs& a) {
@@ -34,6 +35,7 @@ int RunEval(const EvalArgs& a) {
   opts.frame_stride = a.stride;
   opts.max_frames_per_sequence = a.max_frames;
   opts.threads = a.threads;
+  opts.reference_detector = a.reference;
   if (!a.config.empty()) {
     const absl::Status s = MergeOptionsFromYamlFile(a.config, &opts.detector);
     if (!s.ok()) {
@@ -92,6 +94,8 @@ void RegisterEvalCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--stride", a->stride, "Use every k-th frame")->check(CLI::PositiveNumber);
   sub->add_option("--max-frames", a->max_frames, "At most this many frames per sequence (0 = all)");
   sub->add_option("--threads", a->threads, "Worker threads")->check(CLI::Range(1, 64));
+  sub->add_flag("--reference", a->reference,
+                "Score the stock-PCL reference build of the detector in the single-view rows (slow)");
   sub->callback([a, exit_code] { *exit_code = RunEval(*a); });
 }
 

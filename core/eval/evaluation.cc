@@ -12,6 +12,7 @@
 #include "core/common/status_macros.h"
 #include "core/detect/detector.h"
 #include "core/eval/training.h"
+#include "core/common/percentile.h"
 #include "core/fusion/fusion.h"
 #include "core/map/map_verification.h"
 
@@ -74,12 +75,7 @@ std::vector<PrPoint> Sweep(const std::vector<FrameOutcome>& frames, bool baselin
   return out;
 }
 
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t i = std::min(v.size() - 1, static_cast<size_t>(std::ceil(q * v.size())) - (q > 0 ? 1 : 0));
-  return v[i];
-}
+double Percentile(const std::vector<double>& v, double q) { return NearestRankPercentile(v, q); }
 
 nlohmann::json MetricsJson(const CvMetrics& m, bool counts) {
   nlohmann::json j = {{"accuracy", m.accuracy}, {"precision", m.precision}, {"recall", m.recall},
@@ -113,7 +109,8 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
     const int threads = std::max(1, options.threads);
     std::vector<std::unique_ptr<DetectorInterface>> sv, base;
     for (int t = 0; t < threads; ++t) {
-      sv.push_back(CreateSupervoxelDetector(options.detector, models));
+      sv.push_back(options.reference_detector ? CreateReferenceDetector(options.detector, models)
+                                              : CreateSupervoxelDetector(options.detector, models));
       base.push_back(CreateBaselineDetector(options.detector));
     }
     std::vector<FrameOutcome> outcomes(refs.size());

@@ -37,6 +37,10 @@ struct EvaluationOptions {
   double match_distance_m = 1.0;
   double patch_positive_fraction = 0.5;  // as in training
   double patch_negative_fraction = 0.1;
+  // Score the stock-PCL reference build (CreateReferenceDetector) in the
+  // single-view rows instead of the fast pipeline: the same models, for
+  // checking that the fast pre-processing keeps the accuracy.
+  bool reference_detector = false;
 };
 
 struct PrPoint {

@@ -179,6 +179,9 @@ void CollectPatchSamples(const DetectionResult& result, double positive_fraction
   }
 }
 
+constexpr double kClusterMinPersonShare = 0.2;
+constexpr double kClusterPositivePersonShare = 0.5;
+
 void CollectClusterSamples(const DetectionResult& result,
                            const std::vector<Eigen::Vector2d>& people_xy, SampleSet* out) {
   const size_t n = std::min(result.clusters.size(), result.cluster_features.size());
@@ -200,7 +203,29 @@ void CollectClusterSamples(const DetectionResult& result,
                 std::abs(local.y()) <= box.extents.y() / 2 + 0.3;
     }
     if (inside >= 2) continue;
-    out->Add(result.cluster_features[i], match[i] >= 0 ? 1 : -1);
+    // Purity: a cluster matched to a person is a positive example only when
+    // most of its patches are that body. A person lying against a sofa can
+    // pull 3 m of sofa patches into one cluster whose centroid is still
+    // within 1 m; as a positive it teaches that a big blob of furniture is a
+    // person. Mostly-other clusters are negatives; mixed ones are not used.
+    int members = 0, person = 0;
+    bool labelled = false;
+    for (const PatchResult& p : result.patches) {
+      if (p.cluster != static_cast<int>(i)) continue;
+      ++members;
+      if (p.label != 0) labelled = true;
+      person += p.label != 0 && p.label_fraction >= 0.5f;
+    }
+    int label = match[i] >= 0 ? 1 : -1;
+    if (label == 1 && labelled && members > 0) {
+      const double share = static_cast<double>(person) / members;
+      if (share < kClusterMinPersonShare) {
+        label = -1;
+      } else if (share < kClusterPositivePersonShare) {
+        continue;
+      }
+    }
+    out->Add(result.cluster_features[i], label);
   }
 }
 

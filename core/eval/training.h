@@ -18,7 +18,10 @@
 //    1.0 m, negative otherwise (a second cluster on the same body counts as
 //    a false detection in evaluation, so it is a negative here too); a
 //    cluster whose footprint (grown by 0.3 m) holds two or more people is
-//    not used (merged bodies are neither class);
+//    not used (merged bodies are neither class); and a matched cluster is a
+//    positive only when at least half of its patches are person patches
+//    (patch rule above), a negative when fewer than 20 % are, and not used
+//    in between (a body merged with the furniture it lies against);
 // Balancing: negatives are subsampled to `negatives_per_positive` times the
 // positives (the paper balances "the number of positive and negative
 // samples"); both classes are capped so that training stays tractable.

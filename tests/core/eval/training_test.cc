@@ -165,6 +165,36 @@ TEST(CollectTest, ClustersArePositiveOnlyWhenMatchedOneToOne) {
   EXPECT_EQ(s.y[2], -1);
 }
 
+TEST(CollectTest, AMatchedClusterIsPositiveOnlyWhenMostlyPersonPatches) {
+  DetectionResult r;
+  // Three clusters, each within 1 m of its own person; 10 patches each with
+  // 8, 3 and 1 person patches.
+  const int person_patches[3] = {8, 3, 1};
+  std::vector<Eigen::Vector2d> people;
+  for (int c = 0; c < 3; ++c) {
+    Detection d;
+    d.centroid = d.obb.center = Eigen::Vector3d(5.0 * c, 0, 0.2);
+    d.obb.extents = Eigen::Vector3d(1.0, 0.5, 0.3);
+    r.clusters.push_back(d);
+    r.cluster_features.push_back({static_cast<float>(c)});
+    people.emplace_back(5.0 * c + 0.2, 0.0);
+    for (int k = 0; k < 10; ++k) {
+      PatchResult p;
+      p.cluster = c;
+      p.label = k < person_patches[c] ? 1 : 0;
+      p.label_fraction = k < person_patches[c] ? 0.9f : 0.0f;
+      r.patches.push_back(p);
+    }
+  }
+  SampleSet s;
+  CollectClusterSamples(r, people, &s);
+  ASSERT_EQ(s.y.size(), 2u);  // the 30 % one is neither class
+  EXPECT_EQ(s.x[0][0], 0.0f);
+  EXPECT_EQ(s.y[0], 1);       // 80 % person: positive
+  EXPECT_EQ(s.x[1][0], 2.0f);
+  EXPECT_EQ(s.y[1], -1);      // 10 % person: furniture near a person, negative
+}
+
 TEST(CollectTest, AClusterOverTwoPeopleIsNotUsed) {
   DetectionResult r;
   Detection merged;  // 3 m x 0.6 m along x, over people at x = -0.8 and x = +0.8

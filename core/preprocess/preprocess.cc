@@ -294,9 +294,20 @@ void RunOutlierFilter(const PointCloud& cloud, const v1::PreprocessOptions& o, O
   if (filter == OutlierFilter::kFast && cloud.organised()) {
     std::vector<int> index_image(static_cast<size_t>(cloud.width) * cloud.height, -1);
     for (size_t i = 0; i < roi->pixel.size(); ++i) index_image[roi->pixel[i]] = static_cast<int>(i);
+    // Metres per pixel at each ROI point, for the neighbours outside the
+    // window (see WindowOutlierFilter).
+    std::vector<float> pitch;
+    const double f = EstimateFocalLength(cloud);
+    if (f > 0) {
+      pitch.resize(roi->pixel.size());
+      for (size_t i = 0; i < pitch.size(); ++i) {
+        pitch[i] = static_cast<float>(std::abs(cloud.points[roi->pixel[i]].z()) / f);
+      }
+    }
     KeepOnly(WindowOutlierFilter(roi->points, index_image, cloud.width, cloud.height,
-                                 o.outlier_mean_k(), o.outlier_stddev_mul(),
-                                 o.outlier_window_radius_px(), o.outlier_window_step_px()),
+                                 o.outlier_mean_k(), o.outlier_window_stddev_mul(),
+                                 o.outlier_window_radius_px(), o.outlier_window_step_px(),
+                                 pitch.empty() ? nullptr : &pitch),
              roi);
     return;
   }
@@ -335,6 +346,30 @@ void RunOutlierFilter(const PointCloud& cloud, const v1::PreprocessOptions& o, O
 }
 
 }  // namespace
+
+double EstimateFocalLength(const PointCloud& cloud) {
+  if (!cloud.organised() || cloud.width < 8) return 0.0;
+  std::vector<double> f;
+  const int rows = 16;
+  for (int k = 1; k <= rows; ++k) {
+    const int v = k * cloud.height / (rows + 1);
+    const Eigen::Vector3f* row = &cloud.points[static_cast<size_t>(v) * cloud.width];
+    int first = -1, last = -1;
+    for (int u = 0; u < cloud.width; ++u) {
+      if (IsFinite(row[u]) && row[u].z() > 0) {
+        if (first < 0) first = u;
+        last = u;
+      }
+    }
+    if (first < 0 || last - first < cloud.width / 8) continue;
+    const double a = row[first].x() / row[first].z(), b = row[last].x() / row[last].z();
+    if (std::abs(b - a) > 1e-6) f.push_back((last - first) / (b - a));
+  }
+  if (f.empty()) return 0.0;
+  std::nth_element(f.begin(), f.begin() + f.size() / 2, f.end());
+  const double med = f[f.size() / 2];
+  return std::isfinite(med) && med > 0 ? med : 0.0;
+}
 
 absl::StatusOr<FloorFit> FitFloorPlane(const std::vector<Eigen::Vector3f>& points,
                                        const Eigen::Vector3d& up, double threshold,
@@ -407,7 +442,8 @@ absl::StatusOr<Eigen::Isometry3d> FindFloorFromPrior(const PointCloud& cloud,
 
 std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points,
                                       const std::vector<int>& index_image, int width, int height,
-                                      int k, double stddev_mul, int radius_px, int step_px) {
+                                      int k, double stddev_mul, int radius_px, int step_px,
+                                      const std::vector<float>* pixel_pitch) {
   const size_t n = points.size();
   std::vector<bool> keep(n, true);
   if (n == 0 || k <= 0) return keep;
@@ -476,10 +512,15 @@ std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points
         d2[j] = dd;
       }
     }
-    if (m == 0) continue;
-    const size_t kk = m;
+    const bool pad = pixel_pitch != nullptr && i < pixel_pitch->size();
+    if (m == 0 && !pad) continue;
     float s = 0;
-    for (size_t a = 0; a < kk; ++a) s += std::sqrt(d2[a]);
+    for (size_t a = 0; a < m; ++a) s += std::sqrt(d2[a]);
+    size_t kk = m;
+    if (pad && m < kk_max) {
+      s += static_cast<float>(kk_max - m) * static_cast<float>(r + 1) * (*pixel_pitch)[i];
+      kk = kk_max;
+    }
     const double mean = s / static_cast<double>(kk);
     mean_dist[i] = static_cast<float>(mean);
     sum += mean;

@@ -120,10 +120,24 @@ absl::StatusOr<FloorFit> FitFloorPlane(const std::vector<Eigen::Vector3f>& point
 // The fast statistical outlier test on an organised layout: `index_image`
 // (width*height, -1 = no point) holds indices into `points`. Returns a keep
 // flag per point. Exposed for tests.
+//
+// `pixel_pitch` (optional, metres per pixel at each point: its optical depth
+// / the focal length) stands in for the neighbours the window cannot see:
+// when fewer than k candidates are found, the missing ones count at
+// (radius_px + 1) * pitch, the nearest they can be outside the window. A
+// small clump of stray points (flying pixels, speckle) then has the large
+// mean distance the stock 3-D k-NN test gives it, instead of the small mean
+// of its few close companions.
 std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points,
                                       const std::vector<int>& index_image, int width, int height,
                                       int k, double stddev_mul, int radius_px,
-                                      int step_px = 1);
+                                      int step_px = 1,
+                                      const std::vector<float>* pixel_pitch = nullptr);
+
+// The focal length, pixels, of an organised optical-frame cloud, from the
+// horizontal spread of its points (u = fx * x / z + cx) over sampled pairs of
+// valid pixels in the same row; 0 when it cannot be told.
+double EstimateFocalLength(const PointCloud& cloud);
 
 }  // namespace floorwatch
 

@@ -118,8 +118,19 @@ TEST(PreprocessTest, ReferenceAgreesWithTheFastPath) {
   auto ref = PreprocessReference(c, T, v1::PreprocessOptions());
   ASSERT_TRUE(fast.ok() && ref.ok());
   EXPECT_TRUE(ref->near_floor.fitted);
-  EXPECT_NEAR(static_cast<double>(fast->points.size()), static_cast<double>(ref->points.size()),
-              0.25 * ref->points.size());
+  // Both keep the cube's face (x = 2 m). On this noise-free toy every point
+  // has nearly the same window statistic, so the fast filter's threshold
+  // (mean + outlier_window_stddev_mul = 0 std, calibrated on noisy frames
+  // to remove what the stock 0.3 std test removes) drops more of the face's
+  // edge points than the stock test: at least half survive.
+  auto on_cube = [](const Roi& r) {
+    int n = 0;
+    for (const auto& p : r.points) n += std::abs(p.x() - 2.0f) < 0.05f;
+    return n;
+  };
+  EXPECT_GT(on_cube(*ref), 100);
+  EXPECT_GE(on_cube(*fast), on_cube(*ref) / 2);
+  EXPECT_LE(fast->points.size(), ref->points.size() * 5 / 4);
 }
 
 TEST(WindowOutlierFilterTest, DropsAnIsolatedPointAndKeepsASurface) {
@@ -138,6 +149,61 @@ TEST(WindowOutlierFilterTest, DropsAnIsolatedPointAndKeepsASurface) {
   int kept = 0;
   for (bool k : keep) kept += k;
   EXPECT_GT(kept, w * h * 3 / 4);
+}
+
+TEST(WindowOutlierFilterTest, AClumpWithoutNeighboursIsDroppedWhenThePitchIsKnown) {
+  const int w = 40, h = 40;
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<int> index(w * h, -1);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < 20; ++u) {  // a surface on the left half
+      index[v * w + u] = static_cast<int>(pts.size());
+      pts.emplace_back(0.005f * u, 0.005f * v, 2.0f);
+    }
+  }
+  // A 4x4 clump of stray points on the right (a speck nearer the camera,
+  // 4 mm apart), nothing else near it.
+  std::vector<int> clump;
+  for (int v = 28; v < 32; ++v) {
+    for (int u = 32; u < 36; ++u) {
+      index[v * w + u] = static_cast<int>(pts.size());
+      clump.push_back(static_cast<int>(pts.size()));
+      pts.emplace_back(0.004f * u, 0.004f * v, 1.2f);
+    }
+  }
+  // Alone, the clump's few close companions make its mean distance small.
+  // (The 4 inner points see no sampled candidate at 3 px steps and go.)
+  const auto plain = WindowOutlierFilter(pts, index, w, h, 50, 0.0, 6, 3);
+  int clump_kept = 0;
+  for (int i : clump) clump_kept += plain[i];
+  EXPECT_GE(clump_kept, 8);
+  // With the pitch (5 mm per pixel here), the neighbours it lacks count at
+  // the window's edge: the clump goes, the surface stays.
+  const std::vector<float> pitch(pts.size(), 0.005f);
+  const auto padded = WindowOutlierFilter(pts, index, w, h, 50, 0.0, 6, 3, &pitch);
+  for (int i : clump) EXPECT_FALSE(padded[i]);
+  int kept = 0;
+  for (size_t i = 0; i < 20 * h; ++i) kept += padded[i];
+  EXPECT_GT(kept, 20 * h / 2);
+}
+
+TEST(EstimateFocalLengthTest, RecoversFxOfAnOrganisedCloud) {
+  PointCloud c;
+  c.width = 64;
+  c.height = 48;
+  const double fx = 365.5, cx = 31.5, cy = 23.5;
+  for (int v = 0; v < c.height; ++v) {
+    for (int u = 0; u < c.width; ++u) {
+      const float z = 1.5f + 0.01f * u;
+      c.points.emplace_back(static_cast<float>((u - cx) / fx * z), static_cast<float>((v - cy) / fx * z), z);
+    }
+  }
+  EXPECT_NEAR(EstimateFocalLength(c), fx, 0.5);
+  PointCloud flat;  // unorganised: unknown
+  flat.points = c.points;
+  flat.width = static_cast<int>(c.points.size());
+  flat.height = 1;
+  EXPECT_EQ(EstimateFocalLength(flat), 0.0);
 }
 
 }  // namespace

@@ -271,6 +271,18 @@ class GrpcurlCommandsTest(DocCommandsTest):
                          {"grpc.health.v1.Health/Check"})
         self.assertEqual(set(self.files), {"frame.json", "patrol.json"})
 
+    def test_the_readme_commands_are_checked_ones(self):
+        # README.md shows a few of these commands: each must be a line of
+        # the block checked here, so the README cannot drift from it.
+        readme = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(DOC))), "README.md")
+        with open(readme) as f:
+            lines = [l.strip() for l in sh_block(f.read(), "## Debugging with grpcurl")
+                     if l.strip().startswith("grpcurl ")]
+        self.assertGreaterEqual(len(lines), 3)
+        block = {l.strip() for l in sh_block(self.text, "## grpcurl")}
+        for line in lines:
+            self.assertIn(line, block)
+
     def test_every_name_in_the_block_resolves_through_reflection(self):
         names = set()
         for line in [" ".join(c) for c in self.commands] + self.comments:

@@ -129,6 +129,79 @@ TEST(SensorTest, NoiseGrowsFromMillimetresAtOneMetreToCentimetresAtFour) {
   EXPECT_LT(s4, 25.0);
 }
 
+// Depth of a wall at 2 m with only the correlated error (no axial noise,
+// no dropouts): statistics over the central pixels, mm.
+struct WallStats {
+  double std_mm = 0;          // spread of the depth over the pixels
+  double step_std_mm = 0;     // spread of the difference of horizontal neighbours
+};
+WallStats CorrelatedWall(double correlated_sigma_1m_mm) {
+  v1::SimNoiseOptions noise;
+  noise.set_sigma_1m_mm(0.0);
+  noise.set_dropout_probability(0.0);
+  noise.set_flying_pixel_probability(0.0);
+  noise.set_correlated_sigma_1m_mm(correlated_sigma_1m_mm);
+  noise.set_correlated_cell_px(8);
+  Renderer r;
+  AddWall(&r, 2.0);
+  r.Commit();
+  DepthSensor sensor(SmallSensor(), noise);
+  DepthImage depth;
+  sensor.Capture(r, LevelCamera(), 7, &depth, nullptr);
+  double s = 0, s2 = 0, d = 0, d2 = 0;
+  int n = 0, m = 0;
+  for (int v = 10; v < 50; ++v) {
+    for (int u = 10; u < 70; ++u) {
+      const double z = depth.at(u, v);
+      s += z;
+      s2 += z * z;
+      ++n;
+      const double step = depth.at(u + 1, v) - z;
+      d += step;
+      d2 += step * step;
+      ++m;
+    }
+  }
+  WallStats w;
+  w.std_mm = std::sqrt(std::max(0.0, s2 / n - (s / n) * (s / n)));
+  w.step_std_mm = std::sqrt(std::max(0.0, d2 / m - (d / m) * (d / m)));
+  return w;
+}
+
+TEST(SensorTest, CorrelatedErrorBendsAFlatWallSmoothly) {
+  const WallStats flat = CorrelatedWall(0.0);
+  EXPECT_LT(flat.std_mm, 1.0);  // only the mm rounding of the oblique rays
+  // 3 mm at 1 m -> about 8.5 mm at 2 m of smooth error: a large spread over
+  // the wall, small differences between neighbouring pixels.
+  const WallStats bent = CorrelatedWall(3.0);
+  EXPECT_GT(bent.std_mm, 3.0);
+  EXPECT_LT(bent.step_std_mm, bent.std_mm / 3);
+}
+
+TEST(SensorTest, DisparityQuantisationPutsDepthsOnEqualDisparitySteps) {
+  v1::SimNoiseOptions noise;
+  noise.set_sigma_1m_mm(0.0);
+  noise.set_dropout_probability(0.0);
+  noise.set_flying_pixel_probability(0.0);
+  noise.set_correlated_sigma_1m_mm(0.0);
+  const double q = 0.0029;
+  noise.set_disparity_step_per_m(q);
+  for (const double wall : {1.5, 2.0, 3.1}) {
+    Renderer r;
+    AddWall(&r, wall);
+    r.Commit();
+    DepthSensor sensor(SmallSensor(), noise);
+    DepthImage depth;
+    sensor.Capture(r, LevelCamera(), 3, &depth, nullptr);
+    const uint16_t centre = depth.at(40, 30);
+    ASSERT_GT(centre, 0);
+    // The nearest step of equal disparity to the true depth, in mm.
+    const double expected = 1000.0 / (std::round(1.0 / (q * wall)) * q);
+    EXPECT_NEAR(centre, expected, 1.0) << "wall at " << wall << " m";
+    EXPECT_GT(std::abs(expected - wall * 1000.0), 0.0);
+  }
+}
+
 TEST(SensorTest, NoReturnsNearerThanTheMinimumOrBeyondTheFarRange) {
   for (double d : {0.3, 9.0}) {
     Renderer r;

@@ -49,6 +49,22 @@ absl::StatusOr<SiteFrameOutput> Site::AddFrame(const std::string& robot_id, cons
   return out;
 }
 
+absl::StatusOr<std::vector<AlertEvent>> Site::EndPatrol(const std::string& robot_id,
+                                                        int other_sessions,
+                                                        const SiteEventSink& sink) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (other_sessions > 0) return std::vector<AlertEvent>{};
+  const FusionSnapshot snap = fusion_->Snapshot();
+  if (!(snap.next_validation > 0)) return std::vector<AlertEvent>{};  // no frame yet
+  auto events = fusion_->AdvanceTo(snap.next_validation, robot_id);
+  if (!events.ok()) return events.status();
+  if (sink) {
+    absl::Status s = sink(*events);
+    if (!s.ok()) return s;
+  }
+  return events;
+}
+
 void Site::Verify(std::vector<Detection>* detections) const {
   std::lock_guard<std::mutex> lock(mu_);
   if (const MapVerifier* v = fusion_->map_verifier()) v->VerifyAll(detections);

@@ -60,6 +60,17 @@ class Site {
                                            const CameraIntrinsics& intrinsics,
                                            std::vector<Detection> detections,
                                            const SiteEventSink& sink = nullptr);
+  // The end of `robot_id`'s patrol (its stream closed cleanly): when no
+  // other session is patrolling the site (`other_sessions` == 0), the
+  // validation the fusion would run next (Algorithm 1 at the end of the
+  // patrol, as the paper's multi-view results and `floorwatch fuse`) runs
+  // now, on every detection received, and its events go to `sink` under
+  // the site's lock. With other robots still patrolling nothing happens:
+  // their frames keep the site's clock and its validations. Returns the
+  // events (possibly none).
+  absl::StatusOr<std::vector<AlertEvent>> EndPatrol(const std::string& robot_id,
+                                                    int other_sessions,
+                                                    const SiteEventSink& sink = nullptr);
   // Map check only (for DetectFrame): sets map_ok / map_reason.
   void Verify(std::vector<Detection>* detections) const;
   std::vector<Person> People() const;

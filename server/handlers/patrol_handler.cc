@@ -30,7 +30,7 @@ void PersonToProto(const Person& p, const std::string& alert_id, v1::ValidatedPe
 class PatrolReactor final
     : public grpc::ServerBidiReactor<v1::PatrolRequest, v1::PatrolResponse> {
  public:
-  PatrolReactor(ServiceState* state, grpc::CallbackServerContext* ctx) : state_(state) {
+  PatrolReactor(ServiceState* state, grpc::CallbackServerContext* ctx) : state_(state), ctx_(ctx) {
     std::lock_guard<std::mutex> lock(mu_);
     grpc::Status auth = state_->CheckAuth(ctx);
     if (!auth.ok()) {
@@ -46,6 +46,19 @@ class PatrolReactor final
     std::lock_guard<std::mutex> lock(mu_);
     if (finished_) return;
     if (!ok) {  // the robot closed its side (or the call was cancelled)
+      if (session_open_ && !cancelled_ && !ctx_->IsCancelled()) {
+        // The end of this robot's patrol: the site's pending validation
+        // (Site::EndPatrol), its events logged before subscribers see them.
+        auto ended = site_->EndPatrol(
+            robot_id_, site_->active_sessions().load() - 1,
+            [&](const std::vector<AlertEvent>& events) -> absl::Status {
+              return state_->PublishEvents(site_->id(), events).status();
+            });
+        if (!ended.ok()) {
+          FinishLocked(ToGrpcStatus(ended.status()));
+          return;
+        }
+      }
       FinishLocked(grpc::Status::OK);
       return;
     }
@@ -274,6 +287,7 @@ class PatrolReactor final
   }
 
   ServiceState* const state_;
+  grpc::CallbackServerContext* const ctx_;
   std::mutex mu_;
   v1::PatrolRequest request_;
   v1::PatrolResponse response_;

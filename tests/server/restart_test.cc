@@ -69,6 +69,22 @@ std::vector<v1::AlertEvent> PatrolUntilAlert(v1::FallDetector::Stub* stub, uint1
   }
   stream->WritesDone();
   stream->Finish();
+  // The end of the patrol runs the site's pending validation: its events
+  // are logged after the stream's last response. Collect them from the log
+  // so `events` is everything this patrol logged.
+  grpc::ClientContext list_ctx;
+  v1::ListAlertsResponse list;
+  if (!events.empty() && stub->ListAlerts(&list_ctx, v1::ListAlertsRequest(), &list).ok() &&
+      list.last_sequence() > events.back().sequence()) {
+    grpc::ClientContext watch_ctx;
+    v1::WatchAlertsRequest req;
+    req.set_after_sequence(events.back().sequence());
+    auto reader = stub->WatchAlerts(&watch_ctx, req);
+    v1::AlertEvent e;
+    while (events.back().sequence() < list.last_sequence() && reader->Read(&e)) events.push_back(e);
+    watch_ctx.TryCancel();
+    reader->Finish();
+  }
   return events;
 }
 

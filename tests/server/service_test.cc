@@ -172,12 +172,66 @@ TEST_F(ServiceTest, PatrolValidatesPersonAndAlertsAreListedAndWatched) {
   EXPECT_EQ(event.sequence(), 1u);
   EXPECT_EQ(event.site_id(), "home");
   EXPECT_EQ(event.robot_id(), "robot-1");
+  // The end of the patrol ran the pending validation: one more event, the
+  // same person UPDATED, logged and watched after the stream's last
+  // response.
+  const std::string alert_id = event.alert_id();
+  ASSERT_TRUE(reader->Read(&event));
+  EXPECT_EQ(event.type(), v1::AlertEvent::UPDATED);
+  EXPECT_EQ(event.sequence(), 2u);
+  EXPECT_EQ(event.alert_id(), alert_id);
   watch_ctx.TryCancel();
   reader->Finish();
 
   const v1::ServerInfo info = Info();
   EXPECT_EQ(info.counters().frames_processed(), frames.size());
-  EXPECT_EQ(info.counters().alerts_logged(), events);
+  EXPECT_EQ(info.counters().alerts_logged(), events + 1);
+}
+
+TEST_F(ServiceTest, TheEndOfAPatrolValidatesWhatWasSeenSinceTheLastValidation) {
+  StartServer(config_);  // validation every 1 s of sensor time
+  const v1::SessionStart start = TestStart();
+  std::vector<v1::PatrolRequest> frames;
+  for (int i = 0; i < 9; ++i) frames.push_back(TestFrame(100.0 + 0.1 * i, 2000));  // < 1 s
+  std::vector<v1::PatrolResponse> responses;
+  ASSERT_TRUE(RunPatrol(&start, frames, &responses).ok());
+  for (const auto& r : responses) {
+    if (r.has_frame()) EXPECT_EQ(r.frame().alerts_size(), 0);  // no validation was due
+  }
+  grpc::ClientContext ctx;
+  v1::ListAlertsResponse list;
+  ASSERT_TRUE(stub_->ListAlerts(&ctx, v1::ListAlertsRequest(), &list).ok());
+  ASSERT_EQ(list.alerts_size(), 1);  // validated when the stream ended
+  EXPECT_TRUE(list.alerts(0).active());
+  EXPECT_NEAR(list.alerts(0).position().x(), 2.0, 1e-6);
+}
+
+TEST_F(ServiceTest, TheEndOfAPatrolDoesNotValidateWhileAnotherRobotPatrols) {
+  StartServer(config_);
+  // Robot 2 opens a session on the same site and stays.
+  grpc::ClientContext other_ctx;
+  auto other = stub_->Patrol(&other_ctx);
+  v1::PatrolRequest other_start;
+  *other_start.mutable_start() = TestStart("robot-2");
+  v1::PatrolResponse resp;
+  ASSERT_TRUE(other->Write(other_start) && other->Read(&resp));
+  const v1::SessionStart start = TestStart("robot-1");
+  std::vector<v1::PatrolRequest> frames;
+  for (int i = 0; i < 9; ++i) frames.push_back(TestFrame(100.0 + 0.1 * i, 2000));
+  ASSERT_TRUE(RunPatrol(&start, frames).ok());
+  {
+    grpc::ClientContext ctx;
+    v1::ListAlertsResponse list;
+    ASSERT_TRUE(stub_->ListAlerts(&ctx, v1::ListAlertsRequest(), &list).ok());
+    EXPECT_EQ(list.alerts_size(), 0);  // robot 2's frames keep the site's clock
+  }
+  // Robot 2 ends its patrol, the last on the site: the validation runs.
+  other->WritesDone();
+  ASSERT_TRUE(other->Finish().ok());
+  grpc::ClientContext ctx;
+  v1::ListAlertsResponse list;
+  ASSERT_TRUE(stub_->ListAlerts(&ctx, v1::ListAlertsRequest(), &list).ok());
+  EXPECT_EQ(list.alerts_size(), 1);
 }
 
 TEST_F(ServiceTest, WatchAlertsDeliversLiveEventsThenClearedWithIncreasingSequence) {

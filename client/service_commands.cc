@@ -249,19 +249,46 @@ int RunStream(const StreamArgs& a) {
       "events\n",
       latencies.size(), seq->size(), secs, secs > 0 ? latencies.size() / secs : 0.0,
       NearestRankPercentile(latencies, 0.5), NearestRankPercentile(latencies, 0.99), alerts);
-  std::cout << "validated people: " << last.people_size() << "\n";
-  for (const v1::ValidatedPerson& p : last.people()) {
-    std::cout << absl::StrFormat("  %s at (%.2f, %.2f) m, %d detections, seen %.1f..%.1f s\n",
-                                 p.alert_id(), p.position().x(), p.position().y(),
-                                 p.num_detections(), p.first_seen_s(), p.last_seen_s());
+  // The server runs the site's pending validation when the patrol ends
+  // (docs/service.md): the site's active alerts after it are the result.
+  std::vector<Eigen::Vector2d> validated;
+  bool listed = false;
+  if (status.ok()) {
+    grpc::ClientContext list_ctx;
+    a.conn.Prepare(&list_ctx);
+    v1::ListAlertsRequest list_req;
+    list_req.set_site_id(site);
+    v1::ListAlertsResponse list;
+    if (stub->ListAlerts(&list_ctx, list_req, &list).ok()) {
+      listed = true;
+      int active = 0;
+      for (const v1::Alert& p : list.alerts()) active += p.active();
+      std::cout << "validated people: " << active << "\n";
+      for (const v1::Alert& p : list.alerts()) {
+        if (!p.active()) continue;
+        std::cout << absl::StrFormat("  %s at (%.2f, %.2f) m, %d detections\n", p.alert_id(),
+                                     p.position().x(), p.position().y(), p.num_detections());
+        validated.emplace_back(p.position().x(), p.position().y());
+      }
+      std::cout << absl::StrFormat(
+          "(%d at the last frame; the rest from the end-of-patrol validation or earlier patrols)\n",
+          last.people_size());
+    }
+  }
+  if (!listed) {
+    std::cout << "validated people (at the last frame): " << last.people_size() << "\n";
+    for (const v1::ValidatedPerson& p : last.people()) {
+      std::cout << absl::StrFormat("  %s at (%.2f, %.2f) m, %d detections, seen %.1f..%.1f s\n",
+                                   p.alert_id(), p.position().x(), p.position().y(),
+                                   p.num_detections(), p.first_seen_s(), p.last_seen_s());
+      validated.emplace_back(p.position().x(), p.position().y());
+    }
   }
   if (!a.png.empty()) {
     if (!seq->map()) {
       std::cerr << "floorwatch stream: --png needs a sequence with a map\n";
     } else {
-      for (const v1::ValidatedPerson& p : last.people()) {
-        picture.validated.emplace_back(p.position().x(), p.position().y());
-      }
+      picture.validated = validated;
       picture.truth = seq->people();
       const absl::Status written = WritePatrolPng(a.png, *seq->map(), picture);
       if (!written.ok()) {

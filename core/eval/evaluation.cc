@@ -233,6 +233,9 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
         if (view.ok()) obs.view = *view;
         FW_RETURN_IF_ERROR(fusion->AddFrame("robot", obs).status());
       }
+      // "After the whole patrol": the validation that follows the last
+      // frame runs too (as the server does when a patrol ends).
+      FW_RETURN_IF_ERROR(fusion->AdvanceTo(fusion->Snapshot().next_validation, "robot").status());
       std::vector<Eigen::Vector2d> validated;
       for (const Person& p : fusion->People()) validated.push_back(p.location.head<2>());
       dr.multi_view.push_back({seq.info().name.empty() ? seq.dir() : seq.info().name,

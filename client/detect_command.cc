@@ -17,6 +17,7 @@
 #include "core/classify/model_set.h"
 #include "core/common/options_io.h"
 #include "core/detect/detector.h"
+#include "core/eval/matching.h"
 #include "core/io/image_io.h"
 #include "core/io/sequence.h"
 
@@ -213,10 +214,11 @@ int RunDetect(const DetectArgs& a) {
                     : std::string();
             ps.push_back(absl::StrFormat(
                 "{\"x\": %.3f, \"y\": %.3f, \"z\": %.3f, \"decision\": %.3f, \"positive\": %s, "
-                "\"kept\": %s, \"cluster\": %d, \"points\": %d, \"person_fraction\": %.2f%s}",
+                "\"kept\": %s, \"cluster\": %d, \"points\": %d, \"person\": %d, "
+                "\"person_fraction\": %.2f%s}",
                 p.centroid.x(), p.centroid.y(), p.centroid.z(), p.decision,
                 p.positive ? "true" : "false", p.kept ? "true" : "false", p.cluster, p.num_points,
-                p.label != 0 ? p.label_fraction : 0.0f, features));
+                p.label, p.label != 0 ? p.label_fraction : 0.0f, features));
           }
           for (const Detection& c : r->clusters) {
             cs.push_back(absl::StrFormat(
@@ -226,8 +228,27 @@ int RunDetect(const DetectArgs& a) {
                 c.centroid.x(), c.centroid.y(), c.centroid.z(), c.score, c.obb.extents.x(),
                 c.obb.extents.y(), c.obb.extents.z(), c.num_positive, c.num_patches));
           }
-          extra = absl::StrFormat(", \"patches\": [%s], \"clusters\": [%s]", absl::StrJoin(ps, ", "),
-                                  absl::StrJoin(cs, ", "));
+          // The ground truth of the frame, where it has labels: each visible
+          // person (docs/dataset-format.md) with its in-range pixels and its
+          // floor distance from the camera.
+          std::vector<std::string> vs;
+          const PointCloud cloud = FrameCloud(*frame);
+          for (const auto& [id, n] : VisiblePeopleWithPixels(cloud)) {
+            for (const PersonLocation& person : seq->people()) {
+              if (person.id != id) continue;
+              double range = -1.0;
+              if (frame->T_map_camera) {
+                range = std::hypot(person.x - frame->T_map_camera->translation().x(),
+                                   person.y - frame->T_map_camera->translation().y());
+              }
+              vs.push_back(absl::StrFormat(
+                  "{\"id\": %d, \"x\": %.3f, \"y\": %.3f, \"pixels\": %d, \"range\": %.2f}", id,
+                  person.x, person.y, n, range));
+            }
+          }
+          extra = absl::StrFormat(", \"patches\": [%s], \"clusters\": [%s], \"visible_people\": [%s]",
+                                  absl::StrJoin(ps, ", "), absl::StrJoin(cs, ", "),
+                                  absl::StrJoin(vs, ", "));
         }
         json << absl::StrFormat(
             "{\"sequence\": %s, \"frame\": %d, \"timestamp\": %.6f, \"in_map_frame\": %s, "

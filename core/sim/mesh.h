@@ -29,6 +29,15 @@ enum class Material : uint8_t {
   kGlass = 3,     // glass doors and cabinets: pass-through or noisy returns
 };
 
+// Static small-scale relief of a surface (cloth wrinkles, upholstery, worn
+// wood): the sensor displaces each return along its ray by
+// amplitude_m * n(p / wavelength_m), n a smooth value noise in [-1, 1]
+// fixed to the surface (the same bumps in every frame; sensor.cc).
+struct SurfaceRelief {
+  float amplitude_m = 0.0f;
+  float wavelength_m = 0.1f;
+};
+
 struct TriangleMesh {
   std::vector<Eigen::Vector3f> vertices;
   std::vector<Eigen::Vector3i> triangles;  // indices into vertices, CCW = outward

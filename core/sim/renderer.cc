@@ -31,7 +31,8 @@ void Renderer::Clear() {
   committed_ = false;
 }
 
-int Renderer::AddMesh(const TriangleMesh& mesh, Material material, uint16_t label) {
+int Renderer::AddMesh(const TriangleMesh& mesh, Material material, uint16_t label,
+                      SurfaceRelief relief) {
   if (mesh.empty()) return -1;
   RTCGeometry geom = rtcNewGeometry(Dev(device_), RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
@@ -54,7 +55,7 @@ int Renderer::AddMesh(const TriangleMesh& mesh, Material material, uint16_t labe
   const unsigned id = rtcAttachGeometry(Scn(scene_), geom);
   rtcReleaseGeometry(geom);
   if (id >= surfaces_.size()) surfaces_.resize(id + 1);
-  surfaces_[id] = SurfaceInfo{material, label};
+  surfaces_[id] = SurfaceInfo{material, label, relief};
   num_triangles_ += mesh.triangles.size();
   committed_ = false;
   return static_cast<int>(id);

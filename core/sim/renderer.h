@@ -31,6 +31,7 @@ namespace floorwatch::sim {
 struct SurfaceInfo {
   Material material = Material::kDiffuse;
   uint16_t label = 0;
+  SurfaceRelief relief;
 };
 
 struct RayHit {
@@ -57,7 +58,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Adds a mesh; returns its geometry index. Empty meshes are ignored (-1).
-  int AddMesh(const TriangleMesh& mesh, Material material, uint16_t label);
+  int AddMesh(const TriangleMesh& mesh, Material material, uint16_t label,
+              SurfaceRelief relief = {});
   // Builds the acceleration structure; required before casting rays.
   void Commit();
   // Removes every mesh.

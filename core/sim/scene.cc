@@ -15,6 +15,7 @@ constexpr double kWallT = 0.15;      // outer wall thickness, m
 constexpr double kInnerWallT = 0.1;  // inner wall thickness, m
 constexpr double kDoorH = 2.05;
 constexpr double kGrid = 0.05;       // layout grid, m
+constexpr int kClutterTypes = 15;    // MakeClutter's cases
 
 using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
@@ -371,6 +372,38 @@ class Layout {
     }
     return total > 0 && overlap <= max_overlap * total;
   }
+  // True when no vertex of the body lies within the clearance zone that
+  // ClaimFallen drew around the fallen people placed so far.
+  bool ClearOfFallen(const TriangleMesh& body) const {
+    if (fallen_zone_.data.empty()) return true;
+    for (const auto& v : body.vertices) {
+      int c, r;
+      if (fallen_zone_.WorldToCell(v.x(), v.y(), &c, &r) && fallen_zone_.at(c, r)) return false;
+    }
+    return true;
+  }
+  // Marks every cell within `clearance` metres of the body's footprint.
+  void ClaimFallen(const TriangleMesh& body, double clearance) {
+    if (clearance <= 0.0) return;
+    if (fallen_zone_.data.empty()) fallen_zone_ = EmptyLike();
+    OccupancyMap cells = EmptyLike();
+    for (const auto& v : body.vertices) {
+      int c, r;
+      if (cells.WorldToCell(v.x(), v.y(), &c, &r)) cells.at(c, r) = 1;
+    }
+    const int m = static_cast<int>(std::ceil(clearance / kGrid));
+    for (int r = 0; r < cells.height; ++r) {
+      for (int c = 0; c < cells.width; ++c) {
+        if (!cells.at(c, r)) continue;
+        for (int dr = -m; dr <= m; ++dr) {
+          for (int dc = -m; dc <= m; ++dc) {
+            if (dr * dr + dc * dc > m * m || !fallen_zone_.InBounds(c + dc, r + dr)) continue;
+            fallen_zone_.at(c + dc, r + dr) = 1;
+          }
+        }
+      }
+    }
+  }
   void ClaimPerson(const SceneObject& o) {
     if (people_.data.empty()) people_ = EmptyLike();
     Claim(o);
@@ -386,7 +419,7 @@ class Layout {
     std::fill(m.data.begin(), m.data.end(), 0);
     return m;
   }
-  OccupancyMap map_, solid_, free_, people_;
+  OccupancyMap map_, solid_, free_, people_, fallen_zone_;
 };
 
 bool InsideConvex(const std::vector<Vec2>& poly, const Vec2& p);
@@ -825,7 +858,7 @@ struct Builder {
     const double tucked = opt.scene().tucked_probability();
     const double sigma = opt.body().joint_sigma_deg();
     const Material mat = spec.dark_clothes ? Material::kDark : Material::kDiffuse;
-    for (int attempt = 0; attempt < 120; ++attempt) {
+    for (int attempt = 0; attempt < 500; ++attempt) {
       const JointAngles a = PerturbAngles(NominalAngles(spec.pose), sigma, &rng);
       const TriangleMesh local = body.Posed(spec.shape, a);
       double x, y, yaw;
@@ -854,6 +887,7 @@ struct Builder {
       }
       TriangleMesh placed = Moved(local, x, y, yaw);
       if (!layout->BodyFits(placed, spec.pose == BodyPose::kHalfSitting ? 0.04 : 0.01)) continue;
+      if (!layout->ClearOfFallen(placed)) continue;
       double cx = 0, cy = 0;
       for (const auto& v : placed.vertices) {
         cx += v.x();
@@ -867,6 +901,7 @@ struct Builder {
       SceneObject o = BodyObject(std::move(placed), "fallen_person", ObjectKind::kFallenPerson, mat,
                                  static_cast<uint16_t>(id));
       layout->ClaimPerson(o);
+      layout->ClaimFallen(o.mesh, opt.scene().fallen_clearance_m());
       scene.objects.push_back(std::move(o));
       scene.people.push_back({id, cx, cy});
       scene.people_poses.push_back(spec.pose);
@@ -971,13 +1006,93 @@ struct Builder {
         b.Ellipsoid({0.3, 0.1, 0.1}, {0.2, 0.2, 0.1}, 0.5);
         break;
       }
+      case 9: {  // office chair: five-star base on casters, gas column, seat, back
+        const double arm = rng.Uniform(0.28, 0.34), sh = rng.Uniform(0.42, 0.52);
+        const double a0 = rng.Uniform(0.0, 2 * M_PI / 5);
+        for (int i = 0; i < 5; ++i) {
+          const double a = a0 + 2 * M_PI * i / 5;
+          const Vec2 dir(std::cos(a), std::sin(a));
+          b.Box({dir.x() * arm / 2, dir.y() * arm / 2, 0.08}, {arm, 0.045, 0.035}, a, false);
+          b.CylinderZ({dir.x() * arm, dir.y() * arm, 0.0}, 0.025, 0.06, 8);
+        }
+        b.CylinderZ({0, 0, 0.08}, 0.028, sh - 0.12, 10);
+        const Vec3 seat(rng.Uniform(0.44, 0.52), rng.Uniform(0.42, 0.5), rng.Uniform(0.06, 0.1));
+        b.Box({0, 0, sh - seat.z() / 2}, seat);
+        const double back_h = rng.Uniform(0.35, 0.6);
+        b.Box({0, -seat.y() / 2 + 0.03, sh + 0.1 + back_h / 2}, {seat.x() * 0.95, 0.06, back_h}, 0, false);
+        if (rng.Bernoulli(0.6)) {  // arm rests
+          for (int s : {-1, 1}) b.Box({s * seat.x() / 2, 0, sh + 0.2}, {0.05, seat.y() * 0.7, 0.04}, 0, false);
+        }
+        break;
+      }
+      case 10: {  // pack of bottles: a grid of cylinders, sometimes a second layer
+        const int nx = rng.UniformInt(2, 4), ny = rng.UniformInt(2, 6);
+        const double r = rng.Uniform(0.03, 0.045), h = rng.Uniform(0.2, 0.34);
+        for (int ix = 0; ix < nx; ++ix) {
+          for (int iy = 0; iy < ny; ++iy) {
+            const Vec3 base((ix - (nx - 1) / 2.0) * (2 * r + 0.004), (iy - (ny - 1) / 2.0) * (2 * r + 0.004), 0);
+            b.CylinderZ(base, r, h, 12);
+            b.CylinderZ(base + Vec3(0, 0, h), r * 0.4, 0.05, 8);  // neck
+          }
+        }
+        if (rng.Bernoulli(0.3)) b.Box({0, 0, 0.02}, {nx * 2 * r + 0.02, ny * 2 * r + 0.02, 0.04});  // crate base
+        break;
+      }
+      case 11: {  // waste bin or bucket
+        const double r = rng.Uniform(0.12, 0.22), h = rng.Uniform(0.25, 0.5);
+        b.CylinderZ({0, 0, 0}, r, h, 16);
+        if (rng.Bernoulli(0.4)) b.CylinderZ({r * 0.3, 0, h}, r * 0.5, 0.04, 10);  // lid / something on top
+        break;
+      }
+      case 12: {  // blanket or laundry: a wide low heap of cloth, or a basket
+        if (rng.Bernoulli(0.5)) {
+          const double w = rng.Uniform(0.8, 1.6), d = rng.Uniform(0.6, 1.1);
+          for (int i = 0; i < 6; ++i) {
+            const double h = rng.Uniform(0.02, 0.09);
+            b.Ellipsoid({rng.Uniform(-w / 4, w / 4), rng.Uniform(-d / 4, d / 4), h * 0.8},
+                        {w * rng.Uniform(0.2, 0.45), d * rng.Uniform(0.2, 0.45), h}, rng.Uniform(-M_PI, M_PI));
+          }
+        } else {
+          const Vec3 s(rng.Uniform(0.4, 0.6), rng.Uniform(0.3, 0.45), rng.Uniform(0.25, 0.4));
+          b.Box({0, 0, s.z() / 2}, s);
+          b.Ellipsoid({0, 0, s.z()}, {s.x() * 0.45, s.y() * 0.45, 0.08}, 0);
+        }
+        break;
+      }
+      case 13: {  // shoes and toys scattered over about a metre
+        const int n = rng.UniformInt(3, 8);
+        for (int i = 0; i < n; ++i) {
+          const Vec3 c(rng.Uniform(-0.45, 0.45), rng.Uniform(-0.35, 0.35), 0);
+          const double yaw = rng.Uniform(-M_PI, M_PI);
+          if (rng.Bernoulli(0.5)) {
+            const Vec3 s(rng.Uniform(0.1, 0.3), rng.Uniform(0.08, 0.2), rng.Uniform(0.06, 0.2));
+            b.Box(c + Vec3(0, 0, s.z() / 2), s, yaw);
+          } else {
+            const Vec3 rad(rng.Uniform(0.05, 0.15), rng.Uniform(0.04, 0.1), rng.Uniform(0.04, 0.1));
+            b.Ellipsoid(c + Vec3(0, 0, rad.z()), rad, yaw);
+          }
+        }
+        break;
+      }
+      case 14: {  // stool or small side table: a round top on three or four thin legs
+        const double r = rng.Uniform(0.15, 0.3), h = rng.Uniform(0.4, 0.65);
+        b.CylinderZ({0, 0, h - 0.03}, r, 0.03, 16);
+        const int legs = rng.UniformInt(3, 4);
+        for (int i = 0; i < legs; ++i) {
+          const double a = 2 * M_PI * i / legs;
+          b.CylinderZ({0.8 * r * std::cos(a), 0.8 * r * std::sin(a), 0}, 0.015, h - 0.03, 6);
+        }
+        break;
+      }
       default: {  // rug (flat)
         b.Box({0, 0, 0.005}, {rng.Uniform(1.0, 2.0), rng.Uniform(0.7, 1.4), 0.01}, 0, false);
         break;
       }
     }
-    static const char* kNames[] = {"rolled_carpet", "duffel_bag", "clothes_pile", "boxes", "pet_bed",
-                                   "log", "low_planter", "cushions", "rug"};
+    static const char* kNames[] = {"rolled_carpet", "duffel_bag", "clothes_pile", "boxes",   "pet_bed",
+                                   "log",           "low_planter", "cushions",   "rug",     "office_chair",
+                                   "bottle_pack",   "bin",         "blanket",    "toys",    "stool"};
+    static_assert(sizeof(kNames) / sizeof(kNames[0]) == kClutterTypes, "one name per clutter type");
     SceneObject o = b.Place(0, 0, 0);
     o.name = kNames[type];
     return o;
@@ -987,7 +1102,7 @@ struct Builder {
     const auto& so = opt.scene();
     const int n = rng.UniformInt(so.min_floor_clutter(), so.max_floor_clutter());
     for (int i = 0; i < n; ++i) {
-      const int type = rng.UniformInt(0, 8);
+      const int type = rng.UniformInt(0, kClutterTypes - 1);
       for (int attempt = 0; attempt < 30; ++attempt) {
         SceneObject o = MakeClutter(type);
         Vec2 p = RandomFreePoint();
@@ -1003,6 +1118,26 @@ struct Builder {
         scene.objects.push_back(std::move(o));
         break;
       }
+    }
+  }
+
+  // Static surface relief (SurfaceRelief) for everything but the room's
+  // structure (the floor stays a plane, walls stay flat) and glass: an
+  // amplitude and wavelength per object, doubled on soft things (cloth,
+  // upholstery, bodies in clothes), which wrinkle most.
+  void AssignRelief() {
+    const auto& so = opt.scene();
+    for (SceneObject& o : scene.objects) {
+      if (o.kind == ObjectKind::kStructure || o.material == Material::kGlass) continue;
+      static const char* kSoft[] = {"sofa", "armchair", "bed", "cushions", "clothes_pile", "duffel_bag",
+                                    "pet_bed", "blanket", "laundry", "fallen_person", "sitting_person",
+                                    "standing_person"};
+      bool soft = false;
+      for (const char* n : kSoft) soft = soft || o.name == n;
+      const double a = rng.Uniform(so.min_relief_mm(), so.max_relief_mm()) * (soft ? 2.0 : 1.0);
+      o.relief.amplitude_m = static_cast<float>(1e-3 * a);
+      o.relief.wavelength_m =
+          static_cast<float>(rng.Uniform(so.min_relief_wavelength_m(), so.max_relief_wavelength_m()));
     }
   }
 
@@ -1092,6 +1227,13 @@ absl::StatusOr<Scene> BuildScene(EnvironmentKind kind, const v1::SimOptions& opt
       so.min_floor_clutter() < 0 || so.min_upright_people() < 0) {
     return absl::InvalidArgumentError("scene: min_* counts must be >= 0 and <= max_*");
   }
+  if (so.fallen_clearance_m() < 0 || so.min_relief_mm() < 0 || so.min_relief_mm() > so.max_relief_mm() ||
+      so.max_relief_mm() > 50 || so.min_relief_wavelength_m() < 0.01 ||
+      so.min_relief_wavelength_m() > so.max_relief_wavelength_m()) {
+    return absl::InvalidArgumentError(
+        "scene: fallen_clearance_m must be >= 0, relief 0 <= min <= max <= 50 mm, wavelengths "
+        "0.01 m <= min <= max");
+  }
   if (so.min_wall_height_m() < 2.1 || so.min_wall_height_m() > so.max_wall_height_m()) {
     return absl::InvalidArgumentError("scene: wall heights must be >= 2.1 m and min <= max");
   }
@@ -1110,11 +1252,12 @@ absl::StatusOr<Scene> BuildScene(EnvironmentKind kind, const v1::SimOptions& opt
   for (size_t i = 0; i < fallen.size(); ++i) b.PlaceFallen(fallen[i], static_cast<int>(i) + 1);
   b.PlaceClutter();
   b.PlaceUpright();
+  b.AssignRelief();
   return std::move(b.scene);
 }
 
 void AddSceneToRenderer(const Scene& scene, Renderer* renderer) {
-  for (const auto& o : scene.objects) renderer->AddMesh(o.mesh, o.material, o.label);
+  for (const auto& o : scene.objects) renderer->AddMesh(o.mesh, o.material, o.label, o.relief);
 }
 
 OccupancyMap BuildStaticMap(const Scene& scene, double resolution, const v1::SimPatrolOptions& patrol) {

@@ -65,6 +65,7 @@ struct SceneObject {
   ObjectKind kind = ObjectKind::kFurniture;
   Material material = Material::kDiffuse;
   uint16_t label = 0;
+  SurfaceRelief relief;  // static bumps (mesh.h); none by default
   TriangleMesh mesh;
   std::vector<Footprint> footprints;
 };

@@ -6,6 +6,51 @@
 #include "core/sim/random.h"
 
 namespace floorwatch::sim {
+namespace {
+
+// A lattice value in [-1, 1] from integer coordinates (a 64-bit mix).
+inline float LatticeValue(int64_t x, int64_t y, int64_t z, uint64_t seed) {
+  uint64_t h = seed ^ (static_cast<uint64_t>(x) * 0x9E3779B97F4A7C15ull) ^
+               (static_cast<uint64_t>(y) * 0xC2B2AE3D27D4EB4Full) ^
+               (static_cast<uint64_t>(z) * 0x165667B19E3779F9ull);
+  h ^= h >> 33;
+  h *= 0xFF51AFD7ED558CCDull;
+  h ^= h >> 33;
+  h *= 0xC4CEB9FE1A85EC53ull;
+  h ^= h >> 33;
+  return static_cast<float>(h >> 40) * (2.0f / 16777216.0f) - 1.0f;
+}
+
+// Smooth 3D value noise in about [-1, 1]: trilinear over the unit lattice
+// with smoothstep weights, so its gradient is continuous.
+float ValueNoise(const Eigen::Vector3f& p, uint64_t seed) {
+  const float fx = std::floor(p.x()), fy = std::floor(p.y()), fz = std::floor(p.z());
+  const int64_t ix = static_cast<int64_t>(fx), iy = static_cast<int64_t>(fy), iz = static_cast<int64_t>(fz);
+  auto smooth = [](float t) { return t * t * (3.0f - 2.0f * t); };
+  const float ax = smooth(p.x() - fx), ay = smooth(p.y() - fy), az = smooth(p.z() - fz);
+  float c[2][2];
+  for (int dz = 0; dz < 2; ++dz) {
+    for (int dy = 0; dy < 2; ++dy) {
+      const float v0 = LatticeValue(ix, iy + dy, iz + dz, seed);
+      const float v1 = LatticeValue(ix + 1, iy + dy, iz + dz, seed);
+      c[dz][dy] = v0 + ax * (v1 - v0);
+    }
+  }
+  const float y0 = c[0][0] + ay * (c[0][1] - c[0][0]);
+  const float y1 = c[1][0] + ay * (c[1][1] - c[1][0]);
+  return y0 + az * (y1 - y0);
+}
+
+}  // namespace
+
+float SurfaceReliefAt(const SurfaceRelief& relief, const Eigen::Vector3f& p_map, int geometry) {
+  if (relief.amplitude_m <= 0.0f) return 0.0f;
+  const float inv = 1.0f / std::max(1e-3f, relief.wavelength_m);
+  const uint64_t seed = 0x5EEDull + static_cast<uint64_t>(geometry) * 0x100000001B3ull;
+  // Two octaves: the main bumps and finer wrinkles at 2.7x the frequency.
+  const float n = 0.8f * ValueNoise(p_map * inv, seed) + 0.4f * ValueNoise(p_map * (2.7f * inv), seed + 1);
+  return relief.amplitude_m * n;
+}
 
 DepthSensor::DepthSensor(const v1::SimSensorOptions& s, const v1::SimNoiseOptions& noise)
     : intrinsics_{s.width(), s.height(), s.fx(), s.fy(), s.cx(), s.cy()}, noise_(noise) {}
@@ -84,6 +129,12 @@ void DepthSensor::Capture(const Renderer& renderer, const Pose& T_map_camera, ui
         zt = hit.t;
         geom = hit.geometry;
         cosi = std::abs(hit.normal.dot(d)) / dlen;
+        // The surface's static relief is geometry, not noise: also in
+        // noise-free renders. Displaced along the ray (range), so depth
+        // changes by the displacement / |d|.
+        if (s.relief.amplitude_m > 0.0f) {
+          zt += SurfaceReliefAt(s.relief, o + d * zt, geom) / dlen;
+        }
         break;
       }
       if (geom < 0 || zt <= 0.0f) continue;

@@ -31,6 +31,12 @@
 
 namespace floorwatch::sim {
 
+// The displacement (metres, along the viewing ray) that a surface's static
+// relief adds at map point p of geometry `geometry` (SurfaceRelief, mesh.h).
+// Deterministic: the same point of the same geometry always gets the same
+// value, so the bumps are fixed to the surface across frames.
+float SurfaceReliefAt(const SurfaceRelief& relief, const Eigen::Vector3f& p_map, int geometry);
+
 class DepthSensor {
  public:
   DepthSensor(const v1::SimSensorOptions& sensor, const v1::SimNoiseOptions& noise);

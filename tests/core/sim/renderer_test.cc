@@ -263,5 +263,51 @@ TEST(CameraPoseTest, LevelCameraLooksAlongTheHeadingWithYDown) {
   EXPECT_LT((D.linear() * Eigen::Vector3d::UnitZ()).z(), -0.1);
 }
 
+
+TEST(SensorTest, SurfaceReliefIsFixedToTheSurfaceAndBoundedByItsAmplitude) {
+  const SurfaceRelief relief{0.004f, 0.1f};
+  double lo = 1, hi = -1;
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Vector3f p(0.013f * i, 0.5f + 0.007f * i, 0.3f);
+    const float a = SurfaceReliefAt(relief, p, 3);
+    // Deterministic: the same point of the same surface, the same bump.
+    ASSERT_EQ(a, SurfaceReliefAt(relief, p, 3));
+    ASSERT_LE(std::abs(a), 1.2f * relief.amplitude_m + 1e-6f);
+    lo = std::min<double>(lo, a);
+    hi = std::max<double>(hi, a);
+  }
+  // It does vary, by a good part of its amplitude, and other surfaces get
+  // other bumps; no amplitude, no relief.
+  EXPECT_GT(hi - lo, relief.amplitude_m);
+  const Eigen::Vector3f p(0.31f, 0.72f, 0.2f);
+  EXPECT_NE(SurfaceReliefAt(relief, p, 3), SurfaceReliefAt(relief, p, 4));
+  EXPECT_EQ(SurfaceReliefAt(SurfaceRelief{0.0f, 0.1f}, p, 3), 0.0f);
+}
+
+TEST(SensorTest, ReliefMakesAFlatWallBumpyInNoiseFreeRendersToo) {
+  // Noise-free capture of a wall with 5 mm relief: the depth varies by
+  // millimetres, smoothly (neighbouring pixels differ little), and the
+  // same in two captures (geometry, not noise).
+  Renderer r;
+  TriangleMesh wall = MakeBox({0.02f, 40.f, 40.f});
+  wall.Transform(Eigen::Affine3f(Eigen::Translation3f(2.01f, 0.f, 1.f)));
+  r.AddMesh(wall, Material::kDiffuse, 0, SurfaceRelief{0.005f, 0.15f});
+  r.Commit();
+  DepthSensor sensor(SmallSensor(), v1::SimNoiseOptions());
+  sensor.set_noise_enabled(false);
+  DepthImage a, b;
+  sensor.Capture(r, LevelCamera(), 1, &a, nullptr);
+  sensor.Capture(r, LevelCamera(), 2, &b, nullptr);
+  EXPECT_EQ(a.data, b.data);
+  int lo = 1 << 30, hi = 0;
+  for (uint16_t v : a.data) {
+    ASSERT_GT(v, 0);
+    lo = std::min<int>(lo, v);
+    hi = std::max<int>(hi, v);
+  }
+  EXPECT_GE(hi - lo, 4);   // mm
+  EXPECT_LE(hi - lo, 14);  // 2 x 1.2 x 5 mm plus rounding
+}
+
 }  // namespace
 }  // namespace floorwatch::sim

@@ -139,6 +139,70 @@ TEST(SceneTest, FallenPeopleAreNotInTheMapButHaveIds) {
   }
 }
 
+TEST(SceneTest, FallenPeopleKeepTheirClearanceFromEachOther) {
+  v1::SimOptions o = SmallOptions();
+  const double clearance = o.scene().fallen_clearance_m();
+  ASSERT_GE(clearance, 1.0);  // the detector's clustering distance
+  for (uint64_t seed : {3, 4, 5}) {
+    Rng rng(seed);
+    std::vector<FallenSpec> specs;
+    for (int i = 0; i < 4; ++i) specs.push_back(RandomFallenSpec(o, &rng));
+    auto scene = BuildScene(EnvironmentKind::kLabB, o, Body(), specs, seed);
+    ASSERT_TRUE(scene.ok()) << scene.status();
+    std::vector<const SceneObject*> bodies;
+    for (const auto& obj : scene->objects) {
+      if (obj.kind == ObjectKind::kFallenPerson) bodies.push_back(&obj);
+    }
+    EXPECT_GE(bodies.size(), 3u) << "seed " << seed;
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      for (size_t j = i + 1; j < bodies.size(); ++j) {
+        double gap = 1e9;
+        for (size_t a = 0; a < bodies[i]->mesh.vertices.size(); a += 7) {
+          for (size_t b = 0; b < bodies[j]->mesh.vertices.size(); b += 7) {
+            gap = std::min(gap, static_cast<double>((bodies[i]->mesh.vertices[a].head<2>() -
+                                                     bodies[j]->mesh.vertices[b].head<2>())
+                                                        .norm()));
+          }
+        }
+        // The clearance is kept on a 5 cm grid.
+        EXPECT_GE(gap, clearance - 0.1) << "seed " << seed << " people " << i << ", " << j;
+      }
+    }
+  }
+  // 0 lets bodies touch; a negative clearance is an error.
+  o.mutable_scene()->set_fallen_clearance_m(-1);
+  Rng rng(1);
+  EXPECT_EQ(BuildScene(EnvironmentKind::kLabB, o, Body(), {RandomFallenSpec(o, &rng)}, 1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+TEST(SceneTest, FurnitureClutterAndPeopleGetReliefButNotTheRoomOrGlass) {
+  v1::SimOptions o = SmallOptions();
+  Rng rng(2);
+  std::set<std::string> clutter;
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    auto scene = BuildScene(EnvironmentKind::kApartment, o, Body(), {RandomFallenSpec(o, &rng)}, seed);
+    ASSERT_TRUE(scene.ok()) << scene.status();
+    for (const auto& obj : scene->objects) {
+      if (obj.kind == ObjectKind::kMovable) clutter.insert(obj.name);
+      if (obj.kind == ObjectKind::kStructure || obj.material == Material::kGlass) {
+        EXPECT_EQ(obj.relief.amplitude_m, 0.0f) << obj.name;
+        continue;
+      }
+      EXPECT_GE(obj.relief.amplitude_m, 1e-3f * o.scene().min_relief_mm()) << obj.name;
+      EXPECT_LE(obj.relief.amplitude_m, 2e-3f * o.scene().max_relief_mm() + 1e-6f) << obj.name;
+      EXPECT_GE(obj.relief.wavelength_m, o.scene().min_relief_wavelength_m() - 1e-6) << obj.name;
+      EXPECT_LE(obj.relief.wavelength_m, o.scene().max_relief_wavelength_m() + 1e-6) << obj.name;
+    }
+  }
+  // Twelve apartments show most of the 15 kinds of floor clutter.
+  EXPECT_GE(clutter.size(), 10u);
+  o.mutable_scene()->set_min_relief_mm(5);
+  o.mutable_scene()->set_max_relief_mm(2);
+  EXPECT_EQ(BuildScene(EnvironmentKind::kLabB, o, Body(), {}, 1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
 TEST(PatrolTest, PathIsCollisionFreeAndSpeedsAreWithinLimits) {
   const v1::SimOptions o = SmallOptions();
   auto scene = BuildScene(EnvironmentKind::kApartment, o, Body(), {}, 8);

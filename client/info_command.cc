@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <map>
 
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "client/commands.h"
+#include "core/eval/matching.h"
 #include "core/geometry/types.h"
 #include "core/io/sequence.h"
 
@@ -68,6 +71,10 @@ int RunInfo(const std::vector<std::string>& paths) {
           seq->map() ? absl::StrFormat("%dx%d @ %.3f m", seq->map()->width, seq->map()->height,
                                        seq->map()->resolution)
                      : std::string("none"));
+      // Ground truth: which people are visible (dataset-format.md's rule),
+      // per frame and over the whole sequence.
+      std::map<int, int> frames_visible;
+      bool labelled = false;
       for (size_t i = 0; i < seq->size(); ++i) {
         auto frame = seq->LoadFrame(i);
         if (!frame.ok()) {
@@ -84,9 +91,22 @@ int RunInfo(const std::vector<std::string>& paths) {
           floor = std::isnan(h) ? std::string("floor not in view")
                                 : absl::StrFormat("floor at z = %+.3f m", h);
         }
-        std::cout << absl::StrFormat("  %10.3f  %-28s %dx%d, %7d points, %s\n", frame->timestamp,
+        labelled = labelled || cloud.has_labels();
+        std::string visible;
+        for (const auto& [id, n] : VisiblePeopleWithPixels(cloud)) {
+          ++frames_visible[id];
+          absl::StrAppendFormat(&visible, "%s%d (%d px)", visible.empty() ? ", visible: " : ", ", id, n);
+        }
+        std::cout << absl::StrFormat("  %10.3f  %-28s %dx%d, %7d points, %s%s\n", frame->timestamp,
                                      seq->frames()[i].path, cloud.width, cloud.height, valid,
-                                     floor);
+                                     floor, visible);
+      }
+      if (labelled) {
+        std::string per;
+        for (const auto& [id, n] : frames_visible) absl::StrAppendFormat(&per, " %d: %d frames;", id, n);
+        std::cout << absl::StrFormat("  people visible in some frame: %d of %d (people.txt)%s\n",
+                                     frames_visible.size(), seq->people().size(),
+                                     per.empty() ? "" : absl::StrCat(" —", per));
       }
     }
   }

@@ -25,6 +25,9 @@ struct TrainArgs {
   uint64_t seed = 1;
   size_t cv_samples = 3000;
   double neg_ratio = 1.0;
+  double hard_negatives = 0.0;
+  size_t max_patch_positives = 6000;
+  std::vector<double> cluster_offsets = {0.0};
   int crossfit_folds = 3;
   int group_frames = 150;
   double select_tolerance = 0.01;
@@ -44,8 +47,11 @@ bool ParseRange(const std::string& text, double* lo, double* hi, double* step) {
 }
 
 void PrintSummary(const char* name, const SvmTrainingSummary& s) {
-  std::cout << absl::StrFormat("%s SVM: %d samples (%d positive), trained on %d (%d positive), C=%.4g gamma=%.4g\n",
-                               name, s.samples, s.positives, s.used, s.used_positives, s.C, s.gamma);
+  std::cout << absl::StrFormat(
+      "%s SVM: %d samples (%d positive), trained on %d (%d positive%s), C=%.4g gamma=%.4g\n", name,
+      s.samples, s.positives, s.used, s.used_positives,
+      s.hard_negatives > 0 ? absl::StrFormat(", %d mined hard negatives", s.hard_negatives) : "",
+      s.C, s.gamma);
   if (!s.search.grid.empty()) {
     const CvMetrics& m = s.search.best.cv;
     std::cout << absl::StrFormat(
@@ -70,6 +76,9 @@ int RunTrain(const TrainArgs& a, const std::string& command_line) {
   opts.threads = a.threads;
   opts.seed = a.seed;
   opts.negatives_per_positive = a.neg_ratio;
+  opts.hard_negative_share = a.hard_negatives;
+  opts.max_patch_positives = a.max_patch_positives;
+  opts.cluster_decision_offsets = a.cluster_offsets;
   opts.crossfit_folds = a.crossfit_folds;
   opts.cv_group_frames = a.group_frames;
   opts.grid.select_tolerance = a.select_tolerance;
@@ -121,6 +130,16 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--folds", a->folds, "Cross-validation folds")->check(CLI::Range(2, 100));
   sub->add_option("--cv-samples", a->cv_samples, "Samples used for cross-validation per SVM");
   sub->add_option("--neg-ratio", a->neg_ratio, "Negatives kept per positive")->check(CLI::PositiveNumber);
+  sub->add_option("--hard-negatives", a->hard_negatives,
+                  "Share of the patch SVM's negatives mined as hard negatives (0 = all random)")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--max-patch-positives", a->max_patch_positives,
+                  "Patch positives used for training at most (subsampled; negatives follow --neg-ratio)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--cluster-offsets", a->cluster_offsets,
+                  "Patch decision offsets, one pass of cluster samples each (e.g. 0,0.5)")
+      ->delimiter(',')
+      ->check(CLI::Range(-5.0, 5.0));
   sub->add_option("--threads", a->threads, "Worker threads")->check(CLI::Range(1, 64));
   sub->add_option("--seed", a->seed, "Random seed (subsampling, folds)");
   sub->add_option("--crossfit-folds", a->crossfit_folds,
@@ -145,6 +164,15 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
     if (a->folds != 10) cmd += " --folds " + std::to_string(a->folds);
     if (a->cv_samples != 3000) cmd += " --cv-samples " + std::to_string(a->cv_samples);
     if (a->neg_ratio != 1.0) cmd += " --neg-ratio " + std::to_string(a->neg_ratio);
+    if (a->hard_negatives != 0.0) cmd += " --hard-negatives " + std::to_string(a->hard_negatives);
+    if (a->max_patch_positives != 6000) {
+      cmd += " --max-patch-positives " + std::to_string(a->max_patch_positives);
+    }
+    if (a->cluster_offsets != std::vector<double>{0.0}) {
+      std::string list;
+      for (double v : a->cluster_offsets) list += (list.empty() ? "" : ",") + absl::StrFormat("%g", v);
+      cmd += " --cluster-offsets " + list;
+    }
     if (!a->config.empty()) cmd += " --config " + a->config;
     if (a->crossfit_folds != 3) cmd += " --crossfit-folds " + std::to_string(a->crossfit_folds);
     if (a->group_frames != 150) cmd += " --group-frames " + std::to_string(a->group_frames);

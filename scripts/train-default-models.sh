@@ -57,7 +57,7 @@ make_data() {
   # Test split (seeds 2000+): Lab-B-like patrols and apartments never seen.
   sim "$data/test/lab-b"      lab-b 2001 --sequences 4 --frames 450 &
   lane=$!
-  sim "$data/test/apartments" apartments 2011 --sequences 3 --frames 300
+  sim "$data/test/apartments" apartments 2011 --sequences 3 --frames 600
   wait "$lane"
 }
 

@@ -97,4 +97,46 @@ std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3
   return out;
 }
 
+double ClusterLength(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& cluster) {
+  float best = 0.0f;
+  for (size_t a = 0; a < cluster.size(); ++a) {
+    for (size_t b = a + 1; b < cluster.size(); ++b) {
+      best = std::max(best, (points[cluster[a]] - points[cluster[b]]).squaredNorm());
+    }
+  }
+  return std::sqrt(static_cast<double>(best));
+}
+
+std::vector<std::vector<int>> SplitLongClusters(const std::vector<Eigen::Vector3f>& points,
+                                                std::vector<std::vector<int>> clusters,
+                                                double tolerance, double max_length,
+                                                double min_tolerance) {
+  if (!(max_length > 0)) return clusters;
+  min_tolerance = std::max(min_tolerance, 0.05);  // a floor, so splitting always ends
+  std::vector<std::vector<int>> out;
+  // (cluster, the tolerance that made it)
+  std::vector<std::pair<std::vector<int>, double>> todo;
+  for (auto& c : clusters) todo.emplace_back(std::move(c), tolerance);
+  while (!todo.empty()) {
+    auto [c, tol] = std::move(todo.back());
+    todo.pop_back();
+    const double half = tol / 2;
+    if (c.size() < 2 || ClusterLength(points, c) <= max_length || half < min_tolerance) {
+      out.push_back(std::move(c));
+      continue;
+    }
+    std::vector<bool> use(points.size(), false);
+    for (int m : c) use[m] = true;
+    std::vector<std::vector<int>> parts = EuclideanClusters(points, use, half);
+    if (parts.size() == 1) {
+      todo.emplace_back(std::move(parts[0]), half);  // still one piece: try finer
+      continue;
+    }
+    for (auto& p : parts) todo.emplace_back(std::move(p), half);
+  }
+  std::sort(out.begin(), out.end(),
+            [](const std::vector<int>& a, const std::vector<int>& b) { return a.front() < b.front(); });
+  return out;
+}
+
 }  // namespace floorwatch

@@ -30,6 +30,24 @@ std::vector<bool> NeighbourFilter(const std::vector<Eigen::Vector3f>& points,
 std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3f>& points,
                                                 const std::vector<bool>& use, double tolerance);
 
+// The largest distance between two of the cluster's points, metres.
+double ClusterLength(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& cluster);
+
+// Splits clusters longer than any one person (ClusterLength > max_length):
+// such a cluster is clustered again with half the tolerance, and so on
+// while a part is still too long and the tolerance stays >= min_tolerance.
+// At 1.0 m, positive patches on a bag or a cushion between two people link
+// them into one 4 m cluster whose centroid is near neither; at 0.5 m or
+// 0.25 m the bodies come apart (their own patches are 0.12 m apart).
+// Parts still too long at min_tolerance (at least 0.05 m) are kept whole.
+// max_length <= 0
+// returns the clusters unchanged (the paper). Output order: by each
+// cluster's smallest index, as EuclideanClusters.
+std::vector<std::vector<int>> SplitLongClusters(const std::vector<Eigen::Vector3f>& points,
+                                                std::vector<std::vector<int>> clusters,
+                                                double tolerance, double max_length,
+                                                double min_tolerance);
+
 }  // namespace floorwatch
 
 #endif  // FLOORWATCH_CORE_CLASSIFY_SPATIAL_H_

@@ -95,8 +95,9 @@ class SupervoxelDetector final : public DetectorInterface {
     const bool have_patch = models_.has_patch();
     if (have_patch) {
       const std::vector<double> values = models_.patch->DecisionValues(features);
+      const double offset = options_.classifier().patch_decision_offset();
       for (size_t i = 0; i < patches.size(); ++i) {
-        decision[i] = static_cast<float>(values[i]);
+        decision[i] = static_cast<float>(values[i] + offset);
         positive[i] = decision[i] >= patch_threshold_;
       }
     } else {
@@ -113,6 +114,8 @@ class SupervoxelDetector final : public DetectorInterface {
     std::vector<std::vector<int>> clusters =
         have_patch ? EuclideanClusters(centroids, kept, co.cluster_tolerance_m())
                    : std::vector<std::vector<int>>{};
+    clusters = SplitLongClusters(centroids, std::move(clusters), co.cluster_tolerance_m(),
+                                 co.max_cluster_length_m(), co.min_split_tolerance_m());
     clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
                                   [&](const std::vector<int>& c) {
                                     return static_cast<int>(c.size()) < co.min_cluster_patches();

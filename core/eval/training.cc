@@ -13,6 +13,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "core/common/status_macros.h"
 #include "core/detect/detector.h"
 #include "core/features/feature_defs.h"
@@ -92,14 +93,79 @@ size_t DistinctGroups(const SampleSet& s) {
 
 }  // namespace
 
+namespace {
+
+// Balance's choice as indices: the positives and the random negatives.
+void BalanceIndices(const SampleSet& samples, double negatives_per_positive, size_t max_positives,
+                    uint64_t seed, std::vector<size_t>* pos, std::vector<size_t>* neg) {
+  pos->clear();
+  neg->clear();
+  for (size_t i = 0; i < samples.y.size(); ++i) (samples.y[i] == 1 ? pos : neg)->push_back(i);
+  std::mt19937_64 rng(seed);
+  *pos = Subsample(*pos, max_positives, &rng);
+  const size_t want_neg = static_cast<size_t>(std::ceil(negatives_per_positive * pos->size()));
+  *neg = Subsample(*neg, std::max<size_t>(want_neg, 1), &rng);
+}
+
+}  // namespace
+
 SampleSet Balance(const SampleSet& samples, double negatives_per_positive, size_t max_positives,
                   uint64_t seed) {
   std::vector<size_t> pos, neg;
-  for (size_t i = 0; i < samples.y.size(); ++i) (samples.y[i] == 1 ? pos : neg).push_back(i);
-  std::mt19937_64 rng(seed);
-  pos = Subsample(pos, max_positives, &rng);
-  const size_t want_neg = static_cast<size_t>(std::ceil(negatives_per_positive * pos.size()));
-  neg = Subsample(neg, std::max<size_t>(want_neg, 1), &rng);
+  BalanceIndices(samples, negatives_per_positive, max_positives, seed, &pos, &neg);
+  std::vector<size_t> idx = pos;
+  idx.insert(idx.end(), neg.begin(), neg.end());
+  std::sort(idx.begin(), idx.end());
+  return Select(samples, idx);
+}
+
+SampleSet BalanceWithHardNegatives(const SampleSet& samples, double negatives_per_positive,
+                                   size_t max_positives, uint64_t seed, const SvmClassifier& model,
+                                   double share, size_t* mined) {
+  std::vector<size_t> pos, neg;
+  BalanceIndices(samples, negatives_per_positive, max_positives, seed, &pos, &neg);
+  if (mined) *mined = 0;
+  const size_t budget = static_cast<size_t>(std::floor(std::clamp(share, 0.0, 1.0) * neg.size()));
+  if (budget > 0) {
+    // Score every negative (in blocks, to bound the memory of the copies).
+    std::vector<std::pair<double, size_t>> scored;
+    constexpr size_t kBlock = 8192;
+    std::vector<size_t> all_neg;
+    for (size_t i = 0; i < samples.y.size(); ++i) {
+      if (samples.y[i] != 1) all_neg.push_back(i);
+    }
+    for (size_t b = 0; b < all_neg.size(); b += kBlock) {
+      const size_t e = std::min(all_neg.size(), b + kBlock);
+      std::vector<std::vector<float>> x;
+      x.reserve(e - b);
+      for (size_t k = b; k < e; ++k) x.push_back(samples.x[all_neg[k]]);
+      const std::vector<double> d = model.DecisionValues(x);
+      for (size_t k = b; k < e; ++k) {
+        if (d[k - b] > 0.0) scored.emplace_back(d[k - b], all_neg[k]);
+      }
+    }
+    // Highest first; ties by index, so the choice is deterministic.
+    std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+    if (scored.size() > budget) scored.resize(budget);
+    std::vector<size_t> hard;
+    for (const auto& [d, i] : scored) hard.push_back(i);
+    std::sort(hard.begin(), hard.end());
+    // Keep random negatives that are not among the hard ones, up to the
+    // balance; their order is random (Subsample sorted them: reshuffle).
+    std::vector<size_t> random_rest;
+    for (size_t i : neg) {
+      if (!std::binary_search(hard.begin(), hard.end(), i)) random_rest.push_back(i);
+    }
+    std::mt19937_64 rng(seed + 0x4A5D);
+    std::shuffle(random_rest.begin(), random_rest.end(), rng);
+    const size_t keep = neg.size() > hard.size() ? neg.size() - hard.size() : 0;
+    if (random_rest.size() > keep) random_rest.resize(keep);
+    neg = hard;
+    neg.insert(neg.end(), random_rest.begin(), random_rest.end());
+    if (mined) *mined = hard.size();
+  }
   std::vector<size_t> idx = pos;
   idx.insert(idx.end(), neg.begin(), neg.end());
   std::sort(idx.begin(), idx.end());
@@ -269,10 +335,30 @@ absl::StatusOr<SampleSet> CollectSamples(
   return all;
 }
 
+// The balanced training set, with hard negatives mined by a first SVM of
+// the paper's C and gamma when `hard_share` > 0.
+absl::StatusOr<SampleSet> TrainingSet(const SampleSet& samples, const TrainingOptions& options,
+                                      double default_C, double default_gamma,
+                                      size_t max_positives, uint64_t seed, double hard_share,
+                                      const ProgressFn& progress, const std::string& name,
+                                      size_t* mined) {
+  SampleSet balanced = Balance(samples, options.negatives_per_positive, max_positives, seed);
+  if (mined) *mined = 0;
+  if (hard_share <= 0.0) return balanced;
+  if (progress) progress(absl::StrCat(name, " hard-negative mining"), 0, 1);
+  FW_ASSIGN_OR_RETURN(SvmClassifier first,
+                      SvmClassifier::Train(balanced.x, balanced.y, default_C, default_gamma));
+  SampleSet mined_set = BalanceWithHardNegatives(samples, options.negatives_per_positive,
+                                                 max_positives, seed, first, hard_share, mined);
+  if (progress) progress(absl::StrCat(name, " hard-negative mining"), 1, 1);
+  return mined_set;
+}
+
 absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options,
                       double default_C, double default_gamma, size_t max_positives,
-                      uint64_t seed, const ProgressFn& progress, const std::string& name,
-                      SvmTrainingSummary* summary, SvmClassifier* model) {
+                      uint64_t seed, double hard_share, const ProgressFn& progress,
+                      const std::string& name, SvmTrainingSummary* summary,
+                      SvmClassifier* model) {
   summary->samples = samples.y.size();
   summary->positives = samples.positives();
   if (summary->positives == 0 || summary->positives == summary->samples) {
@@ -281,7 +367,9 @@ absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options,
         summary->samples - summary->positives,
         " negative samples; both classes are needed (are the frames labelled?)"));
   }
-  const SampleSet balanced = Balance(samples, options.negatives_per_positive, max_positives, seed);
+  FW_ASSIGN_OR_RETURN(const SampleSet balanced,
+                      TrainingSet(samples, options, default_C, default_gamma, max_positives, seed,
+                                  hard_share, progress, name, &summary->hard_negatives));
   summary->used = balanced.y.size();
   summary->used_positives = balanced.positives();
   summary->C = default_C;
@@ -301,9 +389,10 @@ absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options,
 
 std::string SummaryYaml(const std::string& name, const SvmTrainingSummary& s) {
   std::string out = absl::StrFormat(
-      "%s:\n  samples: %d\n  positives: %d\n  used: %d\n  used_positives: %d\n  C: %.6g\n"
+      "%s:\n  samples: %d\n  positives: %d\n  used: %d\n  used_positives: %d\n"
+      "  hard_negatives: %d\n  C: %.6g\n"
       "  gamma: %.6g\n  training_fit: {accuracy: %.4f, precision: %.4f, recall: %.4f, f05: %.4f}\n",
-      name, s.samples, s.positives, s.used, s.used_positives, s.C, s.gamma,
+      name, s.samples, s.positives, s.used, s.used_positives, s.hard_negatives, s.C, s.gamma,
       s.training_fit.accuracy, s.training_fit.precision, s.training_fit.recall, s.training_fit.f05);
   if (!s.search.grid.empty()) {
     absl::StrAppendFormat(&out,
@@ -353,8 +442,8 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
           progress, "patch samples"));
   auto patch_model = std::make_shared<SvmClassifier>();
   FW_RETURN_IF_ERROR(TrainOne(patch_samples, options, 62.5, 0.51, options.max_patch_positives,
-                              options.seed, progress, "patch SVM", &report.patch,
-                              patch_model.get()));
+                              options.seed, options.hard_negative_share, progress, "patch SVM",
+                              &report.patch, patch_model.get()));
 
   // 2. Cluster samples: the pipeline with a patch SVM gives the clusters of
   //    positive patches and their features. Cross-fitting: the frames are
@@ -375,6 +464,8 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
     for (size_t k = 0; k < distinct.size(); ++k) fold_of_group[distinct[k]] = static_cast<int>(k % folds);
   }
   SampleSet cluster_samples;
+  const std::vector<double> offsets =
+      options.cluster_decision_offsets.empty() ? std::vector<double>{0.0} : options.cluster_decision_offsets;
   for (int f = 0; f < folds; ++f) {
     std::shared_ptr<SvmClassifier> fold_model = patch_model;
     std::vector<FrameRef> fold_refs;
@@ -393,8 +484,12 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
             "patch SVM cross-fit fold ", f + 1, " of ", folds,
             ": the other folds lack a class; use fewer --crossfit-folds"));
       }
-      const SampleSet balanced = Balance(rest, options.negatives_per_positive,
-                                         options.max_patch_positives, options.seed + 11 + f);
+      // The same recipe as the final patch SVM: balance (and mining), then
+      // the chosen C and gamma.
+      FW_ASSIGN_OR_RETURN(
+          const SampleSet balanced,
+          TrainingSet(rest, options, 62.5, 0.51, options.max_patch_positives,
+                      options.seed + 11 + f, options.hard_negative_share, nullptr, "", nullptr));
       if (progress) progress(absl::StrCat("patch SVM cross-fit ", f + 1, "/", folds), 0, 1);
       FW_ASSIGN_OR_RETURN(SvmClassifier m, SvmClassifier::Train(balanced.x, balanced.y,
                                                                 report.patch.C, report.patch.gamma));
@@ -403,25 +498,32 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
     ModelSet with_patch;
     with_patch.patch = fold_model;
     with_patch.feature_version = kFeatureVersion;
-    FW_ASSIGN_OR_RETURN(
-        SampleSet fold_samples,
-        CollectSamples(
-            seqs, fold_refs, options.threads, options.cv_group_frames,
-            [&] { return CreateSupervoxelDetector(det_options, with_patch); },
-            [&](const OpenedSequence& seq, const Frame& frame, const DetectionResult& r,
-                SampleSet* out) {
-              CollectClusterSamples(r, VisiblePeopleXY(seq.sequence, frame, options.visibility),
-                                    out);
-            },
-            progress,
-            folds > 1 ? absl::StrCat("cluster samples (fold ", f + 1, "/", folds, ")")
-                      : std::string("cluster samples")));
-    cluster_samples.Append(fold_samples);
+    for (const double offset : offsets) {
+      v1::DetectorOptions shifted = det_options;
+      shifted.mutable_classifier()->set_patch_decision_offset(
+          det_options.classifier().patch_decision_offset() + offset);
+      std::string stage =
+          folds > 1 ? absl::StrCat("cluster samples (fold ", f + 1, "/", folds) : "cluster samples (";
+      if (offsets.size() > 1) absl::StrAppend(&stage, folds > 1 ? ", " : "", "offset ", offset);
+      absl::StrAppend(&stage, ")");
+      FW_ASSIGN_OR_RETURN(
+          SampleSet fold_samples,
+          CollectSamples(
+              seqs, fold_refs, options.threads, options.cv_group_frames,
+              [&] { return CreateSupervoxelDetector(shifted, with_patch); },
+              [&](const OpenedSequence& seq, const Frame& frame, const DetectionResult& r,
+                  SampleSet* out) {
+                CollectClusterSamples(r, VisiblePeopleXY(seq.sequence, frame, options.visibility),
+                                      out);
+              },
+              progress, stage));
+      cluster_samples.Append(fold_samples);
+    }
   }
   auto cluster_model = std::make_shared<SvmClassifier>();
   FW_RETURN_IF_ERROR(TrainOne(cluster_samples, options, 312.5, 2.25e-3,
-                              options.max_cluster_positives, options.seed + 1, progress,
-                              "cluster SVM", &report.cluster, cluster_model.get()));
+                              options.max_cluster_positives, options.seed + 1, /*hard_share=*/0.0,
+                              progress, "cluster SVM", &report.cluster, cluster_model.get()));
 
   report.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -443,15 +545,20 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
   absl::StrAppend(&meta, "sequences: ", report.sequences.size(), "\n");
   absl::StrAppendFormat(&meta,
                         "labels: {patch_positive_fraction: %.2f, patch_negative_fraction: %.2f, "
-                        "negatives_per_positive: %.2f}\n",
+                        "negatives_per_positive: %.2f, hard_negative_share: %.2f}\n",
                         options.patch_positive_fraction, options.patch_negative_fraction,
-                        options.negatives_per_positive);
+                        options.negatives_per_positive, options.hard_negative_share);
   absl::StrAppendFormat(&meta,
                         "cross_validation: {folds: %d, grouped: %s, group_frames: %d, "
                         "select_tolerance: %.4f, cluster_crossfit_folds: %d}\n",
                         options.grid.folds, options.grid.grouped ? "true" : "false",
                         options.cv_group_frames, options.grid.select_tolerance,
                         report.crossfit_folds);
+  absl::StrAppend(&meta, "cluster_decision_offsets: [",
+                  absl::StrJoin(offsets, ", ", [](std::string* o, double v) {
+                    absl::StrAppendFormat(o, "%.3g", v);
+                  }),
+                  "]\n");
   absl::StrAppend(&meta, SummaryYaml("patch", report.patch), SummaryYaml("cluster", report.cluster));
   models->metadata_yaml = meta;
   return report;

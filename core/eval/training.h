@@ -60,6 +60,15 @@ struct SampleSet {
 
 // Keeps every positive (at most max_positives, subsampled) and at most
 // negatives_per_positive * positives negatives; deterministic for `seed`.
+// Hard-negative mining (TrainingOptions::hard_negative_share): the balanced
+// set `Balance(samples, negatives_per_positive, max_positives, seed)` with up
+// to `share` of its negatives replaced by the negatives of `samples` that
+// `model` scores highest, among those with a positive decision value.
+// Deterministic; `mined` receives how many were put in.
+SampleSet BalanceWithHardNegatives(const SampleSet& samples, double negatives_per_positive,
+                                   size_t max_positives, uint64_t seed, const SvmClassifier& model,
+                                   double share, size_t* mined = nullptr);
+
 SampleSet Balance(const SampleSet& samples, double negatives_per_positive, size_t max_positives,
                   uint64_t seed);
 
@@ -112,6 +121,15 @@ struct TrainingOptions {
   double patch_positive_fraction = 0.5;
   double patch_negative_fraction = 0.1;
   double negatives_per_positive = 1.0;
+  // Hard-negative mining for the patch SVM (bootstrapping, as in Dalal and
+  // Triggs' HOG detector): a first SVM (the paper's C and gamma) trained on
+  // the balanced set scores every negative patch; up to this share of the
+  // balanced set's negatives are then the highest-scoring negatives that it
+  // calls positive, the rest stay random. The balance is unchanged; the
+  // grid search and the final SVM use the mined set. Random negatives are
+  // mostly walls and furniture planes, which teach little; the hard ones are
+  // bags, blankets, cushions and sitting people's legs. 0 = random only.
+  double hard_negative_share = 0.0;
   size_t max_patch_positives = 6000;
   size_t max_cluster_positives = 3000;
   bool search = true;          // cross-validate the grid; false: the paper's C and gamma
@@ -125,6 +143,13 @@ struct TrainingOptions {
   // with it would teach the cluster SVM a patch decision-value histogram it
   // never sees on new data. 1 = no cross-fitting.
   int crossfit_folds = 3;
+  // Cluster samples are collected once per offset, each time with
+  // ClassifierOptions::patch_decision_offset set to it (0 = as in use). A
+  // positive offset imitates a patch SVM that fires too often, as it does on
+  // data unlike its training data; the cluster SVM then learns that a big
+  // block of furniture with many weak positive patches is not a person,
+  // rather than relying on the patch SVM's calibration.
+  std::vector<double> cluster_decision_offsets = {0.0};
   GridSearchOptions grid;
   v1::DetectorOptions detector;
   VisibilityOptions visibility;
@@ -138,6 +163,7 @@ struct SvmTrainingSummary {
   size_t positives = 0;
   size_t used = 0;         // after balancing
   size_t used_positives = 0;
+  size_t hard_negatives = 0;  // mined negatives among the used ones
   GridSearchResult search;  // empty grid when !search
   double C = 0, gamma = 0;
   CvMetrics training_fit;  // the final model on its own training set

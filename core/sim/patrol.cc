@@ -270,6 +270,14 @@ absl::StatusOr<PatrolPlan> PlanPatrol(const OccupancyMap& grid,
       keys.push_back({t, pos.x(), pos.y(), yaw, true});
       plan.path.push_back(pos);
     }
+    // At a point of interest the robot turns to look at it before the pause
+    // (it arrives facing its direction of travel, often away from it).
+    if (!std::isnan(target.x()) && (target - pos).norm() > 1e-3) {
+      const double turn = WrapAngle(std::atan2(target.y() - pos.y(), target.x() - pos.x()) - yaw);
+      t += std::abs(turn) / opt.turn_rate_radps();
+      yaw += turn;
+      keys.push_back({t, pos.x(), pos.y(), yaw, false});
+    }
     t += opt.waypoint_pause_s();
     keys.push_back({t, pos.x(), pos.y(), yaw, false});
     plan.waypoints.push_back(pos);

@@ -41,7 +41,8 @@ struct PatrolPlan {
 
 // Cells of `grid` with value > 0 (or unknown) are obstacles; they are
 // inflated by the robot radius. Waypoints alternate between places 1.2-3 m
-// from the points of interest (the people) and random free places.
+// from the points of interest (the people) and random free places; at a
+// point of interest's waypoint the robot turns to face it before pausing.
 // FAILED_PRECONDITION when the free space is too small to patrol.
 absl::StatusOr<PatrolPlan> PlanPatrol(const OccupancyMap& grid,
                                       const std::vector<Eigen::Vector2d>& points_of_interest,

@@ -43,5 +43,47 @@ TEST(EuclideanClustersTest, SingleLinkageAtTheTolerance) {
   ASSERT_EQ(d.size(), 4u);  // without point 1: {0} {2} {3, 4} {5} (5 is 1.03 m from 0 and 2)
 }
 
+// Two 1.7 m bodies of patch centroids 0.12 m apart, lying end to end with a
+// 1.4 m gap, bridged by three stray positives 0.8 m apart (a bag, a
+// cushion): one 1.0 m cluster 4.8 m long.
+std::vector<Eigen::Vector3f> TwoBodiesAndABridge() {
+  std::vector<Eigen::Vector3f> pts;
+  for (int body = 0; body < 2; ++body) {
+    const float x0 = body == 0 ? 0.0f : 3.1f;
+    for (int i = 0; i < 15; ++i) {
+      for (int j = 0; j < 3; ++j) pts.emplace_back(x0 + 0.12f * i, 0.12f * j, 0.15f);
+    }
+  }
+  for (int k = 1; k <= 3; ++k) pts.emplace_back(1.68f + 0.35f * k, 0.12f, 0.2f);
+  return pts;
+}
+
+TEST(SplitLongClustersTest, ABridgedPairOfBodiesComesApartAtHalfTheTolerance) {
+  const std::vector<Eigen::Vector3f> pts = TwoBodiesAndABridge();
+  const auto merged = EuclideanClusters(pts, {}, 1.0);
+  ASSERT_EQ(merged.size(), 1u);
+  EXPECT_NEAR(ClusterLength(pts, merged[0]), 3.1 + 1.68, 0.05);
+  const auto parts = SplitLongClusters(pts, merged, 1.0, 2.5, 0.25);
+  // At 0.5 m the bridge still links (0.35 m steps); at 0.25 m it does not:
+  // the two bodies (45 patches each) and the three bridge points alone.
+  ASSERT_EQ(parts.size(), 5u);
+  EXPECT_EQ(parts[0].size(), 45u);
+  EXPECT_EQ(parts[0].front(), 0);
+  EXPECT_EQ(parts[1].size(), 45u);
+  EXPECT_EQ(parts[1].front(), 45);
+  for (size_t k = 2; k < 5; ++k) EXPECT_EQ(parts[k].size(), 1u);
+  for (const auto& p : parts) EXPECT_LE(ClusterLength(pts, p), 2.5);
+  // 0 = the paper: unchanged. A body alone is never split.
+  EXPECT_EQ(SplitLongClusters(pts, merged, 1.0, 0.0, 0.25), merged);
+  std::vector<bool> one(pts.size(), false);
+  for (int i = 0; i < 45; ++i) one[i] = true;
+  const auto body = EuclideanClusters(pts, one, 1.0);
+  EXPECT_EQ(SplitLongClusters(pts, body, 1.0, 2.5, 0.25), body);
+  // A minimum tolerance above 0.35 m leaves the bridged pair whole; a
+  // non-positive one still ends.
+  EXPECT_EQ(SplitLongClusters(pts, merged, 1.0, 2.5, 0.5).size(), 1u);
+  EXPECT_EQ(SplitLongClusters(pts, merged, 1.0, 2.5, 0.0).size(), 5u);
+}
+
 }  // namespace
 }  // namespace floorwatch

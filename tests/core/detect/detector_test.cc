@@ -209,6 +209,23 @@ TEST(DetectorTest, TrainedOnSyntheticFramesFindsTheLyingPerson) {
   EXPECT_NEAR(r->detections[0].centroid.x(), 2.8, 0.3);
   EXPECT_NEAR(r->detections[0].centroid.y(), 0.4, 0.3);
   EXPECT_GT(r->timings.total_ms, 0.0);
+
+  // patch_decision_offset (training's cluster augmentation) adds to every
+  // patch decision, and more patches turn positive.
+  v1::DetectorOptions shifted;
+  shifted.mutable_classifier()->set_patch_decision_offset(0.5);
+  const Frame frame = RenderFrame(test, LevelCamera(1.16));
+  auto base = CreateSupervoxelDetector({}, models)->Detect(frame);
+  auto more = CreateSupervoxelDetector(shifted, models)->Detect(frame);
+  ASSERT_TRUE(base.ok() && more.ok());
+  ASSERT_EQ(base->patches.size(), more->patches.size());
+  int pos_base = 0, pos_more = 0;
+  for (size_t i = 0; i < base->patches.size(); ++i) {
+    EXPECT_NEAR(more->patches[i].decision, base->patches[i].decision + 0.5, 1e-4);
+    pos_base += base->patches[i].positive;
+    pos_more += more->patches[i].positive;
+  }
+  EXPECT_GT(pos_more, pos_base);
 }
 
 TEST(BaselineTest, AcceptsAPersonSizedLowBoxAndRejectsATallOne) {

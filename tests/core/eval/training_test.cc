@@ -1,5 +1,6 @@
 #include "core/eval/training.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -28,6 +29,52 @@ TEST(BalanceTest, SubsamplesNegativesToTheRatioAndCapsPositives) {
   // Same seed, same subset.
   const SampleSet d = Balance(s, 2.0, 20, 7);
   EXPECT_EQ(c.x, d.x);
+}
+
+TEST(BalanceTest, HardNegativeMiningSwapsRandomNegativesForTheOnesTheModelCallsPositive) {
+  // 50 positives near (1, 1, 0); 2000 easy negatives near (-1, -1, 0); 40
+  // hard negatives among the positives in features 0 and 1 but at 0.8 in
+  // feature 2, where no positive is (positives stay below 0.6 there).
+  std::mt19937_64 rng(4);
+  std::normal_distribution<float> n(0.0f, 0.2f);
+  auto clip = [](float v) { return std::clamp(v, -0.6f, 0.6f); };
+  SampleSet s;
+  for (int i = 0; i < 50; ++i) s.Add({1.0f + n(rng), 1.0f + n(rng), clip(n(rng))}, 1);
+  for (int i = 0; i < 2000; ++i) s.Add({-1.0f + n(rng), -1.0f + n(rng), clip(n(rng))}, -1);
+  auto is_hard = [](const std::vector<float>& x) { return x[2] > 0.7f; };
+  for (int i = 0; i < 40; ++i) s.Add({1.0f + n(rng), 1.0f + n(rng), 0.8f + 0.02f * n(rng)}, -1);
+  // A model trained on the random balance alone (which holds about one hard
+  // negative) calls most hard negatives positive.
+  const SampleSet random = Balance(s, 1.0, 1000, 7);
+  auto model = SvmClassifier::Train(random.x, random.y, 1.0, 0.5);
+  ASSERT_TRUE(model.ok()) << model.status();
+  size_t mined = 0;
+  const SampleSet hard = BalanceWithHardNegatives(s, 1.0, 1000, 7, *model, 0.5, &mined);
+  // The balance is unchanged; mining fills up to half the negatives (25),
+  // all of them hard ones (the easy negatives score far below 0).
+  EXPECT_EQ(hard.positives(), 50u);
+  EXPECT_EQ(hard.negatives(), 50u);
+  EXPECT_EQ(mined, 25u);
+  int hard_in_mined = 0, hard_in_random = 0;
+  for (size_t i = 0; i < hard.y.size(); ++i) hard_in_mined += hard.y[i] == -1 && is_hard(hard.x[i]);
+  for (size_t i = 0; i < random.y.size(); ++i) hard_in_random += random.y[i] == -1 && is_hard(random.x[i]);
+  EXPECT_GE(hard_in_mined, 25);
+  EXPECT_LE(hard_in_random, 5);
+  // Deterministic; share 0 is the random balance.
+  EXPECT_EQ(hard.x, BalanceWithHardNegatives(s, 1.0, 1000, 7, *model, 0.5).x);
+  EXPECT_EQ(random.x, BalanceWithHardNegatives(s, 1.0, 1000, 7, *model, 0.0).x);
+  // Retrained on the mined set, the SVM rejects most hard negatives.
+  auto retrained = SvmClassifier::Train(hard.x, hard.y, 1.0, 0.5);
+  ASSERT_TRUE(retrained.ok());
+  std::vector<std::vector<float>> hx;
+  for (size_t i = 0; i < s.y.size(); ++i) {
+    if (s.y[i] == -1 && is_hard(s.x[i])) hx.push_back(s.x[i]);
+  }
+  int before = 0, after = 0;
+  for (double d : model->DecisionValues(hx)) before += d > 0;
+  for (double d : retrained->DecisionValues(hx)) after += d > 0;
+  EXPECT_GE(before, 30);
+  EXPECT_LE(after, 10);
 }
 
 TEST(GridSearchTest, IsReproducibleBySeedAndFindsASeparatingModel) {
@@ -59,7 +106,9 @@ TEST(GridSearchTest, IsReproducibleBySeedAndFindsASeparatingModel) {
   EXPECT_GE(a->best.cv.f05, a->top.cv.f05 - g.select_tolerance - 1e-12);
   for (const GridPoint& p : a->grid) {
     const bool simpler = p.C < a->best.C || (p.C == a->best.C && p.gamma < a->best.gamma);
-    if (simpler) EXPECT_LT(p.cv.f05, a->top.cv.f05 - g.select_tolerance);
+    if (simpler) {
+      EXPECT_LT(p.cv.f05, a->top.cv.f05 - g.select_tolerance);
+    }
   }
 }
 

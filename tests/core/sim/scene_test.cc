@@ -229,6 +229,31 @@ std::string ReadAll(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
+TEST(PatrolTest, TheRobotFacesEachPointOfInterestFromNearby) {
+  const v1::SimOptions o = SmallOptions();
+  Rng srng(5);
+  std::vector<FallenSpec> specs = {RandomFallenSpec(o, &srng), RandomFallenSpec(o, &srng)};
+  auto scene = BuildScene(EnvironmentKind::kLabB, o, Body(), specs, 12);
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  ASSERT_EQ(scene->people.size(), 2u);
+  std::vector<Eigen::Vector2d> poi;
+  for (const auto& p : scene->people) poi.emplace_back(p.x, p.y);
+  const OccupancyMap grid = BuildObstacleGrid(*scene, 0.05, 1.4);
+  Rng rng(3);
+  auto plan = PlanPatrol(grid, poi, o.patrol(), 900, &rng);
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  for (const Eigen::Vector2d& p : poi) {
+    // Some paused frame within 3 m (the waypoint rule) looks straight at it.
+    int facing = 0;
+    for (const RobotState& s : plan->states) {
+      const Eigen::Vector2d d = p - Eigen::Vector2d(s.x, s.y);
+      const double off = std::abs(std::remainder(std::atan2(d.y(), d.x()) - s.yaw, 2 * M_PI));
+      if (!s.driving && d.norm() <= 3.05 && off < 2.0 * M_PI / 180) ++facing;
+    }
+    EXPECT_GE(facing, 3) << "point of interest " << p.transpose();
+  }
+}
+
 class SequenceTest : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -61,13 +61,20 @@ target_include_directories(floorwatch_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
 target_link_libraries(floorwatch_pcl INTERFACE ${PCL_LIBRARIES})
 target_compile_definitions(floorwatch_pcl INTERFACE ${PCL_DEFINITIONS})
 
-execute_process(COMMAND git rev-parse --short HEAD
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  OUTPUT_VARIABLE FLOORWATCH_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-  ERROR_QUIET)
-if(NOT FLOORWATCH_GIT_REVISION)
-  set(FLOORWATCH_GIT_REVISION "unknown")
-endif()
+# floorwatch::version: GitRevision() (core/common/version.h), regenerated at
+# every build so that incremental builds report the revision they were
+# built from.
+set(_fw_revision_cc ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.cc)
+add_custom_target(floorwatch_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${_fw_revision_cc}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${_fw_revision_cc}
+  COMMENT "git revision"
+  VERBATIM)
+add_library(floorwatch_version STATIC ${_fw_revision_cc})
+add_dependencies(floorwatch_version floorwatch_git_revision)
+target_include_directories(floorwatch_version PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(floorwatch::version ALIAS floorwatch_version)
 
 enable_testing()
 

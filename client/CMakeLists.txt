@@ -12,11 +12,10 @@ add_executable(floorwatch
   service_commands.cc
   fuse_command.cc
 )
-target_compile_definitions(floorwatch PRIVATE FLOORWATCH_VERSION="${PROJECT_VERSION}"
-  FLOORWATCH_GIT_REVISION="${FLOORWATCH_GIT_REVISION}")
+target_compile_definitions(floorwatch PRIVATE FLOORWATCH_VERSION="${PROJECT_VERSION}")
 target_include_directories(floorwatch PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-target_link_libraries(floorwatch PRIVATE floorwatch::io floorwatch::geometry CLI11::CLI11
-  absl::str_format)
+target_link_libraries(floorwatch PRIVATE floorwatch::io floorwatch::geometry floorwatch::version
+  CLI11::CLI11 absl::str_format)
 foreach(_fw_lib sim detect eval fusion map)
   if(TARGET floorwatch_${_fw_lib})
     target_link_libraries(floorwatch PRIVATE floorwatch::${_fw_lib})

@@ -5,13 +5,15 @@
 
 #include "client/commands.h"
 #include "core/common/allocator.h"
+#include "core/common/version.h"
 
 int main(int argc, char** argv) {
   std::setlocale(LC_NUMERIC, "C");
   floorwatch::KeepFreedMemoryForReuse();
   CLI::App app{"floorwatch: fallen-person detection from a robot's depth sensor"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("floorwatch ") + FLOORWATCH_VERSION);
+  app.set_version_flag("--version", std::string("floorwatch ") + FLOORWATCH_VERSION + " (" +
+                                       floorwatch::GitRevision() + ")");
   int exit_code = 0;
   floorwatch::cli::RegisterInfoCommand(app, &exit_code);
   floorwatch::cli::RegisterSimCommand(app, &exit_code);

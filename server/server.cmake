@@ -55,8 +55,8 @@ floorwatch_cc_library(
   DEPS ${_fw_server_deps}
 )
 target_compile_definitions(floorwatch_server PUBLIC ${_fw_server_defs}
-  PRIVATE FLOORWATCH_VERSION="${PROJECT_VERSION}"
-  FLOORWATCH_GIT_REVISION="${FLOORWATCH_GIT_REVISION}")
+  PRIVATE FLOORWATCH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(floorwatch_server PRIVATE floorwatch::version)
 
 add_executable(floorwatch-server server_main.cc)
 target_link_libraries(floorwatch-server PRIVATE floorwatch::server CLI11::CLI11)

@@ -6,4 +6,4 @@ floorwatch_cc_library(
        floorwatch::common
        floorwatch::geometry absl::str_format Threads::Threads
 )
-target_compile_definitions(floorwatch_eval PRIVATE FLOORWATCH_GIT_REVISION="${FLOORWATCH_GIT_REVISION}")
+target_link_libraries(floorwatch_eval PRIVATE floorwatch::version)

@@ -1,5 +1,7 @@
 #include "core/eval/training.h"
 
+#include "core/common/version.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -18,9 +20,6 @@
 #include "core/detect/detector.h"
 #include "core/features/feature_defs.h"
 
-#ifndef FLOORWATCH_GIT_REVISION
-#define FLOORWATCH_GIT_REVISION "unknown"
-#endif
 
 namespace floorwatch {
 
@@ -532,7 +531,7 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
   models->feature_version = kFeatureVersion;
   std::string meta = absl::StrFormat(
       "# Written by floorwatch train.\nfeature_version: %d\ngit_revision: %s\n", kFeatureVersion,
-      FLOORWATCH_GIT_REVISION);
+      GitRevision());
   if (!options.command_line.empty()) absl::StrAppend(&meta, "command: \"", options.command_line, "\"\n");
   const std::time_t now = std::time(nullptr);
   char date[32];

@@ -1,6 +1,8 @@
 // GetServerInfo: version, detector and models, sites, sessions, counters.
 #include "server/handlers/handlers.h"
 
+#include "core/common/version.h"
+
 namespace floorwatch::server {
 
 grpc::ServerUnaryReactor* HandleGetServerInfo(ServiceState* state,
@@ -14,7 +16,7 @@ grpc::ServerUnaryReactor* HandleGetServerInfo(ServiceState* state,
     return reactor;
   }
   response->set_version(FLOORWATCH_VERSION);
-  response->set_git_revision(FLOORWATCH_GIT_REVISION);
+  response->set_git_revision(GitRevision());
   response->set_detector(state->detector_name);
   for (const v1::ModelInfo& m : state->models) *response->add_models() = m;
   for (const auto& [id, site] : state->sites) {

@@ -1,6 +1,6 @@
 # Written by floorwatch train.
 feature_version: 1
-git_revision: 2c9495a
+git_revision: cc79abc  # the revision the training binary was built from (its build reported a stale 2c9495a; fixed in 1d41350)
 command: "floorwatch train --data out/v11/data/train/part1 --data out/v11/data/train/part1-k1 --data out/v11/data/train/part1-noisy --data out/v11/data/train/lab-a --data out/v11/data/train/lab-a-noisy --data out/v11/data/train/apartments --data out/v11/data/train/apartments-k1 --out out/v11/models --stride 2 --cv-samples 2000 --seed 1"
 trained_at: 2026-12-15T03:53:17Z
 training_seconds: 127.7

@@ -13,6 +13,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
@@ -68,8 +69,19 @@ struct RunStats {
   double fps = 0;
   double cpu_fps = 0;
   std::vector<std::vector<double>> stage_ms = std::vector<std::vector<double>>(8);
+  std::vector<double> run_wall_ms, run_cpu_ms;  // per run, in order
   double patches = 0, roi_points = 0, detections = 0;
 };
+
+// Wall and CPU time of the first `n` runs.
+std::pair<double, double> FirstRunsMs(const RunStats& s, int n) {
+  double wall = 0, cpu = 0;
+  for (int i = 0; i < n && i < static_cast<int>(s.run_wall_ms.size()); ++i) {
+    wall += s.run_wall_ms[i];
+    cpu += s.run_cpu_ms[i];
+  }
+  return {wall, cpu};
+}
 
 RunStats Run(DetectorInterface* det, const std::vector<Frame>& frames, int n) {
   RunStats s;
@@ -79,8 +91,11 @@ RunStats Run(DetectorInterface* det, const std::vector<Frame>& frames, int n) {
     Stopwatch w;
     const double c0 = ThreadCpuMs();
     auto r = det->Detect(f, DetectRequest{true, false, false});
-    s.cpu_ms += ThreadCpuMs() - c0;
-    s.wall_ms += w.ElapsedMs();
+    const double cpu = ThreadCpuMs() - c0, wall = w.ElapsedMs();
+    s.cpu_ms += cpu;
+    s.wall_ms += wall;
+    s.run_wall_ms.push_back(wall);
+    s.run_cpu_ms.push_back(cpu);
     if (!r.ok()) continue;
     ++s.frames;
     for (int k = 0; k < 8; ++k) s.stage_ms[k].push_back(StageMs(r->timings, k));
@@ -160,8 +175,12 @@ int RunBench(const BenchArgs& a) {
       frames.size(), width, height, n, nref, load_before);
   const RunStats ps = Run(fast.get(), frames, n);
   const RunStats rs = Run(ref.get(), frames, nref);
-  const double speedup = rs.fps > 0 ? ps.fps / rs.fps : 0.0;
-  const double cpu_speedup = rs.cpu_fps > 0 ? ps.cpu_fps / rs.cpu_fps : 0.0;
+  // The speed-up compares the same frames: the reference ran on the first
+  // nref of the fast run's frames, so the fast time of those runs is used.
+  const auto [fast_wall, fast_cpu] = FirstRunsMs(ps, nref);
+  const auto [ref_wall, ref_cpu] = FirstRunsMs(rs, nref);
+  const double speedup = fast_wall > 0 ? ref_wall / fast_wall : 0.0;
+  const double cpu_speedup = fast_cpu > 0 ? ref_cpu / fast_cpu : 0.0;
   const double load_after = LoadAverage();
   std::cout << absl::StrFormat("%-18s %12s %10s %12s %10s\n", "stage", "fast median", "fast p99",
                                "ref median", "ref p99");
@@ -173,11 +192,12 @@ int RunBench(const BenchArgs& a) {
   std::cout << absl::StrFormat(
       "fast: %.2f fps wall, %.2f fps of thread CPU time (%.0f roi points, %.1f patches, %.2f "
       "detections per frame)\n"
-      "reference: %.2f fps wall, %.2f fps CPU\nspeed-up: %.2fx wall, %.2fx CPU\n"
+      "reference: %.2f fps wall, %.2f fps CPU\n"
+      "speed-up on the same %d frames: %.2fx wall, %.2fx CPU\n"
       "load average %.2f -> %.2f (wall figures include waiting for a core on a busy machine)\n",
       ps.fps, ps.cpu_fps, ps.frames ? ps.roi_points / ps.frames : 0.0,
       ps.frames ? ps.patches / ps.frames : 0.0, ps.frames ? ps.detections / ps.frames : 0.0, rs.fps,
-      rs.cpu_fps, speedup, cpu_speedup, load_before, load_after);
+      rs.cpu_fps, nref, speedup, cpu_speedup, load_before, load_after);
   if (!a.json.empty()) {
     std::ofstream out(a.json, std::ios::trunc);
     out << absl::StrFormat(

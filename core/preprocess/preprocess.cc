@@ -487,7 +487,9 @@ std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points
     if (px < 0) continue;
     const int u = px % width + r, v = px / width + r;
     const float x = points[i].x(), y = points[i].y(), z = points[i].z();
-    // The k_eff smallest squared distances, kept sorted in d2[0..m).
+    // Every squared distance in the window, then the k_eff smallest by
+    // selection (linear on average; the insertion sort it replaces grew
+    // with k times the window, which made the full window very slow).
     size_t m = 0;
     const size_t kk_max = static_cast<size_t>(k_eff);
     const float* centre = &img[(static_cast<size_t>(v) * pw + u) * 3];
@@ -496,21 +498,11 @@ std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points
       const float dx = q[0] - x, dy = q[1] - y, dz = q[2] - z;
       const float dd = dx * dx + dy * dy + dz * dz;
       if (!(dd == dd)) continue;  // NaN: no point there
-      if (m < kk_max) {
-        size_t j = m++;
-        while (j > 0 && d2[j - 1] > dd) {
-          d2[j] = d2[j - 1];
-          --j;
-        }
-        d2[j] = dd;
-      } else if (dd < d2[m - 1]) {
-        size_t j = m - 1;
-        while (j > 0 && d2[j - 1] > dd) {
-          d2[j] = d2[j - 1];
-          --j;
-        }
-        d2[j] = dd;
-      }
+      d2[m++] = dd;
+    }
+    if (m > kk_max) {
+      std::nth_element(d2.begin(), d2.begin() + kk_max, d2.begin() + m);
+      m = kk_max;
     }
     const bool pad = pixel_pitch != nullptr && i < pixel_pitch->size();
     if (m == 0 && !pad) continue;

@@ -24,12 +24,13 @@ data="$out/data"
 cfg="$here/scripts/sim"
 mkdir -p "$data"
 
-sim() {  # folder preset seed [extra args]; skipped when already complete
+sim() {  # folder preset seed [extra args]; skipped when made with these arguments
   local dir=$1 preset=$2 seed=$3; shift 3
-  if [ ! -f "$dir/.complete" ]; then
+  local what="$preset $seed $*"
+  if [ "$(cat "$dir/.complete" 2>/dev/null)" != "$what" ]; then
     rm -rf "$dir"
     "$fw" sim --preset "$preset" --seed "$seed" --out "$dir" "$@"
-    touch "$dir/.complete"
+    printf '%s\n' "$what" > "$dir/.complete"
   fi
 }
 
@@ -55,9 +56,9 @@ make_data() {
   sim "$data/val/apartments" apartments 1011 --sequences 2 --frames 300
   wait "$lane"
   # Test split (seeds 2000+): Lab-B-like patrols and apartments never seen.
-  sim "$data/test/lab-b"      lab-b 2001 --sequences 4 --frames 450 &
+  sim "$data/test/lab-b"      lab-b 2001 --sequences 8 --frames 450 &
   lane=$!
-  sim "$data/test/apartments" apartments 2011 --sequences 3 --frames 600
+  sim "$data/test/apartments" apartments 2011 --sequences 6 --frames 600
   wait "$lane"
 }
 

@@ -1,7 +1,7 @@
 floorwatch_cc_library(
   NAME preprocess
-  HDRS preprocess.h
-  SRCS preprocess.cc
+  HDRS preprocess.h k_smallest.h
+  SRCS preprocess.cc k_smallest.cc
   DEPS floorwatch::geometry floorwatch::options_proto floorwatch_pcl Eigen3::Eigen
        absl::status absl::statusor absl::strings absl::str_format
 )

@@ -18,6 +18,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "core/preprocess/k_smallest.h"
 
 namespace floorwatch {
 namespace {
@@ -478,36 +479,40 @@ std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points
   const int full = side * side - 1;
   const int k_eff = std::max(1, static_cast<int>(std::lround(static_cast<double>(k) *
                                                               offsets.size() / full)));
-  std::vector<float> d2(offsets.size() + 1);
+  // Distances in a buffer padded to whole SSE vectors; the pad and missing
+  // pixels read as "no value" (core/preprocess/k_smallest.h).
+  const int padded = static_cast<int>((offsets.size() + 3) / 4 * 4);
+  std::vector<float> d2(padded, nan), dist(padded);
   std::vector<float> mean_dist(n, std::numeric_limits<float>::infinity());
   double sum = 0, sum2 = 0;
   size_t valid = 0;
+  float kth_guess = 0.0f;  // the previous point's k-th distance
   for (size_t i = 0; i < n; ++i) {
     const int px = pixel_of[i];
     if (px < 0) continue;
     const int u = px % width + r, v = px / width + r;
     const float x = points[i].x(), y = points[i].y(), z = points[i].z();
-    // Every squared distance in the window, then the k_eff smallest by
-    // selection (linear on average; the insertion sort it replaces grew
-    // with k times the window, which made the full window very slow).
-    size_t m = 0;
-    const size_t kk_max = static_cast<size_t>(k_eff);
+    // Every distance in the window (NaN where there is no point), then the
+    // sum of the k_eff smallest (SumOfKSmallest: a threshold search, as
+    // std::nth_element here took most of the detector's time).
     const float* centre = &img[(static_cast<size_t>(v) * pw + u) * 3];
-    for (const std::ptrdiff_t off : offsets) {
-      const float* q = centre + off;
+    for (size_t j = 0; j < offsets.size(); ++j) {
+      const float* q = centre + offsets[j];
       const float dx = q[0] - x, dy = q[1] - y, dz = q[2] - z;
-      const float dd = dx * dx + dy * dy + dz * dz;
-      if (!(dd == dd)) continue;  // NaN: no point there
-      d2[m++] = dd;
+      d2[j] = dx * dx + dy * dy + dz * dz;
     }
+    SqrtOrNoValue(d2.data(), padded, dist.data());
+    int found = 0;
+    float s = 0;
+    CountAndSumBelow(dist.data(), padded, kNoValue, &found, &s);
+    size_t m = static_cast<size_t>(found);
+    const size_t kk_max = static_cast<size_t>(k_eff);
     if (m > kk_max) {
-      std::nth_element(d2.begin(), d2.begin() + kk_max, d2.begin() + m);
+      s = SumOfKSmallest(dist.data(), padded, found, k_eff, kth_guess, &kth_guess);
       m = kk_max;
     }
     const bool pad = pixel_pitch != nullptr && i < pixel_pitch->size();
     if (m == 0 && !pad) continue;
-    float s = 0;
-    for (size_t a = 0; a < m; ++a) s += std::sqrt(d2[a]);
     size_t kk = m;
     if (pad && m < kk_max) {
       s += static_cast<float>(kk_max - m) * static_cast<float>(r + 1) * (*pixel_pitch)[i];

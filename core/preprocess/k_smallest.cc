@@ -1,0 +1,112 @@
+#include "core/preprocess/k_smallest.h"
+
+#include <algorithm>
+#include <cmath>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace floorwatch {
+
+void CountAndSumBelow(const float* values, int padded, float t, int* count, float* sum) {
+#if defined(__SSE2__)
+  const __m128 tt = _mm_set1_ps(t);
+  __m128i c = _mm_setzero_si128();
+  __m128 s = _mm_setzero_ps();
+  for (int i = 0; i < padded; i += 4) {
+    const __m128 v = _mm_loadu_ps(values + i);
+    const __m128 below = _mm_cmplt_ps(v, tt);  // all ones where v < t
+    c = _mm_sub_epi32(c, _mm_castps_si128(below));
+    s = _mm_add_ps(s, _mm_and_ps(below, v));
+  }
+  alignas(16) int ci[4];
+  alignas(16) float si[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(ci), c);
+  _mm_store_ps(si, s);
+  *count = ci[0] + ci[1] + ci[2] + ci[3];
+  *sum = (si[0] + si[1]) + (si[2] + si[3]);
+#else
+  int c = 0;
+  float s = 0;
+  for (int i = 0; i < padded; ++i) {
+    const bool below = values[i] < t;
+    c += below;
+    s += below ? values[i] : 0.0f;
+  }
+  *count = c;
+  *sum = s;
+#endif
+}
+
+float SumOfKSmallest(const float* values, int padded, int valid, int k, float guess,
+                     float* threshold) {
+  // Invariant: count(< lo) = c_lo < k < c_hi = count(< hi).
+  float lo = 0.0f, s_lo = 0.0f;
+  int c_lo = 0;
+  float hi = kNoValue;
+  int c_hi = valid;
+  float t = guess > 0.0f && guess < kNoValue ? guess : 0.0f;
+  bool bisect = false;
+  for (int iter = 0; iter < 100; ++iter) {
+    if (t <= lo || t >= hi) {
+      // No usable trial: grow from lo while hi is unknown, else bisect.
+      if (hi >= kNoValue) {
+        t = lo > 0.0f ? 2.0f * lo : 1e-3f;
+        if (t >= hi) t = 0.5f * (lo + hi);
+      } else {
+        t = 0.5f * (lo + hi);
+      }
+    }
+    int c;
+    float s;
+    CountAndSumBelow(values, padded, t, &c, &s);
+    if (c == k) {
+      *threshold = t;
+      return s;
+    }
+    if (c < k) {
+      lo = t, c_lo = c, s_lo = s;
+    } else {
+      hi = t, c_hi = c;
+    }
+    // Ties: the values in [lo, hi) are all (nearly) equal; count the missing
+    // ones at that value.
+    if (hi < kNoValue && hi - lo <= 1e-6f * hi) break;
+    // Next trial: interpolate the count linearly between the bracket ends
+    // (the values' distribution is smooth near the k-th), every other step a
+    // bisection so a skewed bracket still halves; while the upper end is
+    // unknown, step up from lo by the share of values still missing.
+    if (hi >= kNoValue) {
+      t = lo * (1.0f + std::max(0.05f, static_cast<float>(k - c_lo) / std::max(1, c_lo)));
+    } else if (bisect) {
+      t = 0.5f * (lo + hi);
+    } else {
+      const float w = (static_cast<float>(k - c_lo) + 0.5f) / static_cast<float>(c_hi - c_lo);
+      t = lo + (hi - lo) * w;
+    }
+    bisect = !bisect;
+  }
+  // Tied (or not converged): the k - c_lo values at the k-th position count
+  // at lo, the largest value below them is < lo, the tied ones are >= lo.
+  *threshold = hi < kNoValue ? hi : lo;
+  return s_lo + static_cast<float>(k - c_lo) * lo;
+}
+
+void SqrtOrNoValue(const float* squares, int padded, float* out) {
+#if defined(__SSE2__)
+  const __m128 limit = _mm_set1_ps(kMaxSquare), none = _mm_set1_ps(kNoValue);
+  for (int i = 0; i < padded; i += 4) {
+    const __m128 v = _mm_loadu_ps(squares + i);
+    const __m128 ok = _mm_cmplt_ps(v, limit);  // false for NaN
+    const __m128 r = _mm_sqrt_ps(_mm_and_ps(ok, v));
+    _mm_storeu_ps(out + i, _mm_or_ps(_mm_and_ps(ok, r), _mm_andnot_ps(ok, none)));
+  }
+#else
+  for (int i = 0; i < padded; ++i) {
+    out[i] = squares[i] < kMaxSquare ? std::sqrt(squares[i]) : kNoValue;
+  }
+#endif
+}
+
+}  // namespace floorwatch

@@ -1,0 +1,40 @@
+#ifndef FLOORWATCH_CORE_PREPROCESS_K_SMALLEST_H_
+#define FLOORWATCH_CORE_PREPROCESS_K_SMALLEST_H_
+
+namespace floorwatch {
+
+// The sum of the k smallest of n non-negative floats, for the window outlier
+// filter (the mean distance to the k nearest of ~170 window candidates, once
+// per point of every frame).
+//
+// Why hand-written: std::nth_element on 168 distances was 57 % of the whole
+// detector's CPU time with the full window (perf: branch mispredictions in
+// its partition loop). This searches instead for a threshold t with exactly
+// k values below it, counting and summing the values below each trial t in
+// one branch-free SSE2 pass (4 lanes; a plain loop elsewhere). With the
+// previous point's threshold as the first trial (neighbouring pixels have
+// nearly the same k-th distance) it takes a few passes.
+//
+// `values` must hold `padded` floats, padded >= n and a multiple of 4, the
+// entries from n on (and any missing ones) set to at least kNoValue. `guess`
+// (> 0) is the first trial threshold; 0 = none. On return *threshold holds a
+// t that has exactly k values below it (the next call's guess). When ties at
+// the k-th value make that impossible, the tied values count at their value,
+// so the result is still the sum of the k smallest (to float rounding).
+// `valid` is the number of values below kNoValue; requires 0 < k < valid.
+constexpr float kNoValue = 1e18f;
+
+float SumOfKSmallest(const float* values, int padded, int valid, int k, float guess,
+                     float* threshold);
+
+// out[i] = sqrt(squares[i]), or kNoValue where squares[i] is NaN or not
+// below kMaxSquare (no point there). `padded` is a multiple of 4.
+constexpr float kMaxSquare = 1e12f;
+void SqrtOrNoValue(const float* squares, int padded, float* out);
+
+// Number and sum of the values below t (the pass above; exposed for tests).
+void CountAndSumBelow(const float* values, int padded, float t, int* count, float* sum);
+
+}  // namespace floorwatch
+
+#endif  // FLOORWATCH_CORE_PREPROCESS_K_SMALLEST_H_

@@ -307,6 +307,107 @@ Furniture MakePlanter(Rng* rng) {
 // ---------------------------------------------------------------------------
 // Layout: which cells are taken, so that objects do not overlap.
 
+OccupancyMap EmptyMap(const Scene& scene, double resolution, int8_t fill);
+void FillBox(const Eigen::AlignedBox2d& box, int8_t value, OccupancyMap* map);
+
+// Squared Euclidean distance transform of one line (Felzenszwalb and
+// Huttenlocher's lower envelope of parabolas): n values of f (stride apart)
+// in, of d out.
+void DistanceTransform1D(const double* f, int n, int stride, double* d, std::vector<int>* v_buf,
+                         std::vector<double>* z_buf) {
+  std::vector<int>& v = *v_buf;
+  std::vector<double>& z = *z_buf;
+  v.assign(n, 0);
+  z.assign(n + 1, 0.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  int k = 0;
+  z[0] = -inf;
+  z[1] = inf;
+  auto meet = [&](int q, int p) {
+    return ((f[q * stride] + double(q) * q) - (f[p * stride] + double(p) * p)) / (2.0 * (q - p));
+  };
+  for (int q = 1; q < n; ++q) {
+    double sv = meet(q, v[k]);
+    while (sv <= z[k]) sv = meet(q, v[--k]);
+    ++k;
+    v[k] = q;
+    z[k] = sv;
+    z[k + 1] = inf;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    const int p = v[k];
+    d[q * stride] = double(q - p) * (q - p) + f[p * stride];
+  }
+}
+
+// Regions (4-connected, at least min_area_m2) of the cells where a robot of
+// radius `radius_m` can have its centre: free cells (value 0) farther than
+// the radius from every other cell, exactly as InflateObstacles leaves
+// them (exact Euclidean distance transform).
+int DrivableRegions(const OccupancyMap& grid, double radius_m, double min_area_m2) {
+  const int w = grid.width, h = grid.height;
+  const double big = 1e12;  // no obstacle (finite: the envelope arithmetic stays exact)
+  std::vector<double> f(static_cast<size_t>(w) * h), d(f.size());
+  for (size_t i = 0; i < f.size(); ++i) f[i] = grid.data[i] != 0 ? 0.0 : big;
+  std::vector<int> vb;
+  std::vector<double> zb;
+  for (int c = 0; c < w; ++c) DistanceTransform1D(&f[c], h, w, &d[c], &vb, &zb);  // columns
+  for (int r = 0; r < h; ++r) {
+    DistanceTransform1D(&d[static_cast<size_t>(r) * w], w, 1, &f[static_cast<size_t>(r) * w], &vb, &zb);
+  }
+  // f = squared distance in cells; InflateObstacles blocks hypot <= r.
+  const double rc = radius_m / grid.resolution;
+  const std::vector<double>& dist2 = f;
+  auto drivable = [&](size_t i) { return dist2[i] > rc * rc + 1e-6; };
+  const int min_cells = static_cast<int>(std::ceil(min_area_m2 / (grid.resolution * grid.resolution)));
+  std::vector<uint8_t> seen(d.size(), 0);
+  std::vector<size_t> stack;
+  int regions = 0;
+  for (size_t i = 0; i < d.size(); ++i) {
+    if (seen[i] || !drivable(i)) continue;
+    int size = 0;
+    stack.assign(1, i);
+    seen[i] = 1;
+    while (!stack.empty()) {
+      const size_t j = stack.back();
+      stack.pop_back();
+      ++size;
+      const int jc = static_cast<int>(j % w), jr = static_cast<int>(j / w);
+      const int dc[] = {1, -1, 0, 0}, dr[] = {0, 0, 1, -1};
+      for (int k = 0; k < 4; ++k) {
+        const int nc = jc + dc[k], nr = jr + dr[k];
+        if (nc < 0 || nr < 0 || nc >= w || nr >= h) continue;
+        const size_t q = static_cast<size_t>(nr) * w + nc;
+        if (seen[q] || !drivable(q)) continue;
+        seen[q] = 1;
+        stack.push_back(q);
+      }
+    }
+    regions += size >= min_cells;
+  }
+  return regions;
+}
+
+// Marks what blocks the robot (up to max_height_m) of one object, as
+// BuildObstacleGrid does for the whole scene.
+void AddObstacle(const SceneObject& o, double max_height_m, OccupancyMap* m) {
+  if (o.name == "floor" || o.name == "ceiling" || o.name == "rug" || o.name == "corridor_floor") return;
+  if (o.kind == ObjectKind::kFallenPerson || o.kind == ObjectKind::kUprightPerson) {
+    // The cells the body covers (its convex hull would close passages).
+    for (const auto& v : o.mesh.vertices) {
+      int c, r;
+      if (v.z() <= max_height_m && m->WorldToCell(v.x(), v.y(), &c, &r)) m->at(c, r) = OccupancyMap::kOccupied;
+    }
+    return;
+  }
+  for (const auto& fp : o.footprints) {
+    if (fp.z_min > max_height_m || fp.z_max < 0.02) continue;
+    RasterizeFootprint(fp, OccupancyMap::kOccupied, m);
+  }
+}
+
 class Layout {
  public:
   explicit Layout(const Eigen::AlignedBox2d& bounds) {
@@ -318,6 +419,14 @@ class Layout {
     map_.data.assign(static_cast<size_t>(map_.width) * map_.height, 0);
     solid_ = map_;
     free_ = map_;
+    clear_ = map_;
+  }
+  // Cells no furniture or clutter may take (in front of doorways).
+  void AddKeepClear(const Eigen::AlignedBox2d& box) {
+    Footprint fp;
+    fp.polygon = {box.corner(Eigen::AlignedBox2d::BottomLeft), box.corner(Eigen::AlignedBox2d::BottomRight),
+                  box.corner(Eigen::AlignedBox2d::TopRight), box.corner(Eigen::AlignedBox2d::TopLeft)};
+    RasterizeFootprint(fp, 1, &clear_);
   }
   void AddFreeArea(const Eigen::AlignedBox2d& box) {
     Footprint fp;
@@ -342,7 +451,7 @@ class Layout {
       for (int r = 0; r < tmp.height; ++r) {
         for (int c = 0; c < tmp.width; ++c) {
           if (!tmp.at(c, r)) continue;
-          if (!free_.at(c, r)) return false;
+          if (!free_.at(c, r) || clear_.at(c, r)) return false;
           for (int dr = -m; dr <= m; ++dr) {
             for (int dc = -m; dc <= m; ++dc) {
               if (map_.InBounds(c + dc, r + dr) && map_.at(c + dc, r + dr)) return false;
@@ -366,6 +475,7 @@ class Layout {
       tmp.at(c, r) = 1;
       if (!free_.at(c, r)) return false;
       if (v.z() > 0.3f) continue;
+      if (clear_.at(c, r)) return false;  // not across a doorway
       ++total;
       if (solid_.at(c, r)) ++overlap;
       if (people_.InBounds(c, r) && people_.at(c, r)) return false;
@@ -419,7 +529,7 @@ class Layout {
     std::fill(m.data.begin(), m.data.end(), 0);
     return m;
   }
-  OccupancyMap map_, solid_, free_, people_, fallen_zone_;
+  OccupancyMap map_, solid_, free_, clear_, people_, fallen_zone_;
 };
 
 bool InsideConvex(const std::vector<Vec2>& poly, const Vec2& p);
@@ -441,6 +551,42 @@ struct Builder {
   std::vector<double> seat_depths;
 
   Builder(const v1::SimOptions& o, const BodyModel& b, uint64_t seed) : opt(o), body(b), rng(seed) {}
+  // StaysConnected's obstacle grid of the first drive_objects_ objects.
+  OccupancyMap drive_;
+  size_t drive_objects_ = 0;
+  int drive_regions_[2] = {-1, -1};  // objects, bodies
+
+  // False when adding these objects (and the body, if any) would split the
+  // floor the robot can drive on (the patrol's obstacle grid, robot radius)
+  // into more regions than it has now: a wardrobe, a box or a person closing
+  // off a room or a corner the patrol would then never reach. Regions count
+  // from 0.1 m^2 for objects; for a body from 1 m^2 (a body may still close
+  // off a small corner, or the small rooms would hold fewer people).
+  bool StaysConnected(const std::vector<const SceneObject*>& objects, const TriangleMesh* body = nullptr) {
+    if (!opt.scene().keep_floor_connected()) return true;
+    const double h = opt.patrol().robot_height_m(), radius = opt.patrol().robot_radius_m();
+    const int which = body != nullptr ? 1 : 0;
+    const double min_area = which == 1 ? 1.0 : 0.1;
+    if (drive_.data.empty()) {
+      drive_ = EmptyMap(scene, kGrid, OccupancyMap::kOccupied);
+      for (const auto& a : scene.free_areas) FillBox(a, 0, &drive_);
+    }
+    if (drive_objects_ != scene.objects.size()) {
+      for (size_t i = drive_objects_; i < scene.objects.size(); ++i) AddObstacle(scene.objects[i], h, &drive_);
+      drive_objects_ = scene.objects.size();
+      drive_regions_[0] = drive_regions_[1] = -1;
+    }
+    if (drive_regions_[which] < 0) drive_regions_[which] = DrivableRegions(drive_, radius, min_area);
+    OccupancyMap trial = drive_;
+    for (const SceneObject* o : objects) AddObstacle(*o, h, &trial);
+    if (body != nullptr) {
+      SceneObject b;
+      b.kind = ObjectKind::kFallenPerson;
+      b.mesh = *body;
+      AddObstacle(b, h, &trial);
+    }
+    return DrivableRegions(trial, radius, min_area) <= drive_regions_[which];
+  }
 
   void Add(SceneObject o) {
     layout->Claim(o);
@@ -468,6 +614,11 @@ struct Builder {
     SceneObject o = f.object;
     o = ObjectBuilderPlace(std::move(o), x, y, yaw);
     if (!layout->Fits(o, margin)) return false;
+    std::vector<SceneObject> parts;
+    for (auto& part : f.parts) parts.push_back(ObjectBuilderPlace(std::move(part), x, y, yaw));
+    std::vector<const SceneObject*> all = {&o};
+    for (const auto& part : parts) all.push_back(&part);
+    if (!StaysConnected(all)) return false;
     const Eigen::Rotation2Dd R(yaw);
     const Vec2 front_n = R * Vec2(0, 1);
     if (front_anchor) anchors.push_back({Vec2(x, y) + front_n * (f.depth / 2), front_n});
@@ -476,7 +627,7 @@ struct Builder {
       seat_depths.push_back(f.seat_depth);
     }
     Add(std::move(o));
-    for (auto& part : f.parts) Add(ObjectBuilderPlace(std::move(part), x, y, yaw));
+    for (auto& part : parts) Add(std::move(part));
     return true;
   }
 
@@ -574,7 +725,13 @@ struct Builder {
       const Vec2 c = a + u * ((s0 + s1) / 2);
       w.Box({c.x(), c.y(), (z0 + z1) / 2}, {s1 - s0, t, z1 - z0}, yaw, fp);
     };
+    const double keep = opt.scene().doorway_clearance_m();
     for (const auto& [centre, width] : sorted) {
+      if (keep > 0 && layout != nullptr) {
+        const Vec2 c = a + u * centre, n(-u.y(), u.x());
+        const Vec2 half = u.cwiseAbs() * (width / 2 + 0.1) + n.cwiseAbs() * (t / 2 + keep);
+        layout->AddKeepClear(Eigen::AlignedBox2d(c - half, c + half));
+      }
       segment(s, centre - width / 2, 0, h, true);
       segment(centre - width / 2, centre + width / 2, kDoorH, h, false);
       if (glass_doors) {
@@ -888,6 +1045,7 @@ struct Builder {
       TriangleMesh placed = Moved(local, x, y, yaw);
       if (!layout->BodyFits(placed, spec.pose == BodyPose::kHalfSitting ? 0.04 : 0.01)) continue;
       if (!layout->ClearOfFallen(placed)) continue;
+      if (!StaysConnected({}, &placed)) continue;
       double cx = 0, cy = 0;
       for (const auto& v : placed.vertices) {
         cx += v.x();
@@ -929,6 +1087,7 @@ struct Builder {
         TriangleMesh placed = Moved(local, p.x(), p.y(), yaw);
         seats.erase(seats.begin() + k);
         seat_depths.erase(seat_depths.begin() + k);
+        if (!StaysConnected({}, &placed)) continue;  // feet out across a passage: the seat stays empty
         scene.objects.push_back(BodyObject(std::move(placed), "sitting_person", ObjectKind::kUprightPerson, mat, 0));
         continue;
       }
@@ -938,6 +1097,7 @@ struct Builder {
         const Vec2 p = RandomFreePoint();
         TriangleMesh placed = Moved(local, p.x(), p.y(), rng.Uniform(-M_PI, M_PI));
         if (!layout->BodyFits(placed, 0.0)) continue;
+        if (!StaysConnected({}, &placed)) continue;
         SceneObject o = BodyObject(std::move(placed), "standing_person", ObjectKind::kUprightPerson, mat, 0);
         layout->ClaimPerson(o);
         scene.objects.push_back(std::move(o));
@@ -1114,6 +1274,7 @@ struct Builder {
         }
         o = ObjectBuilderPlace(std::move(o), p.x(), p.y(), yaw);
         if (o.name != "rug" && !layout->Fits(o, 0.05)) continue;
+        if (o.name != "rug" && !StaysConnected({&o})) continue;
         if (o.name != "rug") layout->Claim(o);
         scene.objects.push_back(std::move(o));
         break;
@@ -1227,11 +1388,11 @@ absl::StatusOr<Scene> BuildScene(EnvironmentKind kind, const v1::SimOptions& opt
       so.min_floor_clutter() < 0 || so.min_upright_people() < 0) {
     return absl::InvalidArgumentError("scene: min_* counts must be >= 0 and <= max_*");
   }
-  if (so.fallen_clearance_m() < 0 || so.min_relief_mm() < 0 || so.min_relief_mm() > so.max_relief_mm() ||
+  if (so.fallen_clearance_m() < 0 || so.doorway_clearance_m() < 0 || so.min_relief_mm() < 0 || so.min_relief_mm() > so.max_relief_mm() ||
       so.max_relief_mm() > 50 || so.min_relief_wavelength_m() < 0.01 ||
       so.min_relief_wavelength_m() > so.max_relief_wavelength_m()) {
     return absl::InvalidArgumentError(
-        "scene: fallen_clearance_m must be >= 0, relief 0 <= min <= max <= 50 mm, wavelengths "
+        "scene: fallen_clearance_m and doorway_clearance_m must be >= 0, relief 0 <= min <= max <= 50 mm, wavelengths "
         "0.01 m <= min <= max");
   }
   if (so.min_wall_height_m() < 2.1 || so.min_wall_height_m() > so.max_wall_height_m()) {
@@ -1276,21 +1437,7 @@ OccupancyMap BuildStaticMap(const Scene& scene, double resolution, const v1::Sim
 OccupancyMap BuildObstacleGrid(const Scene& scene, double resolution, double max_height_m) {
   OccupancyMap m = EmptyMap(scene, resolution, OccupancyMap::kOccupied);
   for (const auto& a : scene.free_areas) FillBox(a, 0, &m);
-  for (const auto& o : scene.objects) {
-    if (o.name == "floor" || o.name == "ceiling" || o.name == "rug" || o.name == "corridor_floor") continue;
-    if (o.kind == ObjectKind::kFallenPerson || o.kind == ObjectKind::kUprightPerson) {
-      // The cells the body covers (its convex hull would close passages).
-      for (const auto& v : o.mesh.vertices) {
-        int c, r;
-        if (v.z() <= max_height_m && m.WorldToCell(v.x(), v.y(), &c, &r)) m.at(c, r) = OccupancyMap::kOccupied;
-      }
-      continue;
-    }
-    for (const auto& fp : o.footprints) {
-      if (fp.z_min > max_height_m || fp.z_max < 0.02) continue;
-      RasterizeFootprint(fp, OccupancyMap::kOccupied, &m);
-    }
-  }
+  for (const auto& o : scene.objects) AddObstacle(o, max_height_m, &m);
   return m;
 }
 

@@ -224,6 +224,80 @@ TEST(PatrolTest, PathIsCollisionFreeAndSpeedsAreWithinLimits) {
   }
 }
 
+// Share of the free floor (inside the scene's free areas, clear of the
+// obstacles grown by the robot radius) in the largest connected region: what
+// a patrol starting there can reach.
+double ReachableShare(const Scene& scene, double robot_radius) {
+  const OccupancyMap grid = InflateObstacles(BuildObstacleGrid(scene, 0.05, 1.4), robot_radius);
+  std::vector<int> region(grid.data.size(), -1);
+  std::vector<int> sizes;
+  int total = 0;
+  for (int r = 0; r < grid.height; ++r) {
+    for (int c = 0; c < grid.width; ++c) {
+      const size_t i = static_cast<size_t>(r) * grid.width + c;
+      if (grid.data[i] != 0 || region[i] >= 0) continue;
+      const Eigen::Vector2d p = grid.CellCenter(c, r);
+      bool inside = false;
+      for (const auto& a : scene.free_areas) inside = inside || a.contains(p);
+      if (!inside) continue;
+      // Flood fill from this cell.
+      const int id = static_cast<int>(sizes.size());
+      sizes.push_back(0);
+      std::vector<size_t> stack = {i};
+      region[i] = id;
+      while (!stack.empty()) {
+        const size_t j = stack.back();
+        stack.pop_back();
+        ++sizes[id];
+        const int jc = static_cast<int>(j % grid.width), jr = static_cast<int>(j / grid.width);
+        const int dc[] = {1, -1, 0, 0}, dr[] = {0, 0, 1, -1};
+        for (int k = 0; k < 4; ++k) {
+          const int nc = jc + dc[k], nr = jr + dr[k];
+          if (!grid.InBounds(nc, nr)) continue;
+          const size_t q = static_cast<size_t>(nr) * grid.width + nc;
+          if (grid.data[q] != 0 || region[q] >= 0) continue;
+          region[q] = id;
+          stack.push_back(q);
+        }
+      }
+      total += sizes[id];
+    }
+  }
+  if (total == 0) return 0.0;
+  return static_cast<double>(*std::max_element(sizes.begin(), sizes.end())) / total;
+}
+
+// Every room of an apartment stays reachable: furniture, clutter and people
+// that would cut off part of the floor go elsewhere (keep_floor_connected),
+// and doorways are kept clear. Without both, these apartments had rooms
+// closed off (a patrol never saw the people there).
+TEST(SceneTest, EveryRoomOfAnApartmentStaysReachable) {
+  v1::SimOptions o = SmallOptions();
+  const double radius = o.patrol().robot_radius_m();
+  auto worst_share = [&](const v1::SimOptions& opt, int* cut_off) {
+    Rng rng(4);
+    double worst = 1.0;
+    *cut_off = 0;
+    for (uint64_t seed = 1; seed <= 12; ++seed) {
+      const std::vector<FallenSpec> specs = {RandomFallenSpec(opt, &rng), RandomFallenSpec(opt, &rng)};
+      auto scene = BuildScene(EnvironmentKind::kApartment, opt, Body(), specs, seed);
+      EXPECT_TRUE(scene.ok()) << scene.status();
+      if (!scene.ok()) return 0.0;
+      const double share = ReachableShare(*scene, radius);
+      worst = std::min(worst, share);
+      *cut_off += share < 0.9;
+    }
+    return worst;
+  };
+  int cut_off = 0;
+  EXPECT_GT(worst_share(o, &cut_off), 0.97);
+  EXPECT_EQ(cut_off, 0);
+  o.mutable_scene()->set_keep_floor_connected(false);
+  o.mutable_scene()->set_doorway_clearance_m(0.0);
+  EXPECT_LT(worst_share(o, &cut_off), 0.7);
+  EXPECT_GE(cut_off, 3);
+}
+
 std::string ReadAll(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(f), {});
@@ -232,25 +306,29 @@ std::string ReadAll(const fs::path& p) {
 TEST(PatrolTest, TheRobotFacesEachPointOfInterestFromNearby) {
   const v1::SimOptions o = SmallOptions();
   Rng srng(5);
-  std::vector<FallenSpec> specs = {RandomFallenSpec(o, &srng), RandomFallenSpec(o, &srng)};
-  auto scene = BuildScene(EnvironmentKind::kLabB, o, Body(), specs, 12);
-  ASSERT_TRUE(scene.ok()) << scene.status();
-  ASSERT_EQ(scene->people.size(), 2u);
-  std::vector<Eigen::Vector2d> poi;
-  for (const auto& p : scene->people) poi.emplace_back(p.x, p.y);
-  const OccupancyMap grid = BuildObstacleGrid(*scene, 0.05, 1.4);
-  Rng rng(3);
-  auto plan = PlanPatrol(grid, poi, o.patrol(), 900, &rng);
-  ASSERT_TRUE(plan.ok()) << plan.status();
-  for (const Eigen::Vector2d& p : poi) {
-    // Some paused frame within 3 m (the waypoint rule) looks straight at it.
-    int facing = 0;
-    for (const RobotState& s : plan->states) {
-      const Eigen::Vector2d d = p - Eigen::Vector2d(s.x, s.y);
-      const double off = std::abs(std::remainder(std::atan2(d.y(), d.x()) - s.yaw, 2 * M_PI));
-      if (!s.driving && d.norm() <= 3.05 && off < 2.0 * M_PI / 180) ++facing;
+  const std::vector<FallenSpec> specs = {RandomFallenSpec(o, &srng), RandomFallenSpec(o, &srng)};
+  // Five rooms; two minutes of patrol, so that every person's waypoint comes
+  // up (in one minute, a long first leg sometimes left one person for later).
+  for (uint64_t seed = 10; seed < 15; ++seed) {
+    auto scene = BuildScene(EnvironmentKind::kLabB, o, Body(), specs, seed);
+    ASSERT_TRUE(scene.ok()) << scene.status();
+    ASSERT_EQ(scene->people.size(), 2u);
+    std::vector<Eigen::Vector2d> poi;
+    for (const auto& p : scene->people) poi.emplace_back(p.x, p.y);
+    const OccupancyMap grid = BuildObstacleGrid(*scene, 0.05, 1.4);
+    Rng rng(3);
+    auto plan = PlanPatrol(grid, poi, o.patrol(), 1800, &rng);
+    ASSERT_TRUE(plan.ok()) << plan.status();
+    for (const Eigen::Vector2d& p : poi) {
+      // Some paused frame within 3 m (the waypoint rule) looks straight at it.
+      int facing = 0;
+      for (const RobotState& s : plan->states) {
+        const Eigen::Vector2d d = p - Eigen::Vector2d(s.x, s.y);
+        const double off = std::abs(std::remainder(std::atan2(d.y(), d.x()) - s.yaw, 2 * M_PI));
+        if (!s.driving && d.norm() <= 3.05 && off < 2.0 * M_PI / 180) ++facing;
+      }
+      EXPECT_GE(facing, 3) << "scene " << seed << ", point of interest " << p.transpose();
     }
-    EXPECT_GE(facing, 3) << "point of interest " << p.transpose();
   }
 }
 
@@ -302,7 +380,10 @@ TEST_F(SequenceTest, PatrolReadsBackWithFloorAtZeroCameraAtItsHeightAndConsisten
   ASSERT_TRUE(seq.ok()) << seq.status();
   ASSERT_EQ(seq->size(), static_cast<size_t>(frames));
   ASSERT_TRUE(seq->map().has_value());
-  EXPECT_EQ(seq->people().size(), static_cast<size_t>(o.patrol().people()));
+  // The small Lab B sometimes has room for one person fewer than asked
+  // (1 m between bodies, passages kept open; docs/simulator.md).
+  EXPECT_LE(seq->people().size(), static_cast<size_t>(o.patrol().people()));
+  EXPECT_GE(seq->people().size(), static_cast<size_t>(o.patrol().people()) - 1);
   int labelled = 0;
   for (size_t i = 0; i < seq->size(); ++i) {
     auto frame = seq->LoadFrame(i);

@@ -47,7 +47,8 @@ float SumOfKSmallest(const float* values, int padded, int valid, int k, float gu
   float hi = kNoValue;
   int c_hi = valid;
   float t = guess > 0.0f && guess < kNoValue ? guess : 0.0f;
-  bool bisect = false;
+  bool bisect = false;  // a bisection every other step after the fourth
+  float grow = 1.0f;    // extra step while no upper end is known
   for (int iter = 0; iter < 100; ++iter) {
     if (t <= lo || t >= hi) {
       // No usable trial: grow from lo while hi is unknown, else bisect.
@@ -66,20 +67,37 @@ float SumOfKSmallest(const float* values, int padded, int valid, int k, float gu
       return s;
     }
     if (c < k) {
+      grow = c == c_lo && iter > 0 ? grow * 4.0f : 1.0f;  // nothing new below: jump farther
       lo = t, c_lo = c, s_lo = s;
     } else {
       hi = t, c_hi = c;
+    }
+    // Few values left in [lo, hi): take the missing ones from them directly
+    // (one plain pass and a sort of at most 16).
+    if (hi < kNoValue && c_hi - c_lo <= 16) {
+      float between[16];
+      int nb = 0;
+      for (int i = 0; i < padded && nb < 16; ++i) {
+        if (values[i] >= lo && values[i] < hi) between[nb++] = values[i];
+      }
+      std::sort(between, between + nb);
+      const int need = k - c_lo;  // 1 <= need < nb
+      float sum = s_lo;
+      for (int i = 0; i < need; ++i) sum += between[i];
+      *threshold = 0.5f * (between[need - 1] + between[need]);
+      return sum;
     }
     // Ties: the values in [lo, hi) are all (nearly) equal; count the missing
     // ones at that value.
     if (hi < kNoValue && hi - lo <= 1e-6f * hi) break;
     // Next trial: interpolate the count linearly between the bracket ends
-    // (the values' distribution is smooth near the k-th), every other step a
-    // bisection so a skewed bracket still halves; while the upper end is
-    // unknown, step up from lo by the share of values still missing.
+    // (the values' distribution is smooth near the k-th), from the fifth
+    // step every other one a bisection so a skewed bracket still halves;
+    // while the upper end is unknown, step up from lo as the count would
+    // grow on a surface (with the square of t), farther when it stalls.
     if (hi >= kNoValue) {
-      t = lo * (1.0f + std::max(0.05f, static_cast<float>(k - c_lo) / std::max(1, c_lo)));
-    } else if (bisect) {
+      t = lo * grow * std::max(1.05f, 1.05f * std::sqrt(static_cast<float>(k) / std::max(1, c_lo)));
+    } else if (bisect && iter >= 4) {
       t = 0.5f * (lo + hi);
     } else {
       const float w = (static_cast<float>(k - c_lo) + 0.5f) / static_cast<float>(c_hi - c_lo);

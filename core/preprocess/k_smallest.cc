@@ -75,11 +75,26 @@ float SumOfKSmallest(const float* values, int padded, int valid, int k, float gu
     // Few values left in [lo, hi): take the missing ones from them directly
     // (one plain pass and a sort of at most 16).
     if (hi < kNoValue && c_hi - c_lo <= 16) {
-      float between[16];
+      float between[16 + 8];
       int nb = 0;
+#if defined(__SSE2__)
+      // Whole vectors at a time; most hold none of them (a predictable test).
+      const __m128 vlo = _mm_set1_ps(lo), vhi = _mm_set1_ps(hi);
+      for (int i = 0; i < padded && nb < 16; i += 4) {
+        const __m128 v = _mm_loadu_ps(values + i);
+        const int in = _mm_movemask_ps(_mm_and_ps(_mm_cmpge_ps(v, vlo), _mm_cmplt_ps(v, vhi)));
+        if (in == 0) continue;
+        for (int b = 0; b < 4; ++b) {  // branch-free: write, then keep or not
+          between[nb] = values[i + b];
+          nb += (in >> b) & 1;
+        }
+      }
+      nb = std::min(nb, 16);
+#else
       for (int i = 0; i < padded && nb < 16; ++i) {
         if (values[i] >= lo && values[i] < hi) between[nb++] = values[i];
       }
+#endif
       std::sort(between, between + nb);
       const int need = k - c_lo;  // 1 <= need < nb
       float sum = s_lo;
@@ -123,6 +138,52 @@ void SqrtOrNoValue(const float* squares, int padded, float* out) {
 #else
   for (int i = 0; i < padded; ++i) {
     out[i] = squares[i] < kMaxSquare ? std::sqrt(squares[i]) : kNoValue;
+  }
+#endif
+}
+
+void WindowDistances(const float* x_plane, const float* y_plane, const float* z_plane,
+                     std::ptrdiff_t row_stride, int rows, int lanes, const uint32_t* lane_ok,
+                     float x, float y, float z, float* out, int* count, float* sum) {
+#if defined(__SSE2__)
+  const __m128 px = _mm_set1_ps(x), py = _mm_set1_ps(y), pz = _mm_set1_ps(z);
+  const __m128 limit = _mm_set1_ps(kMaxSquare), none = _mm_set1_ps(kNoValue);
+  __m128i c = _mm_setzero_si128();
+  __m128 sm = _mm_setzero_ps();
+  for (int j = 0; j < rows; ++j) {
+    const std::ptrdiff_t o = j * row_stride;
+    for (int i = 0; i < lanes; i += 4) {
+      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(x_plane + o + i), px);
+      const __m128 dy = _mm_sub_ps(_mm_loadu_ps(y_plane + o + i), py);
+      const __m128 dz = _mm_sub_ps(_mm_loadu_ps(z_plane + o + i), pz);
+      const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+      const __m128 use = _mm_loadu_ps(reinterpret_cast<const float*>(lane_ok + j * lanes + i));
+      const __m128 ok = _mm_and_ps(_mm_cmplt_ps(d2, limit), use);  // false for NaN
+      const __m128 d = _mm_and_ps(ok, _mm_sqrt_ps(_mm_and_ps(ok, d2)));
+      _mm_storeu_ps(out + j * lanes + i, _mm_or_ps(d, _mm_andnot_ps(ok, none)));
+      c = _mm_sub_epi32(c, _mm_castps_si128(ok));
+      sm = _mm_add_ps(sm, d);
+    }
+  }
+  alignas(16) int ci[4];
+  alignas(16) float si[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(ci), c);
+  _mm_store_ps(si, sm);
+  *count = ci[0] + ci[1] + ci[2] + ci[3];
+  *sum = (si[0] + si[1]) + (si[2] + si[3]);
+#else
+  *count = 0;
+  *sum = 0;
+  for (int j = 0; j < rows; ++j) {
+    const std::ptrdiff_t o = j * row_stride;
+    for (int i = 0; i < lanes; ++i) {
+      const float dx = x_plane[o + i] - x, dy = y_plane[o + i] - y, dz = z_plane[o + i] - z;
+      const float d2 = dx * dx + dy * dy + dz * dz;
+      const bool ok = lane_ok[j * lanes + i] != 0 && d2 < kMaxSquare;
+      out[j * lanes + i] = ok ? std::sqrt(d2) : kNoValue;
+      *count += ok;
+      *sum += ok ? out[j * lanes + i] : 0.0f;
+    }
   }
 #endif
 }

@@ -1,6 +1,9 @@
 #ifndef FLOORWATCH_CORE_PREPROCESS_K_SMALLEST_H_
 #define FLOORWATCH_CORE_PREPROCESS_K_SMALLEST_H_
 
+#include <cstddef>
+#include <cstdint>
+
 namespace floorwatch {
 
 // The sum of the k smallest of n non-negative floats, for the window outlier
@@ -31,6 +34,17 @@ float SumOfKSmallest(const float* values, int padded, int valid, int k, float gu
 // below kMaxSquare (no point there). `padded` is a multiple of 4.
 constexpr float kMaxSquare = 1e12f;
 void SqrtOrNoValue(const float* squares, int padded, float* out);
+
+// The distances from (x, y, z) to every pixel of an image window, row by
+// row, for planar (x, y, z) images: x_plane[o] etc. for o = the window's
+// first pixel of row j plus j * row_stride, `lanes` (a multiple of 4)
+// pixels per row. lane_ok[j * lanes + i] (all bits set = use) says which
+// pixels count (the window's columns, not the centre); the others and the
+// pixels without a point (NaN) read kNoValue. out gets rows * lanes values;
+// *count and *sum the number and sum of those below kNoValue.
+void WindowDistances(const float* x_plane, const float* y_plane, const float* z_plane,
+                     std::ptrdiff_t row_stride, int rows, int lanes, const uint32_t* lane_ok,
+                     float x, float y, float z, float* out, int* count, float* sum);
 
 // Number and sum of the values below t (the pass above; exposed for tests).
 void CountAndSumBelow(const float* values, int padded, float t, int* count, float* sum);

@@ -449,39 +449,57 @@ std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points
   std::vector<bool> keep(n, true);
   if (n == 0 || k <= 0) return keep;
   const int r = std::max(1, radius_px);
-  // A padded dense image of the points (x = NaN where there is none), so the
-  // window loop reads contiguous memory without bounds checks.
-  const int pw = width + 2 * r, ph = height + 2 * r;
+  // Padded dense planar images of the points' x, y and z (NaN where there
+  // is none), so the window loop reads contiguous memory without bounds
+  // checks; 4 more columns on the right for whole SSE vectors per row.
+  const int side = 2 * r + 1;
+  const int lanes = (side + 3) / 4 * 4;
+  const int pw = width + 2 * r + (lanes - side), ph = height + 2 * r;
+  const size_t plane = static_cast<size_t>(pw) * ph;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   thread_local std::vector<float> img;  // reused between frames (no page faults)
-  img.assign(static_cast<size_t>(pw) * ph * 3, nan);
+  img.assign(plane * 3, nan);
+  float* X = img.data();
+  float* Y = X + plane;
+  float* Z = Y + plane;
   std::vector<int> pixel_of(n, -1);
   for (size_t px = 0; px < index_image.size(); ++px) {
     const int i = index_image[px];
     if (i < 0) continue;
     pixel_of[i] = static_cast<int>(px);
     const int u = static_cast<int>(px % width) + r, v = static_cast<int>(px / width) + r;
-    float* dst = &img[(static_cast<size_t>(v) * pw + u) * 3];
-    dst[0] = points[i].x();
-    dst[1] = points[i].y();
-    dst[2] = points[i].z();
+    const size_t at = static_cast<size_t>(v) * pw + u;
+    X[at] = points[i].x();
+    Y[at] = points[i].y();
+    Z[at] = points[i].z();
   }
-  const int side = 2 * r + 1;
   const int step = std::clamp(step_px, 1, r);
   // The sampled window offsets (row-major), and the share of them the k
   // nearest stand for: k of the full window's (2r+1)^2 - 1 neighbours.
   std::vector<std::ptrdiff_t> offsets;
   for (int dv = -r; dv <= r; dv += step) {
     for (int du = -r; du <= r; du += step) {
-      if (du != 0 || dv != 0) offsets.push_back((static_cast<std::ptrdiff_t>(dv) * pw + du) * 3);
+      if (du != 0 || dv != 0) offsets.push_back(static_cast<std::ptrdiff_t>(dv) * pw + du);
     }
   }
   const int full = side * side - 1;
   const int k_eff = std::max(1, static_cast<int>(std::lround(static_cast<double>(k) *
                                                               offsets.size() / full)));
+  // Every pixel (step 1): whole window rows at a time (WindowDistances), the
+  // columns past the window and the centre masked out. Sampled: the offsets.
+  const bool rows_at_once = step == 1;
+  std::vector<uint32_t> lane_ok;
+  if (rows_at_once) {
+    lane_ok.assign(static_cast<size_t>(side) * lanes, 0u);
+    for (int j = 0; j < side; ++j) {
+      for (int c = 0; c < side; ++c) {
+        if (j != r || c != r) lane_ok[static_cast<size_t>(j) * lanes + c] = ~0u;
+      }
+    }
+  }
   // Distances in a buffer padded to whole SSE vectors; the pad and missing
   // pixels read as "no value" (core/preprocess/k_smallest.h).
-  const int padded = static_cast<int>((offsets.size() + 3) / 4 * 4);
+  const int padded = rows_at_once ? side * lanes : static_cast<int>((offsets.size() + 3) / 4 * 4);
   std::vector<float> d2(padded, nan), dist(padded);
   std::vector<float> mean_dist(n, std::numeric_limits<float>::infinity());
   double sum = 0, sum2 = 0;
@@ -492,19 +510,25 @@ std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points
     if (px < 0) continue;
     const int u = px % width + r, v = px / width + r;
     const float x = points[i].x(), y = points[i].y(), z = points[i].z();
-    // Every distance in the window (NaN where there is no point), then the
-    // sum of the k_eff smallest (SumOfKSmallest: a threshold search, as
-    // std::nth_element here took most of the detector's time).
-    const float* centre = &img[(static_cast<size_t>(v) * pw + u) * 3];
-    for (size_t j = 0; j < offsets.size(); ++j) {
-      const float* q = centre + offsets[j];
-      const float dx = q[0] - x, dy = q[1] - y, dz = q[2] - z;
-      d2[j] = dx * dx + dy * dy + dz * dz;
-    }
-    SqrtOrNoValue(d2.data(), padded, dist.data());
+    // Every distance in the window ("no value" where there is no point),
+    // then the sum of the k_eff smallest (SumOfKSmallest: a threshold
+    // search, as std::nth_element here took most of the detector's time).
+    const size_t centre = static_cast<size_t>(v) * pw + u;
     int found = 0;
     float s = 0;
-    CountAndSumBelow(dist.data(), padded, kNoValue, &found, &s);
+    if (rows_at_once) {
+      const size_t first = centre - static_cast<size_t>(r) * pw - r;
+      WindowDistances(X + first, Y + first, Z + first, pw, side, lanes, lane_ok.data(), x, y, z,
+                      dist.data(), &found, &s);
+    } else {
+      for (size_t j = 0; j < offsets.size(); ++j) {
+        const size_t q = centre + offsets[j];
+        const float dx = X[q] - x, dy = Y[q] - y, dz = Z[q] - z;
+        d2[j] = dx * dx + dy * dy + dz * dz;
+      }
+      SqrtOrNoValue(d2.data(), padded, dist.data());
+      CountAndSumBelow(dist.data(), padded, kNoValue, &found, &s);
+    }
     size_t m = static_cast<size_t>(found);
     const size_t kk_max = static_cast<size_t>(k_eff);
     if (m > kk_max) {

@@ -107,7 +107,7 @@ TEST(SqrtOrNoValueTest, MissingAndFarAreNoValue) {
 // k nearest of the window by sorting, mean + s * std), on a rough surface
 // with holes, edges and flying pixels: the same points kept.
 TEST(WindowOutlierFilterTest, FullWindowMatchesSortingDefinition) {
-  const int w = 64, h = 48, r = 6, k = 50;
+  const int w = 64, h = 48, k = 50;
   std::mt19937 rng(3);
   std::normal_distribution<float> noise(0.0f, 0.004f);
   std::uniform_real_distribution<float> u01(0.0f, 1.0f);
@@ -122,7 +122,7 @@ TEST(WindowOutlierFilterTest, FullWindowMatchesSortingDefinition) {
       pts.emplace_back(z * (u - 32) / 365.0f, z * (v - 24) / 365.0f, z + noise(rng));
     }
   }
-  for (double sd : {0.0, 0.3}) {
+  for (const auto& [r, sd] : std::vector<std::pair<int, double>>{{6, 0.0}, {6, 0.3}, {4, 0.0}}) {
     const std::vector<bool> keep = WindowOutlierFilter(pts, index, w, h, k, sd, r, 1);
     std::vector<double> mean(pts.size());
     for (int v = 0; v < h; ++v) {
@@ -156,7 +156,7 @@ TEST(WindowOutlierFilterTest, FullWindowMatchesSortingDefinition) {
       if (want != keep[i] && std::abs(mean[i] - limit) > 1e-5 * limit) ++differ;
       dropped += !want;
     }
-    EXPECT_EQ(differ, 0) << "stddev_mul " << sd;
+    EXPECT_EQ(differ, 0) << "radius " << r << ", stddev_mul " << sd;
     EXPECT_GT(dropped, 20);  // the flying pixels at least
   }
 }

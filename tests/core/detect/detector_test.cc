@@ -211,7 +211,8 @@ TEST(DetectorTest, TrainedOnSyntheticFramesFindsTheLyingPerson) {
   EXPECT_GT(r->timings.total_ms, 0.0);
 
   // patch_decision_offset (training's cluster augmentation) adds to every
-  // patch decision, and more patches turn positive.
+  // patch decision, and a patch is positive by its shifted decision: every
+  // patch at -0.5 or more before turns (or stays) positive.
   v1::DetectorOptions shifted;
   shifted.mutable_classifier()->set_patch_decision_offset(0.5);
   const Frame frame = RenderFrame(test, LevelCamera(1.16));
@@ -219,13 +220,17 @@ TEST(DetectorTest, TrainedOnSyntheticFramesFindsTheLyingPerson) {
   auto more = CreateSupervoxelDetector(shifted, models)->Detect(frame);
   ASSERT_TRUE(base.ok() && more.ok());
   ASSERT_EQ(base->patches.size(), more->patches.size());
-  int pos_base = 0, pos_more = 0;
+  int pos_base = 0, pos_more = 0, within_offset = 0;
   for (size_t i = 0; i < base->patches.size(); ++i) {
     EXPECT_NEAR(more->patches[i].decision, base->patches[i].decision + 0.5, 1e-4);
+    EXPECT_EQ(more->patches[i].positive, base->patches[i].decision + 0.5 >= 0.0) << "patch " << i;
     pos_base += base->patches[i].positive;
     pos_more += more->patches[i].positive;
+    within_offset += base->patches[i].decision >= -0.5;
   }
-  EXPECT_GT(pos_more, pos_base);
+  EXPECT_GE(pos_more, pos_base);
+  EXPECT_EQ(pos_more, within_offset);
+  EXPECT_GT(pos_base, 0);
 }
 
 TEST(BaselineTest, AcceptsAPersonSizedLowBoxAndRejectsATallOne) {

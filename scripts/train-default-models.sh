@@ -72,6 +72,19 @@ train() {
 evaluate() {
   "$fw" eval --models "$out/models" --data "$data/test/lab-b" --data "$data/test/apartments" \
     --json "$out/eval.json" --report "$out/eval.md" --pr-plot "$out/pr.png"
+  # The real negatives are a check of their own: models that score alike on
+  # the simulated splits have fired on 2 to 7 of these 7 frames
+  # (docs/results.md). Validation split first, then the real frames.
+  "$fw" eval --models "$out/models" --data "$data/val/lab-a" --data "$data/val/apartments" \
+    --report "$out/val.md" >/dev/null
+  echo "validation split: $out/val.md"
+  local real="$here/../shared/data/real/pcl-real-negatives"
+  if [ -d "$real" ]; then
+    "$fw" detect "$real" --models "$out/models" --json "$out/real-negatives.jsonl" | tail -n 1 |
+      sed 's/^/real negatives (no fallen person in any frame): /'
+  else
+    echo "real negatives: $real not found, skipped" >&2
+  fi
 }
 
 case "$step" in

@@ -5,6 +5,7 @@
 // run on the same log that replays the merge to a resuming subscriber.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <set>
@@ -248,7 +249,36 @@ TEST_F(AlertMergeTest, ConcurrentRobotsOnOneSiteLogEveryAlertsEventsInOrder) {
   ASSERT_TRUE(log.ok()) << log.status();
   auto events = (*log)->ReadAfter(0, "", 100000);
   ASSERT_TRUE(events.ok());
-  EXPECT_EQ(events->size(), from1.size() + from2.size());
+  // Every event a robot was sent is in the log, under the same sequence.
+  // The log may hold more: when the last robot closes its stream, the
+  // site's pending validation runs (docs/service.md, "The end of a
+  // patrol") and its events go to the log and the subscribers, not to the
+  // closing stream. Whether that validation has anything to say depends on
+  // which robot's frames came last, so such events are allowed, but only
+  // after every streamed one.
+  std::map<std::string, uint64_t> logged;
+  for (const v1::AlertEvent& e : *events) logged[e.event_id()] = e.sequence();
+  uint64_t last_streamed = 0;
+  for (const auto* from : {&from1, &from2}) {
+    for (const v1::AlertEvent& e : *from) {
+      auto it = logged.find(e.event_id());
+      ASSERT_NE(it, logged.end()) << e.event_id() << " was sent but not logged";
+      EXPECT_EQ(it->second, e.sequence()) << e.event_id();
+      last_streamed = std::max(last_streamed, e.sequence());
+    }
+  }
+  ASSERT_GE(events->size(), from1.size() + from2.size());
+  for (const v1::AlertEvent& e : *events) {
+    const bool streamed =
+        std::any_of(from1.begin(), from1.end(),
+                    [&](const v1::AlertEvent& x) { return x.event_id() == e.event_id(); }) ||
+        std::any_of(from2.begin(), from2.end(),
+                    [&](const v1::AlertEvent& x) { return x.event_id() == e.event_id(); });
+    if (!streamed) {
+      EXPECT_GT(e.sequence(), last_streamed)
+          << e.event_id() << ": logged, never streamed, and not from the end of the patrol";
+    }
+  }
   // Per alert, in log order: CONFIRMED first, event numbers 1, 2, 3, ...,
   // nothing after CLEARED.
   std::map<std::string, std::vector<v1::AlertEvent>> by_alert;

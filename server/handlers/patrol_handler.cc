@@ -3,6 +3,7 @@
 // the server (bounded memory per session; a slow robot or a slow reader
 // holds back only its own stream). Frames run on the shared worker pool.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <mutex>
 
@@ -99,18 +100,26 @@ class PatrolReactor final
   }
 
   void OnDone() override {
-    if (session_open_) {
-      state_->active_sessions.fetch_sub(1);
-      site_->active_sessions().fetch_sub(1);
-      state_->counters.sessions_destroyed.fetch_add(1);
-    }
+    ReleaseSession();
+    if (session_open_) state_->counters.sessions_destroyed.fetch_add(1);
     delete this;
   }
 
  private:
+  // The session stops counting as active before its final status is sent:
+  // a robot that has seen its stream finish and then ends another robot's
+  // patrol on the site must find it gone (ServiceTest.TheEndOfAPatrol...).
+  void ReleaseSession() {
+    if (session_open_ && !released_.exchange(true)) {
+      state_->active_sessions.fetch_sub(1);
+      site_->active_sessions().fetch_sub(1);
+    }
+  }
+
   void FinishLocked(const grpc::Status& status) {
     if (finished_) return;
     finished_ = true;
+    ReleaseSession();
     Finish(status);
   }
 
@@ -296,6 +305,7 @@ class PatrolReactor final
   bool busy_ = false;  // a frame is being processed or a response written
   // Session.
   bool session_open_ = false;
+  std::atomic<bool> released_{false};  // the active-session counts were decremented
   Site* site_ = nullptr;
   std::string robot_id_;
   CameraIntrinsics intrinsics_;

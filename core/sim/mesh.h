@@ -36,6 +36,10 @@ enum class Material : uint8_t {
 struct SurfaceRelief {
   float amplitude_m = 0.0f;
   float wavelength_m = 0.1f;
+  // A second, broad component (sag of cushions, drape of cloth), the same
+  // noise at its own scale; 0 = none.
+  float sag_amplitude_m = 0.0f;
+  float sag_wavelength_m = 0.4f;
 };
 
 struct TriangleMesh {

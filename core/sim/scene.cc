@@ -15,7 +15,7 @@ constexpr double kWallT = 0.15;      // outer wall thickness, m
 constexpr double kInnerWallT = 0.1;  // inner wall thickness, m
 constexpr double kDoorH = 2.05;
 constexpr double kGrid = 0.05;       // layout grid, m
-constexpr int kClutterTypes = 15;    // MakeClutter's cases
+constexpr int kClutterTypes = 17;    // MakeClutter's cases
 
 using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
@@ -1244,6 +1244,24 @@ struct Builder {
         }
         break;
       }
+      case 15: {  // a dog lying on the floor: body, head, legs (a pet is no fallen person)
+        const double len = rng.Uniform(0.22, 0.45), r = len * rng.Uniform(0.35, 0.45);
+        b.Ellipsoid({0, 0, r * 0.85}, {len, r, r * 0.85}, 0);
+        const double hr = r * rng.Uniform(0.6, 0.8);
+        b.Ellipsoid({len * 0.95, rng.Uniform(-0.05, 0.05), hr * (rng.Bernoulli(0.5) ? 1.0 : 1.8)},
+                    {hr * 1.3, hr, hr * 0.9}, rng.Uniform(-0.6, 0.6));
+        for (int i = 0; i < 4; ++i) {  // legs stretched out to one side
+          const double along = (i < 2 ? 0.6 : -0.6) * len + (i % 2) * 0.08;
+          b.CylinderLying({along, r * 1.1, 0.03}, 0.03, r * 1.2, M_PI / 2 + rng.Uniform(-0.4, 0.4));
+        }
+        break;
+      }
+      case 16: {  // bean bag or floor cushion: a squashed, dented heap of cloth
+        const double w = rng.Uniform(0.35, 0.55), h = rng.Uniform(0.2, 0.4);
+        b.Ellipsoid({0, 0, h}, {w, w * rng.Uniform(0.8, 1.0), h}, rng.Uniform(-M_PI, M_PI));
+        b.Ellipsoid({rng.Uniform(-0.1, 0.1), w * 0.5, h * 1.5}, {w * 0.7, w * 0.4, h * 0.5}, rng.Uniform(-0.5, 0.5));
+        break;
+      }
       default: {  // rug (flat)
         b.Box({0, 0, 0.005}, {rng.Uniform(1.0, 2.0), rng.Uniform(0.7, 1.4), 0.01}, 0, false);
         break;
@@ -1251,12 +1269,42 @@ struct Builder {
     }
     static const char* kNames[] = {"rolled_carpet", "duffel_bag", "clothes_pile", "boxes",   "pet_bed",
                                    "log",           "low_planter", "cushions",   "rug",     "office_chair",
-                                   "bottle_pack",   "bin",         "blanket",    "toys",    "stool"};
+                                   "bottle_pack",   "bin",         "blanket",    "toys",    "stool",
+                                   "dog",           "bean_bag"};
     static_assert(sizeof(kNames) / sizeof(kNames[0]) == kClutterTypes, "one name per clutter type");
     SceneObject o = b.Place(0, 0, 0);
     o.name = kNames[type];
+    // Things on a floor are not all upright: a bin or a chair knocked over,
+    // a box or a bag leaning. Flat and heaped things (rug, clothes,
+    // blanket, toys) and the dog stay as they are.
+    const bool can_tip = type != 2 && type != 8 && type != 12 && type != 13 && type != 15;
+    if (can_tip && rng.Bernoulli(opt.scene().clutter_tip_probability())) {
+      const double angle = rng.Bernoulli(0.5) ? M_PI / 2 : rng.Uniform(10.0, 35.0) * M_PI / 180.0;
+      Tip(&o, rng.Uniform(-M_PI, M_PI), angle);
+    }
     return o;
   }
+
+  // Rotates `o` (in its local frame, at the origin) by `angle` about the
+  // horizontal axis at `axis_yaw` and sets it back on the floor (lowest
+  // vertex at z = 0). Its footprint becomes the bounding rectangle of the
+  // whole rotated mesh: parts that had none (a chair's back, above the
+  // robot) may now lie on the floor.
+  static void Tip(SceneObject* o, double axis_yaw, double angle) {
+    const Eigen::Vector3f axis(static_cast<float>(std::cos(axis_yaw)), static_cast<float>(std::sin(axis_yaw)), 0.f);
+    o->mesh.Transform(Eigen::Affine3f(Eigen::AngleAxisf(static_cast<float>(angle), axis)));
+    const float lift = -o->mesh.Bounds().min().z();
+    o->mesh.Transform(Eigen::Affine3f(Eigen::Translation3f(0.f, 0.f, lift)));
+    o->tipped = true;
+    const Eigen::AlignedBox3f box = o->mesh.Bounds();
+    Footprint fp;
+    fp.polygon = {Vec2(box.min().x(), box.min().y()), Vec2(box.max().x(), box.min().y()),
+                  Vec2(box.max().x(), box.max().y()), Vec2(box.min().x(), box.max().y())};
+    fp.z_min = 0.0;
+    fp.z_max = box.max().z();
+    o->footprints = {fp};
+  }
+
 
   void PlaceClutter() {
     const auto& so = opt.scene();
@@ -1291,14 +1339,24 @@ struct Builder {
     for (SceneObject& o : scene.objects) {
       if (o.kind == ObjectKind::kStructure || o.material == Material::kGlass) continue;
       static const char* kSoft[] = {"sofa", "armchair", "bed", "cushions", "clothes_pile", "duffel_bag",
-                                    "pet_bed", "blanket", "laundry", "fallen_person", "sitting_person",
-                                    "standing_person"};
+                                    "pet_bed", "blanket", "laundry", "bean_bag", "dog", "fallen_person",
+                                    "sitting_person", "standing_person"};
       bool soft = false;
       for (const char* n : kSoft) soft = soft || o.name == n;
       const double a = rng.Uniform(so.min_relief_mm(), so.max_relief_mm()) * (soft ? 2.0 : 1.0);
       o.relief.amplitude_m = static_cast<float>(1e-3 * a);
       o.relief.wavelength_m =
           static_cast<float>(rng.Uniform(so.min_relief_wavelength_m(), so.max_relief_wavelength_m()));
+      // Sag of soft things (seat cushions, draped cloth, folds of clothes):
+      // broad dents and bulges; half as deep on clothed bodies, whose own
+      // shape is already curved.
+      if (soft && so.max_sag_mm() > 0) {
+        const bool body = o.kind == ObjectKind::kFallenPerson || o.kind == ObjectKind::kUprightPerson;
+        const double sag = rng.Uniform(so.min_sag_mm(), so.max_sag_mm()) * (body ? 0.5 : 1.0);
+        o.relief.sag_amplitude_m = static_cast<float>(1e-3 * sag);
+        o.relief.sag_wavelength_m =
+            static_cast<float>(rng.Uniform(so.min_sag_wavelength_m(), so.max_sag_wavelength_m()));
+      }
     }
   }
 
@@ -1394,6 +1452,13 @@ absl::StatusOr<Scene> BuildScene(EnvironmentKind kind, const v1::SimOptions& opt
     return absl::InvalidArgumentError(
         "scene: fallen_clearance_m and doorway_clearance_m must be >= 0, relief 0 <= min <= max <= 50 mm, wavelengths "
         "0.01 m <= min <= max");
+  }
+  if (!(so.clutter_tip_probability() >= 0 && so.clutter_tip_probability() <= 1) || so.min_sag_mm() < 0 ||
+      so.min_sag_mm() > so.max_sag_mm() || so.max_sag_mm() > 100 || so.min_sag_wavelength_m() < 0.05 ||
+      so.min_sag_wavelength_m() > so.max_sag_wavelength_m()) {
+    return absl::InvalidArgumentError(
+        "scene: clutter_tip_probability must be in [0, 1], sag 0 <= min_sag_mm <= max_sag_mm <= 100 mm, sag "
+        "wavelengths 0.05 m <= min <= max");
   }
   if (so.min_wall_height_m() < 2.1 || so.min_wall_height_m() > so.max_wall_height_m()) {
     return absl::InvalidArgumentError("scene: wall heights must be >= 2.1 m and min <= max");

@@ -66,6 +66,7 @@ struct SceneObject {
   Material material = Material::kDiffuse;
   uint16_t label = 0;
   SurfaceRelief relief;  // static bumps (mesh.h); none by default
+  bool tipped = false;   // floor clutter lying on its side or leaning
   TriangleMesh mesh;
   std::vector<Footprint> footprints;
 };

@@ -44,12 +44,19 @@ float ValueNoise(const Eigen::Vector3f& p, uint64_t seed) {
 }  // namespace
 
 float SurfaceReliefAt(const SurfaceRelief& relief, const Eigen::Vector3f& p_map, int geometry) {
-  if (relief.amplitude_m <= 0.0f) return 0.0f;
-  const float inv = 1.0f / std::max(1e-3f, relief.wavelength_m);
+  if (relief.amplitude_m <= 0.0f && relief.sag_amplitude_m <= 0.0f) return 0.0f;
   const uint64_t seed = 0x5EEDull + static_cast<uint64_t>(geometry) * 0x100000001B3ull;
-  // Two octaves: the main bumps and finer wrinkles at 2.7x the frequency.
-  const float n = 0.8f * ValueNoise(p_map * inv, seed) + 0.4f * ValueNoise(p_map * (2.7f * inv), seed + 1);
-  return relief.amplitude_m * n;
+  float d = 0.0f;
+  if (relief.amplitude_m > 0.0f) {
+    const float inv = 1.0f / std::max(1e-3f, relief.wavelength_m);
+    // Two octaves: the main bumps and finer wrinkles at 2.7x the frequency.
+    const float n = 0.8f * ValueNoise(p_map * inv, seed) + 0.4f * ValueNoise(p_map * (2.7f * inv), seed + 1);
+    d += relief.amplitude_m * n;
+  }
+  if (relief.sag_amplitude_m > 0.0f) {
+    d += relief.sag_amplitude_m * ValueNoise(p_map * (1.0f / std::max(1e-3f, relief.sag_wavelength_m)), seed + 2);
+  }
+  return d;
 }
 
 DepthSensor::DepthSensor(const v1::SimSensorOptions& s, const v1::SimNoiseOptions& noise)

@@ -195,10 +195,89 @@ TEST(SceneTest, FurnitureClutterAndPeopleGetReliefButNotTheRoomOrGlass) {
       EXPECT_LE(obj.relief.wavelength_m, o.scene().max_relief_wavelength_m() + 1e-6) << obj.name;
     }
   }
-  // Twelve apartments show most of the 15 kinds of floor clutter.
-  EXPECT_GE(clutter.size(), 10u);
+  // Twelve apartments show most of the 17 kinds of floor clutter.
+  EXPECT_GE(clutter.size(), 12u);
   o.mutable_scene()->set_min_relief_mm(5);
   o.mutable_scene()->set_max_relief_mm(2);
+  EXPECT_EQ(BuildScene(EnvironmentKind::kLabB, o, Body(), {}, 1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+// Soft things sag (a broad relief), hard ones do not; bodies half as deep.
+TEST(SceneTest, SoftThingsSagAndHardOnesDoNot) {
+  v1::SimOptions o = SmallOptions();
+  Rng rng(3);
+  int soft = 0, hard = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    auto scene = BuildScene(EnvironmentKind::kApartment, o, Body(), {RandomFallenSpec(o, &rng)}, seed);
+    ASSERT_TRUE(scene.ok()) << scene.status();
+    for (const auto& obj : scene->objects) {
+      const bool body = obj.kind == ObjectKind::kFallenPerson || obj.kind == ObjectKind::kUprightPerson;
+      if (obj.name == "sofa" || obj.name == "bed" || obj.name == "bean_bag" || body) {
+        ++soft;
+        EXPECT_GE(obj.relief.sag_amplitude_m, 1e-3f * o.scene().min_sag_mm() * (body ? 0.5f : 1.0f) - 1e-6f)
+            << obj.name;
+        EXPECT_LE(obj.relief.sag_amplitude_m, 1e-3f * o.scene().max_sag_mm() + 1e-6f) << obj.name;
+        EXPECT_GE(obj.relief.sag_wavelength_m, o.scene().min_sag_wavelength_m() - 1e-6) << obj.name;
+      } else if (obj.name == "boxes" || obj.name == "bin" || obj.kind == ObjectKind::kStructure) {
+        ++hard;
+        EXPECT_EQ(obj.relief.sag_amplitude_m, 0.0f) << obj.name;
+      }
+    }
+  }
+  EXPECT_GT(soft, 6);
+  EXPECT_GT(hard, 6);
+  o.mutable_scene()->set_min_sag_mm(0);  // off: nothing sags
+  o.mutable_scene()->set_max_sag_mm(0);
+  auto scene = BuildScene(EnvironmentKind::kApartment, o, Body(), {RandomFallenSpec(o, &rng)}, 1);
+  ASSERT_TRUE(scene.ok());
+  for (const auto& obj : scene->objects) EXPECT_EQ(obj.relief.sag_amplitude_m, 0.0f) << obj.name;
+  o.mutable_scene()->set_min_sag_mm(3);  // min > max (0)
+  EXPECT_EQ(BuildScene(EnvironmentKind::kLabB, o, Body(), {}, 1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+// Some clutter lies tipped over: it rests on the floor, its footprints
+// still cover its mesh, and without tipping every piece stands upright.
+TEST(SceneTest, SomeClutterIsTippedOverAndStillRestsOnTheFloor) {
+  auto tipped_share = [](const v1::SimOptions& o) {
+    int tipped = 0, total = 0;
+    for (uint64_t seed = 1; seed <= 8; ++seed) {
+      auto scene = BuildScene(EnvironmentKind::kApartment, o, Body(), {}, seed);
+      EXPECT_TRUE(scene.ok()) << scene.status();
+      if (!scene.ok()) return -1.0;
+      for (const auto& obj : scene->objects) {
+        if (obj.kind != ObjectKind::kMovable || obj.name == "rug") continue;
+        const auto b = obj.mesh.Bounds();
+        EXPECT_NEAR(b.min().z(), 0.0f, 0.02f) << obj.name;  // on the floor, not in it or floating
+        Eigen::AlignedBox2d fp;
+        double zmax = 0;
+        for (const auto& f : obj.footprints) {
+          for (const auto& p : f.polygon) fp.extend(p);
+          zmax = std::max(zmax, f.z_max);
+        }
+        EXPECT_TRUE(fp.contains(Eigen::Vector2d(b.center().x(), b.center().y()))) << obj.name;
+        if (obj.tipped) {  // the footprint covers the whole tipped mesh
+          const Eigen::AlignedBox2d grown(fp.min() - Eigen::Vector2d::Constant(1e-3),
+                                          fp.max() + Eigen::Vector2d::Constant(1e-3));
+          EXPECT_TRUE(grown.contains(Eigen::Vector2d(b.min().x(), b.min().y())) &&
+                      grown.contains(Eigen::Vector2d(b.max().x(), b.max().y())))
+              << obj.name;
+          EXPECT_GE(zmax, b.max().z() - 1e-6) << obj.name;
+        }
+        ++total;
+        tipped += obj.tipped;
+      }
+    }
+    return total ? static_cast<double>(tipped) / total : 0.0;
+  };
+  v1::SimOptions o = SmallOptions();
+  const double share = tipped_share(o);
+  EXPECT_GT(share, 0.1);
+  EXPECT_LT(share, 0.4);
+  o.mutable_scene()->set_clutter_tip_probability(0.0);
+  EXPECT_EQ(tipped_share(o), 0.0);
+  o.mutable_scene()->set_clutter_tip_probability(1.5);
   EXPECT_EQ(BuildScene(EnvironmentKind::kLabB, o, Body(), {}, 1).status().code(),
             absl::StatusCode::kInvalidArgument);
 }
@@ -290,7 +369,10 @@ TEST(SceneTest, EveryRoomOfAnApartmentStaysReachable) {
     return worst;
   };
   int cut_off = 0;
-  EXPECT_GT(worst_share(o, &cut_off), 0.97);
+  // Pockets under 0.1 m^2 (behind clutter near a wall) are allowed, so the
+  // share is not 1: 0.964 at worst over these 12 (0.97+ before the clutter
+  // could tip over and there were 4..10 pieces, not 3..8).
+  EXPECT_GT(worst_share(o, &cut_off), 0.95);
   EXPECT_EQ(cut_off, 0);
   o.mutable_scene()->set_keep_floor_connected(false);
   o.mutable_scene()->set_doorway_clearance_m(0.0);

@@ -101,7 +101,6 @@ class PatrolReactor final
 
   void OnDone() override {
     ReleaseSession();
-    if (session_open_) state_->counters.sessions_destroyed.fetch_add(1);
     delete this;
   }
 
@@ -109,8 +108,11 @@ class PatrolReactor final
   // The session stops counting as active before its final status is sent:
   // a robot that has seen its stream finish and then ends another robot's
   // patrol on the site must find it gone (ServiceTest.TheEndOfAPatrol...).
+  // It is counted destroyed first, so whoever sees the active count drop
+  // also sees the destroyed count rise (ServiceTest.CancelledStream...).
   void ReleaseSession() {
     if (session_open_ && !released_.exchange(true)) {
+      state_->counters.sessions_destroyed.fetch_add(1);
       state_->active_sessions.fetch_sub(1);
       site_->active_sessions().fetch_sub(1);
     }

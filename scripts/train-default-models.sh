@@ -34,20 +34,30 @@ sim() {  # folder preset seed [extra args]; skipped when made with these argumen
   fi
 }
 
-train_dirs=(part1 part1-k1 part1-noisy lab-a lab-a-noisy apartments apartments-k1)
+train_dirs=(part1 part1-k1 part1-noisy part1-noisy-2 lab-a lab-a-2 lab-a-k1 lab-a-noisy
+            apartments apartments-2 apartments-k1 apartments-k1-2 apartments-noisy)
 
 make_data() {
-  # Training split (seeds 1..999), two lanes in parallel.
+  # Training split (seeds 1..999), two lanes in parallel. Every training
+  # sequence draws its sensor's correlated error from a range
+  # (varied-v2.yaml, kinect-v1.yaml, noisy-v2.yaml); validation and test
+  # keep the presets' fixed sensor model.
   (
-    sim "$data/train/part1"         part1 11
-    sim "$data/train/part1-k1"      part1 12 --frames 300 --config "$cfg/kinect-v1.yaml"
-    sim "$data/train/part1-noisy"   part1 13 --frames 300 --config "$cfg/noisy-v2.yaml"
-    sim "$data/train/apartments-k1" apartments 32 --sequences 2 --frames 300 --config "$cfg/kinect-v1.yaml"
+    sim "$data/train/part1"           part1 11 --config "$cfg/varied-v2.yaml"
+    sim "$data/train/part1-k1"        part1 12 --frames 300 --config "$cfg/kinect-v1.yaml"
+    sim "$data/train/part1-noisy"     part1 13 --frames 300 --config "$cfg/noisy-v2.yaml"
+    sim "$data/train/part1-noisy-2"   part1 14 --frames 300 --config "$cfg/noisy-v2.yaml"
+    sim "$data/train/apartments-k1"   apartments 32 --sequences 2 --frames 300 --config "$cfg/kinect-v1.yaml"
+    sim "$data/train/apartments-2"    apartments 33 --sequences 3 --frames 300 --config "$cfg/varied-v2.yaml"
+    sim "$data/train/apartments-k1-2" apartments 35 --sequences 2 --frames 300 --config "$cfg/kinect-v1.yaml"
   ) &
   local lane=$!
-  sim "$data/train/lab-a"       lab-a 21 --sequences 2 --frames 450
-  sim "$data/train/lab-a-noisy" lab-a 22 --sequences 1 --frames 450 --config "$cfg/noisy-v2.yaml"
-  sim "$data/train/apartments"  apartments 31 --sequences 3 --frames 300
+  sim "$data/train/lab-a"            lab-a 21 --sequences 2 --frames 450 --config "$cfg/varied-v2.yaml"
+  sim "$data/train/lab-a-noisy"      lab-a 22 --sequences 1 --frames 450 --config "$cfg/noisy-v2.yaml"
+  sim "$data/train/lab-a-2"          lab-a 23 --sequences 2 --frames 450 --config "$cfg/varied-v2.yaml"
+  sim "$data/train/lab-a-k1"         lab-a 24 --sequences 1 --frames 450 --config "$cfg/kinect-v1.yaml"
+  sim "$data/train/apartments"       apartments 31 --sequences 3 --frames 300 --config "$cfg/varied-v2.yaml"
+  sim "$data/train/apartments-noisy" apartments 34 --sequences 3 --frames 300 --config "$cfg/noisy-v2.yaml"
   wait "$lane"
   # Validation split (seeds 1000..1999): for looking at errors, never for
   # training.

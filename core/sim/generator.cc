@@ -29,6 +29,8 @@ double NowS() {
 
 struct Mount {
   double height_m, pitch_deg, roll_deg, noise_scale;
+  double correlated_sigma_1m_mm;
+  int correlated_cell_px;
 };
 
 Mount DrawMount(const v1::SimOptions& o, Rng* rng) {
@@ -38,6 +40,9 @@ Mount DrawMount(const v1::SimOptions& o, Rng* rng) {
   m.pitch_deg = s.pitch_deg() + rng->Uniform(-1, 1) * s.pitch_jitter_deg();
   m.roll_deg = s.roll_deg();
   m.noise_scale = 1.0 + rng->Uniform(-1, 1) * o.noise().noise_scale_jitter();
+  const CorrelatedError corr = DrawCorrelatedError(o.noise(), rng);
+  m.correlated_sigma_1m_mm = corr.sigma_1m_mm;
+  m.correlated_cell_px = corr.cell_px;
   return m;
 }
 
@@ -56,6 +61,17 @@ absl::Status ValidateOptions(const v1::SimOptions& o) {
     return absl::InvalidArgumentError(
         "noise: sigma_1m_mm must be >= 0 and glass_pass + glass_noise probabilities <= 1");
   }
+  if (n.correlated_sigma_1m_mm() < 0 || n.correlated_sigma_max_1m_mm() < 0 ||
+      n.correlated_cell_px_max() < 0 ||
+      (n.correlated_cell_px_max() > 0 && n.correlated_cell_px_max() < n.correlated_cell_px())) {
+    return absl::InvalidArgumentError(
+        "noise: correlated_sigma_1m_mm and correlated_sigma_max_1m_mm must be >= 0, and "
+        "correlated_cell_px_max 0 or >= correlated_cell_px");
+  }
+  if (n.correlated_sigma_max_1m_mm() > 0 && n.correlated_sigma_max_1m_mm() < n.correlated_sigma_1m_mm()) {
+    return absl::InvalidArgumentError(
+        "noise: correlated_sigma_max_1m_mm must be 0 (off) or >= correlated_sigma_1m_mm");
+  }
   if (o.patrol().map_resolution_m() <= 0.005 || o.patrol().people() < 0) {
     return absl::InvalidArgumentError("patrol: map_resolution_m must be > 0.005 m and people >= 0");
   }
@@ -65,6 +81,7 @@ absl::Status ValidateOptions(const v1::SimOptions& o) {
 DepthSensor MakeSensor(const v1::SimOptions& o, const Mount& m) {
   DepthSensor sensor(o.sensor(), o.noise());
   sensor.set_noise_scale(m.noise_scale);
+  sensor.set_correlated(m.correlated_sigma_1m_mm, m.correlated_cell_px);
   return sensor;
 }
 

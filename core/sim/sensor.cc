@@ -43,6 +43,19 @@ float ValueNoise(const Eigen::Vector3f& p, uint64_t seed) {
 
 }  // namespace
 
+CorrelatedError DrawCorrelatedError(const v1::SimNoiseOptions& n, Rng* rng) {
+  CorrelatedError e{n.correlated_sigma_1m_mm(), n.correlated_cell_px()};
+  if (n.correlated_sigma_1m_mm() > 0 && n.correlated_sigma_max_1m_mm() > n.correlated_sigma_1m_mm()) {
+    const double lo = std::log(n.correlated_sigma_1m_mm()), hi = std::log(n.correlated_sigma_max_1m_mm());
+    e.sigma_1m_mm = std::exp(lo + rng->Uniform() * (hi - lo));
+  }
+  if (n.correlated_cell_px_max() > n.correlated_cell_px()) {
+    const int span = n.correlated_cell_px_max() - n.correlated_cell_px() + 1;
+    e.cell_px = n.correlated_cell_px() + std::min(span - 1, static_cast<int>(rng->Uniform() * span));
+  }
+  return e;
+}
+
 float SurfaceReliefAt(const SurfaceRelief& relief, const Eigen::Vector3f& p_map, int geometry) {
   if (relief.amplitude_m <= 0.0f && relief.sag_amplitude_m <= 0.0f) return 0.0f;
   const uint64_t seed = 0x5EEDull + static_cast<uint64_t>(geometry) * 0x100000001B3ull;

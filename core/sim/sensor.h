@@ -26,6 +26,7 @@
 #include <cstdint>
 
 #include "core/geometry/types.h"
+#include "core/sim/random.h"
 #include "core/sim/renderer.h"
 #include "floorwatch/v1/sim_options.pb.h"
 
@@ -37,6 +38,16 @@ namespace floorwatch::sim {
 // value, so the bumps are fixed to the surface across frames.
 float SurfaceReliefAt(const SurfaceRelief& relief, const Eigen::Vector3f& p_map, int geometry);
 
+// The correlated error of one sequence: the options' fixed values, or drawn
+// from their ranges (correlated_sigma_max_1m_mm: log-uniform sigma;
+// correlated_cell_px_max: uniform cell size). Draws from `rng` only for a
+// range that is on, so data made without randomisation is unchanged.
+struct CorrelatedError {
+  double sigma_1m_mm = 0;
+  int cell_px = 8;
+};
+CorrelatedError DrawCorrelatedError(const v1::SimNoiseOptions& noise, Rng* rng);
+
 class DepthSensor {
  public:
   DepthSensor(const v1::SimSensorOptions& sensor, const v1::SimNoiseOptions& noise);
@@ -44,6 +55,12 @@ class DepthSensor {
   const CameraIntrinsics& intrinsics() const { return intrinsics_; }
   // Scales the axial noise (per-sequence noise randomisation).
   void set_noise_scale(double s) { noise_scale_ = s; }
+  // Overrides the correlated error's sigma at 1 m (mm) and cell size (px)
+  // of the options (per-sequence randomisation).
+  void set_correlated(double sigma_1m_mm, int cell_px) {
+    noise_.set_correlated_sigma_1m_mm(sigma_1m_mm);
+    noise_.set_correlated_cell_px(cell_px);
+  }
   // When false, Capture gives the ideal depth (only range limits and mm
   // quantisation): for tests and ground-truth renders.
   void set_noise_enabled(bool on) { noise_enabled_ = on; }

@@ -1,9 +1,14 @@
 # A Kinect v1-like structured-light sensor (640x480, 57 deg FOV) on a lower
 # mount: used for a share of the training data so the models see a second
 # sensor and noise model (axial sigma ~ r^2, as the disparity quantisation of
-# structured light), not only the Kinect v2 the presets default to.
+# structured light), not only the Kinect v2 the presets default to. The
+# correlated error is drawn per sequence between 2 and 8 mm at 1 m in cells
+# of 4..10 px: the real Kinect v1 captures' voxel-normal spread within a
+# patch (median 3.1 deg on upright surfaces, 5.4 on level ones at
+# 0.15..0.66 m) is that of about 6 mm in 6 px cells (docs/simulator.md).
 sensor: {width: 640, height: 480, fx: 525, fy: 525, cx: 319.5, cy: 239.5,
          height_m: 0.95, height_jitter_m: 0.15, pitch_deg: -10, pitch_jitter_deg: 6}
 noise: {sigma_1m_mm: 2.8, sigma_exponent: 2.0, max_range_m: 4.0,
         flying_pixel_probability: 0.7, dropout_probability: 0.01, noise_scale_jitter: 0.4,
-        correlated_sigma_1m_mm: 2.0, correlated_cell_px: 10, disparity_step_per_m: 0.0029}
+        correlated_sigma_1m_mm: 2.0, correlated_sigma_max_1m_mm: 8.0,
+        correlated_cell_px: 4, correlated_cell_px_max: 10, disparity_step_per_m: 0.0029}

@@ -4,4 +4,5 @@
 sensor: {height_m: 1.30, height_jitter_m: 0.12, pitch_deg: -8, pitch_jitter_deg: 5}
 noise: {sigma_1m_mm: 3.0, sigma_exponent: 1.7, flying_pixel_probability: 0.8,
         dropout_probability: 0.01, dark_dropout_probability: 0.5, noise_scale_jitter: 0.5,
-        correlated_sigma_1m_mm: 2.0, correlated_cell_px: 6}
+        correlated_sigma_1m_mm: 2.0, correlated_sigma_max_1m_mm: 6.0,
+        correlated_cell_px: 4, correlated_cell_px_max: 10}

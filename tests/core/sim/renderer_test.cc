@@ -1,5 +1,7 @@
 // The renderer and the sensor model against analytic scenes.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -176,6 +178,39 @@ TEST(SensorTest, CorrelatedErrorBendsAFlatWallSmoothly) {
   const WallStats bent = CorrelatedWall(3.0);
   EXPECT_GT(bent.std_mm, 3.0);
   EXPECT_LT(bent.step_std_mm, bent.std_mm / 3);
+}
+
+TEST(SensorTest, CorrelatedErrorIsDrawnFromItsRangesPerSequence) {
+  v1::SimNoiseOptions noise;
+  noise.set_correlated_sigma_1m_mm(1.0);
+  noise.set_correlated_cell_px(4);
+  // Off: the fixed values, and no random number used.
+  {
+    Rng rng(3), untouched(3);
+    const CorrelatedError e = DrawCorrelatedError(noise, &rng);
+    EXPECT_DOUBLE_EQ(e.sigma_1m_mm, 1.0);
+    EXPECT_EQ(e.cell_px, 4);
+    EXPECT_EQ(rng.Next(), untouched.Next());
+  }
+  // On: sigma log-uniform in [1, 8] mm (median near the geometric mean,
+  // sqrt 8 = 2.83), cells uniform over 4..12 px, every size drawn.
+  noise.set_correlated_sigma_max_1m_mm(8.0);
+  noise.set_correlated_cell_px_max(12);
+  Rng rng(5);
+  std::vector<double> sigmas;
+  std::vector<int> cells(13, 0);
+  for (int i = 0; i < 2000; ++i) {
+    const CorrelatedError e = DrawCorrelatedError(noise, &rng);
+    ASSERT_GE(e.sigma_1m_mm, 1.0);
+    ASSERT_LE(e.sigma_1m_mm, 8.0);
+    ASSERT_GE(e.cell_px, 4);
+    ASSERT_LE(e.cell_px, 12);
+    sigmas.push_back(e.sigma_1m_mm);
+    ++cells[e.cell_px];
+  }
+  std::sort(sigmas.begin(), sigmas.end());
+  EXPECT_NEAR(sigmas[sigmas.size() / 2], std::sqrt(8.0), 0.35);
+  for (int c = 4; c <= 12; ++c) EXPECT_GT(cells[c], 2000 / 9 / 2) << c;
 }
 
 TEST(SensorTest, DisparityQuantisationPutsDepthsOnEqualDisparitySteps) {

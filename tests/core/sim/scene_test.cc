@@ -501,6 +501,23 @@ TEST_F(SequenceTest, PatrolReadsBackWithFloorAtZeroCameraAtItsHeightAndConsisten
   (void)labelled;
 }
 
+TEST_F(SequenceTest, BadCorrelatedErrorRangesAreInvalidArgumentAndWriteNothing) {
+  v1::SimOptions o = SmallOptions();
+  o.mutable_noise()->set_correlated_sigma_1m_mm(2.0);
+  o.mutable_noise()->set_correlated_sigma_max_1m_mm(1.0);  // below the minimum
+  absl::Status s = GenerateStatic(3, 2, dir_.string(), "s", o, Body(), false, nullptr);
+  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << s;
+  o.mutable_noise()->set_correlated_sigma_max_1m_mm(4.0);
+  o.mutable_noise()->set_correlated_cell_px(8);
+  o.mutable_noise()->set_correlated_cell_px_max(6);  // below the minimum
+  s = GenerateStatic(3, 2, dir_.string(), "s", o, Body(), false, nullptr);
+  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << s;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "sequence.yaml"));
+  o.mutable_noise()->set_correlated_cell_px_max(12);
+  s = GenerateStatic(3, 2, dir_.string(), "s", o, Body(), false, nullptr);
+  EXPECT_TRUE(s.ok()) << s;
+}
+
 TEST_F(SequenceTest, StaticFramesLabelOnePersonEachWithItsOwnId) {
   v1::SimOptions o = SmallOptions();
   auto st = o.mutable_static_frames();

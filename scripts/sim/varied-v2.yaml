@@ -1,0 +1,7 @@
+# The presets' Kinect v2 with its correlated error drawn per sequence (each
+# frame of a static one) between 0.5 and 4 mm at 1 m, in cells of 4..12 px,
+# instead of the fixed 1 mm in 8 px cells: used for the training split only,
+# so the patch SVM does not learn that a rough surface is a body. The
+# validation and test splits keep the presets' fixed sensor model.
+noise: {correlated_sigma_1m_mm: 0.5, correlated_sigma_max_1m_mm: 4.0,
+        correlated_cell_px: 4, correlated_cell_px_max: 12}

@@ -8,8 +8,8 @@
 # patrols (plus training apartments); Lab B and the test apartments are never
 # used for training or for choosing anything. For generalisation a share of
 # the training data comes from two other sensor set-ups (scripts/sim/*.yaml:
-# a Kinect v1-like structured-light camera on a low mount, a noisier ToF on a
-# high mount).
+# a Kinect v1-like structured-light camera on a low mount, the same pitched
+# well down, a noisier ToF on a high mount).
 #
 # Usage: scripts/train-default-models.sh [OUT_DIR] [data|train|eval|all]
 #   OUT_DIR defaults to out/default-models; the step to all.
@@ -34,8 +34,8 @@ sim() {  # folder preset seed [extra args]; skipped when made with these argumen
   fi
 }
 
-train_dirs=(part1 part1-k1 part1-noisy part1-noisy-2 lab-a lab-a-2 lab-a-k1 lab-a-noisy
-            apartments apartments-2 apartments-k1 apartments-k1-2 apartments-noisy)
+train_dirs=(part1 part1-k1 part1-noisy part1-noisy-2 part1-pitched lab-a lab-a-2 lab-a-k1 lab-a-noisy
+            apartments apartments-2 apartments-k1 apartments-k1-2 apartments-noisy apartments-pitched)
 
 make_data() {
   # Training split (seeds 1..999), two lanes in parallel. Every training
@@ -50,6 +50,7 @@ make_data() {
     sim "$data/train/apartments-k1"   apartments 32 --sequences 2 --frames 300 --config "$cfg/kinect-v1.yaml"
     sim "$data/train/apartments-2"    apartments 33 --sequences 3 --frames 300 --config "$cfg/varied-v2.yaml"
     sim "$data/train/apartments-k1-2" apartments 35 --sequences 2 --frames 300 --config "$cfg/kinect-v1.yaml"
+    sim "$data/train/part1-pitched"   part1 15 --frames 300 --config "$cfg/pitched-v1.yaml"
   ) &
   local lane=$!
   sim "$data/train/lab-a"            lab-a 21 --sequences 2 --frames 450 --config "$cfg/varied-v2.yaml"
@@ -58,6 +59,7 @@ make_data() {
   sim "$data/train/lab-a-k1"         lab-a 24 --sequences 1 --frames 450 --config "$cfg/kinect-v1.yaml"
   sim "$data/train/apartments"       apartments 31 --sequences 3 --frames 300 --config "$cfg/varied-v2.yaml"
   sim "$data/train/apartments-noisy" apartments 34 --sequences 3 --frames 300 --config "$cfg/noisy-v2.yaml"
+  sim "$data/train/apartments-pitched" apartments 36 --sequences 2 --frames 300 --config "$cfg/pitched-v1.yaml"
   wait "$lane"
   # Validation split (seeds 1000..1999): for looking at errors, never for
   # training.

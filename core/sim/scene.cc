@@ -165,6 +165,14 @@ Furniture MakeChair(Rng* rng) {
   const double sh = rng->Uniform(0.43, 0.48);
   ObjectBuilder b("chair", ObjectKind::kFurniture, PickMaterial(rng, 0.3, 0.1));
   b.Box({0, 0, sh - 0.02}, {f.width, f.depth, 0.04});
+  {
+    // 40 % have a domed seat cushion. Its own random stream (seeded from the
+    // draws above), so scenes keep their layout.
+    Rng pad(static_cast<uint64_t>(f.width * 1e9) ^ static_cast<uint64_t>(sh * 1e12) ^ 0xc4a1c05410ull);
+    if (pad.Bernoulli(0.4)) {
+      b.Ellipsoid({0, 0, sh}, {f.width * 0.47, f.depth * 0.47, pad.Uniform(0.02, 0.05)}, 0);
+    }
+  }
   Legs(&b, f.width, f.depth, sh - 0.04, 0.035);
   b.Box({0, -f.depth / 2 + 0.02, sh + 0.22}, {f.width, 0.04, rng->Uniform(0.3, 0.5)});
   f.object = b.Place(0, 0, 0);
@@ -1180,6 +1188,16 @@ struct Builder {
         b.Box({0, 0, sh - seat.z() / 2}, seat);
         const double back_h = rng.Uniform(0.35, 0.6);
         b.Box({0, -seat.y() / 2 + 0.03, sh + 0.1 + back_h / 2}, {seat.x() * 0.95, 0.06, back_h}, 0, false);
+        {
+          // Upholstery: a domed seat cushion and a padded back (real office
+          // chairs are not flat boxes). Its own random stream, seeded from
+          // the draws above, so scenes keep their layout.
+          Rng pad(static_cast<uint64_t>(arm * 1e9) ^ static_cast<uint64_t>(sh * 1e12) ^ 0x0ff1cec4a1full);
+          const double dome = pad.Uniform(0.025, 0.06);
+          b.Ellipsoid({0, 0.01, sh - 0.01}, {seat.x() * 0.48, seat.y() * 0.47, dome}, 0);
+          b.Ellipsoid({0, -seat.y() / 2 + 0.07, sh + 0.1 + back_h / 2},
+                      {seat.x() * 0.45, pad.Uniform(0.02, 0.05), back_h * 0.48}, 0);
+        }
         if (rng.Bernoulli(0.6)) {  // arm rests
           for (int s : {-1, 1}) b.Box({s * seat.x() / 2, 0, sh + 0.2}, {0.05, seat.y() * 0.7, 0.04}, 0, false);
         }
@@ -1338,7 +1356,7 @@ struct Builder {
     const auto& so = opt.scene();
     for (SceneObject& o : scene.objects) {
       if (o.kind == ObjectKind::kStructure || o.material == Material::kGlass) continue;
-      static const char* kSoft[] = {"sofa", "armchair", "bed", "cushions", "clothes_pile", "duffel_bag",
+      static const char* kSoft[] = {"sofa", "armchair", "bed", "cushions", "clothes_pile", "duffel_bag", "office_chair",
                                     "pet_bed", "blanket", "laundry", "bean_bag", "dog", "fallen_person",
                                     "sitting_person", "standing_person"};
       bool soft = false;

@@ -1,0 +1,11 @@
+# The Kinect v1-like camera of kinect-v1.yaml on a low mount pitched well
+# down (0.80 +- 0.2 m up, -25 +- 10 deg): furniture and clutter seen from
+# above, as a robot with a head-down camera sees them. Training only: the
+# presets' mounts look nearly level (-10 +- 6 deg at most), so seat tops,
+# box lids and shelves never filled the view.
+sensor: {width: 640, height: 480, fx: 525, fy: 525, cx: 319.5, cy: 239.5,
+         height_m: 0.80, height_jitter_m: 0.2, pitch_deg: -25, pitch_jitter_deg: 10}
+noise: {sigma_1m_mm: 2.8, sigma_exponent: 2.0, max_range_m: 4.0,
+        flying_pixel_probability: 0.7, dropout_probability: 0.01, noise_scale_jitter: 0.4,
+        correlated_sigma_1m_mm: 2.0, correlated_sigma_max_1m_mm: 8.0,
+        correlated_cell_px: 4, correlated_cell_px_max: 10, disparity_step_per_m: 0.0029}

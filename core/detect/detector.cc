@@ -57,8 +57,13 @@ class SupervoxelDetector final : public DetectorInterface {
  public:
   SupervoxelDetector(const v1::DetectorOptions& options, const ModelSet& models, bool reference)
       : options_(options), models_(models), reference_(reference) {
-    patch_threshold_ = models.patch_threshold.value_or(options.classifier().patch_threshold());
-    cluster_threshold_ = models.cluster_threshold.value_or(options.classifier().cluster_threshold());
+    // A threshold set explicitly in the options wins; else the models' own
+    // (metadata.yaml); else the options' default.
+    const auto& c = options.classifier();
+    patch_threshold_ = c.has_patch_threshold() ? c.patch_threshold()
+                                               : models.patch_threshold.value_or(c.patch_threshold());
+    cluster_threshold_ = c.has_cluster_threshold() ? c.cluster_threshold()
+                                                   : models.cluster_threshold.value_or(c.cluster_threshold());
   }
 
   std::string name() const override { return reference_ ? "reference" : "supervoxel"; }

@@ -558,6 +558,13 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
                     absl::StrAppendFormat(o, "%.3g", v);
                   }),
                   "]\n");
+  if (options.cluster_threshold) {
+    absl::StrAppendFormat(&meta,
+                          "# The cluster SVM's decision threshold, chosen on validation data (not "
+                          "by training).\ncluster_threshold: %.6g\n",
+                          *options.cluster_threshold);
+    models->cluster_threshold = options.cluster_threshold;
+  }
   absl::StrAppend(&meta, SummaryYaml("patch", report.patch), SummaryYaml("cluster", report.cluster));
   models->metadata_yaml = meta;
   return report;

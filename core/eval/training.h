@@ -30,6 +30,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -116,6 +117,10 @@ absl::StatusOr<GridSearchResult> GridSearch(const SampleSet& samples,
 
 struct TrainingOptions {
   std::vector<std::string> datasets;  // dataset or sequence folders
+  // Written to metadata.yaml as the models' cluster decision threshold
+  // (ModelSet::cluster_threshold) when set; chosen outside training, on
+  // validation data (scripts/train-default-models.sh).
+  std::optional<double> cluster_threshold;
   int frame_stride = 1;               // use every k-th frame of each sequence
   size_t max_frames_per_sequence = 0;  // 0 = all
   double patch_positive_fraction = 0.5;

@@ -231,6 +231,20 @@ TEST(DetectorTest, TrainedOnSyntheticFramesFindsTheLyingPerson) {
   EXPECT_GE(pos_more, pos_base);
   EXPECT_EQ(pos_more, within_offset);
   EXPECT_GT(pos_base, 0);
+
+  // The models' own cluster threshold (metadata.yaml) replaces the options'
+  // default; a threshold set explicitly in the options wins over it.
+  const double score = r->detections[0].score;
+  ModelSet strict = models;
+  strict.cluster_threshold = score + 0.01;
+  auto none = CreateSupervoxelDetector({}, strict)->Detect(frame);
+  ASSERT_TRUE(none.ok());
+  EXPECT_TRUE(none->detections.empty());
+  v1::DetectorOptions explicit_zero;
+  explicit_zero.mutable_classifier()->set_cluster_threshold(0.0);
+  auto again = CreateSupervoxelDetector(explicit_zero, strict)->Detect(frame);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->detections.size(), 1u);
 }
 
 TEST(BaselineTest, AcceptsAPersonSizedLowBoxAndRejectsATallOne) {

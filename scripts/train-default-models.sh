@@ -11,7 +11,7 @@
 # a Kinect v1-like structured-light camera on a low mount, the same pitched
 # well down, a noisier ToF on a high mount).
 #
-# Usage: scripts/train-default-models.sh [OUT_DIR] [data|train|eval|all]
+# Usage: scripts/train-default-models.sh [OUT_DIR] [data|train|calibrate|eval|all]
 #   OUT_DIR defaults to out/default-models; the step to all.
 #   FLOORWATCH_TRAIN_ARGS adds flags to `floorwatch train`.
 set -euo pipefail
@@ -81,6 +81,40 @@ train() {
   "$fw" train "${args[@]}" --out "$out/models" --seed 1 ${FLOORWATCH_TRAIN_ARGS:-}
 }
 
+# Optional step (not part of `all`): the cluster SVM is trained on balanced
+# samples and F0.5 weighs precision twice as much as recall, so its sign
+# need not be the best decision rule. This chooses the threshold on the
+# validation split (never the test split): the one of a coarse grid with
+# the best mean single-view F0.5 over its two datasets, written to
+# metadata.yaml, where the detector reads it. Measured for the shipped
+# models: validation chose 0.5 (0.63 -> 0.67), and the test split then
+# lost 0.03 on both datasets (docs/results.md), so the shipped models keep
+# the paper's rule, the SVM's sign.
+calibrate() {
+  local meta="$out/models/metadata.yaml" best="" best_f=-1 t cfg_t f
+  sed -i '/^cluster_threshold:/d; /^# The cluster SVM.s decision threshold/d; \|^# scripts/train-default-models.sh (mean|d; /^cluster_threshold_sweep:/d' "$meta"
+  local sweep=""
+  for t in 0 0.25 0.5 0.75 1; do
+    cfg_t="$out/threshold-$t.yaml"
+    echo "classifier: {cluster_threshold: $t}" > "$cfg_t"
+    "$fw" eval --models "$out/models" --config "$cfg_t" --data "$data/val/lab-a" --data "$data/val/apartments" \
+      --report "$out/val-threshold-$t.md" >/dev/null
+    # Mean of the "Single-view (SV)" rows' F0.5 (5th column) over the datasets.
+    f=$(awk -F'|' '$2 ~ /^ Single-view \(SV\)/ {s += $6; n++} END {if (n) printf "%.4f", s / n}' "$out/val-threshold-$t.md")
+    echo "cluster threshold $t: validation single-view F0.5 (mean of Lab A, apartments) $f"
+    sweep="$sweep${sweep:+, }$t: $f"
+    if awk -v a="$f" -v b="$best_f" 'BEGIN {exit !(a > b + 1e-9)}'; then best=$t; best_f=$f; fi
+    rm -f "$cfg_t"
+  done
+  {
+    echo "# The cluster SVM's decision threshold, chosen on the validation split by"
+    echo "# scripts/train-default-models.sh (mean single-view F0.5 at each threshold):"
+    echo "cluster_threshold_sweep: {$sweep}"
+    echo "cluster_threshold: $best"
+  } >> "$meta"
+  echo "cluster threshold: $best (written to $meta)"
+}
+
 evaluate() {
   "$fw" eval --models "$out/models" --data "$data/test/lab-b" --data "$data/test/apartments" \
     --json "$out/eval.json" --report "$out/eval.md" --pr-plot "$out/pr.png"
@@ -102,8 +136,9 @@ evaluate() {
 case "$step" in
   data) make_data ;;
   train) train ;;
+  calibrate) calibrate ;;
   eval) evaluate ;;
   all) make_data; train; evaluate
        echo "models in $out/models; copy them to models/default to ship them" ;;
-  *) echo "unknown step '$step' (data|train|eval|all)" >&2; exit 2 ;;
+  *) echo "unknown step '$step' (data|train|calibrate|eval|all)" >&2; exit 2 ;;
 esac

@@ -8,8 +8,11 @@ fw="$1"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 "$fw" sim --preset part1 --seed 7 --frames 16 --out "$work/train" 2>/dev/null
+# A few patrol frames too: 16 static frames of people alone can give the
+# cluster SVM no negative at all (then train fails, as it should).
+"$fw" sim --preset lab-a --seed 9 --frames 12 --out "$work/train-patrols" 2>/dev/null
 "$fw" sim --preset demo --seed 8 --frames 24 --out "$work/test" 2>/dev/null
-"$fw" train --data "$work/train" --out "$work/models" --no-search --threads 2 >"$work/train.log" 2>&1 \
+"$fw" train --data "$work/train" --data "$work/train-patrols" --out "$work/models" --no-search --threads 2 >"$work/train.log" 2>&1 \
   || { cat "$work/train.log"; exit 1; }
 for f in patch.svm patch.scale cluster.svm cluster.scale metadata.yaml; do
   [ -s "$work/models/$f" ] || { echo "missing $f"; exit 1; }

@@ -17,10 +17,14 @@ fw="$build/client/floorwatch"
 server="$build/server/floorwatch-server"
 out="${FLOORWATCH_DEMO_DIR:-$here/out/demo}"
 
-if [ ! -f "$out/.complete" ]; then
+# Made again when the simulator's sources change (a stale patrol from an
+# older simulator would show last revision's scenes).
+sim_key="demo seed 1 frames 450 $(cat "$here"/core/sim/*.cc "$here"/core/sim/*.h \
+  "$here"/proto/floorwatch/v1/sim_options.proto | sha256sum | cut -c1-16)"
+if [ "$(cat "$out/.complete" 2>/dev/null)" != "$sim_key" ]; then
   rm -rf "$out"
   "$fw" sim --preset demo --seed 1 --frames 450 --out "$out"
-  touch "$out/.complete"
+  printf '%s\n' "$sim_key" > "$out/.complete"
 fi
 
 work="$(mktemp -d)"

@@ -29,6 +29,7 @@ struct TrainArgs {
   double neg_ratio = 1.0;
   double hard_negatives = 0.0;
   size_t max_patch_positives = 6000;
+  size_t max_cluster_positives = 3000;
   std::vector<double> cluster_offsets = {0.0};
   int crossfit_folds = 3;
   int group_frames = 150;
@@ -81,6 +82,7 @@ int RunTrain(const TrainArgs& a, const std::string& command_line) {
   opts.negatives_per_positive = a.neg_ratio;
   opts.hard_negative_share = a.hard_negatives;
   opts.max_patch_positives = a.max_patch_positives;
+  opts.max_cluster_positives = a.max_cluster_positives;
   opts.cluster_decision_offsets = a.cluster_offsets;
   opts.crossfit_folds = a.crossfit_folds;
   opts.cv_group_frames = a.group_frames;
@@ -140,6 +142,9 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--max-patch-positives", a->max_patch_positives,
                   "Patch positives used for training at most (subsampled; negatives follow --neg-ratio)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--max-cluster-positives", a->max_cluster_positives,
+                  "Cluster positives used for training at most (subsampled; negatives follow --neg-ratio)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--cluster-offsets", a->cluster_offsets,
                   "Patch decision offsets, one pass of cluster samples each (e.g. 0,0.5)")
       ->delimiter(',')
@@ -175,6 +180,9 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
     if (a->hard_negatives != 0.0) cmd += " --hard-negatives " + std::to_string(a->hard_negatives);
     if (a->max_patch_positives != 6000) {
       cmd += " --max-patch-positives " + std::to_string(a->max_patch_positives);
+    }
+    if (a->max_cluster_positives != 3000) {
+      cmd += " --max-cluster-positives " + std::to_string(a->max_cluster_positives);
     }
     if (a->cluster_offsets != std::vector<double>{0.0}) {
       std::string list;

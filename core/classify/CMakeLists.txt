@@ -2,6 +2,6 @@ floorwatch_cc_library(
   NAME classify
   HDRS svm.h model_set.h spatial.h
   SRCS svm.cc model_set.cc spatial.cc
-  DEPS floorwatch::features floorwatch_libsvm yaml-cpp Eigen3::Eigen absl::status absl::statusor
+  DEPS floorwatch::features floorwatch::common floorwatch::options_proto floorwatch_libsvm yaml-cpp Eigen3::Eigen absl::status absl::statusor
        absl::strings absl::str_format
 )

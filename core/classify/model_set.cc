@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "absl/strings/str_cat.h"
+#include "core/common/options_io.h"
 #include "core/features/feature_defs.h"
 
 namespace floorwatch {
@@ -41,6 +42,14 @@ absl::StatusOr<ModelSet> LoadModelSet(const std::string& dir) {
         if (meta["feature_version"]) set.feature_version = meta["feature_version"].as<int>();
         if (meta["patch_threshold"]) set.patch_threshold = meta["patch_threshold"].as<double>();
         if (meta["cluster_threshold"]) set.cluster_threshold = meta["cluster_threshold"].as<double>();
+        if (const YAML::Node d = meta["detector"]; d && !d.IsNull()) {
+          if (absl::Status s = MergeOptionsFromYamlNode(d, &set.detector_options, meta_path + ": detector");
+              !s.ok()) {
+            return absl::FailedPreconditionError(absl::StrCat(
+                s.message(), " (the models were trained with detector options this build cannot "
+                             "apply; use a build that knows them or retrain)"));
+          }
+        }
       }
     } catch (const YAML::Exception& e) {
       return absl::DataLossError(absl::StrCat(meta_path, ": ", e.what()));

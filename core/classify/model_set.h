@@ -7,7 +7,10 @@
 //   models/<name>/metadata.yaml  free-form YAML written by training; the keys
 //                                read here are `feature_version` (int) and,
 //                                optionally, `patch_threshold` and
-//                                `cluster_threshold` (doubles).
+//                                `cluster_threshold` (doubles) and
+//                                `detector` (DetectorOptions the models
+//                                were trained with, only the fields
+//                                `floorwatch train --config` set).
 //
 //   FW_ASSIGN_OR_RETURN(ModelSet models, LoadModelSet("models/default"));
 //   if (!models.has_cluster()) { ... only the patch SVM (training stage) ... }
@@ -17,7 +20,15 @@
 // (the detector then returns clusters with their features, unclassified).
 // Failure modes of LoadModelSet: NOT_FOUND (folder or patch model missing),
 // DATA_LOSS (unreadable file or YAML), FAILED_PRECONDITION (feature_version
-// or dimensions differ from core/features/feature_defs.h).
+// or dimensions differ from core/features/feature_defs.h, or `detector`
+// holds a key this build does not know).
+//
+// The detector options of a model set are part of it: a cluster SVM trained
+// on clusters made with, say, 3 positive neighbours has never seen what the
+// paper's 5 make. The detectors (core/detect/detector.h) therefore start
+// from `detector_options` and apply the caller's options over it: a field
+// the caller sets explicitly wins, every other field is the models', then
+// the paper's default.
 #ifndef FLOORWATCH_CORE_CLASSIFY_MODEL_SET_H_
 #define FLOORWATCH_CORE_CLASSIFY_MODEL_SET_H_
 
@@ -28,6 +39,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "core/classify/svm.h"
+#include "floorwatch/v1/options.pb.h"
 
 namespace floorwatch {
 
@@ -38,6 +50,7 @@ struct ModelSet {
   int feature_version = 0;                       // from metadata (0 = absent)
   std::optional<double> patch_threshold;         // overrides of the options
   std::optional<double> cluster_threshold;
+  v1::DetectorOptions detector_options;          // metadata `detector`: set fields only
   std::string source;                            // folder it was loaded from
 
   bool has_patch() const { return patch && patch->trained(); }

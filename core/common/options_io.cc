@@ -146,4 +146,12 @@ std::string OptionsToJson(const google::protobuf::Message& message) {
   return out;
 }
 
+std::string SetOptionsToJson(const google::protobuf::Message& message) {
+  std::string out;
+  google::protobuf::util::JsonPrintOptions opts;
+  opts.preserve_proto_field_names = true;
+  (void)google::protobuf::util::MessageToJsonString(message, &out, opts);
+  return out.empty() ? "{}" : out;
+}
+
 }  // namespace floorwatch

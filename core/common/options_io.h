@@ -37,6 +37,11 @@ absl::Status MergeOptionsFromYamlFile(const std::string& path, google::protobuf:
 // included), for printing the effective configuration.
 std::string OptionsToJson(const google::protobuf::Message& message);
 
+// Only the fields set in the message (proto2 presence), as one line of
+// JSON ("{}" when none is set): what a YAML options file that produced it
+// would say, e.g. {"classifier": {"min_positive_neighbours": 3}}.
+std::string SetOptionsToJson(const google::protobuf::Message& message);
+
 // Converts a YAML node to JSON text (maps, sequences, scalars: numbers and
 // booleans are emitted bare, other scalars quoted).
 std::string YamlToJson(const YAML::Node& node);

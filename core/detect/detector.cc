@@ -56,10 +56,11 @@ absl::StatusOr<Roi> RunPreprocess(const Frame& frame, const v1::PreprocessOption
 class SupervoxelDetector final : public DetectorInterface {
  public:
   SupervoxelDetector(const v1::DetectorOptions& options, const ModelSet& models, bool reference)
-      : options_(options), models_(models), reference_(reference) {
-    // A threshold set explicitly in the options wins; else the models' own
-    // (metadata.yaml); else the options' default.
-    const auto& c = options.classifier();
+      : options_(EffectiveDetectorOptions(options, models)), models_(models), reference_(reference) {
+    // A threshold set explicitly in the options (the caller's or the models'
+    // `detector`) wins; else the models' own top-level one (metadata.yaml);
+    // else the options' default.
+    const auto& c = options_.classifier();
     patch_threshold_ = c.has_patch_threshold() ? c.patch_threshold()
                                                : models.patch_threshold.value_or(c.patch_threshold());
     cluster_threshold_ = c.has_cluster_threshold() ? c.cluster_threshold()
@@ -272,6 +273,14 @@ class BaselineDetector final : public DetectorInterface {
 };
 
 }  // namespace
+
+// proto2 MergeFrom overwrites exactly the fields the caller set, recursively.
+v1::DetectorOptions EffectiveDetectorOptions(const v1::DetectorOptions& options,
+                                             const ModelSet& models) {
+  v1::DetectorOptions merged = models.detector_options;
+  merged.MergeFrom(options);
+  return merged;
+}
 
 std::unique_ptr<DetectorInterface> CreateSupervoxelDetector(const v1::DetectorOptions& options,
                                                             const ModelSet& models) {

@@ -53,6 +53,13 @@ std::unique_ptr<DetectorInterface> CreateReferenceDetector(const v1::DetectorOpt
                                                            const ModelSet& models);
 std::unique_ptr<DetectorInterface> CreateBaselineDetector(const v1::DetectorOptions& options);
 
+// The options the supervoxel and reference detectors run with: the models'
+// own (ModelSet::detector_options, the options they were trained with) with
+// every field the caller set explicitly applied over them. The baseline
+// does not use models and runs with the caller's options as given.
+v1::DetectorOptions EffectiveDetectorOptions(const v1::DetectorOptions& options,
+                                             const ModelSet& models);
+
 }  // namespace floorwatch
 
 #endif  // FLOORWATCH_CORE_DETECT_DETECTOR_H_

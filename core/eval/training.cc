@@ -16,6 +16,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "core/common/options_io.h"
 #include "core/common/status_macros.h"
 #include "core/detect/detector.h"
 #include "core/features/feature_defs.h"
@@ -564,6 +565,16 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
                           "by training).\ncluster_threshold: %.6g\n",
                           *options.cluster_threshold);
     models->cluster_threshold = options.cluster_threshold;
+  }
+  // The detector options the samples were made with (only the fields set,
+  // e.g. by --config): the detectors apply them whenever these models are
+  // loaded, so detection runs the pipeline the SVMs were trained on.
+  if (const std::string set = SetOptionsToJson(options.detector); set != "{}") {
+    absl::StrAppend(&meta,
+                    "# Detector options the models were trained with; detection applies them\n"
+                    "# under any the caller sets (core/classify/model_set.h).\ndetector: ",
+                    set, "\n");
+    models->detector_options = options.detector;
   }
   absl::StrAppend(&meta, SummaryYaml("patch", report.patch), SummaryYaml("cluster", report.cluster));
   models->metadata_yaml = meta;

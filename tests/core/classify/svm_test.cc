@@ -7,6 +7,7 @@
 #include <optional>
 #include <random>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "core/classify/model_set.h"
@@ -242,6 +243,39 @@ TEST(ModelSetTest, SavesAndLoadsBothModelsAndMetadata) {
   ASSERT_TRUE(loaded->cluster_threshold.has_value());
   EXPECT_DOUBLE_EQ(*loaded->cluster_threshold, 0.25);
   EXPECT_NEAR(loaded->patch->DecisionValue(px[3]), set.patch->DecisionValue(px[3]), 1e-6);  // libsvm writes SVs with 8 digits
+  EXPECT_FALSE(loaded->detector_options.has_classifier());  // none recorded: the paper's
+}
+
+TEST(ModelSetTest, LoadsTheDetectorOptionsTheModelsWereTrainedWith) {
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  MakeBlobs(40, kPatchFeatureCount, 9, &px, &py);
+  ModelSet set;
+  set.patch = std::make_shared<SvmClassifier>(*SvmClassifier::Train(px, py, 1, 0.1));
+  // As `floorwatch train --config` writes it: only the fields set.
+  set.metadata_yaml =
+      "detector: {\"classifier\": {\"min_positive_neighbours\": 3}, "
+      "\"supervoxels\": {\"seed_resolution_m\": 0.1}}\n";
+  ScopedDir dir;
+  ASSERT_TRUE(SaveModelSet(set, dir.path()).ok());
+  auto loaded = LoadModelSet(dir.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  const v1::DetectorOptions& d = loaded->detector_options;
+  ASSERT_TRUE(d.classifier().has_min_positive_neighbours());
+  EXPECT_EQ(d.classifier().min_positive_neighbours(), 3);
+  EXPECT_FALSE(d.classifier().has_neighbour_radius_m());
+  EXPECT_DOUBLE_EQ(d.supervoxels().seed_resolution_m(), 0.1);
+  EXPECT_FALSE(d.has_preprocess());
+
+  // A key this build does not know: the models need options it cannot
+  // apply, so they are refused rather than run with the wrong pipeline.
+  std::ofstream(dir.file("metadata.yaml")) << "detector: {classifier: {min_positive_neighbors: 3}}\n";
+  const auto refused = LoadModelSet(dir.path());
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(std::string(refused.status().message()), ::testing::HasSubstr("min_positive_neighbors"));
+  // A wrong type is refused too.
+  std::ofstream(dir.file("metadata.yaml")) << "detector: {classifier: {min_positive_neighbours: many}}\n";
+  EXPECT_EQ(LoadModelSet(dir.path()).status().code(), absl::StatusCode::kFailedPrecondition);
 }
 
 TEST(ModelSetTest, LoadsWithoutClusterModelAndRefusesOtherFeatureVersions) {

@@ -245,6 +245,30 @@ TEST(DetectorTest, TrainedOnSyntheticFramesFindsTheLyingPerson) {
   auto again = CreateSupervoxelDetector(explicit_zero, strict)->Detect(frame);
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(again->detections.size(), 1u);
+
+  // The models' detector options (those they were trained with) apply
+  // when the caller leaves a field unset, and the caller's win when set:
+  // the models' offset 0.5 shifts every decision as `shifted` did above,
+  // an explicit 0 cancels it, and other fields stay the paper's.
+  ModelSet trained_shifted = models;
+  trained_shifted.detector_options = shifted;
+  auto via_models = CreateSupervoxelDetector({}, trained_shifted)->Detect(frame);
+  ASSERT_TRUE(via_models.ok());
+  ASSERT_EQ(via_models->patches.size(), base->patches.size());
+  for (size_t i = 0; i < base->patches.size(); ++i) {
+    EXPECT_NEAR(via_models->patches[i].decision, base->patches[i].decision + 0.5, 1e-4);
+  }
+  v1::DetectorOptions no_offset;
+  no_offset.mutable_classifier()->set_patch_decision_offset(0.0);
+  auto overridden = CreateSupervoxelDetector(no_offset, trained_shifted)->Detect(frame);
+  ASSERT_TRUE(overridden.ok());
+  for (size_t i = 0; i < base->patches.size(); ++i) {
+    EXPECT_NEAR(overridden->patches[i].decision, base->patches[i].decision, 1e-4);
+  }
+  const v1::DetectorOptions eff = EffectiveDetectorOptions(no_offset, trained_shifted);
+  EXPECT_EQ(eff.classifier().patch_decision_offset(), 0.0);
+  EXPECT_EQ(eff.classifier().min_positive_neighbours(), 5);
+  EXPECT_FALSE(eff.classifier().has_min_positive_neighbours());
 }
 
 TEST(BaselineTest, AcceptsAPersonSizedLowBoxAndRejectsATallOne) {

@@ -12,8 +12,19 @@ trap 'rm -rf "$work"' EXIT
 # cluster SVM no negative at all (then train fails, as it should).
 "$fw" sim --preset lab-a --seed 9 --frames 12 --out "$work/train-patrols" 2>/dev/null
 "$fw" sim --preset demo --seed 8 --frames 24 --out "$work/test" 2>/dev/null
-"$fw" train --data "$work/train" --data "$work/train-patrols" --out "$work/models" --no-search --threads 2 >"$work/train.log" 2>&1 \
-  || { cat "$work/train.log"; exit 1; }
+# Detector options given to train are recorded with the models (here the
+# paper's own neighbour count, set explicitly); a misspelt key is refused.
+printf 'classifier: {min_positive_neighbors: 5}\n' > "$work/bad.yaml"
+if "$fw" train --data "$work/train" --out "$work/bad-models" --no-search --config "$work/bad.yaml" >"$work/bad.log" 2>&1; then
+  echo "train accepted a misspelt --config key"; exit 1
+fi
+grep -q "min_positive_neighbors" "$work/bad.log" || { echo "train's error does not name the bad key"; cat "$work/bad.log"; exit 1; }
+[ ! -e "$work/bad-models" ] || { echo "train wrote models despite the bad --config"; exit 1; }
+printf 'classifier: {min_positive_neighbours: 5}\n' > "$work/detector.yaml"
+"$fw" train --data "$work/train" --data "$work/train-patrols" --out "$work/models" --no-search --threads 2 \
+  --config "$work/detector.yaml" >"$work/train.log" 2>&1 || { cat "$work/train.log"; exit 1; }
+grep -q '^detector: {"classifier":{"min_positive_neighbours":5}}' "$work/models/metadata.yaml" \
+  || { echo "metadata lacks the detector options"; grep detector "$work/models/metadata.yaml"; exit 1; }
 for f in patch.svm patch.scale cluster.svm cluster.scale metadata.yaml; do
   [ -s "$work/models/$f" ] || { echo "missing $f"; exit 1; }
 done

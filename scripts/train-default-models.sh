@@ -74,11 +74,18 @@ make_data() {
   wait "$lane"
 }
 
+# The training recipe (docs/results.md, "v21"): detector options of their
+# own (scripts/train/detector.yaml: 3 positive neighbours instead of the
+# paper's 5; train records them in metadata.yaml and the detectors apply
+# them with these models), every cluster positive, cluster samples also
+# made with every patch decision raised by 0.5 (a patch SVM that fires more
+# on an unseen sensor), cross-validation on 2,000 samples per SVM.
 train() {
   local args=()
   for d in "${train_dirs[@]}"; do args+=(--data "$data/train/$d"); done
   # shellcheck disable=SC2086
-  "$fw" train "${args[@]}" --out "$out/models" --seed 1 ${FLOORWATCH_TRAIN_ARGS:-}
+  "$fw" train "${args[@]}" --out "$out/models" --seed 1 --cv-samples 2000 --max-cluster-positives 8000 \
+    --cluster-offsets 0,0.5 --config "$here/scripts/train/detector.yaml" ${FLOORWATCH_TRAIN_ARGS:-}
 }
 
 # Optional step (not part of `all`): the cluster SVM is trained on balanced

@@ -34,6 +34,7 @@ struct TrainArgs {
   int crossfit_folds = 3;
   int group_frames = 150;
   double select_tolerance = 0.01;
+  double cluster_select_tolerance = std::numeric_limits<double>::quiet_NaN();  // NaN = as select_tolerance
   double cluster_threshold = std::numeric_limits<double>::quiet_NaN();  // NaN = not given
   bool ungrouped = false;
   std::string log2c = "-5:13:2";
@@ -87,6 +88,7 @@ int RunTrain(const TrainArgs& a, const std::string& command_line) {
   opts.crossfit_folds = a.crossfit_folds;
   opts.cv_group_frames = a.group_frames;
   opts.grid.select_tolerance = a.select_tolerance;
+  if (!std::isnan(a.cluster_select_tolerance)) opts.cluster_select_tolerance = a.cluster_select_tolerance;
   if (!std::isnan(a.cluster_threshold)) opts.cluster_threshold = a.cluster_threshold;
   opts.grid.grouped = !a.ungrouped;
   if (!ParseRange(a.log2c, &opts.grid.log2c_min, &opts.grid.log2c_max, &opts.grid.log2c_step) ||
@@ -161,6 +163,9 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--select-tolerance", a->select_tolerance,
                   "Choose the simplest grid point within this F0.5 of the best")
       ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--cluster-select-tolerance", a->cluster_select_tolerance,
+                  "As --select-tolerance, for the cluster SVM only (default: --select-tolerance)")
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--cluster-threshold", a->cluster_threshold,
                   "Cluster SVM decision threshold to record in metadata.yaml (chosen on validation data; "
                   "default: none, the options' 0)")
@@ -194,6 +199,9 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
     if (a->group_frames != 150) cmd += " --group-frames " + std::to_string(a->group_frames);
     if (a->ungrouped) cmd += " --ungrouped";
     if (a->select_tolerance != 0.01) cmd += " --select-tolerance " + std::to_string(a->select_tolerance);
+    if (!std::isnan(a->cluster_select_tolerance)) {
+      cmd += absl::StrFormat(" --cluster-select-tolerance %g", a->cluster_select_tolerance);
+    }
     if (!std::isnan(a->cluster_threshold)) cmd += absl::StrFormat(" --cluster-threshold %g", a->cluster_threshold);
     if (a->log2c != "-5:13:2") cmd += " --log2c " + a->log2c;
     if (a->log2g != "-15:3:2") cmd += " --log2g " + a->log2g;

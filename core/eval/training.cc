@@ -356,9 +356,9 @@ absl::StatusOr<SampleSet> TrainingSet(const SampleSet& samples, const TrainingOp
 
 absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options,
                       double default_C, double default_gamma, size_t max_positives,
-                      uint64_t seed, double hard_share, const ProgressFn& progress,
-                      const std::string& name, SvmTrainingSummary* summary,
-                      SvmClassifier* model) {
+                      uint64_t seed, double hard_share, double select_tolerance,
+                      const ProgressFn& progress, const std::string& name,
+                      SvmTrainingSummary* summary, SvmClassifier* model) {
   summary->samples = samples.y.size();
   summary->positives = samples.positives();
   if (summary->positives == 0 || summary->positives == summary->samples) {
@@ -377,6 +377,7 @@ absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options,
   if (options.search) {
     GridSearchOptions grid = options.grid;
     grid.seed = seed;
+    grid.select_tolerance = select_tolerance;
     FW_ASSIGN_OR_RETURN(summary->search,
                         GridSearch(balanced, grid, progress, absl::StrCat(name, " grid search")));
     summary->C = summary->search.best.C;
@@ -442,8 +443,9 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
           progress, "patch samples"));
   auto patch_model = std::make_shared<SvmClassifier>();
   FW_RETURN_IF_ERROR(TrainOne(patch_samples, options, 62.5, 0.51, options.max_patch_positives,
-                              options.seed, options.hard_negative_share, progress, "patch SVM",
-                              &report.patch, patch_model.get()));
+                              options.seed, options.hard_negative_share,
+                              options.grid.select_tolerance, progress, "patch SVM", &report.patch,
+                              patch_model.get()));
 
   // 2. Cluster samples: the pipeline with a patch SVM gives the clusters of
   //    positive patches and their features. Cross-fitting: the frames are
@@ -523,6 +525,7 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
   auto cluster_model = std::make_shared<SvmClassifier>();
   FW_RETURN_IF_ERROR(TrainOne(cluster_samples, options, 312.5, 2.25e-3,
                               options.max_cluster_positives, options.seed + 1, /*hard_share=*/0.0,
+                              options.cluster_select_tolerance.value_or(options.grid.select_tolerance),
                               progress, "cluster SVM", &report.cluster, cluster_model.get()));
 
   report.seconds =
@@ -550,9 +553,11 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
                         options.negatives_per_positive, options.hard_negative_share);
   absl::StrAppendFormat(&meta,
                         "cross_validation: {folds: %d, grouped: %s, group_frames: %d, "
-                        "select_tolerance: %.4f, cluster_crossfit_folds: %d}\n",
+                        "select_tolerance: %.4f, cluster_select_tolerance: %.4f, "
+                        "cluster_crossfit_folds: %d}\n",
                         options.grid.folds, options.grid.grouped ? "true" : "false",
                         options.cv_group_frames, options.grid.select_tolerance,
+                        options.cluster_select_tolerance.value_or(options.grid.select_tolerance),
                         report.crossfit_folds);
   absl::StrAppend(&meta, "cluster_decision_offsets: [",
                   absl::StrJoin(offsets, ", ", [](std::string* o, double v) {

@@ -137,6 +137,9 @@ struct TrainingOptions {
   double hard_negative_share = 0.0;
   size_t max_patch_positives = 6000;
   size_t max_cluster_positives = 3000;
+  // The cluster SVM's grid-point choice: the simplest within this F0.5 of
+  // the best; unset = grid.select_tolerance, as the patch SVM.
+  std::optional<double> cluster_select_tolerance;
   bool search = true;          // cross-validate the grid; false: the paper's C and gamma
   // Cross-validation groups: frames frame/cv_group_frames of one sequence
   // form a group (150 frames = 10 s of a 15 Hz patrol), so folds hold out

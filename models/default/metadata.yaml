@@ -1,261 +1,264 @@
 # Written by floorwatch train.
 feature_version: 1
-git_revision: 257fa82  # corrected by hand: the binary was built from 887234c plus the uncommitted changes committed as 257fa82
-command: "floorwatch train --data out/v20/data/train/part1 --data out/v20/data/train/part1-k1 --data out/v20/data/train/part1-noisy --data out/v20/data/train/part1-noisy-2 --data out/v20/data/train/part1-pitched --data out/v20/data/train/lab-a --data out/v20/data/train/lab-a-2 --data out/v20/data/train/lab-a-k1 --data out/v20/data/train/lab-a-noisy --data out/v20/data/train/apartments --data out/v20/data/train/apartments-2 --data out/v20/data/train/apartments-k1 --data out/v20/data/train/apartments-k1-2 --data out/v20/data/train/apartments-noisy --data out/v20/data/train/apartments-pitched --out out/v20/models --cv-samples 2000 --seed 1"
-trained_at: 2026-12-15T08:57:34Z
-training_seconds: 813.1
+git_revision: 1fa1e3a
+command: "floorwatch train --data out/v21/data/train/part1 --data out/v21/data/train/part1-k1 --data out/v21/data/train/part1-noisy --data out/v21/data/train/part1-noisy-2 --data out/v21/data/train/part1-pitched --data out/v21/data/train/lab-a --data out/v21/data/train/lab-a-2 --data out/v21/data/train/lab-a-k1 --data out/v21/data/train/lab-a-noisy --data out/v21/data/train/apartments --data out/v21/data/train/apartments-2 --data out/v21/data/train/apartments-k1 --data out/v21/data/train/apartments-k1-2 --data out/v21/data/train/apartments-noisy --data out/v21/data/train/apartments-pitched --out out/v21/models --cv-samples 2000 --max-cluster-positives 8000 --cluster-offsets 0,0.5 --config scripts/train/detector.yaml --seed 1"  # --config path shortened by hand from the absolute path of the checkout it ran in
+trained_at: 2026-12-16T11:31:42Z
+training_seconds: 749.3
 seed: 1
 frames: 8918
 frame_stride: 1
 datasets:
-  - "out/v20/data/train/part1"
-  - "out/v20/data/train/part1-k1"
-  - "out/v20/data/train/part1-noisy"
-  - "out/v20/data/train/part1-noisy-2"
-  - "out/v20/data/train/part1-pitched"
-  - "out/v20/data/train/lab-a"
-  - "out/v20/data/train/lab-a-2"
-  - "out/v20/data/train/lab-a-k1"
-  - "out/v20/data/train/lab-a-noisy"
-  - "out/v20/data/train/apartments"
-  - "out/v20/data/train/apartments-2"
-  - "out/v20/data/train/apartments-k1"
-  - "out/v20/data/train/apartments-k1-2"
-  - "out/v20/data/train/apartments-noisy"
-  - "out/v20/data/train/apartments-pitched"
+  - "out/v21/data/train/part1"
+  - "out/v21/data/train/part1-k1"
+  - "out/v21/data/train/part1-noisy"
+  - "out/v21/data/train/part1-noisy-2"
+  - "out/v21/data/train/part1-pitched"
+  - "out/v21/data/train/lab-a"
+  - "out/v21/data/train/lab-a-2"
+  - "out/v21/data/train/lab-a-k1"
+  - "out/v21/data/train/lab-a-noisy"
+  - "out/v21/data/train/apartments"
+  - "out/v21/data/train/apartments-2"
+  - "out/v21/data/train/apartments-k1"
+  - "out/v21/data/train/apartments-k1-2"
+  - "out/v21/data/train/apartments-noisy"
+  - "out/v21/data/train/apartments-pitched"
 sequences: 26
 labels: {patch_positive_fraction: 0.50, patch_negative_fraction: 0.10, negatives_per_positive: 1.00, hard_negative_share: 0.00}
 cross_validation: {folds: 10, grouped: true, group_frames: 150, select_tolerance: 0.0100, cluster_crossfit_folds: 3}
-cluster_decision_offsets: [0]
+cluster_decision_offsets: [0, 0.5]
+# Detector options the models were trained with; detection applies them
+# under any the caller sets (core/classify/model_set.h).
+detector: {"classifier":{"min_positive_neighbours":3}}
 patch:
-  samples: 1263173
-  positives: 105467
+  samples: 1111570
+  positives: 108347
   used: 12000
   used_positives: 6000
   hard_negatives: 0
-  C: 8
+  C: 2
   gamma: 0.125
-  training_fit: {accuracy: 0.8888, precision: 0.8729, recall: 0.9102, f05: 0.8801}
+  training_fit: {accuracy: 0.8812, precision: 0.8630, recall: 0.9062, f05: 0.8713}
   cross_validation:
     samples: 2000
-    best: {C: 8, gamma: 0.125, accuracy: 0.8815, precision: 0.8644, recall: 0.9050, f05: 0.8722}
-    top: {C: 32, gamma: 0.125, f05: 0.8775}
+    best: {C: 2, gamma: 0.125, accuracy: 0.8625, precision: 0.8417, recall: 0.8930, f05: 0.8514}
+    top: {C: 2048, gamma: 0.03125, f05: 0.8584}
     groups: 60
     grouped: true
     grid:
-      - {log2c: -5.00, log2g: -15.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: -5.00, log2g: -13.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: -5.00, log2g: -11.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: -5.00, log2g: -9.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: -5.00, log2g: -7.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: -5.00, log2g: -5.00, accuracy: 0.6800, f05: 0.6810}
-      - {log2c: -5.00, log2g: -3.00, accuracy: 0.8020, f05: 0.7797}
-      - {log2c: -5.00, log2g: -1.00, accuracy: 0.8350, f05: 0.8180}
-      - {log2c: -5.00, log2g: 1.00, accuracy: 0.7865, f05: 0.7514}
-      - {log2c: -5.00, log2g: 3.00, accuracy: 0.5285, f05: 0.5314}
-      - {log2c: -3.00, log2g: -15.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: -3.00, log2g: -13.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: -3.00, log2g: -11.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: -3.00, log2g: -9.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: -3.00, log2g: -7.00, accuracy: 0.6530, f05: 0.6566}
-      - {log2c: -3.00, log2g: -5.00, accuracy: 0.7665, f05: 0.7616}
-      - {log2c: -3.00, log2g: -3.00, accuracy: 0.8460, f05: 0.8290}
-      - {log2c: -3.00, log2g: -1.00, accuracy: 0.8620, f05: 0.8572}
-      - {log2c: -3.00, log2g: 1.00, accuracy: 0.8440, f05: 0.8194}
-      - {log2c: -3.00, log2g: 3.00, accuracy: 0.6695, f05: 0.6542}
-      - {log2c: -1.00, log2g: -15.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: -1.00, log2g: -13.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: -1.00, log2g: -11.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: -1.00, log2g: -9.00, accuracy: 0.6480, f05: 0.6518}
-      - {log2c: -1.00, log2g: -7.00, accuracy: 0.7260, f05: 0.7331}
-      - {log2c: -1.00, log2g: -5.00, accuracy: 0.8375, f05: 0.8216}
-      - {log2c: -1.00, log2g: -3.00, accuracy: 0.8730, f05: 0.8616}
-      - {log2c: -1.00, log2g: -1.00, accuracy: 0.8690, f05: 0.8655}
-      - {log2c: -1.00, log2g: 1.00, accuracy: 0.8610, f05: 0.8533}
-      - {log2c: -1.00, log2g: 3.00, accuracy: 0.7845, f05: 0.7472}
-      - {log2c: 1.00, log2g: -15.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: 1.00, log2g: -13.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: 1.00, log2g: -11.00, accuracy: 0.6460, f05: 0.6496}
-      - {log2c: 1.00, log2g: -9.00, accuracy: 0.7140, f05: 0.7249}
-      - {log2c: 1.00, log2g: -7.00, accuracy: 0.8140, f05: 0.8104}
-      - {log2c: 1.00, log2g: -5.00, accuracy: 0.8680, f05: 0.8555}
-      - {log2c: 1.00, log2g: -3.00, accuracy: 0.8760, f05: 0.8671}
-      - {log2c: 1.00, log2g: -1.00, accuracy: 0.8735, f05: 0.8675}
-      - {log2c: 1.00, log2g: 1.00, accuracy: 0.8640, f05: 0.8591}
-      - {log2c: 1.00, log2g: 3.00, accuracy: 0.8215, f05: 0.7950}
-      - {log2c: 3.00, log2g: -15.00, accuracy: 0.4555, f05: 0.4242}
-      - {log2c: 3.00, log2g: -13.00, accuracy: 0.6465, f05: 0.6503}
-      - {log2c: 3.00, log2g: -11.00, accuracy: 0.7095, f05: 0.7206}
-      - {log2c: 3.00, log2g: -9.00, accuracy: 0.7765, f05: 0.7829}
-      - {log2c: 3.00, log2g: -7.00, accuracy: 0.8550, f05: 0.8448}
-      - {log2c: 3.00, log2g: -5.00, accuracy: 0.8765, f05: 0.8648}
-      - {log2c: 3.00, log2g: -3.00, accuracy: 0.8815, f05: 0.8722}
-      - {log2c: 3.00, log2g: -1.00, accuracy: 0.8730, f05: 0.8679}
-      - {log2c: 3.00, log2g: 1.00, accuracy: 0.8480, f05: 0.8469}
-      - {log2c: 3.00, log2g: 3.00, accuracy: 0.8215, f05: 0.7947}
-      - {log2c: 5.00, log2g: -15.00, accuracy: 0.6455, f05: 0.6492}
-      - {log2c: 5.00, log2g: -13.00, accuracy: 0.7075, f05: 0.7187}
-      - {log2c: 5.00, log2g: -11.00, accuracy: 0.7625, f05: 0.7705}
-      - {log2c: 5.00, log2g: -9.00, accuracy: 0.8275, f05: 0.8248}
-      - {log2c: 5.00, log2g: -7.00, accuracy: 0.8750, f05: 0.8635}
-      - {log2c: 5.00, log2g: -5.00, accuracy: 0.8785, f05: 0.8682}
-      - {log2c: 5.00, log2g: -3.00, accuracy: 0.8840, f05: 0.8775}
-      - {log2c: 5.00, log2g: -1.00, accuracy: 0.8665, f05: 0.8640}
-      - {log2c: 5.00, log2g: 1.00, accuracy: 0.8415, f05: 0.8417}
-      - {log2c: 5.00, log2g: 3.00, accuracy: 0.8215, f05: 0.7947}
-      - {log2c: 7.00, log2g: -15.00, accuracy: 0.7070, f05: 0.7180}
-      - {log2c: 7.00, log2g: -13.00, accuracy: 0.7560, f05: 0.7657}
-      - {log2c: 7.00, log2g: -11.00, accuracy: 0.8080, f05: 0.8110}
-      - {log2c: 7.00, log2g: -9.00, accuracy: 0.8570, f05: 0.8471}
-      - {log2c: 7.00, log2g: -7.00, accuracy: 0.8820, f05: 0.8710}
-      - {log2c: 7.00, log2g: -5.00, accuracy: 0.8825, f05: 0.8728}
-      - {log2c: 7.00, log2g: -3.00, accuracy: 0.8785, f05: 0.8720}
-      - {log2c: 7.00, log2g: -1.00, accuracy: 0.8505, f05: 0.8489}
-      - {log2c: 7.00, log2g: 1.00, accuracy: 0.8405, f05: 0.8414}
-      - {log2c: 7.00, log2g: 3.00, accuracy: 0.8215, f05: 0.7947}
-      - {log2c: 9.00, log2g: -15.00, accuracy: 0.7545, f05: 0.7644}
-      - {log2c: 9.00, log2g: -13.00, accuracy: 0.8025, f05: 0.8058}
-      - {log2c: 9.00, log2g: -11.00, accuracy: 0.8385, f05: 0.8337}
-      - {log2c: 9.00, log2g: -9.00, accuracy: 0.8745, f05: 0.8629}
-      - {log2c: 9.00, log2g: -7.00, accuracy: 0.8805, f05: 0.8697}
-      - {log2c: 9.00, log2g: -5.00, accuracy: 0.8850, f05: 0.8765}
-      - {log2c: 9.00, log2g: -3.00, accuracy: 0.8750, f05: 0.8688}
-      - {log2c: 9.00, log2g: -1.00, accuracy: 0.8450, f05: 0.8461}
-      - {log2c: 9.00, log2g: 1.00, accuracy: 0.8405, f05: 0.8414}
-      - {log2c: 9.00, log2g: 3.00, accuracy: 0.8215, f05: 0.7947}
-      - {log2c: 11.00, log2g: -15.00, accuracy: 0.7965, f05: 0.8003}
-      - {log2c: 11.00, log2g: -13.00, accuracy: 0.8245, f05: 0.8240}
-      - {log2c: 11.00, log2g: -11.00, accuracy: 0.8580, f05: 0.8490}
-      - {log2c: 11.00, log2g: -9.00, accuracy: 0.8775, f05: 0.8669}
-      - {log2c: 11.00, log2g: -7.00, accuracy: 0.8805, f05: 0.8724}
-      - {log2c: 11.00, log2g: -5.00, accuracy: 0.8835, f05: 0.8769}
-      - {log2c: 11.00, log2g: -3.00, accuracy: 0.8640, f05: 0.8580}
-      - {log2c: 11.00, log2g: -1.00, accuracy: 0.8290, f05: 0.8303}
-      - {log2c: 11.00, log2g: 1.00, accuracy: 0.8405, f05: 0.8414}
-      - {log2c: 11.00, log2g: 3.00, accuracy: 0.8215, f05: 0.7947}
-      - {log2c: 13.00, log2g: -15.00, accuracy: 0.8055, f05: 0.8048}
-      - {log2c: 13.00, log2g: -13.00, accuracy: 0.8270, f05: 0.8220}
-      - {log2c: 13.00, log2g: -11.00, accuracy: 0.8705, f05: 0.8623}
-      - {log2c: 13.00, log2g: -9.00, accuracy: 0.8740, f05: 0.8652}
-      - {log2c: 13.00, log2g: -7.00, accuracy: 0.8830, f05: 0.8750}
-      - {log2c: 13.00, log2g: -5.00, accuracy: 0.8755, f05: 0.8687}
-      - {log2c: 13.00, log2g: -3.00, accuracy: 0.8495, f05: 0.8465}
-      - {log2c: 13.00, log2g: -1.00, accuracy: 0.8305, f05: 0.8330}
-      - {log2c: 13.00, log2g: 1.00, accuracy: 0.8405, f05: 0.8414}
-      - {log2c: 13.00, log2g: 3.00, accuracy: 0.8215, f05: 0.7947}
+      - {log2c: -5.00, log2g: -15.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: -5.00, log2g: -13.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: -5.00, log2g: -11.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: -5.00, log2g: -9.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: -5.00, log2g: -7.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: -5.00, log2g: -5.00, accuracy: 0.5830, f05: 0.5804}
+      - {log2c: -5.00, log2g: -3.00, accuracy: 0.7940, f05: 0.7752}
+      - {log2c: -5.00, log2g: -1.00, accuracy: 0.8315, f05: 0.8237}
+      - {log2c: -5.00, log2g: 1.00, accuracy: 0.8130, f05: 0.7836}
+      - {log2c: -5.00, log2g: 3.00, accuracy: 0.4425, f05: 0.4418}
+      - {log2c: -3.00, log2g: -15.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: -3.00, log2g: -13.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: -3.00, log2g: -11.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: -3.00, log2g: -9.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: -3.00, log2g: -7.00, accuracy: 0.5945, f05: 0.5897}
+      - {log2c: -3.00, log2g: -5.00, accuracy: 0.7525, f05: 0.7464}
+      - {log2c: -3.00, log2g: -3.00, accuracy: 0.8440, f05: 0.8296}
+      - {log2c: -3.00, log2g: -1.00, accuracy: 0.8500, f05: 0.8427}
+      - {log2c: -3.00, log2g: 1.00, accuracy: 0.8455, f05: 0.8266}
+      - {log2c: -3.00, log2g: 3.00, accuracy: 0.6735, f05: 0.6571}
+      - {log2c: -1.00, log2g: -15.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: -1.00, log2g: -13.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: -1.00, log2g: -11.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: -1.00, log2g: -9.00, accuracy: 0.5850, f05: 0.5770}
+      - {log2c: -1.00, log2g: -7.00, accuracy: 0.7065, f05: 0.7094}
+      - {log2c: -1.00, log2g: -5.00, accuracy: 0.8335, f05: 0.8199}
+      - {log2c: -1.00, log2g: -3.00, accuracy: 0.8560, f05: 0.8447}
+      - {log2c: -1.00, log2g: -1.00, accuracy: 0.8560, f05: 0.8471}
+      - {log2c: -1.00, log2g: 1.00, accuracy: 0.8515, f05: 0.8420}
+      - {log2c: -1.00, log2g: 3.00, accuracy: 0.7740, f05: 0.7382}
+      - {log2c: 1.00, log2g: -15.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: 1.00, log2g: -13.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: 1.00, log2g: -11.00, accuracy: 0.5840, f05: 0.5755}
+      - {log2c: 1.00, log2g: -9.00, accuracy: 0.6920, f05: 0.6968}
+      - {log2c: 1.00, log2g: -7.00, accuracy: 0.8010, f05: 0.7955}
+      - {log2c: 1.00, log2g: -5.00, accuracy: 0.8540, f05: 0.8399}
+      - {log2c: 1.00, log2g: -3.00, accuracy: 0.8625, f05: 0.8514}
+      - {log2c: 1.00, log2g: -1.00, accuracy: 0.8610, f05: 0.8505}
+      - {log2c: 1.00, log2g: 1.00, accuracy: 0.8540, f05: 0.8476}
+      - {log2c: 1.00, log2g: 3.00, accuracy: 0.8130, f05: 0.7875}
+      - {log2c: 3.00, log2g: -15.00, accuracy: 0.4415, f05: 0.4411}
+      - {log2c: 3.00, log2g: -13.00, accuracy: 0.5840, f05: 0.5755}
+      - {log2c: 3.00, log2g: -11.00, accuracy: 0.6880, f05: 0.6934}
+      - {log2c: 3.00, log2g: -9.00, accuracy: 0.7650, f05: 0.7666}
+      - {log2c: 3.00, log2g: -7.00, accuracy: 0.8430, f05: 0.8299}
+      - {log2c: 3.00, log2g: -5.00, accuracy: 0.8650, f05: 0.8523}
+      - {log2c: 3.00, log2g: -3.00, accuracy: 0.8670, f05: 0.8552}
+      - {log2c: 3.00, log2g: -1.00, accuracy: 0.8635, f05: 0.8514}
+      - {log2c: 3.00, log2g: 1.00, accuracy: 0.8390, f05: 0.8380}
+      - {log2c: 3.00, log2g: 3.00, accuracy: 0.8105, f05: 0.7866}
+      - {log2c: 5.00, log2g: -15.00, accuracy: 0.5825, f05: 0.5736}
+      - {log2c: 5.00, log2g: -13.00, accuracy: 0.6850, f05: 0.6902}
+      - {log2c: 5.00, log2g: -11.00, accuracy: 0.7480, f05: 0.7510}
+      - {log2c: 5.00, log2g: -9.00, accuracy: 0.8225, f05: 0.8122}
+      - {log2c: 5.00, log2g: -7.00, accuracy: 0.8630, f05: 0.8470}
+      - {log2c: 5.00, log2g: -5.00, accuracy: 0.8685, f05: 0.8551}
+      - {log2c: 5.00, log2g: -3.00, accuracy: 0.8695, f05: 0.8574}
+      - {log2c: 5.00, log2g: -1.00, accuracy: 0.8530, f05: 0.8442}
+      - {log2c: 5.00, log2g: 1.00, accuracy: 0.8205, f05: 0.8216}
+      - {log2c: 5.00, log2g: 3.00, accuracy: 0.8100, f05: 0.7860}
+      - {log2c: 7.00, log2g: -15.00, accuracy: 0.6845, f05: 0.6896}
+      - {log2c: 7.00, log2g: -13.00, accuracy: 0.7435, f05: 0.7471}
+      - {log2c: 7.00, log2g: -11.00, accuracy: 0.8030, f05: 0.7962}
+      - {log2c: 7.00, log2g: -9.00, accuracy: 0.8505, f05: 0.8361}
+      - {log2c: 7.00, log2g: -7.00, accuracy: 0.8660, f05: 0.8512}
+      - {log2c: 7.00, log2g: -5.00, accuracy: 0.8680, f05: 0.8541}
+      - {log2c: 7.00, log2g: -3.00, accuracy: 0.8695, f05: 0.8567}
+      - {log2c: 7.00, log2g: -1.00, accuracy: 0.8420, f05: 0.8363}
+      - {log2c: 7.00, log2g: 1.00, accuracy: 0.8140, f05: 0.8177}
+      - {log2c: 7.00, log2g: 3.00, accuracy: 0.8100, f05: 0.7860}
+      - {log2c: 9.00, log2g: -15.00, accuracy: 0.7405, f05: 0.7434}
+      - {log2c: 9.00, log2g: -13.00, accuracy: 0.7965, f05: 0.7900}
+      - {log2c: 9.00, log2g: -11.00, accuracy: 0.8285, f05: 0.8173}
+      - {log2c: 9.00, log2g: -9.00, accuracy: 0.8585, f05: 0.8440}
+      - {log2c: 9.00, log2g: -7.00, accuracy: 0.8665, f05: 0.8535}
+      - {log2c: 9.00, log2g: -5.00, accuracy: 0.8670, f05: 0.8538}
+      - {log2c: 9.00, log2g: -3.00, accuracy: 0.8655, f05: 0.8519}
+      - {log2c: 9.00, log2g: -1.00, accuracy: 0.8165, f05: 0.8154}
+      - {log2c: 9.00, log2g: 1.00, accuracy: 0.8145, f05: 0.8184}
+      - {log2c: 9.00, log2g: 3.00, accuracy: 0.8100, f05: 0.7860}
+      - {log2c: 11.00, log2g: -15.00, accuracy: 0.7925, f05: 0.7867}
+      - {log2c: 11.00, log2g: -13.00, accuracy: 0.8130, f05: 0.8020}
+      - {log2c: 11.00, log2g: -11.00, accuracy: 0.8495, f05: 0.8333}
+      - {log2c: 11.00, log2g: -9.00, accuracy: 0.8670, f05: 0.8518}
+      - {log2c: 11.00, log2g: -7.00, accuracy: 0.8680, f05: 0.8555}
+      - {log2c: 11.00, log2g: -5.00, accuracy: 0.8705, f05: 0.8584}
+      - {log2c: 11.00, log2g: -3.00, accuracy: 0.8500, f05: 0.8410}
+      - {log2c: 11.00, log2g: -1.00, accuracy: 0.8025, f05: 0.8044}
+      - {log2c: 11.00, log2g: 1.00, accuracy: 0.8145, f05: 0.8184}
+      - {log2c: 11.00, log2g: 3.00, accuracy: 0.8100, f05: 0.7860}
+      - {log2c: 13.00, log2g: -15.00, accuracy: 0.7920, f05: 0.7829}
+      - {log2c: 13.00, log2g: -13.00, accuracy: 0.7965, f05: 0.7875}
+      - {log2c: 13.00, log2g: -11.00, accuracy: 0.8555, f05: 0.8389}
+      - {log2c: 13.00, log2g: -9.00, accuracy: 0.8655, f05: 0.8519}
+      - {log2c: 13.00, log2g: -7.00, accuracy: 0.8665, f05: 0.8542}
+      - {log2c: 13.00, log2g: -5.00, accuracy: 0.8685, f05: 0.8558}
+      - {log2c: 13.00, log2g: -3.00, accuracy: 0.8420, f05: 0.8337}
+      - {log2c: 13.00, log2g: -1.00, accuracy: 0.8030, f05: 0.8030}
+      - {log2c: 13.00, log2g: 1.00, accuracy: 0.8145, f05: 0.8184}
+      - {log2c: 13.00, log2g: 3.00, accuracy: 0.8100, f05: 0.7860}
 cluster:
-  samples: 10415
-  positives: 4092
-  used: 6000
-  used_positives: 3000
+  samples: 29437
+  positives: 8800
+  used: 16000
+  used_positives: 8000
   hard_negatives: 0
-  C: 0.125
+  C: 0.03125
   gamma: 2
-  training_fit: {accuracy: 0.8468, precision: 0.8688, recall: 0.8170, f05: 0.8580}
+  training_fit: {accuracy: 0.8440, precision: 0.8587, recall: 0.8235, f05: 0.8514}
   cross_validation:
     samples: 2000
-    best: {C: 0.125, gamma: 2, accuracy: 0.7955, precision: 0.8208, recall: 0.7560, f05: 0.8070}
-    top: {C: 0.5, gamma: 2, f05: 0.8158}
+    best: {C: 0.03125, gamma: 2, accuracy: 0.8090, precision: 0.8246, recall: 0.7850, f05: 0.8163}
+    top: {C: 0.5, gamma: 2, f05: 0.8249}
     groups: 60
     grouped: true
     grid:
-      - {log2c: -5.00, log2g: -15.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: -5.00, log2g: -13.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: -5.00, log2g: -11.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: -5.00, log2g: -9.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: -5.00, log2g: -7.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: -5.00, log2g: -5.00, accuracy: 0.6860, f05: 0.6867}
-      - {log2c: -5.00, log2g: -3.00, accuracy: 0.7660, f05: 0.7629}
-      - {log2c: -5.00, log2g: -1.00, accuracy: 0.7775, f05: 0.7799}
-      - {log2c: -5.00, log2g: 1.00, accuracy: 0.7720, f05: 0.7805}
-      - {log2c: -5.00, log2g: 3.00, accuracy: 0.6305, f05: 0.6323}
-      - {log2c: -3.00, log2g: -15.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: -3.00, log2g: -13.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: -3.00, log2g: -11.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: -3.00, log2g: -9.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: -3.00, log2g: -7.00, accuracy: 0.6970, f05: 0.6978}
-      - {log2c: -3.00, log2g: -5.00, accuracy: 0.7650, f05: 0.7600}
-      - {log2c: -3.00, log2g: -3.00, accuracy: 0.7820, f05: 0.7828}
-      - {log2c: -3.00, log2g: -1.00, accuracy: 0.7870, f05: 0.7926}
-      - {log2c: -3.00, log2g: 1.00, accuracy: 0.7955, f05: 0.8070}
-      - {log2c: -3.00, log2g: 3.00, accuracy: 0.7450, f05: 0.7681}
-      - {log2c: -1.00, log2g: -15.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: -1.00, log2g: -13.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: -1.00, log2g: -11.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: -1.00, log2g: -9.00, accuracy: 0.7005, f05: 0.7020}
-      - {log2c: -1.00, log2g: -7.00, accuracy: 0.7630, f05: 0.7569}
-      - {log2c: -1.00, log2g: -5.00, accuracy: 0.7795, f05: 0.7777}
-      - {log2c: -1.00, log2g: -3.00, accuracy: 0.7855, f05: 0.7880}
-      - {log2c: -1.00, log2g: -1.00, accuracy: 0.8035, f05: 0.8089}
-      - {log2c: -1.00, log2g: 1.00, accuracy: 0.8060, f05: 0.8158}
-      - {log2c: -1.00, log2g: 3.00, accuracy: 0.7840, f05: 0.7943}
-      - {log2c: 1.00, log2g: -15.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: 1.00, log2g: -13.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: 1.00, log2g: -11.00, accuracy: 0.7020, f05: 0.7036}
-      - {log2c: 1.00, log2g: -9.00, accuracy: 0.7640, f05: 0.7580}
-      - {log2c: 1.00, log2g: -7.00, accuracy: 0.7815, f05: 0.7780}
-      - {log2c: 1.00, log2g: -5.00, accuracy: 0.7845, f05: 0.7857}
-      - {log2c: 1.00, log2g: -3.00, accuracy: 0.7930, f05: 0.7952}
-      - {log2c: 1.00, log2g: -1.00, accuracy: 0.8030, f05: 0.8083}
-      - {log2c: 1.00, log2g: 1.00, accuracy: 0.8065, f05: 0.8114}
-      - {log2c: 1.00, log2g: 3.00, accuracy: 0.7840, f05: 0.7890}
-      - {log2c: 3.00, log2g: -15.00, accuracy: 0.3645, f05: 0.3152}
-      - {log2c: 3.00, log2g: -13.00, accuracy: 0.7010, f05: 0.7026}
-      - {log2c: 3.00, log2g: -11.00, accuracy: 0.7635, f05: 0.7577}
-      - {log2c: 3.00, log2g: -9.00, accuracy: 0.7795, f05: 0.7751}
-      - {log2c: 3.00, log2g: -7.00, accuracy: 0.7860, f05: 0.7863}
-      - {log2c: 3.00, log2g: -5.00, accuracy: 0.7890, f05: 0.7909}
-      - {log2c: 3.00, log2g: -3.00, accuracy: 0.7985, f05: 0.8020}
-      - {log2c: 3.00, log2g: -1.00, accuracy: 0.8020, f05: 0.8058}
-      - {log2c: 3.00, log2g: 1.00, accuracy: 0.7950, f05: 0.7986}
-      - {log2c: 3.00, log2g: 3.00, accuracy: 0.7750, f05: 0.7757}
-      - {log2c: 5.00, log2g: -15.00, accuracy: 0.7015, f05: 0.7029}
-      - {log2c: 5.00, log2g: -13.00, accuracy: 0.7645, f05: 0.7582}
-      - {log2c: 5.00, log2g: -11.00, accuracy: 0.7775, f05: 0.7727}
-      - {log2c: 5.00, log2g: -9.00, accuracy: 0.7850, f05: 0.7855}
-      - {log2c: 5.00, log2g: -7.00, accuracy: 0.7935, f05: 0.7950}
-      - {log2c: 5.00, log2g: -5.00, accuracy: 0.7975, f05: 0.7996}
-      - {log2c: 5.00, log2g: -3.00, accuracy: 0.7990, f05: 0.8015}
-      - {log2c: 5.00, log2g: -1.00, accuracy: 0.8005, f05: 0.8029}
-      - {log2c: 5.00, log2g: 1.00, accuracy: 0.7745, f05: 0.7761}
-      - {log2c: 5.00, log2g: 3.00, accuracy: 0.7740, f05: 0.7742}
-      - {log2c: 7.00, log2g: -15.00, accuracy: 0.7660, f05: 0.7600}
-      - {log2c: 7.00, log2g: -13.00, accuracy: 0.7780, f05: 0.7730}
-      - {log2c: 7.00, log2g: -11.00, accuracy: 0.7860, f05: 0.7863}
-      - {log2c: 7.00, log2g: -9.00, accuracy: 0.7910, f05: 0.7929}
-      - {log2c: 7.00, log2g: -7.00, accuracy: 0.7940, f05: 0.7973}
-      - {log2c: 7.00, log2g: -5.00, accuracy: 0.7955, f05: 0.7984}
-      - {log2c: 7.00, log2g: -3.00, accuracy: 0.8015, f05: 0.8048}
-      - {log2c: 7.00, log2g: -1.00, accuracy: 0.7930, f05: 0.7944}
-      - {log2c: 7.00, log2g: 1.00, accuracy: 0.7700, f05: 0.7709}
-      - {log2c: 7.00, log2g: 3.00, accuracy: 0.7710, f05: 0.7729}
-      - {log2c: 9.00, log2g: -15.00, accuracy: 0.7750, f05: 0.7703}
-      - {log2c: 9.00, log2g: -13.00, accuracy: 0.7825, f05: 0.7831}
-      - {log2c: 9.00, log2g: -11.00, accuracy: 0.7875, f05: 0.7884}
-      - {log2c: 9.00, log2g: -9.00, accuracy: 0.7880, f05: 0.7893}
-      - {log2c: 9.00, log2g: -7.00, accuracy: 0.7995, f05: 0.8028}
-      - {log2c: 9.00, log2g: -5.00, accuracy: 0.7930, f05: 0.7949}
-      - {log2c: 9.00, log2g: -3.00, accuracy: 0.8070, f05: 0.8091}
-      - {log2c: 9.00, log2g: -1.00, accuracy: 0.7860, f05: 0.7870}
-      - {log2c: 9.00, log2g: 1.00, accuracy: 0.7445, f05: 0.7442}
-      - {log2c: 9.00, log2g: 3.00, accuracy: 0.7665, f05: 0.7685}
-      - {log2c: 11.00, log2g: -15.00, accuracy: 0.7870, f05: 0.7896}
-      - {log2c: 11.00, log2g: -13.00, accuracy: 0.7885, f05: 0.7905}
-      - {log2c: 11.00, log2g: -11.00, accuracy: 0.7860, f05: 0.7878}
-      - {log2c: 11.00, log2g: -9.00, accuracy: 0.7985, f05: 0.8026}
-      - {log2c: 11.00, log2g: -7.00, accuracy: 0.7945, f05: 0.7971}
-      - {log2c: 11.00, log2g: -5.00, accuracy: 0.7945, f05: 0.7957}
-      - {log2c: 11.00, log2g: -3.00, accuracy: 0.7955, f05: 0.7979}
-      - {log2c: 11.00, log2g: -1.00, accuracy: 0.7790, f05: 0.7780}
-      - {log2c: 11.00, log2g: 1.00, accuracy: 0.7485, f05: 0.7455}
-      - {log2c: 11.00, log2g: 3.00, accuracy: 0.7670, f05: 0.7691}
-      - {log2c: 13.00, log2g: -15.00, accuracy: 0.7805, f05: 0.7826}
-      - {log2c: 13.00, log2g: -13.00, accuracy: 0.7795, f05: 0.7811}
-      - {log2c: 13.00, log2g: -11.00, accuracy: 0.7750, f05: 0.7772}
-      - {log2c: 13.00, log2g: -9.00, accuracy: 0.7925, f05: 0.7954}
-      - {log2c: 13.00, log2g: -7.00, accuracy: 0.7890, f05: 0.7906}
-      - {log2c: 13.00, log2g: -5.00, accuracy: 0.7905, f05: 0.7925}
-      - {log2c: 13.00, log2g: -3.00, accuracy: 0.7870, f05: 0.7886}
-      - {log2c: 13.00, log2g: -1.00, accuracy: 0.7640, f05: 0.7631}
-      - {log2c: 13.00, log2g: 1.00, accuracy: 0.7355, f05: 0.7347}
-      - {log2c: 13.00, log2g: 3.00, accuracy: 0.7670, f05: 0.7691}
+      - {log2c: -5.00, log2g: -15.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: -5.00, log2g: -13.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: -5.00, log2g: -11.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: -5.00, log2g: -9.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: -5.00, log2g: -7.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: -5.00, log2g: -5.00, accuracy: 0.7735, f05: 0.7918}
+      - {log2c: -5.00, log2g: -3.00, accuracy: 0.7995, f05: 0.8054}
+      - {log2c: -5.00, log2g: -1.00, accuracy: 0.8075, f05: 0.8134}
+      - {log2c: -5.00, log2g: 1.00, accuracy: 0.8090, f05: 0.8163}
+      - {log2c: -5.00, log2g: 3.00, accuracy: 0.6850, f05: 0.7141}
+      - {log2c: -3.00, log2g: -15.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: -3.00, log2g: -13.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: -3.00, log2g: -11.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: -3.00, log2g: -9.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: -3.00, log2g: -7.00, accuracy: 0.7740, f05: 0.7919}
+      - {log2c: -3.00, log2g: -5.00, accuracy: 0.7990, f05: 0.8039}
+      - {log2c: -3.00, log2g: -3.00, accuracy: 0.8085, f05: 0.8154}
+      - {log2c: -3.00, log2g: -1.00, accuracy: 0.8105, f05: 0.8152}
+      - {log2c: -3.00, log2g: 1.00, accuracy: 0.8165, f05: 0.8214}
+      - {log2c: -3.00, log2g: 3.00, accuracy: 0.7890, f05: 0.7981}
+      - {log2c: -1.00, log2g: -15.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: -1.00, log2g: -13.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: -1.00, log2g: -11.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: -1.00, log2g: -9.00, accuracy: 0.7740, f05: 0.7919}
+      - {log2c: -1.00, log2g: -7.00, accuracy: 0.8010, f05: 0.8056}
+      - {log2c: -1.00, log2g: -5.00, accuracy: 0.8080, f05: 0.8137}
+      - {log2c: -1.00, log2g: -3.00, accuracy: 0.8110, f05: 0.8156}
+      - {log2c: -1.00, log2g: -1.00, accuracy: 0.8155, f05: 0.8153}
+      - {log2c: -1.00, log2g: 1.00, accuracy: 0.8220, f05: 0.8249}
+      - {log2c: -1.00, log2g: 3.00, accuracy: 0.8045, f05: 0.8038}
+      - {log2c: 1.00, log2g: -15.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: 1.00, log2g: -13.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: 1.00, log2g: -11.00, accuracy: 0.7740, f05: 0.7919}
+      - {log2c: 1.00, log2g: -9.00, accuracy: 0.7980, f05: 0.8020}
+      - {log2c: 1.00, log2g: -7.00, accuracy: 0.8055, f05: 0.8113}
+      - {log2c: 1.00, log2g: -5.00, accuracy: 0.8100, f05: 0.8161}
+      - {log2c: 1.00, log2g: -3.00, accuracy: 0.8100, f05: 0.8097}
+      - {log2c: 1.00, log2g: -1.00, accuracy: 0.8185, f05: 0.8171}
+      - {log2c: 1.00, log2g: 1.00, accuracy: 0.8220, f05: 0.8207}
+      - {log2c: 1.00, log2g: 3.00, accuracy: 0.7970, f05: 0.7967}
+      - {log2c: 3.00, log2g: -15.00, accuracy: 0.4525, f05: 0.4532}
+      - {log2c: 3.00, log2g: -13.00, accuracy: 0.7740, f05: 0.7919}
+      - {log2c: 3.00, log2g: -11.00, accuracy: 0.7980, f05: 0.8020}
+      - {log2c: 3.00, log2g: -9.00, accuracy: 0.8070, f05: 0.8124}
+      - {log2c: 3.00, log2g: -7.00, accuracy: 0.8115, f05: 0.8181}
+      - {log2c: 3.00, log2g: -5.00, accuracy: 0.8060, f05: 0.8086}
+      - {log2c: 3.00, log2g: -3.00, accuracy: 0.8190, f05: 0.8150}
+      - {log2c: 3.00, log2g: -1.00, accuracy: 0.8200, f05: 0.8178}
+      - {log2c: 3.00, log2g: 1.00, accuracy: 0.8135, f05: 0.8104}
+      - {log2c: 3.00, log2g: 3.00, accuracy: 0.7780, f05: 0.7768}
+      - {log2c: 5.00, log2g: -15.00, accuracy: 0.7745, f05: 0.7923}
+      - {log2c: 5.00, log2g: -13.00, accuracy: 0.7990, f05: 0.8033}
+      - {log2c: 5.00, log2g: -11.00, accuracy: 0.8080, f05: 0.8128}
+      - {log2c: 5.00, log2g: -9.00, accuracy: 0.8090, f05: 0.8151}
+      - {log2c: 5.00, log2g: -7.00, accuracy: 0.8050, f05: 0.8097}
+      - {log2c: 5.00, log2g: -5.00, accuracy: 0.8105, f05: 0.8089}
+      - {log2c: 5.00, log2g: -3.00, accuracy: 0.8225, f05: 0.8186}
+      - {log2c: 5.00, log2g: -1.00, accuracy: 0.8225, f05: 0.8208}
+      - {log2c: 5.00, log2g: 1.00, accuracy: 0.7770, f05: 0.7739}
+      - {log2c: 5.00, log2g: 3.00, accuracy: 0.7705, f05: 0.7695}
+      - {log2c: 7.00, log2g: -15.00, accuracy: 0.7985, f05: 0.8032}
+      - {log2c: 7.00, log2g: -13.00, accuracy: 0.8075, f05: 0.8124}
+      - {log2c: 7.00, log2g: -11.00, accuracy: 0.8085, f05: 0.8147}
+      - {log2c: 7.00, log2g: -9.00, accuracy: 0.8035, f05: 0.8086}
+      - {log2c: 7.00, log2g: -7.00, accuracy: 0.8050, f05: 0.8070}
+      - {log2c: 7.00, log2g: -5.00, accuracy: 0.8190, f05: 0.8150}
+      - {log2c: 7.00, log2g: -3.00, accuracy: 0.8195, f05: 0.8154}
+      - {log2c: 7.00, log2g: -1.00, accuracy: 0.8175, f05: 0.8152}
+      - {log2c: 7.00, log2g: 1.00, accuracy: 0.7760, f05: 0.7748}
+      - {log2c: 7.00, log2g: 3.00, accuracy: 0.7665, f05: 0.7659}
+      - {log2c: 9.00, log2g: -15.00, accuracy: 0.8100, f05: 0.8133}
+      - {log2c: 9.00, log2g: -13.00, accuracy: 0.8100, f05: 0.8158}
+      - {log2c: 9.00, log2g: -11.00, accuracy: 0.8035, f05: 0.8083}
+      - {log2c: 9.00, log2g: -9.00, accuracy: 0.8030, f05: 0.8065}
+      - {log2c: 9.00, log2g: -7.00, accuracy: 0.8100, f05: 0.8082}
+      - {log2c: 9.00, log2g: -5.00, accuracy: 0.8230, f05: 0.8193}
+      - {log2c: 9.00, log2g: -3.00, accuracy: 0.8235, f05: 0.8205}
+      - {log2c: 9.00, log2g: -1.00, accuracy: 0.8010, f05: 0.7974}
+      - {log2c: 9.00, log2g: 1.00, accuracy: 0.7560, f05: 0.7550}
+      - {log2c: 9.00, log2g: 3.00, accuracy: 0.7655, f05: 0.7663}
+      - {log2c: 11.00, log2g: -15.00, accuracy: 0.8100, f05: 0.8142}
+      - {log2c: 11.00, log2g: -13.00, accuracy: 0.8035, f05: 0.8071}
+      - {log2c: 11.00, log2g: -11.00, accuracy: 0.8050, f05: 0.8082}
+      - {log2c: 11.00, log2g: -9.00, accuracy: 0.8040, f05: 0.8066}
+      - {log2c: 11.00, log2g: -7.00, accuracy: 0.8195, f05: 0.8151}
+      - {log2c: 11.00, log2g: -5.00, accuracy: 0.8225, f05: 0.8186}
+      - {log2c: 11.00, log2g: -3.00, accuracy: 0.8215, f05: 0.8207}
+      - {log2c: 11.00, log2g: -1.00, accuracy: 0.7750, f05: 0.7717}
+      - {log2c: 11.00, log2g: 1.00, accuracy: 0.7400, f05: 0.7413}
+      - {log2c: 11.00, log2g: 3.00, accuracy: 0.7570, f05: 0.7579}
+      - {log2c: 13.00, log2g: -15.00, accuracy: 0.8010, f05: 0.8016}
+      - {log2c: 13.00, log2g: -13.00, accuracy: 0.7915, f05: 0.7946}
+      - {log2c: 13.00, log2g: -11.00, accuracy: 0.7975, f05: 0.7996}
+      - {log2c: 13.00, log2g: -9.00, accuracy: 0.8055, f05: 0.8048}
+      - {log2c: 13.00, log2g: -7.00, accuracy: 0.8185, f05: 0.8138}
+      - {log2c: 13.00, log2g: -5.00, accuracy: 0.8175, f05: 0.8143}
+      - {log2c: 13.00, log2g: -3.00, accuracy: 0.8170, f05: 0.8149}
+      - {log2c: 13.00, log2g: -1.00, accuracy: 0.7660, f05: 0.7621}
+      - {log2c: 13.00, log2g: 1.00, accuracy: 0.7375, f05: 0.7381}
+      - {log2c: 13.00, log2g: 3.00, accuracy: 0.7605, f05: 0.7628}

@@ -29,6 +29,23 @@ for f in patch.svm patch.scale cluster.svm cluster.scale metadata.yaml; do
   [ -s "$work/models/$f" ] || { echo "missing $f"; exit 1; }
 done
 grep -q "^command: \"floorwatch train" "$work/models/metadata.yaml" || { echo "metadata lacks the command"; exit 1; }
+# A small grid search: each SVM's choice rule is recorded (the cluster SVM's
+# own tolerance here), and with tolerance 0 the cluster SVM's chosen point
+# is the grid's best.
+"$fw" train --data "$work/train" --data "$work/train-patrols" --out "$work/models-cv" --threads 2 \
+  --folds 2 --log2c -1:3:2 --log2g -3:1:2 --cv-samples 400 --cluster-select-tolerance 0 >"$work/train-cv.log" 2>&1 \
+  || { cat "$work/train-cv.log"; exit 1; }
+/usr/bin/python3 - "$work/models-cv/metadata.yaml" <<'PY'
+import re, sys
+m = open(sys.argv[1]).read()
+assert "--cluster-select-tolerance 0" in m, "command lacks the flag"
+assert re.search(r"select_tolerance: 0\.0100, cluster_select_tolerance: 0\.0000", m), "tolerances not recorded"
+cluster = m[m.index("\ncluster:"):]
+best = re.search(r"best: \{C: ([\d.e+-]+), gamma: ([\d.e+-]+),.*f05: ([\d.]+)\}", cluster)
+top = re.search(r"top: \{C: ([\d.e+-]+), gamma: ([\d.e+-]+), f05: ([\d.]+)\}", cluster)
+assert best and top, cluster[:400]
+assert abs(float(best.group(3)) - float(top.group(3))) < 1e-9, (best.groups(), top.groups())
+PY
 "$fw" eval --data "$work/test" --models "$work/models" --json "$work/eval.json" \
   --report "$work/eval.md" --pr-plot "$work/pr.png" >"$work/eval.log" 2>&1 || { cat "$work/eval.log"; exit 1; }
 /usr/bin/python3 - "$work/eval.json" <<'PY'

@@ -85,7 +85,7 @@ train() {
   for d in "${train_dirs[@]}"; do args+=(--data "$data/train/$d"); done
   # shellcheck disable=SC2086
   "$fw" train "${args[@]}" --out "$out/models" --seed 1 --cv-samples 2000 --max-cluster-positives 8000 \
-    --cluster-offsets 0,0.5 --config "$(realpath --relative-to=. "$here/scripts/train/detector.yaml")" \
+    --cluster-offsets 0,0.5,1 --config "$(realpath --relative-to=. "$here/scripts/train/detector.yaml")" \
     ${FLOORWATCH_TRAIN_ARGS:-}
 }
 

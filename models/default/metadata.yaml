@@ -1,32 +1,32 @@
 # Written by floorwatch train.
 feature_version: 1
-git_revision: 1fa1e3a
-command: "floorwatch train --data out/v21/data/train/part1 --data out/v21/data/train/part1-k1 --data out/v21/data/train/part1-noisy --data out/v21/data/train/part1-noisy-2 --data out/v21/data/train/part1-pitched --data out/v21/data/train/lab-a --data out/v21/data/train/lab-a-2 --data out/v21/data/train/lab-a-k1 --data out/v21/data/train/lab-a-noisy --data out/v21/data/train/apartments --data out/v21/data/train/apartments-2 --data out/v21/data/train/apartments-k1 --data out/v21/data/train/apartments-k1-2 --data out/v21/data/train/apartments-noisy --data out/v21/data/train/apartments-pitched --out out/v21/models --cv-samples 2000 --max-cluster-positives 8000 --cluster-offsets 0,0.5 --config scripts/train/detector.yaml --seed 1"  # --config path shortened by hand from the absolute path of the checkout it ran in
-trained_at: 2026-12-16T11:31:42Z
-training_seconds: 749.3
+git_revision: f8af630
+command: "floorwatch train --data out/v21f/data/train/part1 --data out/v21f/data/train/part1-k1 --data out/v21f/data/train/part1-noisy --data out/v21f/data/train/part1-noisy-2 --data out/v21f/data/train/part1-pitched --data out/v21f/data/train/lab-a --data out/v21f/data/train/lab-a-2 --data out/v21f/data/train/lab-a-k1 --data out/v21f/data/train/lab-a-noisy --data out/v21f/data/train/apartments --data out/v21f/data/train/apartments-2 --data out/v21f/data/train/apartments-k1 --data out/v21f/data/train/apartments-k1-2 --data out/v21f/data/train/apartments-noisy --data out/v21f/data/train/apartments-pitched --out out/v21f/models --cv-samples 2000 --max-cluster-positives 8000 --cluster-offsets 0,0.5,1 --config scripts/train/detector.yaml --seed 1"
+trained_at: 2026-12-16T12:19:56Z
+training_seconds: 886.4
 seed: 1
 frames: 8918
 frame_stride: 1
 datasets:
-  - "out/v21/data/train/part1"
-  - "out/v21/data/train/part1-k1"
-  - "out/v21/data/train/part1-noisy"
-  - "out/v21/data/train/part1-noisy-2"
-  - "out/v21/data/train/part1-pitched"
-  - "out/v21/data/train/lab-a"
-  - "out/v21/data/train/lab-a-2"
-  - "out/v21/data/train/lab-a-k1"
-  - "out/v21/data/train/lab-a-noisy"
-  - "out/v21/data/train/apartments"
-  - "out/v21/data/train/apartments-2"
-  - "out/v21/data/train/apartments-k1"
-  - "out/v21/data/train/apartments-k1-2"
-  - "out/v21/data/train/apartments-noisy"
-  - "out/v21/data/train/apartments-pitched"
+  - "out/v21f/data/train/part1"
+  - "out/v21f/data/train/part1-k1"
+  - "out/v21f/data/train/part1-noisy"
+  - "out/v21f/data/train/part1-noisy-2"
+  - "out/v21f/data/train/part1-pitched"
+  - "out/v21f/data/train/lab-a"
+  - "out/v21f/data/train/lab-a-2"
+  - "out/v21f/data/train/lab-a-k1"
+  - "out/v21f/data/train/lab-a-noisy"
+  - "out/v21f/data/train/apartments"
+  - "out/v21f/data/train/apartments-2"
+  - "out/v21f/data/train/apartments-k1"
+  - "out/v21f/data/train/apartments-k1-2"
+  - "out/v21f/data/train/apartments-noisy"
+  - "out/v21f/data/train/apartments-pitched"
 sequences: 26
 labels: {patch_positive_fraction: 0.50, patch_negative_fraction: 0.10, negatives_per_positive: 1.00, hard_negative_share: 0.00}
-cross_validation: {folds: 10, grouped: true, group_frames: 150, select_tolerance: 0.0100, cluster_crossfit_folds: 3}
-cluster_decision_offsets: [0, 0.5]
+cross_validation: {folds: 10, grouped: true, group_frames: 150, select_tolerance: 0.0100, cluster_select_tolerance: 0.0100, cluster_crossfit_folds: 3}
+cluster_decision_offsets: [0, 0.5, 1]
 # Detector options the models were trained with; detection applies them
 # under any the caller sets (core/classify/model_set.h).
 detector: {"classifier":{"min_positive_neighbours":3}}
@@ -147,118 +147,118 @@ patch:
       - {log2c: 13.00, log2g: 1.00, accuracy: 0.8145, f05: 0.8184}
       - {log2c: 13.00, log2g: 3.00, accuracy: 0.8100, f05: 0.7860}
 cluster:
-  samples: 29437
-  positives: 8800
+  samples: 50503
+  positives: 12984
   used: 16000
   used_positives: 8000
   hard_negatives: 0
-  C: 0.03125
+  C: 0.5
   gamma: 2
-  training_fit: {accuracy: 0.8440, precision: 0.8587, recall: 0.8235, f05: 0.8514}
+  training_fit: {accuracy: 0.8600, precision: 0.8615, recall: 0.8579, f05: 0.8608}
   cross_validation:
     samples: 2000
-    best: {C: 0.03125, gamma: 2, accuracy: 0.8090, precision: 0.8246, recall: 0.7850, f05: 0.8163}
-    top: {C: 0.5, gamma: 2, f05: 0.8249}
+    best: {C: 0.5, gamma: 2, accuracy: 0.8315, precision: 0.8414, recall: 0.8170, f05: 0.8364}
+    top: {C: 2, gamma: 2, f05: 0.8381}
     groups: 60
     grouped: true
     grid:
-      - {log2c: -5.00, log2g: -15.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: -5.00, log2g: -13.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: -5.00, log2g: -11.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: -5.00, log2g: -9.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: -5.00, log2g: -7.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: -5.00, log2g: -5.00, accuracy: 0.7735, f05: 0.7918}
-      - {log2c: -5.00, log2g: -3.00, accuracy: 0.7995, f05: 0.8054}
-      - {log2c: -5.00, log2g: -1.00, accuracy: 0.8075, f05: 0.8134}
-      - {log2c: -5.00, log2g: 1.00, accuracy: 0.8090, f05: 0.8163}
-      - {log2c: -5.00, log2g: 3.00, accuracy: 0.6850, f05: 0.7141}
-      - {log2c: -3.00, log2g: -15.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: -3.00, log2g: -13.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: -3.00, log2g: -11.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: -3.00, log2g: -9.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: -3.00, log2g: -7.00, accuracy: 0.7740, f05: 0.7919}
-      - {log2c: -3.00, log2g: -5.00, accuracy: 0.7990, f05: 0.8039}
-      - {log2c: -3.00, log2g: -3.00, accuracy: 0.8085, f05: 0.8154}
-      - {log2c: -3.00, log2g: -1.00, accuracy: 0.8105, f05: 0.8152}
-      - {log2c: -3.00, log2g: 1.00, accuracy: 0.8165, f05: 0.8214}
-      - {log2c: -3.00, log2g: 3.00, accuracy: 0.7890, f05: 0.7981}
-      - {log2c: -1.00, log2g: -15.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: -1.00, log2g: -13.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: -1.00, log2g: -11.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: -1.00, log2g: -9.00, accuracy: 0.7740, f05: 0.7919}
-      - {log2c: -1.00, log2g: -7.00, accuracy: 0.8010, f05: 0.8056}
-      - {log2c: -1.00, log2g: -5.00, accuracy: 0.8080, f05: 0.8137}
-      - {log2c: -1.00, log2g: -3.00, accuracy: 0.8110, f05: 0.8156}
-      - {log2c: -1.00, log2g: -1.00, accuracy: 0.8155, f05: 0.8153}
-      - {log2c: -1.00, log2g: 1.00, accuracy: 0.8220, f05: 0.8249}
-      - {log2c: -1.00, log2g: 3.00, accuracy: 0.8045, f05: 0.8038}
-      - {log2c: 1.00, log2g: -15.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: 1.00, log2g: -13.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: 1.00, log2g: -11.00, accuracy: 0.7740, f05: 0.7919}
-      - {log2c: 1.00, log2g: -9.00, accuracy: 0.7980, f05: 0.8020}
-      - {log2c: 1.00, log2g: -7.00, accuracy: 0.8055, f05: 0.8113}
-      - {log2c: 1.00, log2g: -5.00, accuracy: 0.8100, f05: 0.8161}
-      - {log2c: 1.00, log2g: -3.00, accuracy: 0.8100, f05: 0.8097}
-      - {log2c: 1.00, log2g: -1.00, accuracy: 0.8185, f05: 0.8171}
-      - {log2c: 1.00, log2g: 1.00, accuracy: 0.8220, f05: 0.8207}
-      - {log2c: 1.00, log2g: 3.00, accuracy: 0.7970, f05: 0.7967}
-      - {log2c: 3.00, log2g: -15.00, accuracy: 0.4525, f05: 0.4532}
-      - {log2c: 3.00, log2g: -13.00, accuracy: 0.7740, f05: 0.7919}
-      - {log2c: 3.00, log2g: -11.00, accuracy: 0.7980, f05: 0.8020}
-      - {log2c: 3.00, log2g: -9.00, accuracy: 0.8070, f05: 0.8124}
-      - {log2c: 3.00, log2g: -7.00, accuracy: 0.8115, f05: 0.8181}
-      - {log2c: 3.00, log2g: -5.00, accuracy: 0.8060, f05: 0.8086}
-      - {log2c: 3.00, log2g: -3.00, accuracy: 0.8190, f05: 0.8150}
-      - {log2c: 3.00, log2g: -1.00, accuracy: 0.8200, f05: 0.8178}
-      - {log2c: 3.00, log2g: 1.00, accuracy: 0.8135, f05: 0.8104}
-      - {log2c: 3.00, log2g: 3.00, accuracy: 0.7780, f05: 0.7768}
-      - {log2c: 5.00, log2g: -15.00, accuracy: 0.7745, f05: 0.7923}
-      - {log2c: 5.00, log2g: -13.00, accuracy: 0.7990, f05: 0.8033}
-      - {log2c: 5.00, log2g: -11.00, accuracy: 0.8080, f05: 0.8128}
-      - {log2c: 5.00, log2g: -9.00, accuracy: 0.8090, f05: 0.8151}
-      - {log2c: 5.00, log2g: -7.00, accuracy: 0.8050, f05: 0.8097}
-      - {log2c: 5.00, log2g: -5.00, accuracy: 0.8105, f05: 0.8089}
-      - {log2c: 5.00, log2g: -3.00, accuracy: 0.8225, f05: 0.8186}
-      - {log2c: 5.00, log2g: -1.00, accuracy: 0.8225, f05: 0.8208}
-      - {log2c: 5.00, log2g: 1.00, accuracy: 0.7770, f05: 0.7739}
-      - {log2c: 5.00, log2g: 3.00, accuracy: 0.7705, f05: 0.7695}
-      - {log2c: 7.00, log2g: -15.00, accuracy: 0.7985, f05: 0.8032}
-      - {log2c: 7.00, log2g: -13.00, accuracy: 0.8075, f05: 0.8124}
-      - {log2c: 7.00, log2g: -11.00, accuracy: 0.8085, f05: 0.8147}
-      - {log2c: 7.00, log2g: -9.00, accuracy: 0.8035, f05: 0.8086}
-      - {log2c: 7.00, log2g: -7.00, accuracy: 0.8050, f05: 0.8070}
-      - {log2c: 7.00, log2g: -5.00, accuracy: 0.8190, f05: 0.8150}
-      - {log2c: 7.00, log2g: -3.00, accuracy: 0.8195, f05: 0.8154}
-      - {log2c: 7.00, log2g: -1.00, accuracy: 0.8175, f05: 0.8152}
-      - {log2c: 7.00, log2g: 1.00, accuracy: 0.7760, f05: 0.7748}
-      - {log2c: 7.00, log2g: 3.00, accuracy: 0.7665, f05: 0.7659}
-      - {log2c: 9.00, log2g: -15.00, accuracy: 0.8100, f05: 0.8133}
-      - {log2c: 9.00, log2g: -13.00, accuracy: 0.8100, f05: 0.8158}
-      - {log2c: 9.00, log2g: -11.00, accuracy: 0.8035, f05: 0.8083}
-      - {log2c: 9.00, log2g: -9.00, accuracy: 0.8030, f05: 0.8065}
-      - {log2c: 9.00, log2g: -7.00, accuracy: 0.8100, f05: 0.8082}
-      - {log2c: 9.00, log2g: -5.00, accuracy: 0.8230, f05: 0.8193}
-      - {log2c: 9.00, log2g: -3.00, accuracy: 0.8235, f05: 0.8205}
-      - {log2c: 9.00, log2g: -1.00, accuracy: 0.8010, f05: 0.7974}
-      - {log2c: 9.00, log2g: 1.00, accuracy: 0.7560, f05: 0.7550}
-      - {log2c: 9.00, log2g: 3.00, accuracy: 0.7655, f05: 0.7663}
-      - {log2c: 11.00, log2g: -15.00, accuracy: 0.8100, f05: 0.8142}
-      - {log2c: 11.00, log2g: -13.00, accuracy: 0.8035, f05: 0.8071}
-      - {log2c: 11.00, log2g: -11.00, accuracy: 0.8050, f05: 0.8082}
-      - {log2c: 11.00, log2g: -9.00, accuracy: 0.8040, f05: 0.8066}
-      - {log2c: 11.00, log2g: -7.00, accuracy: 0.8195, f05: 0.8151}
-      - {log2c: 11.00, log2g: -5.00, accuracy: 0.8225, f05: 0.8186}
-      - {log2c: 11.00, log2g: -3.00, accuracy: 0.8215, f05: 0.8207}
-      - {log2c: 11.00, log2g: -1.00, accuracy: 0.7750, f05: 0.7717}
-      - {log2c: 11.00, log2g: 1.00, accuracy: 0.7400, f05: 0.7413}
-      - {log2c: 11.00, log2g: 3.00, accuracy: 0.7570, f05: 0.7579}
-      - {log2c: 13.00, log2g: -15.00, accuracy: 0.8010, f05: 0.8016}
-      - {log2c: 13.00, log2g: -13.00, accuracy: 0.7915, f05: 0.7946}
-      - {log2c: 13.00, log2g: -11.00, accuracy: 0.7975, f05: 0.7996}
-      - {log2c: 13.00, log2g: -9.00, accuracy: 0.8055, f05: 0.8048}
-      - {log2c: 13.00, log2g: -7.00, accuracy: 0.8185, f05: 0.8138}
-      - {log2c: 13.00, log2g: -5.00, accuracy: 0.8175, f05: 0.8143}
-      - {log2c: 13.00, log2g: -3.00, accuracy: 0.8170, f05: 0.8149}
-      - {log2c: 13.00, log2g: -1.00, accuracy: 0.7660, f05: 0.7621}
-      - {log2c: 13.00, log2g: 1.00, accuracy: 0.7375, f05: 0.7381}
-      - {log2c: 13.00, log2g: 3.00, accuracy: 0.7605, f05: 0.7628}
+      - {log2c: -5.00, log2g: -15.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: -5.00, log2g: -13.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: -5.00, log2g: -11.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: -5.00, log2g: -9.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: -5.00, log2g: -7.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: -5.00, log2g: -5.00, accuracy: 0.7850, f05: 0.8017}
+      - {log2c: -5.00, log2g: -3.00, accuracy: 0.8045, f05: 0.8124}
+      - {log2c: -5.00, log2g: -1.00, accuracy: 0.8155, f05: 0.8239}
+      - {log2c: -5.00, log2g: 1.00, accuracy: 0.8145, f05: 0.8263}
+      - {log2c: -5.00, log2g: 3.00, accuracy: 0.6395, f05: 0.6484}
+      - {log2c: -3.00, log2g: -15.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: -3.00, log2g: -13.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: -3.00, log2g: -11.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: -3.00, log2g: -9.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: -3.00, log2g: -7.00, accuracy: 0.7850, f05: 0.8004}
+      - {log2c: -3.00, log2g: -5.00, accuracy: 0.8075, f05: 0.8137}
+      - {log2c: -3.00, log2g: -3.00, accuracy: 0.8165, f05: 0.8233}
+      - {log2c: -3.00, log2g: -1.00, accuracy: 0.8205, f05: 0.8242}
+      - {log2c: -3.00, log2g: 1.00, accuracy: 0.8225, f05: 0.8272}
+      - {log2c: -3.00, log2g: 3.00, accuracy: 0.7700, f05: 0.7957}
+      - {log2c: -1.00, log2g: -15.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: -1.00, log2g: -13.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: -1.00, log2g: -11.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: -1.00, log2g: -9.00, accuracy: 0.7855, f05: 0.8008}
+      - {log2c: -1.00, log2g: -7.00, accuracy: 0.8095, f05: 0.8151}
+      - {log2c: -1.00, log2g: -5.00, accuracy: 0.8195, f05: 0.8258}
+      - {log2c: -1.00, log2g: -3.00, accuracy: 0.8215, f05: 0.8239}
+      - {log2c: -1.00, log2g: -1.00, accuracy: 0.8220, f05: 0.8236}
+      - {log2c: -1.00, log2g: 1.00, accuracy: 0.8315, f05: 0.8364}
+      - {log2c: -1.00, log2g: 3.00, accuracy: 0.8090, f05: 0.8216}
+      - {log2c: 1.00, log2g: -15.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: 1.00, log2g: -13.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: 1.00, log2g: -11.00, accuracy: 0.7865, f05: 0.8019}
+      - {log2c: 1.00, log2g: -9.00, accuracy: 0.8105, f05: 0.8165}
+      - {log2c: 1.00, log2g: -7.00, accuracy: 0.8180, f05: 0.8218}
+      - {log2c: 1.00, log2g: -5.00, accuracy: 0.8265, f05: 0.8309}
+      - {log2c: 1.00, log2g: -3.00, accuracy: 0.8215, f05: 0.8195}
+      - {log2c: 1.00, log2g: -1.00, accuracy: 0.8275, f05: 0.8273}
+      - {log2c: 1.00, log2g: 1.00, accuracy: 0.8325, f05: 0.8381}
+      - {log2c: 1.00, log2g: 3.00, accuracy: 0.8050, f05: 0.8128}
+      - {log2c: 3.00, log2g: -15.00, accuracy: 0.4445, f05: 0.4107}
+      - {log2c: 3.00, log2g: -13.00, accuracy: 0.7860, f05: 0.8012}
+      - {log2c: 3.00, log2g: -11.00, accuracy: 0.8105, f05: 0.8165}
+      - {log2c: 3.00, log2g: -9.00, accuracy: 0.8185, f05: 0.8218}
+      - {log2c: 3.00, log2g: -7.00, accuracy: 0.8260, f05: 0.8303}
+      - {log2c: 3.00, log2g: -5.00, accuracy: 0.8245, f05: 0.8247}
+      - {log2c: 3.00, log2g: -3.00, accuracy: 0.8190, f05: 0.8153}
+      - {log2c: 3.00, log2g: -1.00, accuracy: 0.8320, f05: 0.8333}
+      - {log2c: 3.00, log2g: 1.00, accuracy: 0.8155, f05: 0.8233}
+      - {log2c: 3.00, log2g: 3.00, accuracy: 0.7845, f05: 0.7913}
+      - {log2c: 5.00, log2g: -15.00, accuracy: 0.7865, f05: 0.8016}
+      - {log2c: 5.00, log2g: -13.00, accuracy: 0.8110, f05: 0.8168}
+      - {log2c: 5.00, log2g: -11.00, accuracy: 0.8185, f05: 0.8218}
+      - {log2c: 5.00, log2g: -9.00, accuracy: 0.8240, f05: 0.8272}
+      - {log2c: 5.00, log2g: -7.00, accuracy: 0.8245, f05: 0.8266}
+      - {log2c: 5.00, log2g: -5.00, accuracy: 0.8210, f05: 0.8182}
+      - {log2c: 5.00, log2g: -3.00, accuracy: 0.8260, f05: 0.8238}
+      - {log2c: 5.00, log2g: -1.00, accuracy: 0.8270, f05: 0.8290}
+      - {log2c: 5.00, log2g: 1.00, accuracy: 0.7950, f05: 0.7986}
+      - {log2c: 5.00, log2g: 3.00, accuracy: 0.7815, f05: 0.7884}
+      - {log2c: 7.00, log2g: -15.00, accuracy: 0.8115, f05: 0.8172}
+      - {log2c: 7.00, log2g: -13.00, accuracy: 0.8190, f05: 0.8228}
+      - {log2c: 7.00, log2g: -11.00, accuracy: 0.8230, f05: 0.8259}
+      - {log2c: 7.00, log2g: -9.00, accuracy: 0.8250, f05: 0.8276}
+      - {log2c: 7.00, log2g: -7.00, accuracy: 0.8205, f05: 0.8207}
+      - {log2c: 7.00, log2g: -5.00, accuracy: 0.8210, f05: 0.8164}
+      - {log2c: 7.00, log2g: -3.00, accuracy: 0.8280, f05: 0.8287}
+      - {log2c: 7.00, log2g: -1.00, accuracy: 0.8235, f05: 0.8276}
+      - {log2c: 7.00, log2g: 1.00, accuracy: 0.7725, f05: 0.7760}
+      - {log2c: 7.00, log2g: 3.00, accuracy: 0.7815, f05: 0.7912}
+      - {log2c: 9.00, log2g: -15.00, accuracy: 0.8190, f05: 0.8225}
+      - {log2c: 9.00, log2g: -13.00, accuracy: 0.8240, f05: 0.8276}
+      - {log2c: 9.00, log2g: -11.00, accuracy: 0.8235, f05: 0.8249}
+      - {log2c: 9.00, log2g: -9.00, accuracy: 0.8230, f05: 0.8243}
+      - {log2c: 9.00, log2g: -7.00, accuracy: 0.8210, f05: 0.8185}
+      - {log2c: 9.00, log2g: -5.00, accuracy: 0.8250, f05: 0.8215}
+      - {log2c: 9.00, log2g: -3.00, accuracy: 0.8310, f05: 0.8343}
+      - {log2c: 9.00, log2g: -1.00, accuracy: 0.8065, f05: 0.8105}
+      - {log2c: 9.00, log2g: 1.00, accuracy: 0.7520, f05: 0.7545}
+      - {log2c: 9.00, log2g: 3.00, accuracy: 0.7780, f05: 0.7865}
+      - {log2c: 11.00, log2g: -15.00, accuracy: 0.8270, f05: 0.8273}
+      - {log2c: 11.00, log2g: -13.00, accuracy: 0.8280, f05: 0.8296}
+      - {log2c: 11.00, log2g: -11.00, accuracy: 0.8195, f05: 0.8206}
+      - {log2c: 11.00, log2g: -9.00, accuracy: 0.8240, f05: 0.8243}
+      - {log2c: 11.00, log2g: -7.00, accuracy: 0.8225, f05: 0.8186}
+      - {log2c: 11.00, log2g: -5.00, accuracy: 0.8300, f05: 0.8290}
+      - {log2c: 11.00, log2g: -3.00, accuracy: 0.8230, f05: 0.8269}
+      - {log2c: 11.00, log2g: -1.00, accuracy: 0.7905, f05: 0.7912}
+      - {log2c: 11.00, log2g: 1.00, accuracy: 0.7470, f05: 0.7498}
+      - {log2c: 11.00, log2g: 3.00, accuracy: 0.7755, f05: 0.7854}
+      - {log2c: 13.00, log2g: -15.00, accuracy: 0.8120, f05: 0.8108}
+      - {log2c: 13.00, log2g: -13.00, accuracy: 0.8130, f05: 0.8157}
+      - {log2c: 13.00, log2g: -11.00, accuracy: 0.8170, f05: 0.8167}
+      - {log2c: 13.00, log2g: -9.00, accuracy: 0.8210, f05: 0.8173}
+      - {log2c: 13.00, log2g: -7.00, accuracy: 0.8200, f05: 0.8151}
+      - {log2c: 13.00, log2g: -5.00, accuracy: 0.8245, f05: 0.8250}
+      - {log2c: 13.00, log2g: -3.00, accuracy: 0.8175, f05: 0.8205}
+      - {log2c: 13.00, log2g: -1.00, accuracy: 0.7725, f05: 0.7748}
+      - {log2c: 13.00, log2g: 1.00, accuracy: 0.7445, f05: 0.7496}
+      - {log2c: 13.00, log2g: 3.00, accuracy: 0.7625, f05: 0.7730}

@@ -49,6 +49,8 @@ class ObjectBuilder {
     fp.z_max = c.z() + size.z() / 2;
     obj_.footprints.push_back(fp);
   }
+  // Any mesh in the local frame, without a footprint.
+  void Mesh(const TriangleMesh& m) { obj_.mesh.Append(m); }
   // Upright cylinder, base centre (x, y, z0).
   void CylinderZ(const Vec3& base, double r, double h, int segments = 16) {
     TriangleMesh m = MakeCylinder(static_cast<float>(r), static_cast<float>(h), segments);
@@ -309,6 +311,122 @@ Furniture MakePlanter(Rng* rng) {
     b.Ellipsoid({0, 0, h + 0.25}, {f.width * 0.45, f.depth * 0.6, 0.3}, 0);
     f.object = b.Place(0, 0, 0);
   }
+  return f;
+}
+
+// An office chair in `b`'s local frame, seat front facing +y: five-star base
+// on casters, gas column, seat, back. Returns the seat depth.
+double OfficeChair(ObjectBuilder* b, Rng* rng) {
+  const double arm = rng->Uniform(0.28, 0.34), sh = rng->Uniform(0.42, 0.52);
+  const double a0 = rng->Uniform(0.0, 2 * M_PI / 5);
+  for (int i = 0; i < 5; ++i) {
+    const double a = a0 + 2 * M_PI * i / 5;
+    const Vec2 dir(std::cos(a), std::sin(a));
+    b->Box({dir.x() * arm / 2, dir.y() * arm / 2, 0.08}, {arm, 0.045, 0.035}, a, false);
+    b->CylinderZ({dir.x() * arm, dir.y() * arm, 0.0}, 0.025, 0.06, 8);
+  }
+  b->CylinderZ({0, 0, 0.08}, 0.028, sh - 0.12, 10);
+  const Vec3 seat(rng->Uniform(0.44, 0.52), rng->Uniform(0.42, 0.5), rng->Uniform(0.06, 0.1));
+  b->Box({0, 0, sh - seat.z() / 2}, seat);
+  const double back_h = rng->Uniform(0.35, 0.6);
+  b->Box({0, -seat.y() / 2 + 0.03, sh + 0.1 + back_h / 2}, {seat.x() * 0.95, 0.06, back_h}, 0, false);
+  {
+    // Upholstery: a domed seat cushion and a padded back (real office
+    // chairs are not flat boxes). Its own random stream, seeded from the
+    // draws above, so scenes keep their layout.
+    Rng pad(static_cast<uint64_t>(arm * 1e9) ^ static_cast<uint64_t>(sh * 1e12) ^ 0x0ff1cec4a1full);
+    const double dome = pad.Uniform(0.025, 0.06);
+    b->Ellipsoid({0, 0.01, sh - 0.01}, {seat.x() * 0.48, seat.y() * 0.47, dome}, 0);
+    b->Ellipsoid({0, -seat.y() / 2 + 0.07, sh + 0.1 + back_h / 2},
+                 {seat.x() * 0.45, pad.Uniform(0.02, 0.05), back_h * 0.48}, 0);
+  }
+  if (rng->Bernoulli(0.6)) {  // arm rests
+    for (int s : {-1, 1}) b->Box({s * seat.x() / 2, 0, sh + 0.2}, {0.05, seat.y() * 0.7, 0.04}, 0, false);
+  }
+  return seat.y();
+}
+
+Furniture MakeOfficeChair(Rng* rng) {
+  Furniture f;
+  ObjectBuilder b("office_chair", ObjectKind::kFurniture, PickMaterial(rng, 0.4));
+  f.seat = true;
+  f.seat_depth = OfficeChair(&b, rng);
+  f.width = f.depth = 0.7;  // the base's circle, casters included
+  f.object = b.Place(0, 0, 0);
+  return f;
+}
+
+// Stairs against a wall, back at y = -depth/2, in one of two layouts:
+//   * along the wall (60 %): a straight flight up to the ceiling (`wall_h`),
+//     local x along the wall, the steps rising towards +x (or -x);
+//   * facing the room: 2-6 steps rising towards the wall (to a landing or a
+//     door), their fronts parallel to it, width 0.9-1.8 m.
+// Only the lowest steps reach into the detector's 0.66 m region: horizontal
+// treads every 0.15-0.19 m, the hard negative of the real captures'
+// staircase. Half the flights are solid (risers down to the floor), half
+// open (tread slabs between two stringer boards, the floor and the wall
+// seen between them); treads may overhang (nosing); an open side may have
+// railing posts.
+Furniture MakeStairs(Rng* rng, double wall_h) {
+  Furniture f;
+  const double rise = rng->Uniform(0.15, 0.19), run = rng->Uniform(0.24, 0.31);
+  const bool along = rng->Bernoulli(0.6);
+  const bool open = rng->Bernoulli(0.5);
+  const double width = along ? rng->Uniform(0.8, 1.2) : rng->Uniform(0.9, 1.8);
+  const int steps = along ? static_cast<int>(std::ceil(wall_h / rise)) : rng->UniformInt(2, 6);
+  const double mirror = rng->Bernoulli(0.5) ? 1.0 : -1.0;
+  const double nosing = rng->Bernoulli(0.5) ? rng->Uniform(0.02, 0.04) : 0.0;
+  const double tread_t = rng->Uniform(0.03, 0.06), stringer_t = 0.04;
+  const double length = steps * run;  // along the direction of travel
+  f.width = along ? length : width;
+  f.depth = along ? width : length;
+  ObjectBuilder b("staircase", ObjectKind::kFurniture, PickMaterial(rng, 0.25, 0.15));
+  // Step i in (u, v, z): u along the travel (rising with u), v across.
+  // Along the wall u = mirror * x, v = y; facing the room u = -y (rising
+  // towards the wall at -y), v = x.
+  auto box = [&](double u, double v, double z, double su, double sv, double sz, bool fp) {
+    if (along) {
+      b.Box({mirror * u, v, z}, {su, sv, sz}, 0, fp);
+    } else {
+      b.Box({v, -u, z}, {sv, su, sz}, 0, fp);
+    }
+  };
+  for (int i = 0; i < steps; ++i) {
+    const double u0 = -length / 2 + i * run, top = (i + 1) * rise;
+    if (!open) box(u0 + run / 2, 0, top / 2, run, width, top, true);  // solid step, riser down to the floor
+    if (open || nosing > 0) {  // the tread slab, over the riser below by the nosing
+      box(u0 + run / 2 - nosing / 2, 0, top - tread_t / 2, run + nosing, open ? width - 2 * stringer_t : width,
+          tread_t, open);
+    }
+  }
+  if (open) {  // two stringer boards following the slope, from the floor
+    const double len = std::hypot(length, steps * rise), ang = std::atan2(steps * rise, length);
+    for (int side : {-1, 1}) {
+      TriangleMesh m = sim::MakeBox(Eigen::Vector3f(static_cast<float>(len), static_cast<float>(stringer_t), 0.25f));
+      const double v = side * (width / 2 - stringer_t / 2);
+      const Eigen::Vector3f c = along ? Eigen::Vector3f(0.f, static_cast<float>(v), static_cast<float>(steps * rise / 2 - 0.05))
+                                      : Eigen::Vector3f(static_cast<float>(v), 0.f, static_cast<float>(steps * rise / 2 - 0.05));
+      const Eigen::Vector3f axis = along ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitX();
+      const float a = static_cast<float>(along ? -mirror * ang : -ang);
+      m.Transform(Eigen::Translation3f(c) * Eigen::AngleAxisf(a, axis) *
+                  (along ? Eigen::Affine3f::Identity() : Eigen::Affine3f(Eigen::AngleAxisf(static_cast<float>(M_PI / 2), Eigen::Vector3f::UnitZ()))));
+      b.Mesh(m);
+    }
+    // The stringers' footprints: the flight's whole rectangle, from the floor.
+    b.AddRectFootprint({0, 0, 0}, f.width, f.depth, 0, 0.0, steps * rise);
+  }
+  if (rng->Bernoulli(0.4)) {  // railing posts on the open side, one every other step
+    for (int i = 0; i < steps; i += 2) {
+      const double u = -length / 2 + (i + 0.5) * run;
+      const double v = along ? width / 2 - 0.04 : (rng->Bernoulli(0.5) ? 1 : -1) * (width / 2 - 0.04);
+      if (along) {
+        b.CylinderZ({mirror * u, v, (i + 1) * rise}, 0.015, 0.9, 8);
+      } else {
+        b.CylinderZ({v, -u, (i + 1) * rise}, 0.015, 0.9, 8);
+      }
+    }
+  }
+  f.object = b.Place(0, 0, 0);
   return f;
 }
 
@@ -679,6 +797,30 @@ struct Builder {
     }
     return false;
   }
+  // The chair of the desk placed last (its front anchor is the last one):
+  // an office chair (office_chair_probability) or a four-legged one, pulled
+  // out 0.25-0.6 m in front of the desk, swivelled; elsewhere in the room
+  // when it does not fit there.
+  void DeskChair(const Eigen::AlignedBox2d& room, double margin) {
+    const bool office = rng.Bernoulli(opt.scene().office_chair_probability());
+    auto make = [&] { return office ? MakeOfficeChair(&rng) : MakeChair(&rng); };
+    if (!anchors.empty()) {
+      const Anchor an = anchors.back();
+      const Vec2 tangent(-an.normal.y(), an.normal.x());
+      for (int i = 0; i < 6; ++i) {
+        const Vec2 p = an.point + an.normal * rng.Uniform(0.25, 0.6) + tangent * rng.Uniform(-0.35, 0.35);
+        // Seat front (local +y) towards the desk, then swivelled.
+        const double yaw = std::atan2(an.normal.x(), -an.normal.y()) + rng.Uniform(-0.9, 0.9);
+        if (PlaceAt(make(), p.x(), p.y(), yaw, 0.0, false)) return;
+      }
+    }
+    TryFree(make, room, margin, 10);
+  }
+  // A flight of stairs along a wall of `room`, with staircase_probability.
+  void Staircase(const Eigen::AlignedBox2d& room, double wall_h) {
+    if (!rng.Bernoulli(opt.scene().staircase_probability())) return;
+    TryWall([&] { return MakeStairs(&rng, wall_h); }, room, 40);
+  }
   // A table with chairs around it.
   void DiningSet(const Eigen::AlignedBox2d& room, bool coffee = false) {
     Furniture t;
@@ -835,10 +977,11 @@ struct Builder {
     Init(room, H);
     OuterWalls(room, H, rng.Bernoulli(0.7), PickMaterial(&rng, 0.05));
     AddWallAnchors(room);
+    Staircase(room, H);
     const int desks = rng.UniformInt(2, 6);
     for (int i = 0; i < desks; ++i) {
       if (!TryWall([&] { return MakeDesk(&rng); }, room)) continue;
-      if (rng.Bernoulli(0.7)) TryFree([&] { return MakeChair(&rng); }, room, 0.1, 10);
+      if (rng.Bernoulli(0.7)) DeskChair(room, 0.1);
     }
     const int cabinets = rng.UniformInt(1, 4);
     for (int i = 0; i < cabinets; ++i) {
@@ -908,6 +1051,7 @@ struct Builder {
       const int type = k == 0 ? 0 : rng.UniformInt(1, 3);
       switch (type) {
         case 0:  // living room
+          Staircase(r, H);
           TryWall([&] { return MakeSofa(&rng, false); }, r);
           if (rng.Bernoulli(0.6)) TryWall([&] { return MakeTvStand(&rng); }, r);
           if (rng.Bernoulli(0.6)) TryWall([&] { return MakeShelf(&rng, rng.Bernoulli(0.4), false); }, r);
@@ -928,8 +1072,11 @@ struct Builder {
           DiningSet(r);
           break;
         default:  // study
-          TryWall([&] { return MakeDesk(&rng); }, r);
-          TryFree([&] { return MakeChair(&rng); }, r, 0.2);
+          if (TryWall([&] { return MakeDesk(&rng); }, r)) {
+            DeskChair(r, 0.2);
+          } else {
+            TryFree([&] { return MakeChair(&rng); }, r, 0.2);
+          }
           TryWall([&] { return MakeShelf(&rng, rng.Bernoulli(0.5), false); }, r);
           break;
       }
@@ -1174,35 +1321,9 @@ struct Builder {
         b.Ellipsoid({0.3, 0.1, 0.1}, {0.2, 0.2, 0.1}, 0.5);
         break;
       }
-      case 9: {  // office chair: five-star base on casters, gas column, seat, back
-        const double arm = rng.Uniform(0.28, 0.34), sh = rng.Uniform(0.42, 0.52);
-        const double a0 = rng.Uniform(0.0, 2 * M_PI / 5);
-        for (int i = 0; i < 5; ++i) {
-          const double a = a0 + 2 * M_PI * i / 5;
-          const Vec2 dir(std::cos(a), std::sin(a));
-          b.Box({dir.x() * arm / 2, dir.y() * arm / 2, 0.08}, {arm, 0.045, 0.035}, a, false);
-          b.CylinderZ({dir.x() * arm, dir.y() * arm, 0.0}, 0.025, 0.06, 8);
-        }
-        b.CylinderZ({0, 0, 0.08}, 0.028, sh - 0.12, 10);
-        const Vec3 seat(rng.Uniform(0.44, 0.52), rng.Uniform(0.42, 0.5), rng.Uniform(0.06, 0.1));
-        b.Box({0, 0, sh - seat.z() / 2}, seat);
-        const double back_h = rng.Uniform(0.35, 0.6);
-        b.Box({0, -seat.y() / 2 + 0.03, sh + 0.1 + back_h / 2}, {seat.x() * 0.95, 0.06, back_h}, 0, false);
-        {
-          // Upholstery: a domed seat cushion and a padded back (real office
-          // chairs are not flat boxes). Its own random stream, seeded from
-          // the draws above, so scenes keep their layout.
-          Rng pad(static_cast<uint64_t>(arm * 1e9) ^ static_cast<uint64_t>(sh * 1e12) ^ 0x0ff1cec4a1full);
-          const double dome = pad.Uniform(0.025, 0.06);
-          b.Ellipsoid({0, 0.01, sh - 0.01}, {seat.x() * 0.48, seat.y() * 0.47, dome}, 0);
-          b.Ellipsoid({0, -seat.y() / 2 + 0.07, sh + 0.1 + back_h / 2},
-                      {seat.x() * 0.45, pad.Uniform(0.02, 0.05), back_h * 0.48}, 0);
-        }
-        if (rng.Bernoulli(0.6)) {  // arm rests
-          for (int s : {-1, 1}) b.Box({s * seat.x() / 2, 0, sh + 0.2}, {0.05, seat.y() * 0.7, 0.04}, 0, false);
-        }
+      case 9:  // office chair
+        OfficeChair(&b, &rng);
         break;
-      }
       case 10: {  // pack of bottles: a grid of cylinders, sometimes a second layer
         const int nx = rng.UniformInt(2, 4), ny = rng.UniformInt(2, 6);
         const double r = rng.Uniform(0.03, 0.045), h = rng.Uniform(0.2, 0.34);

@@ -380,6 +380,64 @@ TEST(SceneTest, EveryRoomOfAnApartmentStaysReachable) {
   EXPECT_GE(cut_off, 3);
 }
 
+// Staircases (Lab A and apartments' living rooms) and office chairs at
+// desks: there with probability 1, absent with 0; the stairs are furniture
+// (in the map) whose lowest tread is one rise (0.15-0.19 m) up, and each
+// desk chair stands within a metre of a desk.
+TEST(SceneTest, StaircasesAndOfficeChairsAtDesksFollowTheirProbabilities) {
+  v1::SimOptions o = SmallOptions();
+  o.mutable_scene()->set_staircase_probability(1.0);
+  o.mutable_scene()->set_office_chair_probability(1.0);
+  int stairs = 0, desk_chairs = 0;
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    auto scene = BuildScene(EnvironmentKind::kLabA, o, Body(), {}, seed);
+    ASSERT_TRUE(scene.ok()) << scene.status();
+    std::vector<Eigen::AlignedBox3f> desks;
+    for (const auto& obj : scene->objects) {
+      if (obj.name == "desk") desks.push_back(obj.mesh.Bounds());
+    }
+    for (const auto& obj : scene->objects) {
+      if (obj.name == "staircase") {
+        ++stairs;
+        EXPECT_EQ(obj.kind, ObjectKind::kFurniture);
+        EXPECT_GT(obj.mesh.Bounds().max().z(), 0.3);
+        // The lowest horizontal surface above the floor: the first tread.
+        float lowest = 1e9f;
+        for (const Eigen::Vector3i& t : obj.mesh.triangles) {
+          const Eigen::Vector3f& a = obj.mesh.vertices[t[0]];
+          const Eigen::Vector3f& b = obj.mesh.vertices[t[1]];
+          const Eigen::Vector3f& c = obj.mesh.vertices[t[2]];
+          const Eigen::Vector3f n = (b - a).cross(c - a).normalized();
+          if (n.z() > 0.99f && a.z() > 0.05f) lowest = std::min(lowest, a.z());
+        }
+        EXPECT_GE(lowest, 0.15f - 1e-3f);
+        EXPECT_LE(lowest, 0.19f + 1e-3f);
+      }
+      if (obj.name == "office_chair" && obj.kind == ObjectKind::kFurniture) {
+        ++desk_chairs;
+        const Eigen::Vector3f c = obj.mesh.Bounds().center();
+        double nearest = 1e9;
+        for (const auto& d : desks) {
+          nearest = std::min(nearest, static_cast<double>(d.exteriorDistance(Eigen::Vector3f(c.x(), c.y(), d.center().z()))));
+        }
+        EXPECT_LT(nearest, 1.0) << "an office chair " << nearest << " m from the nearest desk";
+      }
+    }
+  }
+  EXPECT_GE(stairs, 3);
+  EXPECT_GE(desk_chairs, 3);
+  o.mutable_scene()->set_staircase_probability(0.0);
+  o.mutable_scene()->set_office_chair_probability(0.0);
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    auto scene = BuildScene(EnvironmentKind::kLabA, o, Body(), {}, seed);
+    ASSERT_TRUE(scene.ok()) << scene.status();
+    for (const auto& obj : scene->objects) {
+      EXPECT_NE(obj.name, "staircase");
+      EXPECT_FALSE(obj.name == "office_chair" && obj.kind == ObjectKind::kFurniture);
+    }
+  }
+}
+
 std::string ReadAll(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(f), {});

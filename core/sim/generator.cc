@@ -31,6 +31,7 @@ struct Mount {
   double height_m, pitch_deg, roll_deg, noise_scale;
   double correlated_sigma_1m_mm;
   int correlated_cell_px;
+  double lateral_smoothing_px;
 };
 
 Mount DrawMount(const v1::SimOptions& o, Rng* rng) {
@@ -43,6 +44,7 @@ Mount DrawMount(const v1::SimOptions& o, Rng* rng) {
   const CorrelatedError corr = DrawCorrelatedError(o.noise(), rng);
   m.correlated_sigma_1m_mm = corr.sigma_1m_mm;
   m.correlated_cell_px = corr.cell_px;
+  m.lateral_smoothing_px = corr.lateral_smoothing_px;
   return m;
 }
 
@@ -72,6 +74,13 @@ absl::Status ValidateOptions(const v1::SimOptions& o) {
     return absl::InvalidArgumentError(
         "noise: correlated_sigma_max_1m_mm must be 0 (off) or >= correlated_sigma_1m_mm");
   }
+  if (n.lateral_smoothing_px() < 0 || n.lateral_smoothing_max_px() < 0 || n.lateral_smoothing_px() > 20 ||
+      n.lateral_smoothing_max_px() > 20 || n.lateral_smoothing_edge() <= 0 ||
+      (n.lateral_smoothing_max_px() > 0 && n.lateral_smoothing_max_px() < n.lateral_smoothing_px())) {
+    return absl::InvalidArgumentError(
+        "noise: lateral_smoothing_px and lateral_smoothing_max_px must be in [0, 20] px (max 0 = off or >= "
+        "lateral_smoothing_px), lateral_smoothing_edge > 0");
+  }
   if (o.patrol().map_resolution_m() <= 0.005 || o.patrol().people() < 0) {
     return absl::InvalidArgumentError("patrol: map_resolution_m must be > 0.005 m and people >= 0");
   }
@@ -82,6 +91,7 @@ DepthSensor MakeSensor(const v1::SimOptions& o, const Mount& m) {
   DepthSensor sensor(o.sensor(), o.noise());
   sensor.set_noise_scale(m.noise_scale);
   sensor.set_correlated(m.correlated_sigma_1m_mm, m.correlated_cell_px);
+  sensor.set_lateral_smoothing(m.lateral_smoothing_px);
   return sensor;
 }
 

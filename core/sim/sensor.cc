@@ -53,6 +53,10 @@ CorrelatedError DrawCorrelatedError(const v1::SimNoiseOptions& n, Rng* rng) {
     const int span = n.correlated_cell_px_max() - n.correlated_cell_px() + 1;
     e.cell_px = n.correlated_cell_px() + std::min(span - 1, static_cast<int>(rng->Uniform() * span));
   }
+  e.lateral_smoothing_px = n.lateral_smoothing_px();
+  if (n.lateral_smoothing_max_px() > n.lateral_smoothing_px()) {
+    e.lateral_smoothing_px = rng->Uniform(n.lateral_smoothing_px(), n.lateral_smoothing_max_px());
+  }
   return e;
 }
 
@@ -234,6 +238,46 @@ void DepthSensor::Capture(const Renderer& renderer, const Pose& T_map_camera, ui
         const double dlen = std::sqrt(x * x + y * y + 1.0);
         const double range = z[i] * dlen;
         z[i] += static_cast<float>(field[i] * base * pow_range(range) / dlen);
+      }
+    }
+  }
+
+  // Lateral smoothing (structured light's block matching): an edge-aware
+  // Gaussian, one pass along rows then one along columns, over neighbours
+  // whose depth is within `edge` (relative) of the pixel's.
+  if (noisy && noise_.lateral_smoothing_px() > 0) {
+    const double sigma = noise_.lateral_smoothing_px();
+    const int radius = std::max(1, static_cast<int>(std::ceil(2.5 * sigma)));
+    std::vector<float> w(radius + 1);
+    for (int d = 0; d <= radius; ++d) w[d] = static_cast<float>(std::exp(-0.5 * d * d / (sigma * sigma)));
+    const float edge = static_cast<float>(noise_.lateral_smoothing_edge());
+    std::vector<float> tmp(n, 0.0f);
+    for (int pass = 0; pass < 2; ++pass) {
+      const std::vector<float>& src = pass == 0 ? z : tmp;
+      std::vector<float>& dst = pass == 0 ? tmp : z;
+      const int len = pass == 0 ? k.width : k.height, lines = pass == 0 ? k.height : k.width;
+      const size_t step = pass == 0 ? 1 : static_cast<size_t>(k.width);
+      for (int line = 0; line < lines; ++line) {
+        const size_t base = pass == 0 ? static_cast<size_t>(line) * k.width : static_cast<size_t>(line);
+        for (int a = 0; a < len; ++a) {
+          const size_t i = base + a * step;
+          const float zi = src[i];
+          if (zi <= 0.0f) {
+            dst[i] = zi;
+            continue;
+          }
+          const float tol = edge * zi;
+          float sum = 0.0f, wsum = 0.0f;
+          for (int d = -radius; d <= radius; ++d) {
+            const int b = a + d;
+            if (b < 0 || b >= len) continue;
+            const float zj = src[base + b * step];
+            if (zj <= 0.0f || std::abs(zj - zi) > tol) continue;
+            sum += w[std::abs(d)] * zj;
+            wsum += w[std::abs(d)];
+          }
+          dst[i] = sum / wsum;
+        }
       }
     }
   }

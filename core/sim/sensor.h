@@ -45,6 +45,7 @@ float SurfaceReliefAt(const SurfaceRelief& relief, const Eigen::Vector3f& p_map,
 struct CorrelatedError {
   double sigma_1m_mm = 0;
   int cell_px = 8;
+  double lateral_smoothing_px = 0;  // drawn the same way (lateral_smoothing_max_px)
 };
 CorrelatedError DrawCorrelatedError(const v1::SimNoiseOptions& noise, Rng* rng);
 
@@ -57,6 +58,8 @@ class DepthSensor {
   void set_noise_scale(double s) { noise_scale_ = s; }
   // Overrides the correlated error's sigma at 1 m (mm) and cell size (px)
   // of the options (per-sequence randomisation).
+  // Overrides the lateral smoothing's sigma, pixels (0 = off).
+  void set_lateral_smoothing(double px) { noise_.set_lateral_smoothing_px(px); }
   void set_correlated(double sigma_1m_mm, int cell_px) {
     noise_.set_correlated_sigma_1m_mm(sigma_1m_mm);
     noise_.set_correlated_cell_px(cell_px);

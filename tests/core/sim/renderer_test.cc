@@ -237,6 +237,54 @@ TEST(SensorTest, DisparityQuantisationPutsDepthsOnEqualDisparitySteps) {
   }
 }
 
+// Lateral smoothing rounds a convex vertical edge (a box turned 45 degrees,
+// its corner towards the camera) and leaves the flat faces beside it and a
+// jump edge to the wall behind as they were.
+TEST(SensorTest, LateralSmoothingRoundsACornerButKeepsAJumpEdge) {
+  v1::SimNoiseOptions noise;
+  noise.set_sigma_1m_mm(0.0);
+  noise.set_dropout_probability(0.0);
+  noise.set_flying_pixel_probability(0.0);
+  noise.set_correlated_sigma_1m_mm(0.0);
+  Renderer r;
+  AddWall(&r, 3.0);
+  TriangleMesh box = MakeBox({1.0f, 1.0f, 3.0f});
+  // Corner (the +x+y edge turned towards -x) at 1.5 m on the optical axis.
+  box.Transform(Eigen::Translation3f(1.5f + 0.5f * std::sqrt(2.0f), 0.f, 1.f) *
+                Eigen::AngleAxisf(static_cast<float>(M_PI / 4), Eigen::Vector3f::UnitZ()));
+  r.AddMesh(box, Material::kDiffuse, 0);
+  r.Commit();
+  auto row = [&](double sigma_px) {
+    v1::SimNoiseOptions o = noise;
+    o.set_lateral_smoothing_px(sigma_px);
+    DepthSensor sensor(SmallSensor(), o);
+    DepthImage depth;
+    sensor.Capture(r, LevelCamera(), 3, &depth, nullptr);
+    std::vector<int> v(80);
+    for (int u = 0; u < 80; ++u) v[u] = depth.at(u, 29);
+    return v;
+  };
+  const std::vector<int> sharp = row(0.0), smooth = row(2.0);
+  // The apex: the nearest pixel of the row.
+  const int apex = static_cast<int>(std::min_element(sharp.begin(), sharp.end()) - sharp.begin());
+  ASSERT_NEAR(sharp[apex], 1500, 15);
+  EXPECT_GT(smooth[apex], sharp[apex] + 3) << "the corner is rounded";
+  // On the faces, well away from the apex and from the box's outline, the
+  // depth is a linear ramp, which a symmetric average keeps.
+  int outline_left = apex, outline_right = apex;
+  while (outline_left > 0 && sharp[outline_left - 1] < 2500) --outline_left;
+  while (outline_right < 79 && sharp[outline_right + 1] < 2500) ++outline_right;
+  ASSERT_GT(apex - outline_left, 14);
+  ASSERT_GT(outline_right - apex, 14);
+  EXPECT_NEAR(smooth[apex - 8], sharp[apex - 8], 2);
+  EXPECT_NEAR(smooth[apex + 8], sharp[apex + 8], 2);
+  // The jump edge to the wall 1.3+ m behind: no pixel in between.
+  for (int u = 0; u < 80; ++u) {
+    EXPECT_TRUE(smooth[u] < 2500 || std::abs(smooth[u] - sharp[u]) <= 2) << "u " << u;
+    EXPECT_TRUE(smooth[u] > 2500 || std::abs(smooth[u] - sharp[u]) <= 30) << "u " << u;
+  }
+}
+
 TEST(SensorTest, NoReturnsNearerThanTheMinimumOrBeyondTheFarRange) {
   for (double d : {0.3, 9.0}) {
     Renderer r;

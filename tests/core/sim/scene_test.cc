@@ -4,6 +4,7 @@
 #include <set>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <memory>
 
@@ -572,6 +573,21 @@ TEST_F(SequenceTest, BadCorrelatedErrorRangesAreInvalidArgumentAndWriteNothing) 
   EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << s;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "sequence.yaml"));
   o.mutable_noise()->set_correlated_cell_px_max(12);
+  // Lateral smoothing: negative, above 20 px, a maximum below the minimum,
+  // a non-positive edge tolerance.
+  for (auto bad : std::vector<std::function<void(v1::SimNoiseOptions*)>>{
+           [](v1::SimNoiseOptions* n) { n->set_lateral_smoothing_px(-1); },
+           [](v1::SimNoiseOptions* n) { n->set_lateral_smoothing_px(25); },
+           [](v1::SimNoiseOptions* n) { n->set_lateral_smoothing_px(2); n->set_lateral_smoothing_max_px(1); },
+           [](v1::SimNoiseOptions* n) { n->set_lateral_smoothing_px(1); n->set_lateral_smoothing_edge(0); }}) {
+    v1::SimOptions b = o;
+    bad(b.mutable_noise());
+    s = GenerateStatic(3, 2, dir_.string(), "s", b, Body(), false, nullptr);
+    EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << s;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "sequence.yaml"));
+  }
+  o.mutable_noise()->set_lateral_smoothing_px(0.5);
+  o.mutable_noise()->set_lateral_smoothing_max_px(2.0);
   s = GenerateStatic(3, 2, dir_.string(), "s", o, Body(), false, nullptr);
   EXPECT_TRUE(s.ok()) << s;
 }

@@ -63,9 +63,16 @@ make_data() {
   wait "$lane"
   # Validation split (seeds 1000..1999): for looking at errors, never for
   # training.
+  # The second pair (v24's round): 3 Lab A patrols and 6 apartments in all,
+  # since one patrol and two apartments could not tell model sets 0.05
+  # apart (docs/results.md).
   sim "$data/val/lab-a"      lab-a 1001 --sequences 1 --frames 450 &
   lane=$!
   sim "$data/val/apartments" apartments 1011 --sequences 2 --frames 300
+  wait "$lane"
+  sim "$data/val/lab-a-2"      lab-a 1002 --sequences 2 --frames 450 &
+  lane=$!
+  sim "$data/val/apartments-2" apartments 1012 --sequences 4 --frames 300
   wait "$lane"
   # Test split (seeds 2000+): Lab-B-like patrols and apartments never seen.
   sim "$data/test/lab-b"      lab-b 2001 --sequences 8 --frames 450 &
@@ -105,11 +112,12 @@ calibrate() {
   for t in 0 0.25 0.5 0.75 1; do
     cfg_t="$out/threshold-$t.yaml"
     echo "classifier: {cluster_threshold: $t}" > "$cfg_t"
-    "$fw" eval --models "$out/models" --config "$cfg_t" --data "$data/val/lab-a" --data "$data/val/apartments" \
+    "$fw" eval --models "$out/models" --config "$cfg_t" --data "$data/val/lab-a" --data "$data/val/lab-a-2" \
+      --data "$data/val/apartments" --data "$data/val/apartments-2" \
       --report "$out/val-threshold-$t.md" >/dev/null
     # Mean of the "Single-view (SV)" rows' F0.5 (5th column) over the datasets.
     f=$(awk -F'|' '$2 ~ /^ Single-view \(SV\)/ {s += $6; n++} END {if (n) printf "%.4f", s / n}' "$out/val-threshold-$t.md")
-    echo "cluster threshold $t: validation single-view F0.5 (mean of Lab A, apartments) $f"
+    echo "cluster threshold $t: validation single-view F0.5 (mean over the validation folders) $f"
     sweep="$sweep${sweep:+, }$t: $f"
     if awk -v a="$f" -v b="$best_f" 'BEGIN {exit !(a > b + 1e-9)}'; then best=$t; best_f=$f; fi
     rm -f "$cfg_t"
@@ -129,8 +137,8 @@ evaluate() {
   # The real negatives are a check of their own: models that score alike on
   # the simulated splits have fired on 2 to 7 of these 7 frames
   # (docs/results.md). Validation split first, then the real frames.
-  "$fw" eval --models "$out/models" --data "$data/val/lab-a" --data "$data/val/apartments" \
-    --report "$out/val.md" >/dev/null
+  "$fw" eval --models "$out/models" --data "$data/val/lab-a" --data "$data/val/lab-a-2" \
+    --data "$data/val/apartments" --data "$data/val/apartments-2" --report "$out/val.md" >/dev/null
   echo "validation split: $out/val.md"
   local real="$here/../shared/data/real/pcl-real-negatives"
   if [ -d "$real" ]; then

@@ -6,3 +6,7 @@ noise: {sigma_1m_mm: 3.0, sigma_exponent: 1.7, flying_pixel_probability: 0.8,
         dropout_probability: 0.01, dark_dropout_probability: 0.5, noise_scale_jitter: 0.5,
         correlated_sigma_1m_mm: 2.0, correlated_sigma_max_1m_mm: 6.0,
         correlated_cell_px: 4, correlated_cell_px_max: 10}
+# Training scenes hold stairs more often than the presets' 35 % (Lab A and
+# apartments' living rooms): v24's models, trained with 35 %, still fired on
+# the stairs of the validation apartments (docs/results.md).
+scene: {staircase_probability: 0.8}

@@ -10,3 +10,7 @@ noise: {sigma_1m_mm: 2.8, sigma_exponent: 2.0, max_range_m: 4.0,
         correlated_sigma_1m_mm: 2.0, correlated_sigma_max_1m_mm: 8.0,
         correlated_cell_px: 4, correlated_cell_px_max: 10, disparity_step_per_m: 0.0029,
         lateral_smoothing_px: 0.5, lateral_smoothing_max_px: 2.5}
+# Training scenes hold stairs more often than the presets' 35 % (Lab A and
+# apartments' living rooms): v24's models, trained with 35 %, still fired on
+# the stairs of the validation apartments (docs/results.md).
+scene: {staircase_probability: 0.8}

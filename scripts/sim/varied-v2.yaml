@@ -5,3 +5,7 @@
 # validation and test splits keep the presets' fixed sensor model.
 noise: {correlated_sigma_1m_mm: 0.5, correlated_sigma_max_1m_mm: 4.0,
         correlated_cell_px: 4, correlated_cell_px_max: 12}
+# Training scenes hold stairs more often than the presets' 35 % (Lab A and
+# apartments' living rooms): v24's models, trained with 35 %, still fired on
+# the stairs of the validation apartments (docs/results.md).
+scene: {staircase_probability: 0.8}

@@ -67,8 +67,16 @@ absl::StatusOr<ModelSet> LoadModelSet(const std::string& dir) {
   if (fs::exists(dir + "/cluster.svm", ec)) {
     auto cluster = SvmClassifier::Load(dir + "/cluster.svm", dir + "/cluster.scale");
     if (!cluster.ok()) return cluster.status();
-    if (absl::Status s = CheckDims(*cluster, kClusterFeatureCount, dir + "/cluster.svm"); !s.ok()) {
-      return s;
+    // Table II's 9 features, or 15 with the height profile; the models'
+    // metadata (detector options) must say the same.
+    const bool heights = set.detector_options.classifier().cluster_height_features();
+    const int expected = heights ? kClusterFeatureCountWithHeights : kClusterFeatureCount;
+    if (cluster->dimensions() != expected) {
+      return absl::FailedPreconditionError(absl::StrCat(
+          dir, "/cluster.svm has ", cluster->dimensions(), " features, but its metadata.yaml says ",
+          expected, " (detector.classifier.cluster_height_features: ", heights ? "true" : "false",
+          "); this build knows ", kClusterFeatureCount, " (the paper's) or ",
+          kClusterFeatureCountWithHeights, " (with the height profile)"));
     }
     set.cluster = std::make_shared<const SvmClassifier>(*std::move(cluster));
   }

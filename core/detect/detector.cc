@@ -65,6 +65,11 @@ class SupervoxelDetector final : public DetectorInterface {
                                                : models.patch_threshold.value_or(c.patch_threshold());
     cluster_threshold_ = c.has_cluster_threshold() ? c.cluster_threshold()
                                                    : models.cluster_threshold.value_or(c.cluster_threshold());
+    // The cluster SVM's input decides the cluster feature set; without one
+    // (training collects cluster samples) the options do.
+    cluster_heights_ = models.has_cluster()
+                           ? models.cluster->dimensions() == kClusterFeatureCountWithHeights
+                           : c.cluster_height_features();
   }
 
   std::string name() const override { return reference_ ? "reference" : "supervoxel"; }
@@ -130,7 +135,7 @@ class SupervoxelDetector final : public DetectorInterface {
     r.timings.clustering_ms = lap.Lap();
 
     // Cluster features.
-    ClusterFeatureInput in{&roi.points, &patches, &decision, up};
+    ClusterFeatureInput in{&roi.points, &patches, &decision, up, &roi.height, cluster_heights_};
     std::vector<ClusterDescription> desc;
     desc.reserve(clusters.size());
     for (const auto& c : clusters) desc.push_back(DescribeCluster(in, c));
@@ -190,6 +195,7 @@ class SupervoxelDetector final : public DetectorInterface {
   bool reference_;
   double patch_threshold_ = 0;
   double cluster_threshold_ = 0;
+  bool cluster_heights_ = false;
 };
 
 class BaselineDetector final : public DetectorInterface {

@@ -1,12 +1,16 @@
 #include "core/features/cluster_features.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/features/obb.h"
 
 namespace floorwatch {
 
-const char* const kClusterFeatureNames[kClusterFeatureCount] = {
-    "obb_width", "obb_height", "obb_depth", "num_positive", "share_positive",
-    "hist_0_025", "hist_025_05", "hist_05_1", "hist_1_inf"};
+const char* const kClusterFeatureNames[kClusterFeatureCountWithHeights] = {
+    "obb_width",      "obb_height",     "obb_depth",       "num_positive",   "share_positive",
+    "hist_0_025",     "hist_025_05",    "hist_05_1",       "hist_1_inf",     "height_mean",
+    "height_p90",     "share_below_01", "share_01_02",     "share_02_035",   "share_above_035"};
 
 int DecisionBin(double d) {
   if (d < 0.25) return 0;
@@ -17,7 +21,8 @@ int DecisionBin(double d) {
 
 ClusterDescription DescribeCluster(const ClusterFeatureInput& in, const std::vector<int>& members) {
   ClusterDescription c;
-  c.features.assign(kClusterFeatureCount, 0.0f);
+  const bool heights = in.height_features && in.heights != nullptr;
+  c.features.assign(heights ? kClusterFeatureCountWithHeights : kClusterFeatureCount, 0.0f);
   const auto& patches = *in.patches;
   std::vector<int> point_idx;
   for (int m : members) {
@@ -38,6 +43,27 @@ ClusterDescription DescribeCluster(const ClusterFeatureInput& in, const std::vec
   c.features[3] = static_cast<float>(c.num_positive);
   c.features[4] = c.num_patches > 0 ? static_cast<float>(c.num_positive) / c.num_patches : 0.0f;
   for (int m : members) c.features[5 + DecisionBin((*in.decisions)[m])] += 1.0f;
+  if (heights && !point_idx.empty()) {
+    std::vector<float> h;
+    h.reserve(point_idx.size());
+    double sum_h = 0.0;
+    float* bands = &c.features[kClusterFeatureCount + 2];
+    for (int i : point_idx) {
+      const float v = (*in.heights)[i];
+      h.push_back(v);
+      sum_h += v;
+      bands[v < 0.1f ? 0 : v < 0.2f ? 1 : v < 0.35f ? 2 : 3] += 1.0f;
+    }
+    const size_t n = h.size();
+    // Nearest rank: the smallest value with at least 90 % of the points at
+    // or below it.
+    const size_t rank = static_cast<size_t>(std::ceil(0.9 * static_cast<double>(n)));
+    const size_t k = std::min(n - 1, rank > 0 ? rank - 1 : 0);
+    std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(k), h.end());
+    c.features[kClusterFeatureCount] = static_cast<float>(sum_h / static_cast<double>(n));
+    c.features[kClusterFeatureCount + 1] = h[k];
+    for (int b = 0; b < 4; ++b) bands[b] /= static_cast<float>(n);
+  }
   return c;
 }
 

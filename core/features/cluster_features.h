@@ -18,6 +18,17 @@
 //         [0, 0.25) [0.25, 0.5) [0.5, 1) [1, inf). A member whose value is
 //         below 0 (possible only when the patch threshold is negative) goes
 //         to the first bin.
+// With ClusterFeatureInput::height_features (beyond the paper; 15 features,
+// kClusterFeatureCountWithHeights), over the heights above the floor of all
+// points of the member patches (the pre-processing's per-point height, m):
+//      9: mean height, m
+//     10: 90th percentile height (nearest rank), m
+//  11..14: share of the points in the height bands [0, 0.1) [0.1, 0.2)
+//         [0.2, 0.35) [0.35, inf) m, 0..1 (a point below 0, possible on a
+//         tilted floor fit, goes to the first band).
+//   A body on the floor has most of its points below 0.35 m and some below
+//   0.1 m (where it touches the floor); a chair seat or a table's lower
+//   shelf floats at 0.4-0.5 m; stairs stack treads 0.15-0.2 m apart.
 #ifndef FLOORWATCH_CORE_FEATURES_CLUSTER_FEATURES_H_
 #define FLOORWATCH_CORE_FEATURES_CLUSTER_FEATURES_H_
 
@@ -31,7 +42,8 @@
 
 namespace floorwatch {
 
-extern const char* const kClusterFeatureNames[kClusterFeatureCount];
+// Names of the features, in order: the paper's 9 and then the height ones.
+extern const char* const kClusterFeatureNames[kClusterFeatureCountWithHeights];
 
 // Histogram bin (0..3) of a decision value.
 int DecisionBin(double decision);
@@ -41,10 +53,14 @@ struct ClusterFeatureInput {
   const std::vector<Patch>* patches = nullptr;
   const std::vector<float>* decisions = nullptr;         // per patch
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  // Per point (as `points`), m above the floor; needed only with
+  // height_features.
+  const std::vector<float>* heights = nullptr;
+  bool height_features = false;  // 15 features instead of 9
 };
 
 struct ClusterDescription {
-  std::vector<float> features;      // kClusterFeatureCount values
+  std::vector<float> features;      // kClusterFeatureCount (or ...WithHeights) values
   OrientedBox obb;                  // work frame
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // mean of the members' points
   int num_positive = 0;

@@ -13,6 +13,11 @@ namespace floorwatch {
 inline constexpr int kFeatureVersion = 1;
 inline constexpr int kPatchFeatureCount = 16;   // Table I of the paper
 inline constexpr int kClusterFeatureCount = 9;  // Table II of the paper
+// Table II's 9 and 6 of the cluster's height profile (ClassifierOptions::
+// cluster_height_features; cluster_features.h). A model's cluster SVM takes
+// either count; its dimensions say which set it was trained on.
+inline constexpr int kClusterHeightFeatureCount = 6;
+inline constexpr int kClusterFeatureCountWithHeights = kClusterFeatureCount + kClusterHeightFeatureCount;
 
 }  // namespace floorwatch
 

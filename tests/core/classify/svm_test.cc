@@ -295,5 +295,35 @@ TEST(ModelSetTest, LoadsWithoutClusterModelAndRefusesOtherFeatureVersions) {
   EXPECT_EQ(LoadModelSet(dir.file("nope")).status().code(), absl::StatusCode::kNotFound);
 }
 
+TEST(ModelSetTest, ClusterSvmDimensionsMustMatchTheHeightFeatureOption) {
+  std::vector<std::vector<float>> px, c9, c15;
+  std::vector<int> py, y9, y15;
+  MakeBlobs(40, kPatchFeatureCount, 3, &px, &py);
+  MakeBlobs(40, kClusterFeatureCount, 4, &c9, &y9);
+  MakeBlobs(40, kClusterFeatureCountWithHeights, 5, &c15, &y15);
+  ModelSet set;
+  set.patch = std::make_shared<SvmClassifier>(*SvmClassifier::Train(px, py, 1, 0.1));
+  set.cluster = std::make_shared<SvmClassifier>(*SvmClassifier::Train(c15, y15, 1, 0.1));
+  set.metadata_yaml = "detector: {\"classifier\": {\"cluster_height_features\": true}}\n";
+  ScopedDir dir;
+  ASSERT_TRUE(SaveModelSet(set, dir.path()).ok());
+  auto loaded = LoadModelSet(dir.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  EXPECT_EQ(loaded->cluster->dimensions(), kClusterFeatureCountWithHeights);
+  EXPECT_TRUE(loaded->detector_options.classifier().cluster_height_features());
+
+  // 15-feature cluster SVM, metadata without the option: refused, saying why.
+  std::ofstream(dir.file("metadata.yaml")) << "feature_version: " << kFeatureVersion << "\n";
+  auto refused = LoadModelSet(dir.path());
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(std::string(refused.status().message()), ::testing::HasSubstr("cluster_height_features"));
+
+  // A 9-feature cluster SVM with the option set: refused too.
+  set.cluster = std::make_shared<SvmClassifier>(*SvmClassifier::Train(c9, y9, 1, 0.1));
+  ScopedDir dir9;
+  ASSERT_TRUE(SaveModelSet(set, dir9.path()).ok());
+  EXPECT_EQ(LoadModelSet(dir9.path()).status().code(), absl::StatusCode::kFailedPrecondition);
+}
+
 }  // namespace
 }  // namespace floorwatch

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/features/feature_defs.h"
 #include "core/io/sequence.h"
 #include "tests/core/detect/synthetic_scene.h"
 
@@ -269,6 +270,66 @@ TEST(DetectorTest, TrainedOnSyntheticFramesFindsTheLyingPerson) {
   EXPECT_EQ(eff.classifier().patch_decision_offset(), 0.0);
   EXPECT_EQ(eff.classifier().min_positive_neighbours(), 5);
   EXPECT_FALSE(eff.classifier().has_min_positive_neighbours());
+}
+
+TEST(DetectorTest, HeightFeaturesFollowTheOptionAndThenTheClusterModel) {
+  const std::vector<Frame> frames = TrainingFrames();
+  auto bare = CreateSupervoxelDetector({}, {});
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
+  ModelSet models;
+  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
+  ASSERT_TRUE(patch.ok());
+  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+
+  // Patch SVM only (as training collects cluster samples): the option says.
+  v1::DetectorOptions heights;
+  heights.mutable_classifier()->set_cluster_height_features(true);
+  DetectRequest req;
+  req.keep_features = true;
+  std::vector<std::vector<float>> cx;
+  std::vector<int> cy;
+  for (int k = 0; k < 4; ++k) {
+    auto paper = CreateSupervoxelDetector({}, models)->Detect(frames[k], req);
+    auto more = CreateSupervoxelDetector(heights, models)->Detect(frames[k], req);
+    ASSERT_TRUE(paper.ok() && more.ok());
+    ASSERT_EQ(paper->clusters.size(), more->clusters.size());
+    for (size_t c = 0; c < more->clusters.size(); ++c) {
+      const std::vector<float>& f = more->cluster_features[c];
+      ASSERT_EQ(paper->cluster_features[c].size(), static_cast<size_t>(kClusterFeatureCount));
+      ASSERT_EQ(f.size(), static_cast<size_t>(kClusterFeatureCountWithHeights));
+      for (int i = 0; i < kClusterFeatureCount; ++i) EXPECT_EQ(f[i], paper->cluster_features[c][i]);
+      // A body on the floor: its points lie in the cropped band, most low.
+      EXPECT_GT(f[9], 0.0f);
+      EXPECT_LT(f[9], 0.35f);
+      EXPECT_LE(f[10], 0.7f);
+      EXPECT_NEAR(f[11] + f[12] + f[13] + f[14], 1.0f, 1e-5);
+      cx.push_back(f);
+      cy.push_back(1);
+    }
+  }
+  ASSERT_FALSE(cx.empty());
+  // A floating seat: the height features alone tell it apart.
+  for (int k = 0; k < 4; ++k) {
+    std::vector<float> seat = cx[k % cx.size()];
+    seat[9] = 0.45f + 0.01f * k;
+    seat[10] = 0.5f;
+    seat[11] = seat[12] = seat[13] = 0.0f;
+    seat[14] = 1.0f;
+    cx.push_back(seat);
+    cy.push_back(-1);
+  }
+  auto cluster = SvmClassifier::Train(cx, cy, 10, 0.1);
+  ASSERT_TRUE(cluster.ok());
+  models.cluster = std::make_shared<SvmClassifier>(*std::move(cluster));
+  // With a 15-feature cluster SVM the detector computes 15 features, even
+  // with options that do not ask for them.
+  auto r = CreateSupervoxelDetector({}, models)->Detect(frames[0], req);
+  ASSERT_TRUE(r.ok());
+  ASSERT_FALSE(r->clusters.empty());
+  EXPECT_EQ(r->cluster_features[0].size(), static_cast<size_t>(kClusterFeatureCountWithHeights));
+  EXPECT_FALSE(r->detections.empty());
 }
 
 TEST(BaselineTest, AcceptsAPersonSizedLowBoxAndRejectsATallOne) {

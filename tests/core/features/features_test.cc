@@ -141,5 +141,43 @@ TEST(ClusterFeaturesTest, CountsSharesAndBins) {
   EXPECT_EQ(c.features[8], 1.0f);
 }
 
+TEST(ClusterFeaturesTest, HeightProfileOfTheMembersPoints) {
+  // One member patch of 10 points at heights 0.04, 0.14, ..., 0.94 m and a
+  // negative patch whose points must not count.
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<float> heights;
+  for (int i = 0; i < 10; ++i) {
+    pts.emplace_back(0.1f * i, 0, 0.04f + 0.1f * i);
+    heights.push_back(0.04f + 0.1f * i);
+  }
+  pts.emplace_back(0.3f, 0, 0.6f);
+  heights.push_back(0.6f);
+  std::vector<Patch> patches(2);
+  for (int i = 0; i < 10; ++i) patches[0].points.push_back(i);
+  patches[0].centroid = {0.45f, 0, 0.5f};
+  patches[1].points = {10};
+  patches[1].centroid = pts[10];
+  std::vector<float> dec = {0.6f, -1.0f};
+  ClusterFeatureInput in{&pts, &patches, &dec, Eigen::Vector3d::UnitZ(), &heights, true};
+  const ClusterDescription c = DescribeCluster(in, {0});
+  ASSERT_EQ(c.features.size(), static_cast<size_t>(kClusterFeatureCountWithHeights));
+  EXPECT_EQ(c.features[7], 1.0f);                     // the paper's 9 come first, unchanged
+  EXPECT_NEAR(c.features[9], 0.49f, 1e-6);            // mean of 0.04..0.94
+  EXPECT_NEAR(c.features[10], 0.84f, 1e-6);           // 9th of 10 (nearest rank)
+  EXPECT_NEAR(c.features[11], 0.1f, 1e-6);            // 0.04
+  EXPECT_NEAR(c.features[12], 0.1f, 1e-6);            // 0.14
+  EXPECT_NEAR(c.features[13], 0.2f, 1e-6);            // 0.24, 0.34
+  EXPECT_NEAR(c.features[14], 0.6f, 1e-6);            // 0.44 .. 0.94
+  EXPECT_NEAR(c.features[11] + c.features[12] + c.features[13] + c.features[14], 1.0f, 1e-6);
+  EXPECT_STREQ(kClusterFeatureNames[10], "height_p90");
+
+  // Without the option (or without heights) the paper's 9.
+  in.height_features = false;
+  EXPECT_EQ(DescribeCluster(in, {0}).features.size(), static_cast<size_t>(kClusterFeatureCount));
+  in.height_features = true;
+  in.heights = nullptr;
+  EXPECT_EQ(DescribeCluster(in, {0}).features.size(), static_cast<size_t>(kClusterFeatureCount));
+}
+
 }  // namespace
 }  // namespace floorwatch

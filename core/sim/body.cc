@@ -289,6 +289,17 @@ absl::StatusOr<BodyModel> BodyModel::Load(const std::string& dir) {
     }
     for (auto& x : inf) x.weight /= total;
   }
+  // Area-weighted vertex normals of the rest mesh (CCW = outward).
+  m.rest_normals_.assign(m.rest_.vertices.size(), Eigen::Vector3f::Zero());
+  for (const auto& t : m.rest_.triangles) {
+    const Eigen::Vector3f n = (m.rest_.vertices[t[1]] - m.rest_.vertices[t[0]])
+                                  .cross(m.rest_.vertices[t[2]] - m.rest_.vertices[t[0]]);
+    for (int k = 0; k < 3; ++k) m.rest_normals_[t[k]] += n;
+  }
+  for (auto& n : m.rest_normals_) {
+    const float len = n.norm();
+    n = len > 0 ? Eigen::Vector3f(n / len) : Eigen::Vector3f::UnitZ();
+  }
   return m;
 }
 
@@ -348,8 +359,39 @@ TriangleMesh BodyModel::Posed(const BodyShape& shape, const JointAngles& a) cons
   TriangleMesh out;
   out.triangles = rest_.triangles;
   out.vertices.resize(rest_.vertices.size());
+  // Build and clothes: offsets along the scaled rest mesh's normals.
+  const bool offsets = shape.padding_m != 0 || shape.belly_m != 0 || shape.bulge_m != 0;
+  Eigen::Vector3f wave_k[6];
+  float wave_phase[6];
+  if (shape.bulge_m != 0) {
+    Rng rng(shape.bulge_seed);
+    for (int w = 0; w < 6; ++w) {
+      Eigen::Vector3f d(static_cast<float>(rng.Normal()), static_cast<float>(rng.Normal()),
+                        static_cast<float>(rng.Normal()));
+      if (d.norm() < 1e-6f) d = Eigen::Vector3f::UnitX();
+      const double wavelength = rng.Uniform(0.15, 0.5);
+      wave_k[w] = d.normalized() * static_cast<float>(2.0 * M_PI / wavelength);
+      wave_phase[w] = static_cast<float>(rng.Uniform(0.0, 2.0 * M_PI));
+    }
+  }
+  const float belly_y = 0.12f * hs;  // above the pelvis (the model's origin)
   for (size_t i = 0; i < rest_.vertices.size(); ++i) {
-    const Eigen::Vector3f v = rest_.vertices[i].cwiseProduct(scale);
+    Eigen::Vector3f v = rest_.vertices[i].cwiseProduct(scale);
+    if (offsets) {
+      // The normal of a scaled surface scales by the inverse.
+      const Eigen::Vector3f n = rest_normals_[i].cwiseQuotient(scale).normalized();
+      float d = static_cast<float>(shape.padding_m);
+      if (shape.belly_m != 0 && n.z() > 0) {
+        const float dy = (v.y() - belly_y) / 0.2f, dx = v.x() / 0.18f;
+        d += static_cast<float>(shape.belly_m) * n.z() * std::exp(-dy * dy - dx * dx);
+      }
+      if (shape.bulge_m != 0) {
+        float sum = 0;
+        for (int w = 0; w < 6; ++w) sum += std::sin(wave_k[w].dot(v) + wave_phase[w]);
+        d += static_cast<float>(shape.bulge_m) * std::tanh(sum / std::sqrt(3.0f));
+      }
+      v += d * n;
+    }
     Eigen::Vector3f p = Eigen::Vector3f::Zero();
     for (const auto& inf : influences_[i]) p += inf.weight * (global[inf.bone] * v);
     out.vertices[i] = M * p;

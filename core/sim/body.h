@@ -72,6 +72,15 @@ JointAngles PerturbAngles(const JointAngles& a, double sigma_deg, Rng* rng);
 struct BodyShape {
   double height_m = 1.67;  // standing height
   double girth = 1.0;      // x/z scale relative to the base mesh
+  // Offsets along the rest mesh's vertex normals, metres, after scaling
+  // (SimBodyOptions::max_padding_m etc.): all over; on the front of the
+  // torso, fading over 0.2 m; a smooth random field of amplitude bulge_m
+  // (6 plane waves of 0.15-0.5 m wavelength drawn from bulge_seed; a
+  // vertex moves by at most bulge_m). All 0 = the base mesh.
+  double padding_m = 0.0;
+  double belly_m = 0.0;
+  double bulge_m = 0.0;
+  uint64_t bulge_seed = 0;
 };
 
 class BodyModel {
@@ -102,6 +111,7 @@ class BodyModel {
   int BoneIndex(const std::string& name) const;
 
   TriangleMesh rest_;                       // metres, model frame (y up, z forward)
+  std::vector<Eigen::Vector3f> rest_normals_;  // per vertex, unit, area-weighted
   std::vector<Bone> bones_;                 // parents before children
   std::vector<std::vector<Influence>> influences_;  // per vertex, normalised
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <memory>
 
@@ -1548,6 +1549,18 @@ FallenSpec RandomFallenSpec(const v1::SimOptions& options, Rng* rng) {
   FallenSpec s;
   s.shape.height_m = rng->Uniform(b.min_height_m(), b.max_height_m());
   s.shape.girth = rng->Uniform(b.min_girth(), b.max_girth());
+  if (b.max_padding_m() > 0 || b.max_belly_m() > 0 || b.max_bulge_m() > 0) {
+    // A stream of its own, seeded from the two draws above: the build
+    // takes no draw from `rng`, so the rest of the scene stays as it was.
+    uint64_t hb, gb;
+    std::memcpy(&hb, &s.shape.height_m, sizeof hb);
+    std::memcpy(&gb, &s.shape.girth, sizeof gb);
+    Rng build(DeriveSeed(hb, "body-build", gb));
+    s.shape.padding_m = build.Uniform(0.0, b.max_padding_m());
+    s.shape.belly_m = build.Uniform(0.0, b.max_belly_m());
+    s.shape.bulge_m = build.Uniform(0.0, b.max_bulge_m());
+    s.shape.bulge_seed = build.Next();
+  }
   s.pose = static_cast<BodyPose>(rng->UniformInt(0, 14));
   s.dark_clothes = rng->Bernoulli(b.dark_clothes_probability());
   return s;
@@ -1605,6 +1618,12 @@ absl::StatusOr<Scene> BuildScene(EnvironmentKind kind, const v1::SimOptions& opt
   if (options.body().min_height_m() <= 0.5 || options.body().min_height_m() > options.body().max_height_m() ||
       options.body().min_girth() <= 0.3 || options.body().min_girth() > options.body().max_girth()) {
     return absl::InvalidArgumentError("body: height/girth ranges must be positive with min <= max");
+  }
+  if (options.body().max_padding_m() < 0 || options.body().max_padding_m() > 0.1 ||
+      options.body().max_belly_m() < 0 || options.body().max_belly_m() > 0.2 ||
+      options.body().max_bulge_m() < 0 || options.body().max_bulge_m() > 0.05) {
+    return absl::InvalidArgumentError(
+        "body: max_padding_m must be in [0, 0.1], max_belly_m in [0, 0.2], max_bulge_m in [0, 0.05] m");
   }
   Builder b(options, body, seed);
   b.scene.kind = kind;

@@ -14,3 +14,7 @@ noise: {sigma_1m_mm: 2.8, sigma_exponent: 2.0, max_range_m: 4.0,
 # apartments' living rooms): v24's models, trained with 35 %, still fired on
 # the stairs of the validation apartments (docs/results.md).
 scene: {staircase_probability: 0.8}
+# Bodies of other builds and in clothes (body.max_*: padding all over, a
+# belly, smooth bulges; docs/simulator.md): the presets' bodies are the one
+# slim MakeHuman mesh, and the detector is to find other people too.
+body: {max_padding_m: 0.04, max_belly_m: 0.12, max_bulge_m: 0.025}

@@ -9,3 +9,7 @@ noise: {correlated_sigma_1m_mm: 0.5, correlated_sigma_max_1m_mm: 4.0,
 # apartments' living rooms): v24's models, trained with 35 %, still fired on
 # the stairs of the validation apartments (docs/results.md).
 scene: {staircase_probability: 0.8}
+# Bodies of other builds and in clothes (body.max_*: padding all over, a
+# belly, smooth bulges; docs/simulator.md): the presets' bodies are the one
+# slim MakeHuman mesh, and the detector is to find other people too.
+body: {max_padding_m: 0.04, max_belly_m: 0.12, max_bulge_m: 0.025}

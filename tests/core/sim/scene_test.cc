@@ -78,6 +78,92 @@ TEST(BodyTest, ArmsUpIsLongerThanArmsBySide) {
   EXPECT_GT(up.sizes().x(), side.sizes().x() + 0.15);  // head towards +x: hands beyond it
 }
 
+TEST(BodyTest, PaddingBellyAndBulgesMoveTheSurfaceAlongItsNormals) {
+  const JointAngles a = NominalAngles(BodyPose::kSupineArmsBySide);
+  const TriangleMesh base = Body().Posed({1.7, 1.0}, a);
+  // All offsets 0: the base mesh, vertex for vertex.
+  BodyShape same{1.7, 1.0};
+  same.bulge_seed = 99;
+  const TriangleMesh again = Body().Posed(same, a);
+  ASSERT_EQ(again.vertices.size(), base.vertices.size());
+  for (size_t i = 0; i < base.vertices.size(); i += 97) EXPECT_EQ(again.vertices[i], base.vertices[i]);
+
+  // 3 cm of padding: lying on the back, the body is about 6 cm thicker
+  // (front and back) and wider; no vertex moves much more than 3 cm from
+  // where it was, relative to the body's (re-centred) position.
+  BodyShape padded{1.7, 1.0};
+  padded.padding_m = 0.03;
+  const auto b0 = base.Bounds(), b1 = Body().Posed(padded, a).Bounds();
+  EXPECT_NEAR(b1.sizes().z() - b0.sizes().z(), 0.06, 0.015);
+  EXPECT_NEAR(b1.sizes().y() - b0.sizes().y(), 0.06, 0.02);
+  EXPECT_NEAR(b1.min().z(), 0.0, 1e-5);  // still on the floor
+
+  // A belly: on the back, the front of the torso (up) rises, by up to
+  // belly_m where it sticks out most (the body's top was the chest); the
+  // length does not change.
+  BodyShape belly{1.7, 1.0};
+  belly.belly_m = 0.1;
+  const TriangleMesh bm = Body().Posed(belly, a);
+  EXPECT_GT(bm.Bounds().sizes().z() - b0.sizes().z(), 0.03);
+  EXPECT_LT(bm.Bounds().sizes().z() - b0.sizes().z(), 0.1 + 1e-3);
+  EXPECT_NEAR(bm.Bounds().sizes().x(), b0.sizes().x(), 0.01);
+
+  // Bulges: every vertex moves by at most bulge_m, a different seed gives
+  // a different body, the same seed the same.
+  BodyShape bumpy{1.7, 1.0};
+  bumpy.bulge_m = 0.02;
+  bumpy.bulge_seed = 5;
+  const TriangleMesh u1 = Body().Posed(bumpy, a), u1b = Body().Posed(bumpy, a);
+  bumpy.bulge_seed = 6;
+  const TriangleMesh u2 = Body().Posed(bumpy, a);
+  // The re-centring shift differs a little between bodies; compare the
+  // vertex offsets after removing their mean.
+  Eigen::Vector3f mean1 = Eigen::Vector3f::Zero();
+  for (size_t i = 0; i < base.vertices.size(); ++i) mean1 += u1.vertices[i] - base.vertices[i];
+  mean1 /= static_cast<float>(base.vertices.size());
+  double max_move = 0, diff12 = 0;
+  for (size_t i = 0; i < base.vertices.size(); ++i) {
+    max_move = std::max<double>(max_move, (u1.vertices[i] - base.vertices[i] - mean1).norm());
+    diff12 += (u1.vertices[i] - u2.vertices[i]).norm();
+    ASSERT_EQ(u1.vertices[i], u1b.vertices[i]);
+  }
+  EXPECT_LT(max_move, 0.02 + 0.01);
+  EXPECT_GT(max_move, 0.005);
+  EXPECT_GT(diff12 / static_cast<double>(base.vertices.size()), 0.002);
+}
+
+TEST(SceneTest, BodyBuildIsItsOwnStreamAndBadRangesAreRefused) {
+  v1::SimOptions plain;
+  v1::SimOptions built = plain;
+  built.mutable_body()->set_max_padding_m(0.03);
+  built.mutable_body()->set_max_belly_m(0.1);
+  built.mutable_body()->set_max_bulge_m(0.02);
+  Rng r1(11), r2(11);
+  double padding = 0;
+  for (int i = 0; i < 50; ++i) {
+    const FallenSpec a = RandomFallenSpec(plain, &r1), b = RandomFallenSpec(built, &r2);
+    EXPECT_EQ(a.shape.height_m, b.shape.height_m);
+    EXPECT_EQ(a.shape.girth, b.shape.girth);
+    EXPECT_EQ(a.pose, b.pose);
+    EXPECT_EQ(a.shape.padding_m, 0.0);
+    EXPECT_GE(b.shape.padding_m, 0.0);
+    EXPECT_LE(b.shape.padding_m, 0.03);
+    EXPECT_LE(b.shape.belly_m, 0.1);
+    EXPECT_LE(b.shape.bulge_m, 0.02);
+    padding += b.shape.padding_m;
+  }
+  EXPECT_EQ(r1.Next(), r2.Next());  // the main stream is where it was
+  EXPECT_NEAR(padding / 50, 0.015, 0.005);
+
+  built.mutable_body()->set_max_bulge_m(0.2);
+  EXPECT_EQ(BuildScene(EnvironmentKind::kLabB, built, Body(), {}, 1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  built.mutable_body()->set_max_bulge_m(0.02);
+  built.mutable_body()->set_max_padding_m(-0.01);
+  EXPECT_EQ(BuildScene(EnvironmentKind::kLabB, built, Body(), {}, 1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
 TEST(SceneTest, MapCellsMatchTheFootprintsOfTheStaticObjects) {
   const v1::SimOptions o = SmallOptions();
   auto scene = BuildScene(EnvironmentKind::kLabB, o, Body(), {}, 5);

@@ -79,6 +79,8 @@ make_data() {
   lane=$!
   sim "$data/test/apartments" apartments 2011 --sequences 6 --frames 600
   wait "$lane"
+  # The same Lab B patrols with bodies of other builds, in clothes.
+  sim "$data/test/lab-b-bodies" lab-b 2001 --sequences 8 --frames 450 --config "$cfg/test-bodies.yaml"
 }
 
 # The training recipe (docs/results.md, "v21"): detector options of their
@@ -140,6 +142,8 @@ evaluate() {
   "$fw" eval --models "$out/models" --data "$data/val/lab-a" --data "$data/val/lab-a-2" \
     --data "$data/val/apartments" --data "$data/val/apartments-2" --report "$out/val.md" >/dev/null
   echo "validation split: $out/val.md"
+  "$fw" eval --models "$out/models" --data "$data/test/lab-b-bodies" --report "$out/eval-bodies.md" >/dev/null
+  echo "test Lab B with other bodies: $out/eval-bodies.md"
   local real="$here/../shared/data/real/pcl-real-negatives"
   if [ -d "$real" ]; then
     "$fw" detect "$real" --models "$out/models" --json "$out/real-negatives.jsonl" | tail -n 1 |

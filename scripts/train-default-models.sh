@@ -74,6 +74,12 @@ make_data() {
   lane=$!
   sim "$data/val/apartments-2" apartments 1012 --sequences 4 --frames 300
   wait "$lane"
+  # The first pair again with bodies of other builds, in clothes (this
+  # round's: the presets' bodies are the one slim mesh).
+  sim "$data/val/lab-a-bodies" lab-a 1001 --sequences 1 --frames 450 --config "$cfg/test-bodies.yaml" &
+  lane=$!
+  sim "$data/val/apartments-bodies" apartments 1011 --sequences 2 --frames 300 --config "$cfg/test-bodies.yaml"
+  wait "$lane"
   # Test split (seeds 2000+): Lab-B-like patrols and apartments never seen.
   sim "$data/test/lab-b"      lab-b 2001 --sequences 8 --frames 450 &
   lane=$!
@@ -142,6 +148,9 @@ evaluate() {
   "$fw" eval --models "$out/models" --data "$data/val/lab-a" --data "$data/val/lab-a-2" \
     --data "$data/val/apartments" --data "$data/val/apartments-2" --report "$out/val.md" >/dev/null
   echo "validation split: $out/val.md"
+  "$fw" eval --models "$out/models" --data "$data/val/lab-a-bodies" --data "$data/val/apartments-bodies" \
+    --report "$out/val-bodies.md" >/dev/null
+  echo "validation with other bodies: $out/val-bodies.md"
   "$fw" eval --models "$out/models" --data "$data/test/lab-b-bodies" --report "$out/eval-bodies.md" >/dev/null
   echo "test Lab B with other bodies: $out/eval-bodies.md"
   local real="$here/../shared/data/real/pcl-real-negatives"

@@ -39,6 +39,54 @@ void CountAndSumBelow(const float* values, int padded, float t, int* count, floa
 #endif
 }
 
+namespace {
+
+// The smallest of the values in [lo, hi), or hi when there is none; the
+// largest, or lo when there is none. One branch-free pass each.
+float MinInRange(const float* values, int padded, float lo, float hi) {
+#if defined(__SSE2__)
+  const __m128 vlo = _mm_set1_ps(lo), vhi = _mm_set1_ps(hi);
+  __m128 mn = vhi;
+  for (int i = 0; i < padded; i += 4) {
+    const __m128 v = _mm_loadu_ps(values + i);
+    const __m128 in = _mm_and_ps(_mm_cmpge_ps(v, vlo), _mm_cmplt_ps(v, vhi));
+    mn = _mm_min_ps(mn, _mm_or_ps(_mm_and_ps(in, v), _mm_andnot_ps(in, vhi)));
+  }
+  alignas(16) float m[4];
+  _mm_store_ps(m, mn);
+  return std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
+#else
+  float mn = hi;
+  for (int i = 0; i < padded; ++i) {
+    if (values[i] >= lo && values[i] < hi) mn = std::min(mn, values[i]);
+  }
+  return mn;
+#endif
+}
+
+float MaxInRange(const float* values, int padded, float lo, float hi) {
+#if defined(__SSE2__)
+  const __m128 vlo = _mm_set1_ps(lo), vhi = _mm_set1_ps(hi);
+  __m128 mx = vlo;
+  for (int i = 0; i < padded; i += 4) {
+    const __m128 v = _mm_loadu_ps(values + i);
+    const __m128 in = _mm_and_ps(_mm_cmpge_ps(v, vlo), _mm_cmplt_ps(v, vhi));
+    mx = _mm_max_ps(mx, _mm_or_ps(_mm_and_ps(in, v), _mm_andnot_ps(in, vlo)));
+  }
+  alignas(16) float m[4];
+  _mm_store_ps(m, mx);
+  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+#else
+  float mx = lo;
+  for (int i = 0; i < padded; ++i) {
+    if (values[i] >= lo && values[i] < hi) mx = std::max(mx, values[i]);
+  }
+  return mx;
+#endif
+}
+
+}  // namespace
+
 float SumOfKSmallest(const float* values, int padded, int valid, int k, float guess,
                      float* threshold) {
   // Invariant: count(< lo) = c_lo < k < c_hi = count(< hi).
@@ -75,6 +123,33 @@ float SumOfKSmallest(const float* values, int padded, int valid, int k, float gu
     // Few values left in [lo, hi): take the missing ones from them directly
     // (one plain pass and a sort of at most 16).
     if (hi < kNoValue && c_hi - c_lo <= 16) {
+      // Step the threshold from the nearer end of the bracket through the
+      // values in it, one min (or max) pass per value: fewer passes than
+      // values left, each branch-free, where collecting and sorting them
+      // took most of this function's time (perf: mispredicted branches).
+      // A last pass checks for exactly k values below the threshold and
+      // sums them; ties among the stepped values fail it and fall through
+      // to the sort below.
+      const int need = k - c_lo, above = c_hi - k;  // 1 <= need, above
+      float tk;
+      if (need <= above) {
+        float from = lo;
+        for (int j = 0; j < need; ++j) {
+          from = std::nextafter(MinInRange(values, padded, from, hi), kNoValue);
+        }
+        tk = from;
+      } else {
+        float to = hi;
+        for (int j = 0; j < above; ++j) to = MaxInRange(values, padded, lo, to);
+        tk = to;
+      }
+      int ck;
+      float sk;
+      CountAndSumBelow(values, padded, tk, &ck, &sk);
+      if (ck == k) {
+        *threshold = tk;
+        return sk;
+      }
       float between[16 + 8];
       int nb = 0;
 #if defined(__SSE2__)
@@ -96,7 +171,7 @@ float SumOfKSmallest(const float* values, int padded, int valid, int k, float gu
       }
 #endif
       std::sort(between, between + nb);
-      const int need = k - c_lo;  // 1 <= need < nb
+      // need: 1 <= need < nb
       float sum = s_lo;
       for (int i = 0; i < need; ++i) sum += between[i];
       *threshold = 0.5f * (between[need - 1] + between[need]);

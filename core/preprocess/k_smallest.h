@@ -16,7 +16,11 @@ namespace floorwatch {
 // k values below it, counting and summing the values below each trial t in
 // one branch-free SSE2 pass (4 lanes; a plain loop elsewhere). With the
 // previous point's threshold as the first trial (neighbouring pixels have
-// nearly the same k-th distance) it takes a few passes.
+// nearly the same k-th distance) it takes a few passes. Once at most 16
+// values are left between the bracket's ends, it steps through them with
+// one branch-free min (or max) pass each, from the nearer end, and checks
+// the result with a last count (ties fall back to a sort of those values):
+// collecting and sorting them was 40 % of the filter's time.
 //
 // `values` must hold `padded` floats, padded >= n and a multiple of 4, the
 // entries from n on (and any missing ones) set to at least kNoValue. `guess`

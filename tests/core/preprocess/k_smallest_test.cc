@@ -83,6 +83,27 @@ TEST(SumOfKSmallestTest, TiesAtTheKthValueCountAtTheirValue) {
   }
 }
 
+// Every value twice (points seen twice): ties among the values the search
+// steps through near the k-th, on either side of it, from every guess.
+TEST(SumOfKSmallestTest, PairsOfEqualValuesAroundTheKth) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> d(0.01f, 0.2f);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<float> v;
+    for (int i = 0; i < 60; ++i) v.insert(v.end(), 2, d(rng));
+    std::shuffle(v.begin(), v.end(), rng);
+    const std::vector<float> p = Padded(v);
+    const int k = 20 + trial % 60;
+    std::vector<float> sorted = v;
+    std::sort(sorted.begin(), sorted.end());
+    for (float g : {0.0f, sorted[k - 3], sorted[k], sorted[k + 4], 5.0f}) {
+      float t;
+      const float s = SumOfKSmallest(p.data(), static_cast<int>(p.size()), 120, k, g, &t);
+      ASSERT_NEAR(s, SortedSum(v, k), 1e-5) << "trial " << trial << " k " << k << " guess " << g;
+    }
+  }
+}
+
 TEST(SumOfKSmallestTest, ZeroDistancesAndHugeOutliers) {
   std::vector<float> v = {0.0f, 0.0f, 0.0f, 1e6f, 2e6f, 0.001f, 0.002f};
   const std::vector<float> p = Padded(v);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "absl/strings/str_format.h"
@@ -27,6 +28,7 @@ struct TrainArgs {
   uint64_t seed = 1;
   size_t cv_samples = 3000;
   double neg_ratio = 1.0;
+  std::optional<double> cluster_neg_ratio;  // unset: neg_ratio
   double hard_negatives = 0.0;
   size_t max_patch_positives = 6000;
   size_t max_cluster_positives = 3000;
@@ -81,6 +83,7 @@ int RunTrain(const TrainArgs& a, const std::string& command_line) {
   opts.threads = a.threads;
   opts.seed = a.seed;
   opts.negatives_per_positive = a.neg_ratio;
+  opts.cluster_negatives_per_positive = a.cluster_neg_ratio;
   opts.hard_negative_share = a.hard_negatives;
   opts.max_patch_positives = a.max_patch_positives;
   opts.max_cluster_positives = a.max_cluster_positives;
@@ -138,6 +141,9 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--folds", a->folds, "Cross-validation folds")->check(CLI::Range(2, 100));
   sub->add_option("--cv-samples", a->cv_samples, "Samples used for cross-validation per SVM");
   sub->add_option("--neg-ratio", a->neg_ratio, "Negatives kept per positive")->check(CLI::PositiveNumber);
+  sub->add_option("--cluster-neg-ratio", a->cluster_neg_ratio,
+                  "Negatives kept per positive for the cluster SVM (default: --neg-ratio)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--hard-negatives", a->hard_negatives,
                   "Share of the patch SVM's negatives mined as hard negatives (0 = all random)")
       ->check(CLI::Range(0.0, 1.0));
@@ -182,6 +188,7 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
     if (a->folds != 10) cmd += " --folds " + std::to_string(a->folds);
     if (a->cv_samples != 3000) cmd += " --cv-samples " + std::to_string(a->cv_samples);
     if (a->neg_ratio != 1.0) cmd += " --neg-ratio " + std::to_string(a->neg_ratio);
+    if (a->cluster_neg_ratio) cmd += " --cluster-neg-ratio " + std::to_string(*a->cluster_neg_ratio);
     if (a->hard_negatives != 0.0) cmd += " --hard-negatives " + std::to_string(a->hard_negatives);
     if (a->max_patch_positives != 6000) {
       cmd += " --max-patch-positives " + std::to_string(a->max_patch_positives);

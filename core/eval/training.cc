@@ -337,24 +337,24 @@ absl::StatusOr<SampleSet> CollectSamples(
 
 // The balanced training set, with hard negatives mined by a first SVM of
 // the paper's C and gamma when `hard_share` > 0.
-absl::StatusOr<SampleSet> TrainingSet(const SampleSet& samples, const TrainingOptions& options,
+absl::StatusOr<SampleSet> TrainingSet(const SampleSet& samples, double neg_ratio,
                                       double default_C, double default_gamma,
                                       size_t max_positives, uint64_t seed, double hard_share,
                                       const ProgressFn& progress, const std::string& name,
                                       size_t* mined) {
-  SampleSet balanced = Balance(samples, options.negatives_per_positive, max_positives, seed);
+  SampleSet balanced = Balance(samples, neg_ratio, max_positives, seed);
   if (mined) *mined = 0;
   if (hard_share <= 0.0) return balanced;
   if (progress) progress(absl::StrCat(name, " hard-negative mining"), 0, 1);
   FW_ASSIGN_OR_RETURN(SvmClassifier first,
                       SvmClassifier::Train(balanced.x, balanced.y, default_C, default_gamma));
-  SampleSet mined_set = BalanceWithHardNegatives(samples, options.negatives_per_positive,
-                                                 max_positives, seed, first, hard_share, mined);
+  SampleSet mined_set = BalanceWithHardNegatives(samples, neg_ratio, max_positives, seed, first,
+                                                 hard_share, mined);
   if (progress) progress(absl::StrCat(name, " hard-negative mining"), 1, 1);
   return mined_set;
 }
 
-absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options,
+absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options, double neg_ratio,
                       double default_C, double default_gamma, size_t max_positives,
                       uint64_t seed, double hard_share, double select_tolerance,
                       const ProgressFn& progress, const std::string& name,
@@ -368,7 +368,7 @@ absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options,
         " negative samples; both classes are needed (are the frames labelled?)"));
   }
   FW_ASSIGN_OR_RETURN(const SampleSet balanced,
-                      TrainingSet(samples, options, default_C, default_gamma, max_positives, seed,
+                      TrainingSet(samples, neg_ratio, default_C, default_gamma, max_positives, seed,
                                   hard_share, progress, name, &summary->hard_negatives));
   summary->used = balanced.y.size();
   summary->used_positives = balanced.positives();
@@ -442,7 +442,8 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
           },
           progress, "patch samples"));
   auto patch_model = std::make_shared<SvmClassifier>();
-  FW_RETURN_IF_ERROR(TrainOne(patch_samples, options, 62.5, 0.51, options.max_patch_positives,
+  FW_RETURN_IF_ERROR(TrainOne(patch_samples, options, options.negatives_per_positive, 62.5, 0.51,
+                              options.max_patch_positives,
                               options.seed, options.hard_negative_share,
                               options.grid.select_tolerance, progress, "patch SVM", &report.patch,
                               patch_model.get()));
@@ -490,7 +491,7 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
       // the chosen C and gamma.
       FW_ASSIGN_OR_RETURN(
           const SampleSet balanced,
-          TrainingSet(rest, options, 62.5, 0.51, options.max_patch_positives,
+          TrainingSet(rest, options.negatives_per_positive, 62.5, 0.51, options.max_patch_positives,
                       options.seed + 11 + f, options.hard_negative_share, nullptr, "", nullptr));
       if (progress) progress(absl::StrCat("patch SVM cross-fit ", f + 1, "/", folds), 0, 1);
       FW_ASSIGN_OR_RETURN(SvmClassifier m, SvmClassifier::Train(balanced.x, balanced.y,
@@ -523,7 +524,10 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
     }
   }
   auto cluster_model = std::make_shared<SvmClassifier>();
-  FW_RETURN_IF_ERROR(TrainOne(cluster_samples, options, 312.5, 2.25e-3,
+  FW_RETURN_IF_ERROR(TrainOne(cluster_samples, options,
+                              options.cluster_negatives_per_positive.value_or(
+                                  options.negatives_per_positive),
+                              312.5, 2.25e-3,
                               options.max_cluster_positives, options.seed + 1, /*hard_share=*/0.0,
                               options.cluster_select_tolerance.value_or(options.grid.select_tolerance),
                               progress, "cluster SVM", &report.cluster, cluster_model.get()));
@@ -548,9 +552,13 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
   absl::StrAppend(&meta, "sequences: ", report.sequences.size(), "\n");
   absl::StrAppendFormat(&meta,
                         "labels: {patch_positive_fraction: %.2f, patch_negative_fraction: %.2f, "
-                        "negatives_per_positive: %.2f, hard_negative_share: %.2f}\n",
+                        "negatives_per_positive: %.2f, cluster_negatives_per_positive: %.2f, "
+                        "hard_negative_share: %.2f}\n",
                         options.patch_positive_fraction, options.patch_negative_fraction,
-                        options.negatives_per_positive, options.hard_negative_share);
+                        options.negatives_per_positive,
+                        options.cluster_negatives_per_positive.value_or(
+                            options.negatives_per_positive),
+                        options.hard_negative_share);
   absl::StrAppendFormat(&meta,
                         "cross_validation: {folds: %d, grouped: %s, group_frames: %d, "
                         "select_tolerance: %.4f, cluster_select_tolerance: %.4f, "

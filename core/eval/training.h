@@ -126,6 +126,10 @@ struct TrainingOptions {
   double patch_positive_fraction = 0.5;
   double patch_negative_fraction = 0.1;
   double negatives_per_positive = 1.0;
+  // The cluster SVM's own ratio (unset: negatives_per_positive). More patch
+  // negatives show the patch SVM more kinds of surface; the cluster SVM's
+  // balance moves its sign, the detector's decision rule.
+  std::optional<double> cluster_negatives_per_positive;
   // Hard-negative mining for the patch SVM (bootstrapping, as in Dalal and
   // Triggs' HOG detector): a first SVM (the paper's C and gamma) trained on
   // the balanced set scores every negative patch; up to this share of the

@@ -33,7 +33,8 @@ grep -q "^command: \"floorwatch train" "$work/models/metadata.yaml" || { echo "m
 # own tolerance here), and with tolerance 0 the cluster SVM's chosen point
 # is the grid's best.
 "$fw" train --data "$work/train" --data "$work/train-patrols" --out "$work/models-cv" --threads 2 \
-  --folds 2 --log2c -1:3:2 --log2g -3:1:2 --cv-samples 400 --cluster-select-tolerance 0 >"$work/train-cv.log" 2>&1 \
+  --folds 2 --log2c -1:3:2 --log2g -3:1:2 --cv-samples 400 --cluster-select-tolerance 0 \
+  --neg-ratio 2 --cluster-neg-ratio 1 >"$work/train-cv.log" 2>&1 \
   || { cat "$work/train-cv.log"; exit 1; }
 /usr/bin/python3 - "$work/models-cv/metadata.yaml" <<'PY'
 import re, sys
@@ -45,6 +46,20 @@ best = re.search(r"best: \{C: ([\d.e+-]+), gamma: ([\d.e+-]+),.*f05: ([\d.]+)\}"
 top = re.search(r"top: \{C: ([\d.e+-]+), gamma: ([\d.e+-]+), f05: ([\d.]+)\}", cluster)
 assert best and top, cluster[:400]
 assert abs(float(best.group(3)) - float(top.group(3))) < 1e-9, (best.groups(), top.groups())
+# Two negatives per positive for the patch SVM, one for the cluster SVM
+# (--cluster-neg-ratio), recorded and applied (patch negatives are
+# plentiful; the cluster SVM may have fewer negatives than asked for).
+assert "--neg-ratio 2" in m and "--cluster-neg-ratio 1" in m, "command lacks the ratios"
+assert re.search(r"negatives_per_positive: 2\.00, cluster_negatives_per_positive: 1\.00", m), \
+    "ratios not recorded"
+def used(section):
+    return (int(re.search(r"\n  used: (\d+)", section).group(1)),
+            int(re.search(r"\n  used_positives: (\d+)", section).group(1)))
+patch = m[m.index("\npatch:"):m.index("\ncluster:")]
+u, p = used(patch)
+assert p > 0 and u == 3 * p, ("patch", u, p)
+u, p = used(cluster)
+assert p > 0 and p < u <= 2 * p, ("cluster", u, p)
 PY
 "$fw" eval --data "$work/test" --models "$work/models" --json "$work/eval.json" \
   --report "$work/eval.md" --pr-plot "$work/pr.png" >"$work/eval.log" 2>&1 || { cat "$work/eval.log"; exit 1; }

@@ -93,14 +93,18 @@ make_data() {
 # own (scripts/train/detector.yaml: 3 positive neighbours instead of the
 # paper's 5; train records them in metadata.yaml and the detectors apply
 # them with these models), every cluster positive, cluster samples also
-# made with every patch decision raised by 0.5 (a patch SVM that fires more
-# on an unseen sensor), cross-validation on 2,000 samples per SVM.
+# made with every patch decision raised by 0.5 and 1.0 (a patch SVM that
+# fires more on an unseen sensor), cross-validation on 2,000 samples per SVM;
+# the patch SVM trained on 15,000 positives and two negatives per positive
+# (more kinds of non-person surface; docs/results.md, "v30"), the cluster
+# SVM on one negative per positive, so its sign stays the decision rule.
 train() {
   local args=()
   for d in "${train_dirs[@]}"; do args+=(--data "$data/train/$d"); done
   # shellcheck disable=SC2086
   "$fw" train "${args[@]}" --out "$out/models" --seed 1 --cv-samples 2000 --max-cluster-positives 8000 \
-    --cluster-offsets 0,0.5,1 --config "$(realpath --relative-to=. "$here/scripts/train/detector.yaml")" \
+    --cluster-offsets 0,0.5,1 --max-patch-positives 15000 --neg-ratio 2 --cluster-neg-ratio 1 \
+    --config "$(realpath --relative-to=. "$here/scripts/train/detector.yaml")" \
     ${FLOORWATCH_TRAIN_ARGS:-}
 }
 

@@ -120,8 +120,7 @@ float SumOfKSmallest(const float* values, int padded, int valid, int k, float gu
     } else {
       hi = t, c_hi = c;
     }
-    // Few values left in [lo, hi): take the missing ones from them directly
-    // (one plain pass and a sort of at most 16).
+    // Few values left in [lo, hi): take the missing ones from them directly.
     if (hi < kNoValue && c_hi - c_lo <= 16) {
       // Step the threshold from the nearer end of the bracket through the
       // values in it, one min (or max) pass per value: fewer passes than

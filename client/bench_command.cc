@@ -1,11 +1,18 @@
 // floorwatch bench SEQUENCE [--json FILE] [--frames N] [--models DIR]
-//   [--reference-frames M] [--config FILE]
+//   [--reference-frames M] [--config FILE] [--filter-agreement]
 // Measures the single-view detector on one thread, frame by frame: the
 // median and 99th percentile of every stage and the frame rate, and, in the
 // same run on the same frames, the stock-PCL reference build of the same
 // detector (crop -> SACSegmentation x2 -> StatisticalOutlierRemoval on the
 // full-resolution cloud -> SupervoxelClustering -> same classifiers) and the
 // speed-up. JSON per ../shared/docs/reports.md.
+//
+// --filter-agreement: on the reference frames, also runs the fast
+// pre-processing twice, once with the window outlier filter and once with
+// pcl::StatisticalOutlierRemoval on the same crop and floor removal, and
+// prints how far the two kept-point sets agree (all points and person
+// points, near and far of the floor split): the fast filter's fidelity to
+// the paper's, measured directly rather than through F0.5.
 #include <time.h>
 
 #include <algorithm>
@@ -24,6 +31,7 @@
 #include "core/common/timer.h"
 #include "core/detect/detector.h"
 #include "core/io/sequence.h"
+#include "core/preprocess/preprocess.h"
 
 namespace floorwatch::cli {
 namespace {
@@ -35,7 +43,77 @@ struct BenchArgs {
   std::string config;
   int frames = 100;
   int reference_frames = 20;
+  bool filter_agreement = false;
 };
+
+// Kept-point sets of the window filter and of the stock filter on the same
+// crop and floor removal, summed over frames. Index 0: range < floor split,
+// 1: farther.
+struct FilterAgreement {
+  int frames = 0;
+  double both[2] = {0, 0}, fast_only[2] = {0, 0}, stock_only[2] = {0, 0};
+  double person_both[2] = {0, 0}, person_fast_only[2] = {0, 0}, person_stock_only[2] = {0, 0};
+};
+
+// One band's figures: mean points per frame kept by both filters, by the
+// window filter only and by the stock one only, and the agreement
+// both / (both + either only); all points, then person points.
+struct BandFigures {
+  double both, window_only, stock_only, agreement;
+  double person_both, person_window_only, person_stock_only, person_agreement;
+};
+
+BandFigures Band(const FilterAgreement& g, int b) {
+  const double n = std::max(1, g.frames);
+  const double all = g.both[b] + g.fast_only[b] + g.stock_only[b];
+  const double pall = g.person_both[b] + g.person_fast_only[b] + g.person_stock_only[b];
+  return {g.both[b] / n,        g.fast_only[b] / n,        g.stock_only[b] / n,
+          all > 0 ? g.both[b] / all : 1.0,
+          g.person_both[b] / n, g.person_fast_only[b] / n, g.person_stock_only[b] / n,
+          pall > 0 ? g.person_both[b] / pall : 1.0};
+}
+
+// {"frames": F, "near": {...}, "far": {...}} with BandFigures' fields.
+std::string AgreementJson(const FilterAgreement& g) {
+  std::string out = absl::StrFormat("{\"frames\": %d", g.frames);
+  const char* kBand[] = {"near", "far"};
+  for (int b = 0; b < 2; ++b) {
+    const BandFigures f = Band(g, b);
+    absl::StrAppendFormat(
+        &out,
+        ", \"%s\": {\"both\": %.1f, \"window_only\": %.1f, \"stock_only\": %.1f, \"agreement\": %.4f, "
+        "\"person_both\": %.1f, \"person_window_only\": %.1f, \"person_stock_only\": %.1f, "
+        "\"person_agreement\": %.4f}",
+        kBand[b], f.both, f.window_only, f.stock_only, f.agreement, f.person_both,
+        f.person_window_only, f.person_stock_only, f.person_agreement);
+  }
+  return out + "}";
+}
+
+void AddAgreement(const Frame& frame, const v1::PreprocessOptions& o, FilterAgreement* a) {
+  const PointCloud cloud = FrameCloud(frame);
+  auto fast = Preprocess(cloud, frame.T_map_camera, o, OutlierFilter::kFast);
+  auto stock = Preprocess(cloud, frame.T_map_camera, o, OutlierFilter::kStock);
+  auto none = Preprocess(cloud, frame.T_map_camera, o, OutlierFilter::kNone);
+  if (!fast.ok() || !stock.ok() || !none.ok()) return;
+  std::vector<uint8_t> in(cloud.points.size(), 0);  // bit 0 fast, bit 1 stock
+  for (int px : fast->pixel) in[px] |= 1;
+  for (int px : stock->pixel) in[px] |= 2;
+  const Eigen::Vector3d cam = none->T_work_camera.translation();
+  for (size_t i = 0; i < none->pixel.size(); ++i) {
+    const int px = none->pixel[i];
+    const uint8_t f = in[px];
+    if (f == 0) continue;
+    const Eigen::Vector3d p = none->points[i].cast<double>();
+    const int band = (p - cam).head<2>().norm() < o.floor_split_m() ? 0 : 1;
+    const bool person = none->has_labels() && none->labels[i] != 0;
+    double* cell = f == 3 ? a->both : f == 1 ? a->fast_only : a->stock_only;
+    double* pcell = f == 3 ? a->person_both : f == 1 ? a->person_fast_only : a->person_stock_only;
+    cell[band] += 1;
+    if (person) pcell[band] += 1;
+  }
+  ++a->frames;
+}
 
 const char* const kStages[] = {"preprocess",       "supervoxels", "patch_features", "patch_svm",
                                "clustering",       "cluster_features", "cluster_svm", "total"};
@@ -182,6 +260,10 @@ int RunBench(const BenchArgs& a) {
   const double speedup = fast_wall > 0 ? ref_wall / fast_wall : 0.0;
   const double cpu_speedup = fast_cpu > 0 ? ref_cpu / fast_cpu : 0.0;
   const double load_after = LoadAverage();
+  FilterAgreement agreement;
+  if (a.filter_agreement) {
+    for (int i = 0; i < nref; ++i) AddAgreement(frames[i % frames.size()], options.preprocess(), &agreement);
+  }
   std::cout << absl::StrFormat("%-18s %12s %10s %12s %10s\n", "stage", "fast median", "fast p99",
                                "ref median", "ref p99");
   for (int k = 0; k < 8; ++k) {
@@ -198,14 +280,31 @@ int RunBench(const BenchArgs& a) {
       ps.fps, ps.cpu_fps, ps.frames ? ps.roi_points / ps.frames : 0.0,
       ps.frames ? ps.patches / ps.frames : 0.0, ps.frames ? ps.detections / ps.frames : 0.0, rs.fps,
       rs.cpu_fps, nref, speedup, cpu_speedup, load_before, load_after);
+  if (a.filter_agreement && agreement.frames > 0) {
+    const FilterAgreement& g = agreement;
+    std::cout << absl::StrFormat(
+        "outlier filter against pcl::StatisticalOutlierRemoval on the same ROI, %d frames, "
+        "points per frame kept by both / window only / stock only:\n",
+        g.frames);
+    const char* kBand[] = {"nearer than the floor split", "farther"};
+    for (int b = 0; b < 2; ++b) {
+      const BandFigures f = Band(g, b);
+      std::cout << absl::StrFormat(
+          "  %-28s all %8.0f / %6.0f / %6.0f (agreement %.3f)   person %7.0f / %5.0f / %5.0f "
+          "(agreement %.3f)\n",
+          kBand[b], f.both, f.window_only, f.stock_only, f.agreement, f.person_both,
+          f.person_window_only, f.person_stock_only, f.person_agreement);
+    }
+  }
   if (!a.json.empty()) {
     std::ofstream out(a.json, std::ios::trunc);
     out << absl::StrFormat(
         "{\"frames\": %d, \"width\": %d, \"height\": %d, \"threads\": 1, \"models\": \"%s\", "
         "\"pipeline\": %s, \"reference\": %s, \"speedup\": %.3f, \"cpu_speedup\": %.3f, "
-        "\"load_average\": [%.2f, %.2f]}\n",
+        "\"load_average\": [%.2f, %.2f]%s}\n",
         ps.frames, width, height, models.has_patch() ? a.models : "", StagesJson(ps),
-        StagesJson(rs), speedup, cpu_speedup, load_before, load_after);
+        StagesJson(rs), speedup, cpu_speedup, load_before, load_after,
+        a.filter_agreement ? ", \"filter_agreement\": " + AgreementJson(agreement) : "");
     if (!out) {
       std::cerr << "floorwatch bench: cannot write " << a.json << "\n";
       return 1;
@@ -226,6 +325,9 @@ void RegisterBenchCommand(CLI::App& app, int* exit_code) {
                   "Frames for the (slow) reference, at most --frames");
   sub->add_option("--models", args->models, "Models folder (default models/default)");
   sub->add_option("--config", args->config, "YAML DetectorOptions");
+  sub->add_flag("--filter-agreement", args->filter_agreement,
+                "On the reference frames, compare the points the window outlier filter and "
+                "the stock StatisticalOutlierRemoval keep");
   sub->callback([args, exit_code] { *exit_code = RunBench(*args); });
 }
 

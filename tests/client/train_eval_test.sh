@@ -82,3 +82,36 @@ assert "patch" in j["classifiers"] and "cluster" in j["classifiers"]
 print("train -> eval ok:", {m: round(d["methods"][m]["f05"], 3) for m in d["methods"]})
 PY
 [ -s "$work/pr.png" ] || { echo "no PR plot"; exit 1; }
+# The bench: the keys of reports.md, the speed-up of the same frames, and
+# with --filter-agreement the kept-point sets of the window and the stock
+# outlier filter on the same ROIs (each band's counts add up to its
+# agreement; the demo frames have a person in view).
+"$fw" bench "$work/test" --models "$work/models" --frames 3 --reference-frames 2 --filter-agreement \
+  --json "$work/bench.json" >"$work/bench.log" 2>&1 || { cat "$work/bench.log"; exit 1; }
+grep -q "outlier filter against pcl::StatisticalOutlierRemoval" "$work/bench.log" \
+  || { echo "bench printed no filter agreement"; cat "$work/bench.log"; exit 1; }
+/usr/bin/python3 - "$work/bench.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["frames"] == 3 and j["threads"] == 1 and j["width"] > 0, j
+for side in ("pipeline", "reference"):
+    assert j[side]["fps"] > 0, side
+    for s in ("preprocess", "supervoxels", "patch_features", "patch_svm", "clustering",
+              "cluster_features", "cluster_svm"):
+        assert j[side]["stages"][s]["median_ms"] >= 0, (side, s)
+assert j["speedup"] > 0, j["speedup"]
+g = j["filter_agreement"]
+assert g["frames"] == 2, g
+kept = 0
+for band in ("near", "far"):
+    b = g[band]
+    union = b["both"] + b["window_only"] + b["stock_only"]
+    kept += b["both"]
+    assert 0 <= b["agreement"] <= 1 and 0 <= b["person_agreement"] <= 1, b
+    if union > 0:
+        assert abs(b["agreement"] - b["both"] / union) < 1e-3, b
+assert kept > 0, g
+assert g["near"]["person_both"] + g["far"]["person_both"] > 0, g
+print("bench ok: speed-up %.1f, filter agreement near %.3f far %.3f" %
+      (j["speedup"], g["near"]["agreement"], g["far"]["agreement"]))
+PY

@@ -95,15 +95,17 @@ make_data() {
 # them with these models), every cluster positive, cluster samples also
 # made with every patch decision raised by 0.5 and 1.0 (a patch SVM that
 # fires more on an unseen sensor), cross-validation on 2,000 samples per SVM;
-# the patch SVM trained on 15,000 positives and two negatives per positive
-# (more kinds of non-person surface; docs/results.md, "v30"), the cluster
-# SVM on one negative per positive, so its sign stays the decision rule.
+# the patch SVM trained on 8,000 positives and two negatives per positive
+# (more kinds of non-person surface than v22's 6,000 and one, with half
+# the support vectors of v30's 15,000; docs/results.md, "v31"), the
+# cluster SVM on one negative per positive, so its sign stays the
+# decision rule.
 train() {
   local args=()
   for d in "${train_dirs[@]}"; do args+=(--data "$data/train/$d"); done
   # shellcheck disable=SC2086
   "$fw" train "${args[@]}" --out "$out/models" --seed 1 --cv-samples 2000 --max-cluster-positives 8000 \
-    --cluster-offsets 0,0.5,1 --max-patch-positives 15000 --neg-ratio 2 --cluster-neg-ratio 1 \
+    --cluster-offsets 0,0.5,1 --max-patch-positives 8000 --neg-ratio 2 --cluster-neg-ratio 1 \
     --config "$(realpath --relative-to=. "$here/scripts/train/detector.yaml")" \
     ${FLOORWATCH_TRAIN_ARGS:-}
 }

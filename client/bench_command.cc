@@ -262,7 +262,10 @@ int RunBench(const BenchArgs& a) {
   const double load_after = LoadAverage();
   FilterAgreement agreement;
   if (a.filter_agreement) {
-    for (int i = 0; i < nref; ++i) AddAgreement(frames[i % frames.size()], options.preprocess(), &agreement);
+    // The pre-processing the detector runs: the models' recorded options
+    // under --config's.
+    const v1::PreprocessOptions pre = EffectiveDetectorOptions(options, models).preprocess();
+    for (int i = 0; i < nref; ++i) AddAgreement(frames[i % frames.size()], pre, &agreement);
   }
   std::cout << absl::StrFormat("%-18s %12s %10s %12s %10s\n", "stage", "fast median", "fast p99",
                                "ref median", "ref p99");

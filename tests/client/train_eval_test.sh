@@ -115,3 +115,21 @@ assert g["near"]["person_both"] + g["far"]["person_both"] > 0, g
 print("bench ok: speed-up %.1f, filter agreement near %.3f far %.3f" %
       (j["speedup"], g["near"]["agreement"], g["far"]["agreement"]))
 PY
+# The agreement is measured with the pre-processing the detector runs: a
+# setting recorded with the models (metadata `detector:`) applies as if
+# given by --config, and it changes the figures.
+cp -r "$work/models" "$work/models-s"
+sed -i 's/^detector: .*/detector: {"classifier":{"min_positive_neighbours":5},"preprocess":{"outlier_window_stddev_mul":0.3}}/' \
+  "$work/models-s/metadata.yaml"
+printf 'preprocess: {outlier_window_stddev_mul: 0.3}\n' > "$work/s.yaml"
+"$fw" bench "$work/test" --models "$work/models-s" --frames 2 --reference-frames 2 --filter-agreement \
+  --json "$work/bench-meta.json" >/dev/null 2>&1 || { echo "bench with recorded options failed"; exit 1; }
+"$fw" bench "$work/test" --models "$work/models" --frames 2 --reference-frames 2 --filter-agreement \
+  --config "$work/s.yaml" --json "$work/bench-config.json" >/dev/null 2>&1 || { echo "bench --config failed"; exit 1; }
+/usr/bin/python3 - "$work/bench-meta.json" "$work/bench-config.json" "$work/bench.json" <<'PY'
+import json, sys
+meta, config, default = (json.load(open(f))["filter_agreement"] for f in sys.argv[1:])
+assert meta == config, (meta, config)
+assert meta["near"] != default["near"] or meta["far"] != default["far"], "0.3 changed nothing"
+print("bench applies the models' recorded pre-processing")
+PY

@@ -67,16 +67,21 @@ absl::StatusOr<ModelSet> LoadModelSet(const std::string& dir) {
   if (fs::exists(dir + "/cluster.svm", ec)) {
     auto cluster = SvmClassifier::Load(dir + "/cluster.svm", dir + "/cluster.scale");
     if (!cluster.ok()) return cluster.status();
-    // Table II's 9 features, or 15 with the height profile; the models'
-    // metadata (detector options) must say the same.
-    const bool heights = set.detector_options.classifier().cluster_height_features();
-    const int expected = heights ? kClusterFeatureCountWithHeights : kClusterFeatureCount;
+    // Table II's 9 features, 15 with the height profile, 12 with the
+    // context, 18 with both; the models' metadata (detector options) must
+    // say the same.
+    const auto& co = set.detector_options.classifier();
+    const bool heights = co.cluster_height_features();
+    const bool context = co.cluster_context_features();
+    const int expected = ClusterFeatureCount(heights, context);
     if (cluster->dimensions() != expected) {
       return absl::FailedPreconditionError(absl::StrCat(
           dir, "/cluster.svm has ", cluster->dimensions(), " features, but its metadata.yaml says ",
           expected, " (detector.classifier.cluster_height_features: ", heights ? "true" : "false",
-          "); this build knows ", kClusterFeatureCount, " (the paper's) or ",
-          kClusterFeatureCountWithHeights, " (with the height profile)"));
+          ", cluster_context_features: ", context ? "true" : "false", "); this build knows ",
+          ClusterFeatureCount(false, false), " (the paper's), ", ClusterFeatureCount(true, false),
+          " (with the height profile), ", ClusterFeatureCount(false, true), " (with the context) or ",
+          ClusterFeatureCount(true, true), " (both)"));
     }
     set.cluster = std::make_shared<const SvmClassifier>(*std::move(cluster));
   }

@@ -10,6 +10,7 @@
 #include "core/classify/spatial.h"
 #include "core/common/status_macros.h"
 #include "core/common/timer.h"
+#include "core/features/cluster_context.h"
 #include "core/features/cluster_features.h"
 #include "core/features/obb.h"
 #include "core/features/patch_features.h"
@@ -27,8 +28,10 @@ OrientedBox ToOutput(const OrientedBox& b, const Eigen::Isometry3d& T) {
 }
 
 // Common start of every detector: the frame's cloud and the ROI.
+// `cloud_out`, when given, gets the frame's input cloud (optical frame).
 absl::StatusOr<Roi> RunPreprocess(const Frame& frame, const v1::PreprocessOptions& o,
-                                  bool reference, DetectionResult* r) {
+                                  bool reference, DetectionResult* r,
+                                  PointCloud* cloud_out = nullptr) {
   if (frame.depth && frame.depth->data.size() != static_cast<size_t>(frame.depth->width()) *
                                                    static_cast<size_t>(std::max(0, frame.depth->height()))) {
     return absl::InvalidArgumentError(absl::StrCat(frame.source, ": depth image ",
@@ -40,7 +43,9 @@ absl::StatusOr<Roi> RunPreprocess(const Frame& frame, const v1::PreprocessOption
        frame.labels->data.size() != frame.depth->data.size())) {
     return absl::InvalidArgumentError(absl::StrCat(frame.source, ": label image size differs from the depth image"));
   }
-  const PointCloud cloud = FrameCloud(frame);
+  PointCloud local;
+  PointCloud& cloud = cloud_out != nullptr ? *cloud_out : local;
+  cloud = FrameCloud(frame);
   auto roi = reference ? PreprocessReference(cloud, frame.T_map_camera, o)
                        : Preprocess(cloud, frame.T_map_camera, o);
   if (!roi.ok()) return Annotate(roi.status(), frame.source.empty() ? "detect" : frame.source);
@@ -67,9 +72,14 @@ class SupervoxelDetector final : public DetectorInterface {
                                                    : models.cluster_threshold.value_or(c.cluster_threshold());
     // The cluster SVM's input decides the cluster feature set; without one
     // (training collects cluster samples) the options do.
-    cluster_heights_ = models.has_cluster()
-                           ? models.cluster->dimensions() == kClusterFeatureCountWithHeights
-                           : c.cluster_height_features();
+    if (models.has_cluster()) {
+      const int dims = models.cluster->dimensions();
+      cluster_heights_ = dims == ClusterFeatureCount(true, false) || dims == ClusterFeatureCount(true, true);
+      cluster_context_ = dims == ClusterFeatureCount(false, true) || dims == ClusterFeatureCount(true, true);
+    } else {
+      cluster_heights_ = c.cluster_height_features();
+      cluster_context_ = c.cluster_context_features();
+    }
   }
 
   std::string name() const override { return reference_ ? "reference" : "supervoxel"; }
@@ -77,7 +87,8 @@ class SupervoxelDetector final : public DetectorInterface {
   absl::StatusOr<DetectionResult> Detect(const Frame& frame, const DetectRequest& request) override {
     Stopwatch total, lap;
     DetectionResult r;
-    auto roi_or = RunPreprocess(frame, options_.preprocess(), reference_, &r);
+    PointCloud cloud;
+    auto roi_or = RunPreprocess(frame, options_.preprocess(), reference_, &r, &cloud);
     if (!roi_or.ok()) return roi_or.status();
     const Roi& roi = *roi_or;
     r.timings.preprocess_ms = lap.Lap();
@@ -139,6 +150,25 @@ class SupervoxelDetector final : public DetectorInterface {
     std::vector<ClusterDescription> desc;
     desc.reserve(clusters.size());
     for (const auto& c : clusters) desc.push_back(DescribeCluster(in, c));
+    if (cluster_context_ && !clusters.empty()) {
+      ClusterContextInput ctx;
+      ctx.cloud = &cloud;
+      ctx.pixel = &roi.pixel;
+      ctx.patches = &patches;
+      ctx.T_work_camera = roi.T_work_camera;
+      ctx.floor = roi.near_floor.plane.OrientedTowards(up);
+      ctx.max_height_m = options_.preprocess().max_height_m();
+      ctx.focal_px = cloud.organised() ? EstimateFocalLength(cloud) : 0.0;
+      if (ctx.focal_px <= 0.0) {
+        r.diagnostics.push_back(
+            "cluster context features need an organised cloud (a depth image); they are 0");
+      }
+      ClusterContextScratch scratch;
+      for (size_t c = 0; c < clusters.size(); ++c) {
+        const auto f = ClusterContext(ctx, clusters[c], &scratch);
+        desc[c].features.insert(desc[c].features.end(), f.begin(), f.end());
+      }
+    }
     r.timings.cluster_features_ms = lap.Lap();
 
     // Cluster SVM.
@@ -196,6 +226,7 @@ class SupervoxelDetector final : public DetectorInterface {
   double patch_threshold_ = 0;
   double cluster_threshold_ = 0;
   bool cluster_heights_ = false;
+  bool cluster_context_ = false;
 };
 
 class BaselineDetector final : public DetectorInterface {

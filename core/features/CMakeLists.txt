@@ -2,7 +2,7 @@
 # core/detect/detection.h (header only).
 floorwatch_cc_library(
   NAME features
-  HDRS feature_defs.h obb.h patch_features.h cluster_features.h
-  SRCS obb.cc patch_features.cc cluster_features.cc
+  HDRS feature_defs.h obb.h patch_features.h cluster_features.h cluster_context.h
+  SRCS obb.cc patch_features.cc cluster_features.cc cluster_context.cc
   DEPS floorwatch::segmentation floorwatch::geometry Eigen3::Eigen
 )

@@ -18,6 +18,14 @@ inline constexpr int kClusterFeatureCount = 9;  // Table II of the paper
 // either count; its dimensions say which set it was trained on.
 inline constexpr int kClusterHeightFeatureCount = 6;
 inline constexpr int kClusterFeatureCountWithHeights = kClusterFeatureCount + kClusterHeightFeatureCount;
+// And 3 of what surrounds the cluster in the depth image, after the others
+// (ClassifierOptions::cluster_context_features; cluster_context.h).
+inline constexpr int kClusterContextFeatureCount = 3;
+// The cluster feature count of a set: 9, 15 (heights), 12 (context) or 18.
+constexpr int ClusterFeatureCount(bool heights, bool context) {
+  return kClusterFeatureCount + (heights ? kClusterHeightFeatureCount : 0) +
+         (context ? kClusterContextFeatureCount : 0);
+}
 
 }  // namespace floorwatch
 

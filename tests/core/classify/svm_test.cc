@@ -325,5 +325,36 @@ TEST(ModelSetTest, ClusterSvmDimensionsMustMatchTheHeightFeatureOption) {
   EXPECT_EQ(LoadModelSet(dir9.path()).status().code(), absl::StatusCode::kFailedPrecondition);
 }
 
+
+TEST(ModelSetTest, ClusterSvmDimensionsMustMatchTheContextFeatureOption) {
+  std::vector<std::vector<float>> px, c12, c18;
+  std::vector<int> py, y12, y18;
+  MakeBlobs(40, kPatchFeatureCount, 3, &px, &py);
+  MakeBlobs(40, ClusterFeatureCount(false, true), 4, &c12, &y12);
+  MakeBlobs(40, ClusterFeatureCount(true, true), 5, &c18, &y18);
+  ModelSet set;
+  set.patch = std::make_shared<SvmClassifier>(*SvmClassifier::Train(px, py, 1, 0.1));
+  set.cluster = std::make_shared<SvmClassifier>(*SvmClassifier::Train(c12, y12, 1, 0.1));
+  set.metadata_yaml = "detector: {\"classifier\": {\"cluster_context_features\": true}}\n";
+  ScopedDir dir;
+  ASSERT_TRUE(SaveModelSet(set, dir.path()).ok());
+  auto loaded = LoadModelSet(dir.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  EXPECT_EQ(loaded->cluster->dimensions(), 12);
+
+  // 18 = heights and context: needs both options.
+  set.cluster = std::make_shared<SvmClassifier>(*SvmClassifier::Train(c18, y18, 1, 0.1));
+  ScopedDir dir18;
+  ASSERT_TRUE(SaveModelSet(set, dir18.path()).ok());
+  auto refused = LoadModelSet(dir18.path());
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(std::string(refused.status().message()), ::testing::HasSubstr("cluster_context_features"));
+  set.metadata_yaml =
+      "detector: {\"classifier\": {\"cluster_context_features\": true, \"cluster_height_features\": true}}\n";
+  ScopedDir both;
+  ASSERT_TRUE(SaveModelSet(set, both.path()).ok());
+  EXPECT_TRUE(LoadModelSet(both.path()).ok());
+}
+
 }  // namespace
 }  // namespace floorwatch

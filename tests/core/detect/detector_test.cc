@@ -332,6 +332,71 @@ TEST(DetectorTest, HeightFeaturesFollowTheOptionAndThenTheClusterModel) {
   EXPECT_FALSE(r->detections.empty());
 }
 
+TEST(DetectorTest, ContextFeaturesFollowTheOptionAndThenTheClusterModel) {
+  const std::vector<Frame> frames = TrainingFrames();
+  auto bare = CreateSupervoxelDetector({}, {});
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
+  ModelSet models;
+  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
+  ASSERT_TRUE(patch.ok());
+  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+
+  v1::DetectorOptions both;
+  both.mutable_classifier()->set_cluster_height_features(true);
+  both.mutable_classifier()->set_cluster_context_features(true);
+  DetectRequest req;
+  req.keep_features = true;
+  std::vector<std::vector<float>> cx;
+  std::vector<int> cy;
+  for (int k = 0; k < 4; ++k) {
+    auto heights_only = CreateSupervoxelDetector([] {
+      v1::DetectorOptions o;
+      o.mutable_classifier()->set_cluster_height_features(true);
+      return o;
+    }(), models)->Detect(frames[k], req);
+    auto more = CreateSupervoxelDetector(both, models)->Detect(frames[k], req);
+    ASSERT_TRUE(heights_only.ok() && more.ok());
+    ASSERT_EQ(heights_only->clusters.size(), more->clusters.size());
+    for (size_t c = 0; c < more->clusters.size(); ++c) {
+      const std::vector<float>& f = more->cluster_features[c];
+      ASSERT_EQ(f.size(), static_cast<size_t>(ClusterFeatureCount(true, true)));
+      // The context comes after the others, which it leaves alone.
+      for (int i = 0; i < kClusterFeatureCountWithHeights; ++i) {
+        EXPECT_EQ(f[i], heights_only->cluster_features[c][i]);
+      }
+      // A body alone on the floor of a depth image: shares in 0..1, and
+      // nothing of it goes on above the ROI's top.
+      float sum = 0.0f;
+      for (int i = kClusterFeatureCountWithHeights; i < static_cast<int>(f.size()); ++i) {
+        EXPECT_GE(f[i], 0.0f);
+        sum += f[i];
+      }
+      EXPECT_LE(sum, 1.0f + 1e-5f);
+      EXPECT_LT(f[kClusterFeatureCountWithHeights + 2], 0.05f);
+      cx.push_back(f);
+      cy.push_back(1);
+    }
+  }
+  ASSERT_FALSE(cx.empty());
+  for (int k = 0; k < 4; ++k) {
+    std::vector<float> chair = cx[k % cx.size()];
+    chair[kClusterFeatureCountWithHeights + 2] = 0.3f + 0.05f * k;  // goes on upward
+    cx.push_back(chair);
+    cy.push_back(-1);
+  }
+  auto cluster = SvmClassifier::Train(cx, cy, 10, 0.1);
+  ASSERT_TRUE(cluster.ok());
+  models.cluster = std::make_shared<SvmClassifier>(*std::move(cluster));
+  // An 18-feature cluster SVM: the detector computes 18 with default options.
+  auto r = CreateSupervoxelDetector({}, models)->Detect(frames[0], req);
+  ASSERT_TRUE(r.ok());
+  ASSERT_FALSE(r->clusters.empty());
+  EXPECT_EQ(r->cluster_features[0].size(), static_cast<size_t>(ClusterFeatureCount(true, true)));
+  EXPECT_FALSE(r->detections.empty());
+}
+
 TEST(BaselineTest, AcceptsAPersonSizedLowBoxAndRejectsATallOne) {
   Scene s;
   AddLyingPerson(&s, 2.5, 0.0, 1);

@@ -1,0 +1,76 @@
+#include "core/features/cluster_context.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace floorwatch {
+
+const char* const kClusterContextFeatureNames[kClusterContextFeatureCount] = {
+    "context_unseen", "context_occluder", "context_tall"};
+
+std::array<float, kClusterContextFeatureCount> ClusterContext(const ClusterContextInput& in,
+                                                              const std::vector<int>& members,
+                                                              ClusterContextScratch* scratch) {
+  std::array<float, kClusterContextFeatureCount> f{0.0f, 0.0f, 0.0f};
+  const PointCloud& cloud = *in.cloud;
+  if (!cloud.organised() || in.focal_px <= 0.0 || in.pixel == nullptr) return f;
+  const int W = cloud.width, H = cloud.height;
+  const size_t n = static_cast<size_t>(W) * static_cast<size_t>(H);
+  if (cloud.points.size() != n) return f;
+  if (scratch->stamp.size() != n || scratch->next == std::numeric_limits<int>::max()) {
+    scratch->stamp.assign(n, 0);
+    scratch->next = 0;
+  }
+  const int id = ++scratch->next;
+  const auto& patches = *in.patches;
+  const auto& pixel = *in.pixel;
+  for (int m : members) {
+    for (int k : patches[m].points) scratch->stamp[pixel[k]] = id;
+  }
+  const Eigen::Isometry3f T = in.T_work_camera.cast<float>();
+  const Eigen::Vector3f n_up = in.floor.normal.cast<float>();
+  const float d0 = static_cast<float>(in.floor.d);
+  const float tol = static_cast<float>(kContextDepthToleranceM);
+  const float top = static_cast<float>(in.max_height_m);
+  const float reach = static_cast<float>(in.focal_px * kContextProbeM);
+  long unseen = 0, occluder = 0, tall = 0, counted = 0;
+  for (int m : members) {
+    for (int k : patches[m].points) {
+      const int pix = pixel[k];
+      const float d = cloud.points[pix].z();
+      if (!(d > 0.0f)) continue;
+      const int r = std::clamp(static_cast<int>(std::lround(reach / d)), 2, 30);
+      const int u = pix % W, v = pix / W;
+      const int du[4] = {r, -r, 0, 0};
+      const int dv[4] = {0, 0, r, -r};
+      for (int j = 0; j < 4; ++j) {
+        const int uu = u + du[j], vv = v + dv[j];
+        if (uu < 0 || vv < 0 || uu >= W || vv >= H) {
+          ++unseen;
+          ++counted;
+          continue;
+        }
+        const int q = vv * W + uu;
+        if (scratch->stamp[q] == id) continue;
+        ++counted;
+        const Eigen::Vector3f& p = cloud.points[q];
+        if (!IsFinite(p) || !(p.z() > 0.0f)) {
+          ++unseen;
+        } else if (p.z() < d - tol) {
+          ++occluder;
+        } else if (p.z() <= d + tol && n_up.dot(T * p) + d0 > top) {
+          ++tall;
+        }
+      }
+    }
+  }
+  if (counted > 0) {
+    const float c = static_cast<float>(counted);
+    f = {static_cast<float>(unseen) / c, static_cast<float>(occluder) / c,
+         static_cast<float>(tall) / c};
+  }
+  return f;
+}
+
+}  // namespace floorwatch

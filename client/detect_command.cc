@@ -220,13 +220,24 @@ int RunDetect(const DetectArgs& a) {
                 p.positive ? "true" : "false", p.kept ? "true" : "false", p.cluster, p.num_points,
                 p.label, p.label != 0 ? p.label_fraction : 0.0f, features));
           }
-          for (const Detection& c : r->clusters) {
+          for (size_t k = 0; k < r->clusters.size(); ++k) {
+            const Detection& c = r->clusters[k];
+            // The cluster SVM's input (9, 12, 15 or 18 values,
+            // core/features/cluster_features.h and cluster_context.h).
+            const std::string features =
+                k < r->cluster_features.size()
+                    ? absl::StrFormat(", \"features\": [%s]",
+                                      absl::StrJoin(r->cluster_features[k], ", ",
+                                                    [](std::string* o, float v) {
+                                                      absl::StrAppendFormat(o, "%.5g", v);
+                                                    }))
+                    : std::string();
             cs.push_back(absl::StrFormat(
                 "{\"x\": %.4f, \"y\": %.4f, \"z\": %.4f, \"score\": %.4f, "
                 "\"obb\": {\"w\": %.3f, \"d\": %.3f, \"h\": %.3f}, \"num_positive\": %d, "
-                "\"num_patches\": %d}",
+                "\"num_patches\": %d%s}",
                 c.centroid.x(), c.centroid.y(), c.centroid.z(), c.score, c.obb.extents.x(),
-                c.obb.extents.y(), c.obb.extents.z(), c.num_positive, c.num_patches));
+                c.obb.extents.y(), c.obb.extents.z(), c.num_positive, c.num_patches, features));
           }
           // The ground truth of the frame, where it has labels: each visible
           // person (docs/dataset-format.md) with its in-range pixels and its

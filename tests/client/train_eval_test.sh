@@ -133,3 +133,36 @@ assert meta == config, (meta, config)
 assert meta["near"] != default["near"] or meta["far"] != default["far"], "0.3 changed nothing"
 print("bench applies the models' recorded pre-processing")
 PY
+
+# detect --patches: every patch with its 16 features, every cluster with the
+# cluster SVM's input (9 for the paper's set), the frame's visible people.
+"$fw" detect "$work/test" --models "$work/models" --patches --json "$work/patches.jsonl" >/dev/null \
+  || { echo "detect --patches failed"; exit 1; }
+# Trained with the cluster context features, the models record the option,
+# their cluster SVM takes 12 and detect computes 12.
+printf 'classifier: {min_positive_neighbours: 5, cluster_context_features: true}\n' > "$work/context.yaml"
+"$fw" train --data "$work/train" --data "$work/train-patrols" --out "$work/models-context" --no-search \
+  --threads 2 --config "$work/context.yaml" >"$work/train-context.log" 2>&1 \
+  || { cat "$work/train-context.log"; exit 1; }
+grep -q '"cluster_context_features":true' "$work/models-context/metadata.yaml" \
+  || { echo "metadata lacks cluster_context_features"; exit 1; }
+"$fw" detect "$work/test" --models "$work/models-context" --patches --json "$work/patches-context.jsonl" \
+  >/dev/null || { echo "detect --patches with context models failed"; exit 1; }
+/usr/bin/python3 - "$work/patches.jsonl" "$work/patches-context.jsonl" <<'PY'
+import json, sys
+for path, dims in ((sys.argv[1], 9), (sys.argv[2], 12)):
+    frames = [json.loads(l) for l in open(path)]
+    assert len(frames) == 24, len(frames)
+    patches = [p for f in frames for p in f["patches"]]
+    clusters = [c for f in frames for c in f["clusters"]]
+    assert patches and clusters, (path, len(patches), len(clusters))
+    assert all(len(p["features"]) == 16 for p in patches)
+    assert all(len(c["features"]) == dims for c in clusters), (path, {len(c["features"]) for c in clusters})
+    assert any(f["visible_people"] for f in frames)
+    for c in clusters:
+        assert c["features"][3] == c["num_positive"], c
+        if dims == 12:
+            ctx = c["features"][9:]
+            assert all(0 <= v <= 1 for v in ctx) and sum(ctx) <= 1 + 1e-4, ctx
+print("detect --patches writes the patch and cluster features")
+PY

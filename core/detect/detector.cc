@@ -155,9 +155,6 @@ class SupervoxelDetector final : public DetectorInterface {
       ctx.cloud = &cloud;
       ctx.pixel = &roi.pixel;
       ctx.patches = &patches;
-      ctx.T_work_camera = roi.T_work_camera;
-      ctx.floor = roi.near_floor.plane.OrientedTowards(up);
-      ctx.max_height_m = options_.preprocess().max_height_m();
       ctx.focal_px = cloud.organised() ? EstimateFocalLength(cloud) : 0.0;
       if (ctx.focal_px <= 0.0) {
         r.diagnostics.push_back(

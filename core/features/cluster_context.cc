@@ -7,7 +7,7 @@
 namespace floorwatch {
 
 const char* const kClusterContextFeatureNames[kClusterContextFeatureCount] = {
-    "context_unseen", "context_occluder", "context_tall"};
+    "context_border", "context_no_return", "context_occluder"};
 
 std::array<float, kClusterContextFeatureCount> ClusterContext(const ClusterContextInput& in,
                                                               const std::vector<int>& members,
@@ -28,13 +28,9 @@ std::array<float, kClusterContextFeatureCount> ClusterContext(const ClusterConte
   for (int m : members) {
     for (int k : patches[m].points) scratch->stamp[pixel[k]] = id;
   }
-  const Eigen::Isometry3f T = in.T_work_camera.cast<float>();
-  const Eigen::Vector3f n_up = in.floor.normal.cast<float>();
-  const float d0 = static_cast<float>(in.floor.d);
   const float tol = static_cast<float>(kContextDepthToleranceM);
-  const float top = static_cast<float>(in.max_height_m);
   const float reach = static_cast<float>(in.focal_px * kContextProbeM);
-  long unseen = 0, occluder = 0, tall = 0, counted = 0;
+  long border = 0, no_return = 0, occluder = 0, counted = 0;
   for (int m : members) {
     for (int k : patches[m].points) {
       const int pix = pixel[k];
@@ -47,7 +43,7 @@ std::array<float, kClusterContextFeatureCount> ClusterContext(const ClusterConte
       for (int j = 0; j < 4; ++j) {
         const int uu = u + du[j], vv = v + dv[j];
         if (uu < 0 || vv < 0 || uu >= W || vv >= H) {
-          ++unseen;
+          ++border;
           ++counted;
           continue;
         }
@@ -56,19 +52,17 @@ std::array<float, kClusterContextFeatureCount> ClusterContext(const ClusterConte
         ++counted;
         const Eigen::Vector3f& p = cloud.points[q];
         if (!IsFinite(p) || !(p.z() > 0.0f)) {
-          ++unseen;
+          ++no_return;
         } else if (p.z() < d - tol) {
           ++occluder;
-        } else if (p.z() <= d + tol && n_up.dot(T * p) + d0 > top) {
-          ++tall;
         }
       }
     }
   }
   if (counted > 0) {
     const float c = static_cast<float>(counted);
-    f = {static_cast<float>(unseen) / c, static_cast<float>(occluder) / c,
-         static_cast<float>(tall) / c};
+    f = {static_cast<float>(border) / c, static_cast<float>(no_return) / c,
+         static_cast<float>(occluder) / c};
   }
   return f;
 }

@@ -1,8 +1,7 @@
 // Beyond the paper: 3 cluster features of what surrounds the cluster in the
 // depth image (ClassifierOptions::cluster_context_features).
 //
-//   ClusterContextInput in{&cloud, &roi.pixel, &patches, roi.T_work_camera,
-//                          roi.near_floor.plane, max_height_m, focal_px};
+//   ClusterContextInput in{&cloud, &roi.pixel, &patches, focal_px};
 //   ClusterContextScratch scratch;          // reused across clusters / frames
 //   std::array<float, 3> f = ClusterContext(in, members, &scratch);
 //
@@ -15,25 +14,26 @@
 // is probed r = round(f * 0.10 m / d) pixels (clamped to 2..30) left, right,
 // up and down, f the focal length in pixels. Probes that land on a point of
 // the cluster itself are skipped; each other probe is
-//   unseen   - outside the image, or a pixel without a return;
-//   occluder - a return nearer than d - 0.15 m (something in front);
-//   tall     - a return within 0.15 m of d whose height above the floor
-//              plane is above max_height_m (the ROI's top, 0.66 m): the same
-//              surface goes on above the floor band, as a chair's, a
-//              table's or a sofa's does and a lying body's does not;
-//   other    - the floor or a surface behind (not counted).
+//   border    - outside the image: the view cuts the cluster off (a body
+//               lying close to the robot is seen only in part, the bottom
+//               edge of the image crossing it);
+//   no return - a pixel without a return (dark or glossy surfaces, the
+//               floor at grazing incidence, range);
+//   occluder  - a return nearer than d - 0.15 m (something in front);
+//   other     - the floor, the same surface or one behind (not counted).
 // Features, in order (shares of the counted probes, 0..1; all 0 when no probe
 // counts or the cloud is not organised):
-//   0: share of unseen probes
-//   1: share of occluder probes
-//   2: share of tall probes
+//   0: share of border probes
+//   1: share of no-return probes
+//   2: share of occluder probes
+// (A first version counted border and no-return probes together and had a
+// third share, the same surface going on above the ROI's top; measured in
+// docs/results.md, "v34".)
 #ifndef FLOORWATCH_CORE_FEATURES_CLUSTER_CONTEXT_H_
 #define FLOORWATCH_CORE_FEATURES_CLUSTER_CONTEXT_H_
 
 #include <array>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "core/features/feature_defs.h"
 #include "core/geometry/types.h"
@@ -47,9 +47,6 @@ struct ClusterContextInput {
   const PointCloud* cloud = nullptr;        // the frame's input, optical frame
   const std::vector<int>* pixel = nullptr;  // per ROI point: index into `cloud`
   const std::vector<Patch>* patches = nullptr;  // point indices into the ROI
-  Eigen::Isometry3d T_work_camera = Eigen::Isometry3d::Identity();
-  Plane floor;                              // work frame, normal up
-  double max_height_m = 0.66;
   double focal_px = 0.0;                    // 0: not organised, features are 0
 };
 

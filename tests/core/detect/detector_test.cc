@@ -366,8 +366,9 @@ TEST(DetectorTest, ContextFeaturesFollowTheOptionAndThenTheClusterModel) {
       for (int i = 0; i < kClusterFeatureCountWithHeights; ++i) {
         EXPECT_EQ(f[i], heights_only->cluster_features[c][i]);
       }
-      // A body alone on the floor of a depth image: shares in 0..1, and
-      // nothing of it goes on above the ROI's top.
+      // A body alone on the floor of a depth image: shares in 0..1, nothing
+      // nearer in front of it (the nearest ones are cut by the image's
+      // bottom edge, so their border share is not 0).
       float sum = 0.0f;
       for (int i = kClusterFeatureCountWithHeights; i < static_cast<int>(f.size()); ++i) {
         EXPECT_GE(f[i], 0.0f);
@@ -382,7 +383,7 @@ TEST(DetectorTest, ContextFeaturesFollowTheOptionAndThenTheClusterModel) {
   ASSERT_FALSE(cx.empty());
   for (int k = 0; k < 4; ++k) {
     std::vector<float> chair = cx[k % cx.size()];
-    chair[kClusterFeatureCountWithHeights + 2] = 0.3f + 0.05f * k;  // goes on upward
+    chair[kClusterFeatureCountWithHeights + 2] = 0.3f + 0.05f * k;  // behind a nearer thing
     cx.push_back(chair);
     cy.push_back(-1);
   }

@@ -1,7 +1,6 @@
 // The cluster context features (core/features/cluster_context.h) on small
 // constructed depth images: a block seen in the open, beside a nearer
-// surface, under a surface that goes on above the ROI's top, and at the
-// image border.
+// surface, at the image border and beside pixels without a return.
 #include "core/features/cluster_context.h"
 
 #include <cmath>
@@ -56,10 +55,6 @@ std::array<float, 3> Context(const PointCloud& cloud, const Block& b, double foc
   in.cloud = &cloud;
   in.pixel = &b.pixel;
   in.patches = &b.patches;
-  // Work frame = optical frame; the floor is 1 m below the camera (y down),
-  // so a pixel's height is 1 - y.
-  in.floor = Plane{Eigen::Vector3d(0, -1, 0), 1.0};
-  in.max_height_m = 0.66;
   in.focal_px = focal;
   ClusterContextScratch scratch;
   return ClusterContext(in, {0}, &scratch);
@@ -81,34 +76,25 @@ TEST(ClusterContextTest, NearerSurfaceBesideTheBlockIsAnOccluder) {
   const auto f = Context(c, Block(30, 50, 40, 50));
   // r = round(60 * 0.1 / 3) = 2 px: the 2 rightmost columns' right probes
   // (20 of the 200 px x 4 probes, less the ones inside) hit the occluder.
-  EXPECT_GT(f[1], 0.05f);
-  EXPECT_LT(f[1], 0.5f);
-  EXPECT_EQ(f[0], 0.0f);
-  EXPECT_EQ(f[2], 0.0f);
-}
-
-TEST(ClusterContextTest, SurfaceGoingOnAboveTheTopIsTall) {
-  // Rows 38..47 at 3 m: heights 1 - (v - 30) * 3 / 60 = 0.6 down to 0.15 m.
-  PointCloud c = Wall(5.0f);
-  Fill(&c, 30, 50, 38, 48, 3.0f);
-  // The same depth above the block, rows 10..37: 0.65 m and up, above the
-  // 0.66 m top from row 36; the block's top row probes 2 px up, to row 36.
-  Fill(&c, 30, 50, 10, 38, 3.0f);
-  const auto f = Context(c, Block(30, 50, 38, 48));
   EXPECT_GT(f[2], 0.05f);
+  EXPECT_LT(f[2], 0.5f);
+  EXPECT_EQ(f[0], 0.0f);
   EXPECT_EQ(f[1], 0.0f);
-  // The same surface going on sideways along the floor band (a body seen
-  // in part) is not tall.
-  PointCloud low = Wall(5.0f);
-  Fill(&low, 10, 70, 38, 48, 3.0f);
-  EXPECT_EQ(Context(low, Block(30, 50, 38, 48))[2], 0.0f);
+  // The same surface beside the block, or one behind it, is not.
+  PointCloud same = Wall(5.0f);
+  Fill(&same, 30, 50, 40, 50, 3.0f);
+  Fill(&same, 50, 70, 35, 55, 3.1f);
+  EXPECT_EQ(Context(same, Block(30, 50, 40, 50))[2], 0.0f);
 }
 
-TEST(ClusterContextTest, ImageBorderAndMissingReturnsAreUnseen) {
+TEST(ClusterContextTest, ImageBorderAndMissingReturnsAreTold) {
   PointCloud c = Wall(5.0f);
-  Fill(&c, 0, 20, 40, 50, 3.0f);  // touches the left border
-  const auto f = Context(c, Block(0, 20, 40, 50));
-  EXPECT_GT(f[0], 0.05f);
+  Fill(&c, 0, 20, 50, 60, 3.0f);  // in the bottom left corner
+  const auto f = Context(c, Block(0, 20, 50, 60));
+  // The 2 columns and 2 rows along the border probe out of the image.
+  EXPECT_GT(f[0], 0.1f);
+  EXPECT_EQ(f[1], 0.0f);
+  EXPECT_EQ(f[2], 0.0f);
   // No return below the block.
   PointCloud holes = Wall(5.0f);
   Fill(&holes, 30, 50, 40, 50, 3.0f);
@@ -117,8 +103,9 @@ TEST(ClusterContextTest, ImageBorderAndMissingReturnsAreUnseen) {
     for (int u = 0; u < kW; ++u) holes.points[v * kW + u] = Eigen::Vector3f(nan, nan, nan);
   }
   const auto g = Context(holes, Block(30, 50, 40, 50));
-  EXPECT_GT(g[0], 0.05f);
-  EXPECT_EQ(g[1], 0.0f);
+  EXPECT_GT(g[1], 0.05f);
+  EXPECT_EQ(g[0], 0.0f);
+  EXPECT_EQ(g[2], 0.0f);
 }
 
 TEST(ClusterContextTest, UnorganisedCloudOrUnknownFocalLengthGivesZeros) {
@@ -144,7 +131,6 @@ TEST(ClusterContextTest, ScratchIsReusedAcrossClustersWithoutLeaking) {
   in.cloud = &c;
   in.patches = &a.patches;
   in.pixel = &a.pixel;
-  in.floor = Plane{Eigen::Vector3d(0, -1, 0), 1.0};
   in.focal_px = kF;
   ClusterContextScratch scratch;
   const auto fa = ClusterContext(in, {0}, &scratch);

@@ -27,6 +27,25 @@ OrientedBox ToOutput(const OrientedBox& b, const Eigen::Isometry3d& T) {
   return o;
 }
 
+// Where a cluster is placed (ClassifierOptions::detection_centre), work
+// frame. `point_mean` is the mean of all its points.
+Eigen::Vector3d ClusterCentre(v1::ClassifierOptions::DetectionCentre how, const std::vector<int>& members,
+                              const std::vector<Patch>& patches, const std::vector<float>& decision,
+                              const Eigen::Vector3d& point_mean) {
+  if (how == v1::ClassifierOptions::POINT_MEAN || members.empty()) return point_mean;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), weighted = Eigen::Vector3d::Zero();
+  double wsum = 0.0;
+  for (int m : members) {
+    const Eigen::Vector3d c = patches[m].centroid.cast<double>();
+    sum += c;
+    const double v = std::max(0.0, static_cast<double>(decision[m]));
+    weighted += v * v * c;
+    wsum += v * v;
+  }
+  if (how == v1::ClassifierOptions::DECISION_WEIGHTED && wsum > 0.0) return weighted / wsum;
+  return sum / static_cast<double>(members.size());
+}
+
 // Common start of every detector: the frame's cloud and the ROI.
 // `cloud_out`, when given, gets the frame's input cloud (optical frame).
 absl::StatusOr<Roi> RunPreprocess(const Frame& frame, const v1::PreprocessOptions& o,
@@ -177,7 +196,8 @@ class SupervoxelDetector final : public DetectorInterface {
     for (size_t c = 0; c < clusters.size(); ++c) {
       for (int m : clusters[c]) patch_cluster[m] = static_cast<int>(c);
       Detection d;
-      d.centroid = roi.T_out_work * desc[c].centroid;
+      d.centroid = roi.T_out_work * ClusterCentre(co.detection_centre(), clusters[c], patches,
+                                                  decision, desc[c].centroid);
       d.obb = ToOutput(desc[c].obb, roi.T_out_work);
       d.num_patches = desc[c].num_patches;
       d.num_positive = desc[c].num_positive;

@@ -398,6 +398,57 @@ TEST(DetectorTest, ContextFeaturesFollowTheOptionAndThenTheClusterModel) {
   EXPECT_FALSE(r->detections.empty());
 }
 
+TEST(DetectorTest, DetectionCentreFollowsTheOption) {
+  const std::vector<Frame> frames = TrainingFrames();
+  auto bare = CreateSupervoxelDetector({}, {});
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
+  ModelSet models;
+  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
+  ASSERT_TRUE(patch.ok());
+  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+  DetectRequest req;
+  req.keep_patches = true;
+  auto run = [&](v1::ClassifierOptions::DetectionCentre how) {
+    v1::DetectorOptions o;
+    o.mutable_classifier()->set_detection_centre(how);
+    auto r = CreateSupervoxelDetector(o, models)->Detect(frames[1], req);
+    EXPECT_TRUE(r.ok()) << r.status();
+    return *r;
+  };
+  const DetectionResult points = run(v1::ClassifierOptions::POINT_MEAN);
+  const DetectionResult patches = run(v1::ClassifierOptions::PATCH_MEAN);
+  const DetectionResult weighted = run(v1::ClassifierOptions::DECISION_WEIGHTED);
+  ASSERT_FALSE(points.clusters.empty());
+  ASSERT_EQ(points.clusters.size(), patches.clusters.size());
+  ASSERT_EQ(points.clusters.size(), weighted.clusters.size());
+  double moved = 0.0;
+  for (size_t c = 0; c < points.clusters.size(); ++c) {
+    // Expected from the member patches the result reports.
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero(), wmean = Eigen::Vector3d::Zero();
+    double n = 0, wsum = 0;
+    for (const PatchResult& p : patches.patches) {
+      if (p.cluster != static_cast<int>(c)) continue;
+      mean += p.centroid.cast<double>();
+      n += 1;
+      const double v = std::max(0.0f, p.decision);
+      wmean += v * v * p.centroid.cast<double>();
+      wsum += v * v;
+    }
+    ASSERT_GT(n, 0);
+    EXPECT_LT((patches.clusters[c].centroid - mean / n).norm(), 1e-4);
+    const Eigen::Vector3d expect_w = wsum > 0 ? Eigen::Vector3d(wmean / wsum) : Eigen::Vector3d(mean / n);
+    EXPECT_LT((weighted.clusters[c].centroid - expect_w).norm(), 1e-4);
+    // The scores and boxes do not depend on where the cluster is placed.
+    EXPECT_EQ(points.clusters[c].num_patches, weighted.clusters[c].num_patches);
+    EXPECT_LT((points.clusters[c].obb.center - weighted.clusters[c].obb.center).norm(), 1e-9);
+    moved = std::max(moved, (points.clusters[c].centroid - patches.clusters[c].centroid).norm());
+  }
+  // The point mean is another estimate (near points are denser).
+  EXPECT_GT(moved, 1e-3);
+}
+
 TEST(BaselineTest, AcceptsAPersonSizedLowBoxAndRejectsATallOne) {
   Scene s;
   AddLyingPerson(&s, 2.5, 0.0, 1);

@@ -10,6 +10,7 @@
 #include <pcl/filters/extract_indices.h>
 #include <pcl/filters/passthrough.h>
 #include <pcl/filters/statistical_outlier_removal.h>
+#include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/method_types.h>
@@ -272,20 +273,61 @@ void KeepOnly(const std::vector<bool>& keep, Roi* roi) {
   if (roi->has_labels()) roi->labels.resize(w);
 }
 
+// Each point's depth along the camera's optical axis, metres (the pixel
+// pitch there is this / the focal length): the divisor of the range-
+// normalised outlier test (PreprocessOptions::outlier_range_normalised).
+std::vector<float> OpticalDepths(const std::vector<Eigen::Vector3f>& pts,
+                                 const Eigen::Isometry3d& T_work_camera) {
+  const Eigen::Isometry3f T_camera_work = T_work_camera.inverse().cast<float>();
+  std::vector<float> depth(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) depth[i] = std::max(1e-3f, (T_camera_work * pts[i]).z());
+  return depth;
+}
+
+// The statistical outlier test. Without `scale`, pcl::StatisticalOutlierRemoval
+// itself. With it (one divisor per point), the same test on each point's
+// mean k-NN distance divided by its scale: the k nearest from
+// pcl::KdTreeFLANN, the mean and the (n - 1) standard deviation as
+// StatisticalOutlierRemoval computes them.
 std::vector<bool> StockOutlierFilter(const std::vector<Eigen::Vector3f>& pts, int k,
-                                     double stddev_mul) {
+                                     double stddev_mul,
+                                     const std::vector<float>* scale = nullptr) {
   std::vector<bool> keep(pts.size(), false);
   if (pts.size() <= static_cast<size_t>(k)) {
     std::fill(keep.begin(), keep.end(), true);
     return keep;
   }
-  pcl::StatisticalOutlierRemoval<pcl::PointXYZ> sor;
-  sor.setInputCloud(ToPcl(pts));
-  sor.setMeanK(k);
-  sor.setStddevMulThresh(stddev_mul);
-  pcl::Indices kept;
-  sor.filter(kept);
-  for (auto i : kept) keep[i] = true;
+  if (scale == nullptr) {
+    pcl::StatisticalOutlierRemoval<pcl::PointXYZ> sor;
+    sor.setInputCloud(ToPcl(pts));
+    sor.setMeanK(k);
+    sor.setStddevMulThresh(stddev_mul);
+    pcl::Indices kept;
+    sor.filter(kept);
+    for (auto i : kept) keep[i] = true;
+    return keep;
+  }
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(ToPcl(pts));
+  std::vector<double> mean(pts.size(), 0.0);
+  pcl::Indices nn(k + 1);
+  std::vector<float> d2(k + 1);
+  double sum = 0, sum2 = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    pcl::PointXYZ q;
+    q.getVector3fMap() = pts[i];
+    const int found = tree.nearestKSearch(q, k + 1, nn, d2);
+    double s = 0;
+    for (int j = 1; j < found; ++j) s += std::sqrt(d2[j]);  // [0] is the point itself
+    mean[i] = found > 1 ? s / (found - 1) / std::max(1e-3f, (*scale)[i]) : 0.0;
+    sum += mean[i];
+    sum2 += mean[i] * mean[i];
+  }
+  const double n = static_cast<double>(pts.size());
+  const double mu = sum / n;
+  const double sd = std::sqrt(std::max(0.0, (sum2 - sum * sum / n) / (n - 1)));
+  const double limit = mu + stddev_mul * sd;
+  for (size_t i = 0; i < pts.size(); ++i) keep[i] = mean[i] <= limit;
   return keep;
 }
 
@@ -305,15 +347,22 @@ void RunOutlierFilter(const PointCloud& cloud, const v1::PreprocessOptions& o, O
         pitch[i] = static_cast<float>(std::abs(cloud.points[roi->pixel[i]].z()) / f);
       }
     }
+    std::vector<float> depth;
+    if (o.outlier_range_normalised()) depth = OpticalDepths(roi->points, roi->T_work_camera);
     KeepOnly(WindowOutlierFilter(roi->points, index_image, cloud.width, cloud.height,
                                  o.outlier_mean_k(), o.outlier_window_stddev_mul(),
                                  o.outlier_window_radius_px(), o.outlier_window_step_px(),
-                                 pitch.empty() ? nullptr : &pitch),
+                                 pitch.empty() ? nullptr : &pitch,
+                                 depth.empty() ? nullptr : &depth),
              roi);
     return;
   }
   if (filter == OutlierFilter::kStock) {
-    KeepOnly(StockOutlierFilter(roi->points, o.outlier_mean_k(), o.outlier_stddev_mul()), roi);
+    std::vector<float> depth;
+    if (o.outlier_range_normalised()) depth = OpticalDepths(roi->points, roi->T_work_camera);
+    KeepOnly(StockOutlierFilter(roi->points, o.outlier_mean_k(), o.outlier_stddev_mul(),
+                                depth.empty() ? nullptr : &depth),
+             roi);
     return;
   }
   // Unorganised cloud, fast path: the stock test on the centroids of
@@ -339,6 +388,10 @@ void RunOutlierFilter(const PointCloud& cloud, const v1::PreprocessOptions& o, O
   }
   std::vector<Eigen::Vector3f> centroids(sums.size());
   for (size_t v = 0; v < sums.size(); ++v) centroids[v] = (sums[v] / counts[v]).cast<float>();
+  // outlier_range_normalised does not apply: the centroids are
+  // outlier_voxel_m apart at every range up to where the pixel pitch
+  // outgrows the voxel (7 m for a Kinect v2 and 2 cm voxels), so the test
+  // does not single out far surfaces (PreprocessTest.RangeNormalised...).
   const std::vector<bool> voxel_keep =
       StockOutlierFilter(centroids, o.outlier_mean_k(), o.outlier_stddev_mul());
   std::vector<bool> keep(roi->points.size());
@@ -444,7 +497,8 @@ absl::StatusOr<Eigen::Isometry3d> FindFloorFromPrior(const PointCloud& cloud,
 std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points,
                                       const std::vector<int>& index_image, int width, int height,
                                       int k, double stddev_mul, int radius_px, int step_px,
-                                      const std::vector<float>* pixel_pitch) {
+                                      const std::vector<float>* pixel_pitch,
+                                      const std::vector<float>* normalise) {
   const size_t n = points.size();
   std::vector<bool> keep(n, true);
   if (n == 0 || k <= 0) return keep;
@@ -542,7 +596,10 @@ std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points
       s += static_cast<float>(kk_max - m) * static_cast<float>(r + 1) * (*pixel_pitch)[i];
       kk = kk_max;
     }
-    const double mean = s / static_cast<double>(kk);
+    double mean = s / static_cast<double>(kk);
+    if (normalise != nullptr && i < normalise->size()) {
+      mean /= std::max(1e-3f, (*normalise)[i]);
+    }
     mean_dist[i] = static_cast<float>(mean);
     sum += mean;
     sum2 += mean * mean;
@@ -715,8 +772,13 @@ absl::StatusOr<Roi> PreprocessReference(const PointCloud& cloud,
     if (cloud.has_labels()) {
       for (int px : roi.pixel) roi.labels.push_back(cloud.labels[px]);
     }
-    // pcl::StatisticalOutlierRemoval on the full-resolution result.
-    KeepOnly(StockOutlierFilter(roi.points, o.outlier_mean_k(), o.outlier_stddev_mul()), &roi);
+    // pcl::StatisticalOutlierRemoval on the full-resolution result (or the
+    // range-normalised test on pcl::KdTreeFLANN neighbours, when asked).
+    std::vector<float> depth;
+    if (o.outlier_range_normalised()) depth = OpticalDepths(roi.points, roi.T_work_camera);
+    KeepOnly(StockOutlierFilter(roi.points, o.outlier_mean_k(), o.outlier_stddev_mul(),
+                                depth.empty() ? nullptr : &depth),
+             &roi);
   } catch (const std::exception& e) {
     return absl::InternalError(absl::StrCat("preprocess reference: PCL threw: ", e.what()));
   }

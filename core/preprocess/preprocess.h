@@ -128,11 +128,17 @@ absl::StatusOr<FloorFit> FitFloorPlane(const std::vector<Eigen::Vector3f>& point
 // small clump of stray points (flying pixels, speckle) then has the large
 // mean distance the stock 3-D k-NN test gives it, instead of the small mean
 // of its few close companions.
+//
+// `normalise` (optional, one positive divisor per point, e.g. its depth)
+// divides each point's mean distance before the test
+// (PreprocessOptions::outlier_range_normalised): points sparse for their
+// range are outliers, rather than all far points.
 std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points,
                                       const std::vector<int>& index_image, int width, int height,
                                       int k, double stddev_mul, int radius_px,
                                       int step_px = 1,
-                                      const std::vector<float>* pixel_pitch = nullptr);
+                                      const std::vector<float>* pixel_pitch = nullptr,
+                                      const std::vector<float>* normalise = nullptr);
 
 // The focal length, pixels, of an organised optical-frame cloud, from the
 // horizontal spread of its points (u = fx * x / z + cx) over sampled pairs of

@@ -1,6 +1,8 @@
 #include "core/preprocess/preprocess.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -185,6 +187,147 @@ TEST(WindowOutlierFilterTest, AClumpWithoutNeighboursIsDroppedWhenThePitchIsKnow
   int kept = 0;
   for (size_t i = 0; i < 20 * h; ++i) kept += padded[i];
   EXPECT_GT(kept, 20 * h / 2);
+}
+
+// A camera 1.2 m up pitched down 10 degrees (Kinect-like 512 x 424,
+// f = 365.5), a floor and two identical 0.3 m high, 0.8 m wide boxes whose
+// front faces stand 1.5 m and 4.0 m ahead, and a speck of 9 stray points
+// floating 0.3 m in front of the far box (a flying-pixel clump).
+PointCloud TwoBoxCloud(Pose* T_map_camera, std::vector<int>* speck) {
+  const int w = 512, h = 424;
+  const double f = 365.5;
+  Eigen::Matrix3d R;
+  R.col(0) = Eigen::Vector3d(0, -1, 0);
+  R.col(1) = Eigen::Vector3d(0, 0, -1);
+  R.col(2) = Eigen::Vector3d(1, 0, 0);
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::AngleAxisd(10 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix() * R;
+  T.translation() = Eigen::Vector3d(0, 0, 1.2);
+  *T_map_camera = T;
+  PointCloud c;
+  c.width = w;
+  c.height = h;
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const Eigen::Vector3d ray((u - w / 2.0) / f, (v - h / 2.0) / f, 1.0);
+      const Eigen::Vector3d d = T.linear() * ray;
+      double t = d.z() < 0 ? -1.2 / d.z() : -1;
+      for (double face : {1.5, 4.0}) {
+        if (d.x() <= 0) continue;
+        const double tc = face / d.x();
+        const Eigen::Vector3d p = T.translation() + tc * d;
+        if (std::abs(p.y()) < 0.4 && p.z() >= 0 && p.z() <= 0.3 && (t < 0 || tc < t)) t = tc;
+      }
+      c.points.push_back(t > 0 && t < 6 ? Eigen::Vector3f((t * ray).cast<float>())
+                                        : Eigen::Vector3f::Constant(NAN));
+    }
+  }
+  // The speck: 3 x 3 pixels 12 px left of the image centre column, at the
+  // far box's mid height, put 0.3 m in front of the face.
+  const Eigen::Vector3d mid = T.inverse() * Eigen::Vector3d(3.7, 0.0, 0.15);
+  const int u0 = static_cast<int>(std::lround(f * mid.x() / mid.z() + w / 2.0));
+  const int v0 = static_cast<int>(std::lround(f * mid.y() / mid.z() + h / 2.0));
+  for (int dv = -1; dv <= 1; ++dv) {
+    for (int du = -1; du <= 1; ++du) {
+      const int u = u0 + du, v = v0 + dv;
+      const Eigen::Vector3d ray((u - w / 2.0) / f, (v - h / 2.0) / f, 1.0);
+      c.points[static_cast<size_t>(v) * w + u] = (mid.z() * ray).cast<float>();
+      speck->push_back(v * w + u);
+    }
+  }
+  return c;
+}
+
+// Points of a ROI on the box face `x` metres ahead, and on the speck.
+int OnFace(const Roi& r, double x) {
+  int n = 0;
+  for (const auto& p : r.points) n += std::abs(p.x() - x) < 0.05;
+  return n;
+}
+int OnSpeck(const Roi& r, const std::vector<int>& speck) {
+  int n = 0;
+  for (int px : r.pixel) n += std::count(speck.begin(), speck.end(), px) > 0;
+  return n;
+}
+
+// The paper's test removes points that are sparse in metres, so everything
+// far; range-normalised, it removes what is sparse for its range. Each
+// filter on an organised cloud (fast window, stock-PCL reference): without
+// the option the far face goes, with it the far face keeps most of its
+// points, as the near one does; the speck goes either way. The voxel-centroid
+// test of unorganised clouds keeps the far face already and ignores the
+// option.
+TEST(PreprocessTest, RangeNormalisedOutlierTestKeepsFarSurfacesAndDropsStrayPoints) {
+  Pose T;
+  std::vector<int> speck;
+  const PointCloud organised = TwoBoxCloud(&T, &speck);
+  // The same points unorganised (NaNs dropped), with each point's original
+  // pixel kept aside to find the speck.
+  PointCloud flat;
+  std::vector<int> flat_speck;
+  for (size_t i = 0; i < organised.points.size(); ++i) {
+    if (!std::isfinite(organised.points[i].z())) continue;
+    if (std::count(speck.begin(), speck.end(), static_cast<int>(i)) > 0) {
+      flat_speck.push_back(static_cast<int>(flat.points.size()));
+    }
+    flat.points.push_back(organised.points[i]);
+  }
+  flat.width = static_cast<int>(flat.points.size());
+  flat.height = 1;
+
+  v1::PreprocessOptions paper;
+  v1::PreprocessOptions normalised;
+  normalised.set_outlier_range_normalised(true);
+  // The fast window filter's calibrated threshold (the shipped models').
+  paper.set_outlier_window_stddev_mul(0.05);
+  normalised.set_outlier_window_stddev_mul(0.05);
+
+  struct Case {
+    const char* name;
+    std::function<absl::StatusOr<Roi>(const v1::PreprocessOptions&)> run;
+    const std::vector<int>* speck;
+  };
+  const std::vector<Case> cases = {
+      {"fast", [&](const v1::PreprocessOptions& o) { return Preprocess(organised, T, o); }, &speck},
+      {"unorganised", [&](const v1::PreprocessOptions& o) { return Preprocess(flat, T, o); },
+       &flat_speck},
+      {"reference",
+       [&](const v1::PreprocessOptions& o) { return PreprocessReference(organised, T, o); },
+       &speck},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    auto without = c.run(paper);
+    auto with = c.run(normalised);
+    ASSERT_TRUE(without.ok() && with.ok());
+    // The faces' points before any outlier filter, for the shares.
+    v1::PreprocessOptions none = normalised;
+    none.set_outlier_range_normalised(false);
+    none.set_outlier_stddev_mul(1e6);
+    none.set_outlier_window_stddev_mul(1e6);
+    auto all = c.run(none);
+    ASSERT_TRUE(all.ok());
+    const double near_all = OnFace(*all, 1.5), far_all = OnFace(*all, 4.0);
+    ASSERT_GT(near_all, 1000);
+    ASSERT_GT(far_all, 100);
+    EXPECT_EQ(OnSpeck(*all, *c.speck), 9);
+    const double far_without = OnFace(*without, 4.0) / far_all;
+    const double far_with = OnFace(*with, 4.0) / far_all;
+    const double near_with = OnFace(*with, 1.5) / near_all;
+    EXPECT_EQ(OnSpeck(*without, *c.speck), 0);
+    EXPECT_EQ(OnSpeck(*with, *c.speck), 0);
+    if (c.speck == &flat_speck) {
+      // 2 cm voxel centroids are 2 cm apart at every range up to where the
+      // pixel pitch outgrows them (7 m at f = 365.5): the test already keeps
+      // the far face, and the option leaves it as it is.
+      EXPECT_GT(far_without, 0.7);
+      EXPECT_EQ(with->points.size(), without->points.size());
+      continue;
+    }
+    EXPECT_LT(far_without, 0.05);
+    EXPECT_GT(far_with, 0.7);
+    EXPECT_GT(near_with, 0.8);
+  }
 }
 
 TEST(EstimateFocalLengthTest, RecoversFxOfAnOrganisedCloud) {

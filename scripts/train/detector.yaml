@@ -11,11 +11,19 @@
 # seen through 6-9 patches were found, with 3 and a cluster SVM trained on
 # what 3 lets through, 50 % (validation Lab A, docs/results.md).
 #
-# The window outlier filter's threshold at mean + 0.05 std (the option's
-# default is 0.0): 0.05-0.1 keep the points the stock
-# StatisticalOutlierRemoval keeps best (`floorwatch bench
-# --filter-agreement` on training frames, docs/performance.md); v33,
-# trained with 0.05, is the set whose fast build stays within 0.01 of the
-# stock-PCL build (docs/results.md, "Latest round").
+# Before v38 the window outlier filter's threshold was mean + 0.05 std of
+# the unnormalised statistic (the option's default is 0.0): 0.05-0.1 keep
+# the points the stock StatisticalOutlierRemoval keeps best (`floorwatch
+# bench --filter-agreement`, docs/performance.md); v33 was trained so.
+#
+# The outlier test normalised by range (preprocess.outlier_range_normalised,
+# docs/detector.md): a point's mean neighbour distance is divided by its
+# depth before the test, so far surfaces are no longer removed wholesale
+# (with the paper's test no lying person beyond 3.5-4 m kept a patch).
+# The threshold is mean + 0.5 std of the normalised statistic, chosen
+# anew: on the validation split, with v33's models, 0.5 and 1.0 scored
+# 0.815 and 0.825 single-view F0.5 against 0.804 unnormalised; trained
+# with them, 0.5 (v38, the default models) 0.820 with no real frame fired
+# on, 1.0 (v39) 0.833 but 2 of the 7 real frames (docs/results.md).
 classifier: {min_positive_neighbours: 3}
-preprocess: {outlier_window_stddev_mul: 0.05}
+preprocess: {outlier_window_stddev_mul: 0.5, outlier_range_normalised: true}

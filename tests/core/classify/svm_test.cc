@@ -95,7 +95,9 @@ TEST(SvmClassifierTest, BatchedFloatEvaluationMatchesOneAtATime) {
       const double one = svm->DecisionValue(q[i]);
       EXPECT_NEAR(one, svm->LibsvmDecisionValue(q[i]), 1e-9);
       EXPECT_NEAR(batch[i], one, 1e-3 * std::max(1.0, std::abs(one))) << "sample " << i << " C " << C;
-      if (std::abs(one) > 1e-2) EXPECT_EQ(batch[i] > 0, one > 0);
+      if (std::abs(one) > 1e-2) {
+        EXPECT_EQ(batch[i] > 0, one > 0);
+      }
     }
   }
   EXPECT_TRUE(SvmClassifier().DecisionValues({{1.0f}}).size() == 1);

@@ -139,4 +139,22 @@ std::vector<std::vector<int>> SplitLongClusters(const std::vector<Eigen::Vector3
   return out;
 }
 
+std::vector<int> SuppressNearDetections(const std::vector<Eigen::Vector2d>& xy,
+                                        const std::vector<double>& scores, double radius) {
+  const size_t n = std::min(xy.size(), scores.size());
+  std::vector<int> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = static_cast<int>(i);
+  if (radius <= 0.0) return order;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return scores[a] > scores[b]; });
+  const double r2 = radius * radius;
+  std::vector<int> kept;
+  for (int i : order) {
+    bool near = false;
+    for (int k : kept) near = near || (xy[i] - xy[k]).squaredNorm() <= r2;
+    if (!near) kept.push_back(i);
+  }
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
 }  // namespace floorwatch

@@ -48,6 +48,14 @@ std::vector<std::vector<int>> SplitLongClusters(const std::vector<Eigen::Vector3
                                                 double tolerance, double max_length,
                                                 double min_tolerance);
 
+// Greedy non-maximum suppression of detections on the floor: visits them by
+// decreasing score (ties: lower index first) and keeps one unless its xy
+// lies within `radius` (inclusive) of one already kept. Returns the kept
+// indices in increasing order; radius <= 0 keeps all. Beyond the paper
+// (ClassifierOptions::detection_merge_radius_m).
+std::vector<int> SuppressNearDetections(const std::vector<Eigen::Vector2d>& xy,
+                                        const std::vector<double>& scores, double radius);
+
 }  // namespace floorwatch
 
 #endif  // FLOORWATCH_CORE_CLASSIFY_SPATIAL_H_

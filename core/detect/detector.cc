@@ -193,18 +193,33 @@ class SupervoxelDetector final : public DetectorInterface {
       r.diagnostics.push_back("no cluster SVM in the models: clusters are not classified");
     }
     std::vector<int> patch_cluster(patches.size(), -1);
+    std::vector<Eigen::Vector2d> positive_xy;  // work frame: z along the floor normal
+    std::vector<double> positive_score;
     for (size_t c = 0; c < clusters.size(); ++c) {
       for (int m : clusters[c]) patch_cluster[m] = static_cast<int>(c);
       Detection d;
-      d.centroid = roi.T_out_work * ClusterCentre(co.detection_centre(), clusters[c], patches,
-                                                  decision, desc[c].centroid);
+      const Eigen::Vector3d centre = ClusterCentre(co.detection_centre(), clusters[c], patches,
+                                                   decision, desc[c].centroid);
+      d.centroid = roi.T_out_work * centre;
       d.obb = ToOutput(desc[c].obb, roi.T_out_work);
       d.num_patches = desc[c].num_patches;
       d.num_positive = desc[c].num_positive;
       d.score = classify ? models_.cluster->DecisionValue(desc[c].features) : 0.0;
       r.clusters.push_back(d);
-      if (classify && d.score >= cluster_threshold_) r.detections.push_back(d);
+      if (classify && d.score >= cluster_threshold_) {
+        r.detections.push_back(d);
+        positive_xy.push_back(centre.head<2>());
+        positive_score.push_back(d.score);
+      }
       if (request.keep_features) r.cluster_features.push_back(desc[c].features);
+    }
+    // Beyond the paper: one detection per body (detection_merge_radius_m).
+    const std::vector<int> distinct =
+        SuppressNearDetections(positive_xy, positive_score, co.detection_merge_radius_m());
+    if (distinct.size() < r.detections.size()) {
+      std::vector<Detection> kept_detections;
+      for (int i : distinct) kept_detections.push_back(r.detections[i]);
+      r.detections = std::move(kept_detections);
     }
     r.timings.cluster_svm_ms = lap.Lap();
 

@@ -10,6 +10,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "core/common/status_macros.h"
+#include "core/classify/spatial.h"
 #include "core/detect/detector.h"
 #include "core/eval/training.h"
 #include "core/common/percentile.h"
@@ -45,8 +46,11 @@ std::vector<Eigen::Vector2d> XY(const std::vector<Detection>& ds) {
   return out;
 }
 
+// The PR curve over the cluster threshold. `merge_radius` > 0 applies the
+// detector's suppression of near detections (SuppressNearDetections) to the
+// clusters above each threshold, as the detector does at its own.
 std::vector<PrPoint> Sweep(const std::vector<FrameOutcome>& frames, bool baseline,
-                           double max_distance) {
+                           double max_distance, double merge_radius) {
   std::vector<double> scores;
   for (const FrameOutcome& f : frames) {
     for (const Scored& s : baseline ? f.baseline_clusters : f.sv_clusters) scores.push_back(s.score);
@@ -65,8 +69,17 @@ std::vector<PrPoint> Sweep(const std::vector<FrameOutcome>& frames, bool baselin
     DetectionMetrics m;
     for (const FrameOutcome& f : frames) {
       std::vector<Eigen::Vector2d> dets;
+      std::vector<double> det_scores;
       for (const Scored& s : baseline ? f.baseline_clusters : f.sv_clusters) {
-        if (s.score >= t) dets.push_back(s.xy);
+        if (s.score >= t) {
+          dets.push_back(s.xy);
+          det_scores.push_back(s.score);
+        }
+      }
+      if (merge_radius > 0.0 && dets.size() > 1) {
+        std::vector<Eigen::Vector2d> distinct;
+        for (int i : SuppressNearDetections(dets, det_scores, merge_radius)) distinct.push_back(dets[i]);
+        dets = std::move(distinct);
       }
       ScoreFrame(dets, f.people, max_distance, &m);
     }
@@ -99,6 +112,8 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
   }
   EvaluationReport report;
   report.models = options.models_name.empty() ? models.source : options.models_name;
+  const double merge_radius =
+      EffectiveDetectorOptions(options.detector, models).classifier().detection_merge_radius_m();
   std::vector<std::vector<double>> stage_ms(8);
   const char* kStages[] = {"preprocess",       "supervoxels", "patch_features", "patch_svm",
                            "clustering",       "cluster_features", "cluster_svm", "total"};
@@ -214,8 +229,8 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
     report.cluster.fp += cluster_part.fp;
     report.cluster.fn += cluster_part.fn;
     report.cluster.tn += cluster_part.tn;
-    dr.pr_single_view = Sweep(outcomes, false, options.match_distance_m);
-    dr.pr_baseline = Sweep(outcomes, true, options.match_distance_m);
+    dr.pr_single_view = Sweep(outcomes, false, options.match_distance_m, merge_radius);
+    dr.pr_baseline = Sweep(outcomes, true, options.match_distance_m, 0.0);
 
     // Multi-view: each patrol through its own site fusion, frames in order.
     for (size_t s = 0; s < seqs.size(); ++s) {

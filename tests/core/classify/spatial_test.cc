@@ -85,5 +85,25 @@ TEST(SplitLongClustersTest, ABridgedPairOfBodiesComesApartAtHalfTheTolerance) {
   EXPECT_EQ(SplitLongClusters(pts, merged, 1.0, 2.5, 0.0).size(), 5u);
 }
 
+TEST(SuppressNearDetectionsTest, KeepsTheBestOfDetectionsWithinTheRadius) {
+  // Two parts of one body 0.65 m apart (0.5 and 1.2), a third 1.5 m from the
+  // better one, and a fourth exactly 1.0 m from the third (inclusive).
+  const std::vector<Eigen::Vector2d> xy = {{0.0, 0.0}, {0.65, 0.0}, {2.15, 0.0}, {2.15, 1.0}};
+  const std::vector<double> score = {0.5, 1.2, 0.3, 0.9};
+  EXPECT_EQ(SuppressNearDetections(xy, score, 1.0), (std::vector<int>{1, 3}));
+  // 0 (the paper) and a negative radius keep all; a small one keeps the
+  // pair 0.65 m apart.
+  EXPECT_EQ(SuppressNearDetections(xy, score, 0.0), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(SuppressNearDetections(xy, score, -1.0), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(SuppressNearDetections(xy, score, 0.5), (std::vector<int>{0, 1, 2, 3}));
+  // Ties go to the lower index; a suppressed detection suppresses nothing
+  // (greedy: the middle one goes, the last, 0.9 m from it and 1.8 m from
+  // the first, stays).
+  EXPECT_EQ(SuppressNearDetections({{0, 0}, {0.5, 0}}, {1.0, 1.0}, 1.0), (std::vector<int>{0}));
+  EXPECT_EQ(SuppressNearDetections({{0, 0}, {0.9, 0}, {1.8, 0}}, {2.0, 1.0, 0.5}, 1.0),
+            (std::vector<int>{0, 2}));
+  EXPECT_TRUE(SuppressNearDetections({}, {}, 1.0).empty());
+}
+
 }  // namespace
 }  // namespace floorwatch

@@ -87,6 +87,17 @@ make_data() {
   wait "$lane"
   # The same Lab B patrols with bodies of other builds, in clothes.
   sim "$data/test/lab-b-bodies" lab-b 2001 --sequences 8 --frames 450 --config "$cfg/test-bodies.yaml"
+  # The first validation pair and the test split again through a noise
+  # model no training config uses (scripts/sim/test-sensor.yaml): the same
+  # rooms, bodies and paths frame by frame, so the difference is the noise.
+  sim "$data/val/lab-a-sensor" lab-a 1001 --sequences 1 --frames 450 --config "$cfg/test-sensor.yaml" &
+  lane=$!
+  sim "$data/val/apartments-sensor" apartments 1011 --sequences 2 --frames 300 --config "$cfg/test-sensor.yaml"
+  wait "$lane"
+  sim "$data/test/lab-b-sensor" lab-b 2001 --sequences 8 --frames 450 --config "$cfg/test-sensor.yaml" &
+  lane=$!
+  sim "$data/test/apartments-sensor" apartments 2011 --sequences 6 --frames 600 --config "$cfg/test-sensor.yaml"
+  wait "$lane"
 }
 
 # The training recipe (docs/results.md, "v21"): detector options of their
@@ -159,6 +170,12 @@ evaluate() {
   echo "validation with other bodies: $out/val-bodies.md"
   "$fw" eval --models "$out/models" --data "$data/test/lab-b-bodies" --report "$out/eval-bodies.md" >/dev/null
   echo "test Lab B with other bodies: $out/eval-bodies.md"
+  "$fw" eval --models "$out/models" --data "$data/val/lab-a-sensor" --data "$data/val/apartments-sensor" \
+    --report "$out/val-sensor.md" >/dev/null
+  echo "validation through the held-out noise model: $out/val-sensor.md"
+  "$fw" eval --models "$out/models" --data "$data/test/lab-b-sensor" --data "$data/test/apartments-sensor" \
+    --json "$out/eval-sensor.json" --report "$out/eval-sensor.md" >/dev/null
+  echo "test split through the held-out noise model: $out/eval-sensor.md"
   local real="$here/../shared/data/real/pcl-real-negatives"
   if [ -d "$real" ]; then
     "$fw" detect "$real" --models "$out/models" --json "$out/real-negatives.jsonl" | tail -n 1 |

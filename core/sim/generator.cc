@@ -32,6 +32,7 @@ struct Mount {
   double correlated_sigma_1m_mm;
   int correlated_cell_px;
   double lateral_smoothing_px;
+  double sigma_exponent, incidence_exponent;
 };
 
 Mount DrawMount(const v1::SimOptions& o, Rng* rng) {
@@ -45,6 +46,8 @@ Mount DrawMount(const v1::SimOptions& o, Rng* rng) {
   m.correlated_sigma_1m_mm = corr.sigma_1m_mm;
   m.correlated_cell_px = corr.cell_px;
   m.lateral_smoothing_px = corr.lateral_smoothing_px;
+  m.sigma_exponent = corr.sigma_exponent;
+  m.incidence_exponent = corr.incidence_exponent;
   return m;
 }
 
@@ -81,6 +84,15 @@ absl::Status ValidateOptions(const v1::SimOptions& o) {
         "noise: lateral_smoothing_px and lateral_smoothing_max_px must be in [0, 20] px (max 0 = off or >= "
         "lateral_smoothing_px), lateral_smoothing_edge > 0");
   }
+  if (n.sigma_exponent() < 0 || n.sigma_exponent() > 4 || n.incidence_exponent() < 0 ||
+      n.incidence_exponent() > 4 || n.sigma_exponent_max() < 0 || n.sigma_exponent_max() > 4 ||
+      n.incidence_exponent_max() < 0 || n.incidence_exponent_max() > 4 ||
+      (n.sigma_exponent_max() > 0 && n.sigma_exponent_max() < n.sigma_exponent()) ||
+      (n.incidence_exponent_max() > 0 && n.incidence_exponent_max() < n.incidence_exponent())) {
+    return absl::InvalidArgumentError(
+        "noise: sigma_exponent, incidence_exponent and their _max must be in [0, 4] (max 0 = off or >= "
+        "the exponent)");
+  }
   if (o.patrol().map_resolution_m() <= 0.005 || o.patrol().people() < 0) {
     return absl::InvalidArgumentError("patrol: map_resolution_m must be > 0.005 m and people >= 0");
   }
@@ -92,6 +104,7 @@ DepthSensor MakeSensor(const v1::SimOptions& o, const Mount& m) {
   sensor.set_noise_scale(m.noise_scale);
   sensor.set_correlated(m.correlated_sigma_1m_mm, m.correlated_cell_px);
   sensor.set_lateral_smoothing(m.lateral_smoothing_px);
+  sensor.set_exponents(m.sigma_exponent, m.incidence_exponent);
   return sensor;
 }
 

@@ -57,6 +57,14 @@ CorrelatedError DrawCorrelatedError(const v1::SimNoiseOptions& n, Rng* rng) {
   if (n.lateral_smoothing_max_px() > n.lateral_smoothing_px()) {
     e.lateral_smoothing_px = rng->Uniform(n.lateral_smoothing_px(), n.lateral_smoothing_max_px());
   }
+  e.sigma_exponent = n.sigma_exponent();
+  if (n.sigma_exponent_max() > n.sigma_exponent()) {
+    e.sigma_exponent = rng->Uniform(n.sigma_exponent(), n.sigma_exponent_max());
+  }
+  e.incidence_exponent = n.incidence_exponent();
+  if (n.incidence_exponent_max() > n.incidence_exponent()) {
+    e.incidence_exponent = rng->Uniform(n.incidence_exponent(), n.incidence_exponent_max());
+  }
   return e;
 }
 

@@ -46,6 +46,8 @@ struct CorrelatedError {
   double sigma_1m_mm = 0;
   int cell_px = 8;
   double lateral_smoothing_px = 0;  // drawn the same way (lateral_smoothing_max_px)
+  double sigma_exponent = 1.5;      // and these (sigma_exponent_max, incidence_exponent_max)
+  double incidence_exponent = 0.5;
 };
 CorrelatedError DrawCorrelatedError(const v1::SimNoiseOptions& noise, Rng* rng);
 
@@ -60,6 +62,11 @@ class DepthSensor {
   // of the options (per-sequence randomisation).
   // Overrides the lateral smoothing's sigma, pixels (0 = off).
   void set_lateral_smoothing(double px) { noise_.set_lateral_smoothing_px(px); }
+  // Overrides the axial noise's range and incidence exponents.
+  void set_exponents(double sigma_exponent, double incidence_exponent) {
+    noise_.set_sigma_exponent(sigma_exponent);
+    noise_.set_incidence_exponent(incidence_exponent);
+  }
   void set_correlated(double sigma_1m_mm, int cell_px) {
     noise_.set_correlated_sigma_1m_mm(sigma_1m_mm);
     noise_.set_correlated_cell_px(cell_px);

@@ -213,6 +213,38 @@ TEST(SensorTest, CorrelatedErrorIsDrawnFromItsRangesPerSequence) {
   for (int c = 4; c <= 12; ++c) EXPECT_GT(cells[c], 2000 / 9 / 2) << c;
 }
 
+TEST(SensorTest, NoiseExponentsAreDrawnFromTheirRangesOnlyWhenOn) {
+  v1::SimNoiseOptions noise;  // defaults: 1.5 and 0.5, no ranges
+  {
+    Rng rng(3), untouched(3);
+    const CorrelatedError e = DrawCorrelatedError(noise, &rng);
+    EXPECT_DOUBLE_EQ(e.sigma_exponent, 1.5);
+    EXPECT_DOUBLE_EQ(e.incidence_exponent, 0.5);
+    EXPECT_EQ(rng.Next(), untouched.Next());  // data made without ranges is unchanged
+  }
+  noise.set_sigma_exponent_max(2.2);
+  noise.set_incidence_exponent_max(1.2);
+  Rng rng(7);
+  double lo_s = 9, hi_s = 0, lo_i = 9, hi_i = 0, sum_s = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const CorrelatedError e = DrawCorrelatedError(noise, &rng);
+    lo_s = std::min(lo_s, e.sigma_exponent);
+    hi_s = std::max(hi_s, e.sigma_exponent);
+    lo_i = std::min(lo_i, e.incidence_exponent);
+    hi_i = std::max(hi_i, e.incidence_exponent);
+    sum_s += e.sigma_exponent;
+  }
+  EXPECT_GE(lo_s, 1.5);
+  EXPECT_LE(hi_s, 2.2);
+  EXPECT_LT(lo_s, 1.55);  // uniform: both ends reached
+  EXPECT_GT(hi_s, 2.15);
+  EXPECT_NEAR(sum_s / 2000, 1.85, 0.03);
+  EXPECT_GE(lo_i, 0.5);
+  EXPECT_LE(hi_i, 1.2);
+  EXPECT_LT(lo_i, 0.55);
+  EXPECT_GT(hi_i, 1.15);
+}
+
 TEST(SensorTest, DisparityQuantisationPutsDepthsOnEqualDisparitySteps) {
   v1::SimNoiseOptions noise;
   noise.set_sigma_1m_mm(0.0);

@@ -674,6 +674,20 @@ TEST_F(SequenceTest, BadCorrelatedErrorRangesAreInvalidArgumentAndWriteNothing) 
   }
   o.mutable_noise()->set_lateral_smoothing_px(0.5);
   o.mutable_noise()->set_lateral_smoothing_max_px(2.0);
+  // Noise exponents: negative, above 4, a maximum below the exponent.
+  for (auto bad : std::vector<std::function<void(v1::SimNoiseOptions*)>>{
+           [](v1::SimNoiseOptions* n) { n->set_sigma_exponent(-0.5); },
+           [](v1::SimNoiseOptions* n) { n->set_incidence_exponent(5); },
+           [](v1::SimNoiseOptions* n) { n->set_sigma_exponent_max(1.2); },  // below 1.5
+           [](v1::SimNoiseOptions* n) { n->set_incidence_exponent_max(4.5); }}) {
+    v1::SimOptions b = o;
+    bad(b.mutable_noise());
+    s = GenerateStatic(3, 2, dir_.string(), "s", b, Body(), false, nullptr);
+    EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << s;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "sequence.yaml"));
+  }
+  o.mutable_noise()->set_sigma_exponent_max(2.0);
+  o.mutable_noise()->set_incidence_exponent_max(1.0);
   s = GenerateStatic(3, 2, dir_.string(), "s", o, Body(), false, nullptr);
   EXPECT_TRUE(s.ok()) << s;
 }

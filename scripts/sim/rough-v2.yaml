@@ -7,8 +7,12 @@
 # edge-aware smoothing (0-1.5 px), and correlated error of 0.5-4 mm in
 # 4-16 px cells. The presets' fixed model and the other training configs
 # each stand for one sensor; this is domain randomisation around them, so
-# the classifiers do not learn one noise level's look of a body
-# (docs/results.md: validation through another noise model lost 0.06-0.08).
+# the classifiers would not learn one noise level's look of a body
+# (validation through another noise model lost 0.06-0.08). Not part of the
+# default models' training data: model sets trained with it, three such
+# folders added (v42) or every preset-sensor folder made with it (v43),
+# were not better on validation nor through the held-out noise model
+# (docs/results.md, "Latest round").
 noise: {noise_scale_jitter: 0.5, sigma_exponent_max: 2.2, incidence_exponent_max: 1.2,
         lateral_smoothing_px: 0.0, lateral_smoothing_max_px: 1.5,
         correlated_sigma_1m_mm: 0.5, correlated_sigma_max_1m_mm: 4.0,

@@ -79,6 +79,15 @@ for m in ("baseline", "single_view", "single_view_map"):
     assert abs(r["accuracy"] - (r["tp"] + r["tn"]) / total) < 1e-9, r
 assert len(d["multi_view"]) == 1 and d["multi_view"][0]["p"] == 4, d["multi_view"]
 assert "patch" in j["classifiers"] and "cluster" in j["classifiers"]
+# The PR sweep scores what the detector reports: at the cluster threshold in
+# use (0) it gives the single-view precision and recall, one detection per
+# body included (the sweep holds every distinct score when there are < 60).
+pts = d["pr_curve"]["single_view"]
+if 0 < len(pts) < 60 and any(p["threshold"] >= 0 for p in pts):
+    at = min((p for p in pts if p["threshold"] >= 0), key=lambda p: p["threshold"])
+    sv = d["methods"]["single_view"]
+    assert abs(at["precision"] - sv["precision"]) < 1e-9 and abs(at["recall"] - sv["recall"]) < 1e-9, (at, sv)
+    print("PR sweep at threshold %.3f = single view (%d points)" % (at["threshold"], len(pts)))
 print("train -> eval ok:", {m: round(d["methods"][m]["f05"], 3) for m in d["methods"]})
 PY
 [ -s "$work/pr.png" ] || { echo "no PR plot"; exit 1; }

@@ -126,7 +126,8 @@ class SupervoxelDetector final : public DetectorInterface {
     // Patch features.
     std::vector<std::vector<float>> features(patches.size());
     for (size_t i = 0; i < patches.size(); ++i) {
-      features[i] = PatchFeatures(roi.points, roi.height, patches[i], up);
+      features[i] = PatchFeatures(roi.points, roi.height, patches[i], up,
+                                  options_.classifier().patch_shape_from_voxels());
     }
     r.timings.patch_features_ms = lap.Lap();
 

@@ -19,11 +19,18 @@ OrientedBox PatchObb(const std::vector<Eigen::Vector3f>& points, const Patch& pa
 
 std::vector<float> PatchFeatures(const std::vector<Eigen::Vector3f>& points,
                                  const std::vector<float>& heights, const Patch& patch,
-                                 const Eigen::Vector3d& up_in) {
+                                 const Eigen::Vector3d& up_in, bool shape_from_voxels) {
   std::vector<float> f(kPatchFeatureCount, 0.0f);
   if (patch.points.empty()) return f;
   const Eigen::Vector3d up = up_in.normalized();
-  const Eigenvalues ev = ScatterEigenvalues(points, patch.points);
+  Eigenvalues ev;
+  if (shape_from_voxels && patch.voxel_centroids.size() >= 3) {
+    std::vector<int> all(patch.voxel_centroids.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+    ev = ScatterEigenvalues(patch.voxel_centroids, all);
+  } else {
+    ev = ScatterEigenvalues(points, patch.points);
+  }
   f[0] = static_cast<float>(ev.l0);
   f[1] = static_cast<float>(ev.l1 - ev.l0);
   f[2] = static_cast<float>(ev.l2 - ev.l1);

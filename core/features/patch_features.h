@@ -54,9 +54,12 @@ namespace floorwatch {
 // Names of the patch features, in order (for reports and tests).
 extern const char* const kPatchFeatureNames[kPatchFeatureCount];
 
+// shape_from_voxels: features 0-2 from the covariance of the patch's voxel
+// centroids (ClassifierOptions::patch_shape_from_voxels), when it has 3 or
+// more; otherwise from its points (Table I).
 std::vector<float> PatchFeatures(const std::vector<Eigen::Vector3f>& points,
                                  const std::vector<float>& heights, const Patch& patch,
-                                 const Eigen::Vector3d& up);
+                                 const Eigen::Vector3d& up, bool shape_from_voxels = false);
 
 // The patch's gravity-aligned OBB (the one features 7..15 use).
 OrientedBox PatchObb(const std::vector<Eigen::Vector3f>& points, const Patch& patch,

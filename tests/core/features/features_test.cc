@@ -91,6 +91,38 @@ TEST(PatchFeaturesTest, HorizontalSquarePatch) {
   for (float v : f) EXPECT_TRUE(std::isfinite(v));
 }
 
+TEST(PatchFeaturesTest, ShapeFromVoxelCentroidsAveragesAxialNoiseAway) {
+  // A 12 x 12 cm level patch at 0.2 m with 1 cm of noise in height, as
+  // 2 x 2 voxels of 6 cm whose centroids are their points' means.
+  std::mt19937 rng(5);
+  std::normal_distribution<float> noise(0.0f, 0.01f);
+  Patch p;
+  std::vector<Eigen::Vector3f> pts;
+  Eigen::Vector3f sum[2][2] = {};
+  int count[2][2] = {};
+  for (int i = 0; i < 24; ++i) {
+    for (int j = 0; j < 24; ++j) {
+      const Eigen::Vector3f q(0.005f * i, 0.005f * j, 0.2f + noise(rng));
+      pts.push_back(q);
+      sum[i / 12][j / 12] += q;
+      ++count[i / 12][j / 12];
+    }
+  }
+  p.points = All(pts.size());
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b) p.voxel_centroids.push_back(sum[a][b] / count[a][b]);
+  }
+  p.voxel_normals = {Eigen::Vector3f::UnitZ()};
+  const std::vector<float> raw = PatchFeatures(pts, {}, p, Eigen::Vector3d::UnitZ());
+  const std::vector<float> vox = PatchFeatures(pts, {}, p, Eigen::Vector3d::UnitZ(), true);
+  EXPECT_NEAR(raw[0], 1e-4f, 2e-5f);  // the noise variance, (1 cm)^2
+  EXPECT_LT(vox[0], raw[0] / 20);     // 144 points a voxel: variance / 144 at most a few times
+  // Only features 0-2 change; with fewer than 3 voxels the points are used.
+  for (int k = 3; k < kPatchFeatureCount; ++k) EXPECT_EQ(raw[k], vox[k]) << k;
+  p.voxel_centroids.resize(2);
+  EXPECT_EQ(PatchFeatures(pts, {}, p, Eigen::Vector3d::UnitZ(), true), raw);
+}
+
 TEST(PatchFeaturesTest, VerticalPatchIsAtNinetyDegrees) {
   Patch p;
   std::vector<Eigen::Vector3f> pts;

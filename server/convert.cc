@@ -1,5 +1,6 @@
 #include "server/convert.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -41,6 +42,10 @@ absl::StatusOr<Pose> PoseFromProto(const v1::Pose& pose) {
       !std::isfinite(q.w())) {
     return absl::InvalidArgumentError("frame.pose: non-finite translation or rotation");
   }
+  if (std::max({std::abs(t.x()), std::abs(t.y()), std::abs(t.z())}) > kMaxPoseTranslationM) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "frame.pose.translation: each coordinate must be within +-", kMaxPoseTranslationM, " m"));
+  }
   const double norm = std::sqrt(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w());
   if (std::abs(norm - 1.0) > 1e-3) {
     return absl::InvalidArgumentError(
@@ -67,6 +72,11 @@ absl::StatusOr<Frame> FrameFromProto(const v1::Frame& in, const CameraIntrinsics
   Frame f;
   if (!std::isfinite(in.timestamp_s())) {
     return absl::InvalidArgumentError("frame.timestamp_s is not finite");
+  }
+  if (std::abs(in.timestamp_s()) > kMaxTimestampS) {
+    return absl::InvalidArgumentError(absl::StrCat("frame.timestamp_s ", in.timestamp_s(),
+                                                   " is beyond +-", kMaxTimestampS,
+                                                   " s (timestamps are seconds)"));
   }
   f.timestamp = in.timestamp_s();
   if (in.has_pose()) {

@@ -55,6 +55,14 @@ absl::StatusOr<std::unique_ptr<FloorwatchServer>> FloorwatchServer::Start(
   const int max_bytes = static_cast<int>(std::min<uint64_t>(config.max_frame_bytes(), INT32_MAX));
   builder.SetMaxReceiveMessageSize(max_bytes);
   builder.SetMaxSendMessageSize(64 << 20);
+  // Keepalive pings find a robot that lost power or network (docs/service.md,
+  // "Dead peers"): its stream is cancelled and its session freed within
+  // about 40 s. Clients may ping too, no more often than every 10 s.
+  builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIME_MS, 30000);
+  builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIMEOUT_MS, 10000);
+  builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
+  builder.AddChannelArgument(GRPC_ARG_HTTP2_MAX_PINGS_WITHOUT_DATA, 0);
+  builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
   server->server_ = builder.BuildAndStart();
   if (!server->server_ || server->port_ == 0) {
     return absl::FailedPreconditionError(

@@ -1,6 +1,7 @@
 #include "server/site.h"
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 
 namespace floorwatch::server {
 
@@ -38,8 +39,16 @@ absl::StatusOr<SiteFrameOutput> Site::AddFrame(const std::string& robot_id, cons
   if (view.ok()) obs.view = *view;
   SiteFrameOutput out;
   std::lock_guard<std::mutex> lock(mu_);
+  const bool too_old = fusion_->FrameTooOld(obs.timestamp);
+  const double site_now = fusion_->now();
   auto events = fusion_->AddFrame(robot_id, obs, &out.verified);
   if (!events.ok()) return events.status();
+  if (too_old) {
+    out.diagnostics.push_back(absl::StrFormat(
+        "frame at %.3f s is more than max_age_s = %g s behind the site's clock (%.3f s): its "
+        "detections are not fused (the robots of a site must share one clock)",
+        obs.timestamp, fusion_->options().max_age_s(), site_now));
+  }
   out.events = std::move(*events);
   out.people = fusion_->People();
   if (sink) {
@@ -63,6 +72,22 @@ absl::StatusOr<std::vector<AlertEvent>> Site::EndPatrol(const std::string& robot
     if (!s.ok()) return s;
   }
   return events;
+}
+
+absl::Status Site::BeginSession(const std::string& robot_id) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (!patrolling_.insert(robot_id).second) {
+    return absl::AlreadyExistsError(absl::StrCat("robot '", robot_id,
+                                                 "' already has an open Patrol stream on site '",
+                                                 id_, "'"));
+  }
+  fusion_->ResetRobotClock(robot_id);
+  return absl::OkStatus();
+}
+
+void Site::EndSession(const std::string& robot_id) {
+  std::lock_guard<std::mutex> lock(mu_);
+  patrolling_.erase(robot_id);
 }
 
 void Site::Verify(std::vector<Detection>* detections) const {

@@ -17,6 +17,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ struct SiteFrameOutput {
   std::vector<Detection> verified;   // the frame's detections with map_ok / map_reason set
   std::vector<AlertEvent> events;    // events this frame caused, in order
   std::vector<Person> people;        // the site's validated people after the frame
+  std::vector<std::string> diagnostics;  // e.g. the frame was too old to be fused
 };
 
 // Receives the events of one frame while the site is still locked, so that
@@ -71,6 +73,14 @@ class Site {
   absl::StatusOr<std::vector<AlertEvent>> EndPatrol(const std::string& robot_id,
                                                     int other_sessions,
                                                     const SiteEventSink& sink = nullptr);
+  // A Patrol session of `robot_id` begins: ALREADY_EXISTS when the robot
+  // already has an open session on this site (two streams of one robot
+  // would interleave one clock). Otherwise the robot is marked patrolling
+  // and its last timestamp is forgotten, so a robot whose clock was reset
+  // can patrol again (SiteFusion::ResetRobotClock). Every OK call must be
+  // matched by EndSession.
+  absl::Status BeginSession(const std::string& robot_id);
+  void EndSession(const std::string& robot_id);
   // Map check only (for DetectFrame): sets map_ok / map_reason.
   void Verify(std::vector<Detection>* detections) const;
   std::vector<Person> People() const;
@@ -87,6 +97,7 @@ class Site {
   OccupancyMap map_;
   mutable std::mutex mu_;
   std::unique_ptr<SiteFusion> fusion_;
+  std::set<std::string> patrolling_;  // robots with an open session, under mu_
   std::atomic<int> active_sessions_{0};
 };
 

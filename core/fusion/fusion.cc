@@ -49,6 +49,10 @@ absl::Status ValidateFusionOptions(const v1::FusionOptions& o) {
   FW_RETURN_IF_ERROR(RequirePositive(o.max_age_s(), "max_age_s"));
   FW_RETURN_IF_ERROR(RequireNonNegative(o.min_frequency_hz(), "min_frequency_hz"));
   FW_RETURN_IF_ERROR(RequirePositive(o.validation_period_s(), "validation_period_s"));
+  if (o.validation_period_s() < 1e-3) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("fusion: validation_period_s must be >= 0.001 s, got ", o.validation_period_s()));
+  }
   FW_RETURN_IF_ERROR(RequirePositive(o.clear_after_s(), "clear_after_s"));
   FW_RETURN_IF_ERROR(RequirePositive(o.same_person_distance_m(), "same_person_distance_m"));
   FW_RETURN_IF_ERROR(RequireNonNegative(o.moved_distance_m(), "moved_distance_m"));
@@ -289,12 +293,15 @@ void SiteFusion::RunDueValidations(double t, const std::string& robot_id,
     ++validation_index_;
   }
   next_validation_ = t0_ + static_cast<double>(validation_index_) * period;
-  // Rounding: never leave a due validation behind.
-  while (next_validation_ <= t) {
+  // Rounding: never leave a due validation behind (a bounded number of
+  // steps: timestamps are at most kMaxTimestampS and the period at least
+  // 1 ms, so t0_ + index * period moves on at every step).
+  for (int guard = 0; next_validation_ <= t && guard < 4; ++guard) {
     RunValidation(next_validation_, robot_id, events);
     ++validation_index_;
     next_validation_ = t0_ + static_cast<double>(validation_index_) * period;
   }
+  if (next_validation_ <= t) next_validation_ = t + period;
 }
 
 namespace {
@@ -317,6 +324,11 @@ absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AddFrame(const std::string& 
   if (!std::isfinite(t)) {
     return absl::InvalidArgumentError(
         absl::StrCat("fusion: robot ", robot_id, ": frame timestamp is not finite"));
+  }
+  if (std::abs(t) > kMaxTimestampS) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "fusion: robot %s: frame timestamp %g is beyond +-%g s (timestamps are seconds)", robot_id,
+        t, kMaxTimestampS));
   }
   auto last = robot_last_time_.find(robot_id);
   if (last != robot_last_time_.end() && t < last->second) {
@@ -419,8 +431,9 @@ absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AddFrame(const std::string& 
 
 absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AdvanceTo(double timestamp,
                                                               const std::string& robot_id) {
-  if (!std::isfinite(timestamp)) {
-    return absl::InvalidArgumentError("fusion: AdvanceTo timestamp is not finite");
+  if (!std::isfinite(timestamp) || std::abs(timestamp) > kMaxTimestampS) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "fusion: AdvanceTo timestamp %g is not finite or beyond +-%g s", timestamp, kMaxTimestampS));
   }
   std::vector<AlertEvent> events;
   if (!started_ || timestamp <= now_) return events;

@@ -164,16 +164,29 @@ class SiteFusion {
   // caused, sorted as described above. When `verified` is given it receives
   // the frame's detections with map_ok / map_reason set.
   // INVALID_ARGUMENT (and no change of state) for an empty robot id, a
-  // non-finite timestamp, a timestamp earlier than that robot's previous
-  // frame, or an invalid view. A frame older than now - max_age_s is
+  // non-finite timestamp or one beyond +-kMaxTimestampS, a timestamp
+  // earlier than that robot's previous frame, or an invalid view. A frame older than now - max_age_s is
   // accepted but its detections are too old to matter and are only counted.
   absl::StatusOr<std::vector<AlertEvent>> AddFrame(const std::string& robot_id,
                                                    const FrameObservation& frame,
                                                    std::vector<Detection>* verified = nullptr);
 
+  // Forgets `robot_id`'s last timestamp: its next frame may be earlier than
+  // its previous one (a new session of a robot whose clock was reset). The
+  // site's clock is not moved back: frames older than now - max_age_s are
+  // accepted, but their detections are not fused (FrameTooOld).
+  void ResetRobotClock(const std::string& robot_id) { robot_last_time_.erase(robot_id); }
+  // True when a frame at `timestamp` is too old for its detections to be
+  // fused (older than the site's clock - max_age_s).
+  bool FrameTooOld(double timestamp) const {
+    return started_ && timestamp < now_ - options_.max_age_s();
+  }
+  double now() const { return now_; }
+
   // Runs the validations due at or before sensor time `timestamp` (no
   // detections added, nothing cleared); their events carry `robot_id`.
-  // INVALID_ARGUMENT for a non-finite timestamp. A time <= now does nothing.
+  // INVALID_ARGUMENT for a non-finite timestamp or one beyond
+  // +-kMaxTimestampS. A time <= now does nothing.
   absl::StatusOr<std::vector<AlertEvent>> AdvanceTo(double timestamp,
                                                     const std::string& robot_id = "");
 

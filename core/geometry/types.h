@@ -91,6 +91,15 @@ inline bool IsFinite(const Eigen::Vector3f& p) {
 // T_map_camera: p_map = pose * p_camera.
 using Pose = Eigen::Isometry3d;
 
+// Limits of the inputs every entry point enforces (INVALID_ARGUMENT beyond):
+// a pose translation component, metres (a site map is far smaller; beyond
+// this the detector's single-precision work frame loses centimetres, and
+// far beyond it overflows to inf), and a sensor timestamp, seconds (1e10 s
+// is year 2286 as Unix time; beyond it a timestamp is taken for the wrong
+// unit, and the fusion's validation schedule counts periods up to it).
+inline constexpr double kMaxPoseTranslationM = 1e6;
+inline constexpr double kMaxTimestampS = 1e10;
+
 // A plane n.p + d = 0 with |n| = 1; SignedDistance > 0 on the side n points to.
 struct Plane {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();

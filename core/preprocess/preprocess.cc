@@ -126,6 +126,12 @@ absl::Status ValidateInput(const PointCloud& cloud, const std::optional<Pose>& p
   if (pose && !pose->matrix().allFinite()) {
     return absl::InvalidArgumentError("preprocess: the pose T_map_camera is not finite");
   }
+  // The work frame is single precision: a translation beyond float's range
+  // would turn every point into inf / NaN.
+  if (pose && pose->translation().cwiseAbs().maxCoeff() > kMaxPoseTranslationM) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "preprocess: the pose T_map_camera's translation is beyond ", kMaxPoseTranslationM, " m"));
+  }
   return absl::OkStatus();
 }
 

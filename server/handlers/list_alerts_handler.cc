@@ -1,6 +1,7 @@
 // ListAlerts: active alerts and recently cleared ones, from the log.
 #include <cmath>
 
+#include "absl/strings/str_cat.h"
 #include "server/convert.h"
 #include "server/handlers/handlers.h"
 
@@ -19,9 +20,17 @@ grpc::ServerUnaryReactor* HandleListAlerts(ServiceState* state, grpc::CallbackSe
     reactor->Finish(grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "recent_s must be >= 0"));
     return reactor;
   }
-  const int64_t since =
-      request->recent_s() > 0 ? NowUnixMs() - static_cast<int64_t>(request->recent_s() * 1000.0)
-                              : INT64_MAX;
+  if (!request->site_id().empty() && state->sites.find(request->site_id()) == state->sites.end()) {
+    reactor->Finish(grpc::Status(grpc::StatusCode::NOT_FOUND,
+                                 absl::StrCat("unknown site/map id '", request->site_id(), "'")));
+    return reactor;
+  }
+  // recent_s beyond the Unix epoch's age (or any huge value) lists everything.
+  const double now_ms = static_cast<double>(NowUnixMs());
+  const double window_ms = request->recent_s() * 1000.0;
+  const int64_t since = request->recent_s() <= 0 ? INT64_MAX
+                        : window_ms >= now_ms   ? 0
+                                                : NowUnixMs() - static_cast<int64_t>(window_ms);
   auto alerts = state->alert_log->ListAlerts(request->site_id(), since);
   if (!alerts.ok()) {
     reactor->Finish(ToGrpcStatus(alerts.status()));

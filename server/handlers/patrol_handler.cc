@@ -112,6 +112,7 @@ class PatrolReactor final
   // also sees the destroyed count rise (ServiceTest.CancelledStream...).
   void ReleaseSession() {
     if (session_open_ && !released_.exchange(true)) {
+      site_->EndSession(robot_id_);
       state_->counters.sessions_destroyed.fetch_add(1);
       state_->active_sessions.fetch_sub(1);
       site_->active_sessions().fetch_sub(1);
@@ -155,10 +156,25 @@ class PatrolReactor final
       Reject(grpc::StatusCode::INVALID_ARGUMENT, "start.depth_scale must be positive");
       return;
     }
+    // The smallest frame of these intrinsics (a 16-bit depth image) must fit
+    // the server's message limit, or no frame of the session could arrive.
+    const uint64_t min_frame_bytes = 2ull * static_cast<uint64_t>(k->width) * k->height;
+    if (min_frame_bytes > state_->config.max_frame_bytes()) {
+      Reject(grpc::StatusCode::RESOURCE_EXHAUSTED,
+             absl::StrCat("start.intrinsics: a ", k->width, "x", k->height, " depth frame is ",
+                          min_frame_bytes, " bytes, above max_frame_bytes = ",
+                          state_->config.max_frame_bytes()));
+      return;
+    }
     if (state_->active_sessions.fetch_add(1) >= state_->config.max_sessions()) {
       state_->active_sessions.fetch_sub(1);
       Reject(grpc::StatusCode::RESOURCE_EXHAUSTED,
              absl::StrCat("too many sessions (max_sessions = ", state_->config.max_sessions(), ")"));
+      return;
+    }
+    if (absl::Status begun = site->second->BeginSession(start.robot_id()); !begun.ok()) {
+      state_->active_sessions.fetch_sub(1);
+      Reject(grpc::StatusCode::ALREADY_EXISTS, std::string(begun.message()));
       return;
     }
     session_open_ = true;
@@ -287,6 +303,7 @@ class PatrolReactor final
     DetectionResultToProto(*result, in.want_patches(), out);
     out->set_frame_index(frame_index_++);
     for (v1::AlertEvent& e : logged) *out->add_alerts() = std::move(e);
+    for (std::string& d : fused->diagnostics) out->add_diagnostics(std::move(d));
     for (const Person& p : fused->people) {
       PersonToProto(p, state_->AlertId(site_->id(), p.id), out->add_people());
     }

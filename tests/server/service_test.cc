@@ -325,6 +325,94 @@ TEST_F(ServiceTest, TimestampGoingBackIsInvalidArgument) {
   ExpectStillServing();
 }
 
+TEST_F(ServiceTest, PoseTranslationBeyondTheLimitIsInvalidArgument) {
+  StartServer(config_);
+  const v1::SessionStart start = TestStart();
+  v1::PatrolRequest frame = TestFrame(1.0, 2000);
+  // Finite as a double, inf as the detector's float: once crashed the server.
+  frame.mutable_frame()->mutable_pose()->mutable_translation()->set_x(4e38);
+  grpc::Status s = RunPatrol(&start, {frame});
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << s.error_message();
+  EXPECT_NE(s.error_message().find("translation"), std::string::npos) << s.error_message();
+  ExpectStillServing();
+}
+
+TEST_F(ServiceTest, TimestampBeyondTheLimitIsInvalidArgument) {
+  StartServer(config_);
+  const v1::SessionStart start = TestStart();
+  // 1e30 once hung the site's fusion (and with it the server) in a loop.
+  for (double t : {1e30, 1.7e12}) {
+    grpc::Status s = RunPatrol(&start, {TestFrame(t, 2000)});
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << t << " " << s.error_message();
+    EXPECT_NE(s.error_message().find("seconds"), std::string::npos) << s.error_message();
+  }
+  ExpectStillServing();
+}
+
+TEST_F(ServiceTest, ARobotWhoseClockWasResetCanPatrolAgain) {
+  StartServer(config_);
+  const v1::SessionStart start = TestStart("rb");
+  ASSERT_TRUE(RunPatrol(&start, {TestFrame(100.0, 2000), TestFrame(100.1, 2000)}).ok());
+  // The robot restarted: its clock begins at 0 again. Accepted, with a note
+  // that the frame is too far behind the site's clock to be fused.
+  std::vector<v1::PatrolResponse> responses;
+  grpc::Status s = RunPatrol(&start, {TestFrame(0.0, 2000)}, &responses);
+  EXPECT_TRUE(s.ok()) << s.error_message();
+  ASSERT_EQ(responses.size(), 2u);
+  bool noted = false;
+  for (const std::string& d : responses[1].frame().diagnostics()) {
+    noted |= d.find("behind the site's clock") != std::string::npos;
+  }
+  EXPECT_TRUE(noted);
+}
+
+TEST_F(ServiceTest, SecondStreamOfTheSameRobotIsAlreadyExists) {
+  StartServer(config_);
+  grpc::ClientContext ctx;
+  auto first = stub_->Patrol(&ctx);
+  v1::PatrolRequest start;
+  *start.mutable_start() = TestStart("dup");
+  ASSERT_TRUE(first->Write(start));
+  v1::PatrolResponse resp;
+  ASSERT_TRUE(first->Read(&resp));
+  const v1::SessionStart same = TestStart("dup");
+  grpc::Status s = RunPatrol(&same, {});
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::ALREADY_EXISTS) << s.error_message();
+  // The first stream is unaffected and, once closed, frees the robot id.
+  ASSERT_TRUE(first->Write(TestFrame(1.0, 2000)));
+  ASSERT_TRUE(first->Read(&resp));
+  first->WritesDone();
+  EXPECT_TRUE(first->Finish().ok());
+  EXPECT_TRUE(RunPatrol(&same, {TestFrame(2.0, 2000)}).ok());
+  v1::ServerInfo info = Info();
+  EXPECT_EQ(info.counters().sessions_destroyed(), info.counters().sessions_created());
+}
+
+TEST_F(ServiceTest, IntrinsicsWhoseFrameCannotFitIsResourceExhausted) {
+  config_.set_max_frame_bytes(4096);
+  StartServer(config_);
+  v1::SessionStart start = TestStart();
+  start.mutable_intrinsics()->set_width(1000);
+  start.mutable_intrinsics()->set_height(1000);  // 2 MB a frame
+  grpc::Status s = RunPatrol(&start, {});
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << s.error_message();
+  EXPECT_NE(s.error_message().find("max_frame_bytes"), std::string::npos) << s.error_message();
+  ExpectStillServing();
+}
+
+TEST_F(ServiceTest, ListAlertsOfAnUnknownSiteIsNotFound) {
+  StartServer(config_);
+  grpc::ClientContext ctx;
+  v1::ListAlertsRequest req;
+  req.set_site_id("no-such-site");
+  v1::ListAlertsResponse resp;
+  EXPECT_EQ(stub_->ListAlerts(&ctx, req, &resp).error_code(), grpc::StatusCode::NOT_FOUND);
+  grpc::ClientContext all;
+  v1::ListAlertsRequest every;
+  every.set_recent_s(1e300);  // everything ever cleared, no overflow
+  EXPECT_TRUE(stub_->ListAlerts(&all, every, &resp).ok());
+}
+
 TEST_F(ServiceTest, UnknownMapIdIsNotFound) {
   StartServer(config_);
   const v1::SessionStart start = TestStart("robot-1", "no-such-site");

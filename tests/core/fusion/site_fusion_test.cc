@@ -466,6 +466,34 @@ TEST(SiteFusionTest, RejectsBadFramesWithoutChangingState) {
   EXPECT_TRUE(site->AddFrame("b", Obs(4.0)).ok());
 }
 
+TEST(SiteFusionTest, TimestampsBeyondTheLimitAreInvalidAndHugeJumpsAreBounded) {
+  auto site = MakeSite();
+  // Milliseconds or nanoseconds since the epoch are not seconds.
+  EXPECT_EQ(site->AddFrame("a", Obs(1.7e12)).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(site->AddFrame("a", Obs(-1e30)).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(site->AdvanceTo(1e30).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(site->Snapshot().frames, 0u);
+  // From the lowest to the highest accepted time in one step: the schedule
+  // moves on without counting 2e9 periods one by one (this test would hang).
+  FeedPerson(*site, -kMaxTimestampS, -kMaxTimestampS + 6, 2.0, 0.0);
+  ASSERT_TRUE(site->AddFrame("a", Obs(kMaxTimestampS)).ok());
+  EXPECT_GT(site->Snapshot().next_validation, kMaxTimestampS);
+  v1::FusionOptions tiny;
+  tiny.set_validation_period_s(1e-6);
+  EXPECT_EQ(SiteFusion::Create(tiny).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+TEST(SiteFusionTest, ARobotWhoseClockWasResetIsAcceptedAfterResetRobotClock) {
+  auto site = MakeSite();
+  ASSERT_TRUE(site->AddFrame("a", Obs(100.0)).ok());
+  EXPECT_EQ(site->AddFrame("a", Obs(0.0)).status().code(), absl::StatusCode::kInvalidArgument);
+  site->ResetRobotClock("a");
+  EXPECT_TRUE(site->FrameTooOld(0.0));   // 100 s behind the site's clock (max_age 60 s)
+  EXPECT_FALSE(site->FrameTooOld(50.0));
+  EXPECT_TRUE(site->AddFrame("a", Obs(0.0)).ok());
+  EXPECT_DOUBLE_EQ(site->now(), 100.0);  // the site's clock does not go back
+}
+
 TEST(SiteFusionTest, ALaggingRobotStillContributesUnlessItsFramesAreTooOld) {
   // Robot a runs at t = 100.., robot b's frames arrive 70 s behind: older
   // than now - max_age_s, so they are counted but not clustered.

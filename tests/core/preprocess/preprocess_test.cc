@@ -84,6 +84,24 @@ TEST(PreprocessTest, RemovesTheFloorAndKeepsTheObjectWithHeights) {
   }
 }
 
+TEST(PreprocessTest, APoseTranslationBeyondTheLimitIsInvalidArgument) {
+  Pose T;
+  const PointCloud c = FloorCloud(&T, true);
+  // 4e38 is a finite double but beyond float: the work frame would be inf.
+  for (double x : {2e6, 4e38, -1e300}) {
+    Pose far = T;
+    far.translation().x() = x;
+    auto roi = Preprocess(c, far, v1::PreprocessOptions());
+    EXPECT_EQ(roi.status().code(), absl::StatusCode::kInvalidArgument) << x;
+    EXPECT_EQ(PreprocessReference(c, far, v1::PreprocessOptions()).status().code(),
+              absl::StatusCode::kInvalidArgument)
+        << x;
+  }
+  Pose shifted = T;
+  shifted.translation().x() += 1e3;  // a large site is fine
+  EXPECT_TRUE(Preprocess(c, shifted, v1::PreprocessOptions()).ok());
+}
+
 TEST(PreprocessTest, ToleratesAPitchErrorOfThePose) {
   Pose T;
   const PointCloud c = FloorCloud(&T, true);

@@ -145,6 +145,15 @@ int RunFuse(const FuseArgs& a) {
       std::cerr << "floorwatch fuse: " << seq.status().message() << "\n";
       return 1;
     }
+    if (seq->poses().empty()) {
+      std::cerr << "floorwatch fuse: " << dir
+                << ": no poses.txt: multi-view fusion needs every frame's pose in the map frame\n";
+      return 1;
+    }
+    if (seq->frames().empty()) {
+      std::cerr << "floorwatch fuse: " << dir << ": no frames in depth.txt\n";
+      return 1;
+    }
     std::string id = seq->info().name.empty() ? dir : seq->info().name;
     for (const RobotSequence& r : robots) {
       if (r.robot_id == id) id += absl::StrFormat("#%d", robots.size());

@@ -37,9 +37,13 @@ void RegisterSimCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   sub->add_option("--seed", args->seed, "random seed (everything follows from it)")->capture_default_str();
   sub->add_option("--out", args->out, "output folder (a sequence or a dataset, see above)");
+  // Bounded so a typo cannot fill the disk (a Kinect v2 frame with its
+  // labels is ~220 kB: 100,000 frames are ~22 GB).
   sub->add_option("--frames", args->frames,
-                  "frames per sequence (part1: total frames); 0 = the preset's default");
-  sub->add_option("--sequences", args->sequences, "sequences of a dataset preset; 0 = default");
+                  "frames per sequence (part1: total frames); 0 = the preset's default (at most 100000)")
+      ->check(CLI::Range(0, 100000));
+  sub->add_option("--sequences", args->sequences, "sequences of a dataset preset; 0 = default (at most 1000)")
+      ->check(CLI::Range(0, 1000));
   sub->add_option("--config", args->config,
                   "YAML file overriding floorwatch.v1.SimOptions fields (unknown key = error)");
   sub->add_flag("--preview", args->preview,

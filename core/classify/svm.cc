@@ -19,6 +19,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "core/common/status_macros.h"
 
 namespace floorwatch {
 namespace {
@@ -435,12 +436,88 @@ absl::Status SvmClassifier::Save(const std::string& model_path, const std::strin
   return scaling_.Save(scale_path);
 }
 
+namespace {
+
+// libsvm's reader trusts the file: a model cut short loads as a smaller
+// model (wrong decisions, no error), and one cut inside its header reads
+// past its buffers. So the file's shape is checked first: a header ending
+// in "SV", `total_sv N` and the `nr_sv` counts summing to N, then exactly N
+// support-vector lines (a coefficient and index:value pairs, increasing
+// indices), each ended by a newline.
+absl::Status CheckLibsvmFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return absl::NotFoundError(absl::StrCat(path, ": cannot open libsvm model"));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  auto bad = [&](const std::string& why) {
+    return absl::DataLossError(absl::StrCat(path, ": not a complete libsvm model (", why, ")"));
+  };
+  std::istringstream lines(text);
+  std::string line;
+  long total_sv = -1, nr_sv_sum = -1;
+  bool sv = false;
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "SV") {
+      sv = true;
+      break;
+    }
+    if (key == "total_sv") {
+      if (!(words >> total_sv) || total_sv < 1) return bad("bad total_sv");
+    } else if (key == "nr_sv") {
+      long a = 0, sum = 0;
+      while (words >> a) sum += a;
+      nr_sv_sum = sum;
+    }
+  }
+  if (!sv) return bad("no SV section");
+  if (total_sv < 1) return bad("no total_sv");
+  if (nr_sv_sum >= 0 && nr_sv_sum != total_sv) return bad("nr_sv does not add up to total_sv");
+  long count = 0;
+  while (std::getline(lines, line)) {
+    if (line.empty()) continue;
+    char* end = nullptr;
+    std::strtod(line.c_str(), &end);
+    if (end == line.c_str()) return bad(absl::StrCat("support vector ", count + 1, " has no coefficient"));
+    int last_index = 0;
+    for (const char* p = end; *p != '\0';) {
+      while (*p == ' ' || *p == '\t' || *p == '\r') ++p;
+      if (*p == '\0') break;
+      char* after = nullptr;
+      const long index = std::strtol(p, &after, 10);
+      if (after == p || *after != ':' || index <= last_index) {
+        return bad(absl::StrCat("support vector ", count + 1, " is malformed"));
+      }
+      last_index = static_cast<int>(index);
+      p = after + 1;
+      std::strtod(p, &after);
+      if (after == p) return bad(absl::StrCat("support vector ", count + 1, " is malformed"));
+      p = after;
+    }
+    ++count;
+  }
+  if (count != total_sv) {
+    return bad(absl::StrCat(count, " support vectors where total_sv says ", total_sv));
+  }
+  if (text.empty() || text.back() != '\n') return bad("the last line is cut off");
+  return absl::OkStatus();
+}
+
+}  // namespace
+
 absl::StatusOr<SvmClassifier> SvmClassifier::Load(const std::string& model_path,
                                                   const std::string& scale_path) {
   SilenceLibsvmOnce();
   {
     std::ifstream probe(model_path);
     if (!probe) return absl::NotFoundError(absl::StrCat(model_path, ": cannot open libsvm model"));
+  }
+  {
+    CNumericLocale c_locale;
+    FW_RETURN_IF_ERROR(CheckLibsvmFile(model_path));
   }
   auto scaling = FeatureScaling::Load(scale_path);
   if (!scaling.ok()) return scaling.status();
@@ -464,6 +541,15 @@ absl::StatusOr<SvmClassifier> SvmClassifier::Load(const std::string& model_path,
     return absl::FailedPreconditionError(absl::StrCat(model_path, ": uses feature ", max_index,
                                                       " but ", scale_path, " has ",
                                                       scaling->dimensions()));
+  }
+  // A trained model of this size uses every feature it was trained on; one
+  // that never uses the last features of its scaling is another model (a
+  // cluster SVM copied over a patch SVM).
+  constexpr int kManySupportVectors = 50;
+  if (m->l >= kManySupportVectors && max_index < scaling->dimensions()) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        model_path, ": its ", m->l, " support vectors use features 1..", max_index, " but ",
+        scale_path, " scales ", scaling->dimensions(), ": the model and the scaling do not belong together"));
   }
   out.scaling_ = *std::move(scaling);
   out.sign_ = m->label[0] == 1 ? 1.0 : -1.0;

@@ -104,6 +104,7 @@ class SupervoxelDetector final : public DetectorInterface {
   std::string name() const override { return reference_ ? "reference" : "supervoxel"; }
 
   absl::StatusOr<DetectionResult> Detect(const Frame& frame, const DetectRequest& request) override {
+    FW_RETURN_IF_ERROR(ValidateDetectorOptions(options_));
     Stopwatch total, lap;
     DetectionResult r;
     PointCloud cloud;
@@ -268,6 +269,7 @@ class BaselineDetector final : public DetectorInterface {
   std::string name() const override { return "baseline"; }
 
   absl::StatusOr<DetectionResult> Detect(const Frame& frame, const DetectRequest& request) override {
+    FW_RETURN_IF_ERROR(ValidateDetectorOptions(options_));
     Stopwatch total, lap;
     DetectionResult r;
     auto roi_or = RunPreprocess(frame, options_.preprocess(), false, &r);
@@ -364,6 +366,99 @@ std::unique_ptr<DetectorInterface> CreateReferenceDetector(const v1::DetectorOpt
 
 std::unique_ptr<DetectorInterface> CreateBaselineDetector(const v1::DetectorOptions& options) {
   return std::make_unique<BaselineDetector>(options);
+}
+
+namespace {
+
+// One range check: `ok` or INVALID_ARGUMENT "detector option NAME = VALUE: WHAT".
+absl::Status Check(bool ok, const char* name, double value, const char* what) {
+  if (ok) return absl::OkStatus();
+  return absl::InvalidArgumentError(
+      absl::StrCat("detector option ", name, " = ", value, ": ", what));
+}
+
+bool Finite(double v) { return std::isfinite(v); }
+
+}  // namespace
+
+absl::Status ValidateDetectorOptions(const v1::DetectorOptions& options) {
+  const v1::PreprocessOptions& p = options.preprocess();
+  FW_RETURN_IF_ERROR(Check(Finite(p.max_height_m()) && p.max_height_m() > p.min_height_m(),
+                           "preprocess.max_height_m", p.max_height_m(), "must be above min_height_m"));
+  FW_RETURN_IF_ERROR(Check(Finite(p.min_height_m()), "preprocess.min_height_m", p.min_height_m(), "must be finite"));
+  FW_RETURN_IF_ERROR(Check(p.floor_split_m() > 0 && Finite(p.floor_split_m()), "preprocess.floor_split_m",
+                           p.floor_split_m(), "must be > 0"));
+  FW_RETURN_IF_ERROR(Check(p.floor_ransac_threshold_m() > 0 && p.floor_ransac_threshold_m() <= 1,
+                           "preprocess.floor_ransac_threshold_m", p.floor_ransac_threshold_m(), "must be in (0, 1]"));
+  FW_RETURN_IF_ERROR(Check(p.floor_ransac_iterations() >= 1 && p.floor_ransac_iterations() <= 100000,
+                           "preprocess.floor_ransac_iterations", p.floor_ransac_iterations(), "must be in [1, 100000]"));
+  FW_RETURN_IF_ERROR(Check(p.floor_max_tilt_deg() > 0 && p.floor_max_tilt_deg() < 90,
+                           "preprocess.floor_max_tilt_deg", p.floor_max_tilt_deg(), "must be in (0, 90)"));
+  FW_RETURN_IF_ERROR(Check(p.floor_removal_distance_m() >= 0 && p.floor_removal_distance_m() < p.max_height_m(),
+                           "preprocess.floor_removal_distance_m", p.floor_removal_distance_m(),
+                           "must be in [0, max_height_m)"));
+  FW_RETURN_IF_ERROR(Check(p.floor_min_inliers() >= 3, "preprocess.floor_min_inliers", p.floor_min_inliers(), "must be >= 3"));
+  FW_RETURN_IF_ERROR(Check(p.outlier_mean_k() >= 1 && p.outlier_mean_k() <= 1000, "preprocess.outlier_mean_k",
+                           p.outlier_mean_k(), "must be in [1, 1000]"));
+  FW_RETURN_IF_ERROR(Check(Finite(p.outlier_stddev_mul()), "preprocess.outlier_stddev_mul", p.outlier_stddev_mul(), "must be finite"));
+  FW_RETURN_IF_ERROR(Check(Finite(p.outlier_window_stddev_mul()), "preprocess.outlier_window_stddev_mul",
+                           p.outlier_window_stddev_mul(), "must be finite"));
+  FW_RETURN_IF_ERROR(Check(p.min_range_m() >= 0 && Finite(p.min_range_m()), "preprocess.min_range_m",
+                           p.min_range_m(), "must be >= 0"));
+  FW_RETURN_IF_ERROR(Check(p.max_range_m() > p.min_range_m() && p.max_range_m() <= 100, "preprocess.max_range_m",
+                           p.max_range_m(), "must be above min_range_m and at most 100 m"));
+  FW_RETURN_IF_ERROR(Check(p.prior_min_height_m() >= 0 && p.prior_max_height_m() > p.prior_min_height_m(),
+                           "preprocess.prior_max_height_m", p.prior_max_height_m(),
+                           "must be above prior_min_height_m (>= 0)"));
+  FW_RETURN_IF_ERROR(Check(p.prior_max_tilt_deg() >= 0 && p.prior_max_tilt_deg() < 90, "preprocess.prior_max_tilt_deg",
+                           p.prior_max_tilt_deg(), "must be in [0, 90)"));
+  FW_RETURN_IF_ERROR(Check(p.outlier_voxel_m() >= 0.001 && p.outlier_voxel_m() <= 1, "preprocess.outlier_voxel_m",
+                           p.outlier_voxel_m(), "must be in [0.001, 1]"));
+  FW_RETURN_IF_ERROR(Check(p.pose_tilt_tolerance_deg() >= 0 && p.pose_tilt_tolerance_deg() <= 45,
+                           "preprocess.pose_tilt_tolerance_deg", p.pose_tilt_tolerance_deg(), "must be in [0, 45]"));
+  FW_RETURN_IF_ERROR(Check(p.outlier_window_radius_px() >= 1 && p.outlier_window_radius_px() <= 32,
+                           "preprocess.outlier_window_radius_px", p.outlier_window_radius_px(), "must be in [1, 32]"));
+  FW_RETURN_IF_ERROR(Check(p.floor_ransac_max_samples() >= 3, "preprocess.floor_ransac_max_samples",
+                           p.floor_ransac_max_samples(), "must be >= 3"));
+  FW_RETURN_IF_ERROR(Check(p.floor_max_offset_m() > 0, "preprocess.floor_max_offset_m", p.floor_max_offset_m(), "must be > 0"));
+  FW_RETURN_IF_ERROR(Check(p.outlier_window_step_px() >= 1, "preprocess.outlier_window_step_px",
+                           p.outlier_window_step_px(), "must be >= 1"));
+  const v1::SupervoxelOptions& v = options.supervoxels();
+  FW_RETURN_IF_ERROR(Check(v.voxel_resolution_m() >= 0.005 && v.voxel_resolution_m() <= 1,
+                           "supervoxels.voxel_resolution_m", v.voxel_resolution_m(), "must be in [0.005, 1] m"));
+  FW_RETURN_IF_ERROR(Check(v.seed_resolution_m() >= v.voxel_resolution_m() && v.seed_resolution_m() <= 10,
+                           "supervoxels.seed_resolution_m", v.seed_resolution_m(),
+                           "must be in [voxel_resolution_m, 10] m"));
+  for (const auto& [name, value] : {std::pair{"supervoxels.color_importance", v.color_importance()},
+                                    std::pair{"supervoxels.spatial_importance", v.spatial_importance()},
+                                    std::pair{"supervoxels.normal_importance", v.normal_importance()}}) {
+    FW_RETURN_IF_ERROR(Check(value >= 0 && Finite(value), name, value, "must be >= 0"));
+  }
+  FW_RETURN_IF_ERROR(Check(v.min_voxels() >= 1, "supervoxels.min_voxels", v.min_voxels(), "must be >= 1"));
+  const v1::ClassifierOptions& c = options.classifier();
+  FW_RETURN_IF_ERROR(Check(Finite(c.patch_threshold()), "classifier.patch_threshold", c.patch_threshold(), "must be finite"));
+  FW_RETURN_IF_ERROR(Check(Finite(c.cluster_threshold()), "classifier.cluster_threshold", c.cluster_threshold(), "must be finite"));
+  FW_RETURN_IF_ERROR(Check(Finite(c.patch_decision_offset()), "classifier.patch_decision_offset",
+                           c.patch_decision_offset(), "must be finite"));
+  FW_RETURN_IF_ERROR(Check(c.min_positive_neighbours() >= 0, "classifier.min_positive_neighbours",
+                           c.min_positive_neighbours(), "must be >= 0"));
+  FW_RETURN_IF_ERROR(Check(c.neighbour_radius_m() > 0 && c.neighbour_radius_m() <= 10, "classifier.neighbour_radius_m",
+                           c.neighbour_radius_m(), "must be in (0, 10] m"));
+  FW_RETURN_IF_ERROR(Check(c.cluster_tolerance_m() > 0 && c.cluster_tolerance_m() <= 10, "classifier.cluster_tolerance_m",
+                           c.cluster_tolerance_m(), "must be in (0, 10] m"));
+  FW_RETURN_IF_ERROR(Check(c.min_cluster_patches() >= 1, "classifier.min_cluster_patches", c.min_cluster_patches(), "must be >= 1"));
+  FW_RETURN_IF_ERROR(Check(c.max_cluster_length_m() >= 0 && Finite(c.max_cluster_length_m()),
+                           "classifier.max_cluster_length_m", c.max_cluster_length_m(), "must be >= 0 (0 = off)"));
+  FW_RETURN_IF_ERROR(Check(c.min_split_tolerance_m() > 0 && Finite(c.min_split_tolerance_m()),
+                           "classifier.min_split_tolerance_m", c.min_split_tolerance_m(), "must be > 0"));
+  FW_RETURN_IF_ERROR(Check(c.detection_merge_radius_m() >= 0 && Finite(c.detection_merge_radius_m()),
+                           "classifier.detection_merge_radius_m", c.detection_merge_radius_m(), "must be >= 0 (0 = off)"));
+  const v1::BaselineOptions& b = options.baseline();
+  FW_RETURN_IF_ERROR(Check(b.cluster_tolerance_m() > 0 && b.cluster_tolerance_m() <= 10, "baseline.cluster_tolerance_m",
+                           b.cluster_tolerance_m(), "must be in (0, 10] m"));
+  FW_RETURN_IF_ERROR(Check(b.min_cluster_points() >= 1, "baseline.min_cluster_points", b.min_cluster_points(), "must be >= 1"));
+  FW_RETURN_IF_ERROR(Check(b.voxel_m() >= 0 && b.voxel_m() <= 1, "baseline.voxel_m", b.voxel_m(), "must be in [0, 1] m"));
+  return absl::OkStatus();
 }
 
 }  // namespace floorwatch

@@ -53,6 +53,13 @@ std::unique_ptr<DetectorInterface> CreateReferenceDetector(const v1::DetectorOpt
                                                            const ModelSet& models);
 std::unique_ptr<DetectorInterface> CreateBaselineDetector(const v1::DetectorOptions& options);
 
+// INVALID_ARGUMENT naming the first option out of its range (a size or
+// count that is not positive, a minimum above its maximum, a window or a
+// resolution that would exhaust memory or PCL's octree). Every detector's
+// Detect checks its options with it first, so a bad --config or server
+// config fails with this error and never reaches PCL.
+absl::Status ValidateDetectorOptions(const v1::DetectorOptions& options);
+
 // The options the supervoxel and reference detectors run with: the models'
 // own (ModelSet::detector_options, the options they were trained with) with
 // every field the caller set explicitly applied over them. The baseline

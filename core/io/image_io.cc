@@ -1,6 +1,8 @@
 #include "core/io/image_io.h"
 
 #include <csetjmp>
+#include <filesystem>
+#include <limits>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -39,6 +41,9 @@ void PngWarning(png_structp, png_const_charp) {}
 absl::StatusOr<RasterImage> ReadPng(const std::string& path) {
   FilePtr file(std::fopen(path.c_str(), "rb"));
   if (!file) return absl::NotFoundError(absl::StrCat(path, ": cannot open"));
+  std::error_code size_error;
+  const uint64_t size = std::filesystem::file_size(path, size_error);
+  const uint64_t file_bytes = size_error ? std::numeric_limits<uint32_t>::max() : size;
   unsigned char sig[8];
   if (std::fread(sig, 1, 8, file.get()) != 8 || png_sig_cmp(sig, 0, 8) != 0) {
     return absl::InvalidArgumentError(absl::StrCat(path, ": not a PNG file"));
@@ -73,6 +78,16 @@ absl::StatusOr<RasterImage> ReadPng(const std::string& path) {
   image.bit_depth = png_get_bit_depth(png, info);
   image.max_value = image.bit_depth == 16 ? 65535 : 255;
   const size_t rowbytes = png_get_rowbytes(png, info);
+  // The header is checked before anything is allocated: a few bytes can
+  // claim 100000 x 100000 pixels. zlib inflates at most ~1032:1, so the
+  // file cannot hold more than that many bytes of rows (plus the pixel cap).
+  if (static_cast<uint64_t>(image.width) * image.height > kMaxImagePixels ||
+      static_cast<uint64_t>(rowbytes) * image.height > 1100ull * file_bytes + (1u << 16)) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return absl::InvalidArgumentError(absl::StrCat(
+        path, ": PNG header claims ", image.width, "x", image.height, " pixels, more than ",
+        file_bytes, " bytes of file can hold (or above ", kMaxImagePixels, " pixels)"));
+  }
   buffer.resize(rowbytes * image.height);
   rows.resize(image.height);
   for (int y = 0; y < image.height; ++y) rows[y] = buffer.data() + y * rowbytes;
@@ -185,14 +200,16 @@ absl::StatusOr<RasterImage> ReadPgm(const std::string& path) {
   img.channels = 1;
   img.bit_depth = img.max_value > 255 ? 16 : 8;
   const size_t n = static_cast<size_t>(img.width) * img.height;
+  // Checked before allocating: the header alone can claim 10^10 samples.
+  const size_t bytes = img.max_value > 255 ? 2 : 1;
+  const size_t min_data = magic == "P5" ? n * bytes : 2 * n - 1;  // P2: a digit and a space each
+  if (data.size() < pos + 1 + min_data || n > kMaxImagePixels) {
+    return absl::DataLossError(absl::StrCat(path, ": truncated PGM data (", data.size() - pos,
+                                            " bytes for ", img.width, "x", img.height, " samples)"));
+  }
   img.samples.resize(n);
   if (magic == "P5") {
     ++pos;  // exactly one whitespace after maxval
-    const size_t bytes = img.max_value > 255 ? 2 : 1;
-    if (data.size() < pos + n * bytes) {
-      return absl::DataLossError(absl::StrCat(path, ": truncated PGM data (", data.size() - pos,
-                                              " of ", n * bytes, " bytes)"));
-    }
     const auto* p = reinterpret_cast<const unsigned char*>(data.data() + pos);
     for (size_t i = 0; i < n; ++i) {
       img.samples[i] = bytes == 2 ? static_cast<uint16_t>(p[2 * i] << 8 | p[2 * i + 1]) : p[i];

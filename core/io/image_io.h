@@ -16,6 +16,11 @@ namespace floorwatch {
 // A decoded image: 1 (gray), 2 (gray+alpha), 3 (RGB) or 4 (RGBA) channels
 // of `bit_depth` 8 or 16, row-major, first row at the top. `max_value` is
 // the largest representable sample (255, 65535, or a PGM's maxval).
+// Largest image read, pixels (8192 x 8192: far above a depth camera's or a
+// home's occupancy map); a header claiming more is refused before anything
+// is allocated.
+inline constexpr uint64_t kMaxImagePixels = 1ull << 26;
+
 struct RasterImage {
   int width = 0;
   int height = 0;

@@ -154,6 +154,14 @@ absl::StatusOr<OccupancyMap> LoadMapYaml(const std::string& yaml_path) {
         absl::StrCat(yaml_path, ":", e.mark.line + 1, ": bad value of '", key, "': ", e.msg));
   }
   if (image.empty()) return absl::InvalidArgumentError(absl::StrCat(yaml_path, ": empty 'image'"));
+  // nav2 reads occupancy as probabilities in [0, 1], free below occupied
+  // (the scale mode divides by their difference).
+  if (!(params.free_thresh >= 0 && params.free_thresh < params.occupied_thresh &&
+        params.occupied_thresh <= 1)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        yaml_path, ": need 0 <= free_thresh < occupied_thresh <= 1, got free_thresh ",
+        params.free_thresh, " and occupied_thresh ", params.occupied_thresh));
+  }
   if (!(resolution > 0) || !std::isfinite(resolution)) {
     return absl::InvalidArgumentError(absl::StrCat(yaml_path, ": resolution must be positive"));
   }

@@ -101,6 +101,11 @@ absl::StatusOr<Frame> Sequence::LoadFrame(size_t i) const {
     labels.height = lab.height;
     labels.data = std::move(lab.samples);
     frame.labels = std::move(labels);
+  } else if (fs::is_directory(dir_ + "/labels", ec)) {
+    // A labelled sequence labels every frame: a frame without its label
+    // image would be scored as one without people.
+    return absl::NotFoundError(
+        absl::StrCat(label_path, ": missing (the sequence has labels/ for its other frames)"));
   }
   return frame;
 }

@@ -80,10 +80,15 @@ absl::Status WriteStringToFile(const std::string& path, const std::string& conte
     }
     out << contents;
     out.flush();
-    if (!out) return absl::InternalError(absl::StrCat(path, ": write failed"));
+    if (!out) {
+      std::remove(tmp.c_str());
+      return absl::InternalError(absl::StrCat(path, ": write failed"));
+    }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    return absl::InternalError(absl::StrCat(path, ": rename failed (", std::strerror(errno), ")"));
+    const int error = errno;
+    std::remove(tmp.c_str());  // leave nothing behind (e.g. `path` is a folder)
+    return absl::InternalError(absl::StrCat(path, ": rename failed (", std::strerror(error), ")"));
   }
   return absl::OkStatus();
 }

@@ -139,6 +139,40 @@ TEST(SvmClassifierTest, SaveAndLoadGiveTheSameDecisionValuesUnderACommaLocale) {
   }
 }
 
+TEST(SvmClassifierTest, ATruncatedOrMismatchedModelFileIsRefused) {
+  std::vector<std::vector<float>> x;
+  std::vector<int> y;
+  MakeBlobs(400, 5, 4, &x, &y);
+  auto svm = SvmClassifier::Train(x, y, 0.5, 2.0);  // a soft margin: many support vectors
+  ASSERT_TRUE(svm.ok());
+  ScopedDir dir;
+  ASSERT_TRUE(svm->Save(dir.file("m.svm"), dir.file("m.scale")).ok());
+  std::ifstream in(dir.file("m.svm"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(text.size(), 600u);
+  // libsvm itself loads each of these as a smaller model, or reads past its
+  // buffers on the header-only one.
+  const size_t sv = text.find("SV\n") + 3;
+  for (size_t cut : {text.size() - 1, text.size() / 2, sv, sv - 3, size_t{40}}) {
+    std::ofstream(dir.file("cut.svm")) << text.substr(0, cut);
+    auto loaded = SvmClassifier::Load(dir.file("cut.svm"), dir.file("m.scale"));
+    EXPECT_EQ(loaded.status().code(), absl::StatusCode::kDataLoss) << cut;
+    EXPECT_THAT(loaded.status().message(), ::testing::HasSubstr("cut.svm")) << cut;
+  }
+  // The whole file loads.
+  EXPECT_TRUE(SvmClassifier::Load(dir.file("m.svm"), dir.file("m.scale")).ok());
+  // A model of 5 features with the scaling of 7: another model's scaling.
+  std::vector<std::vector<float>> x7;
+  std::vector<int> y7;
+  MakeBlobs(400, 7, 5, &x7, &y7);
+  auto svm7 = SvmClassifier::Train(x7, y7, 0.5, 2.0);
+  ASSERT_TRUE(svm7.ok());
+  ASSERT_TRUE(svm7->Save(dir.file("m7.svm"), dir.file("m7.scale")).ok());
+  auto mixed = SvmClassifier::Load(dir.file("m.svm"), dir.file("m7.scale"));
+  EXPECT_EQ(mixed.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(mixed.status().message(), ::testing::HasSubstr("do not belong together"));
+}
+
 TEST(SvmClassifierTest, RejectsBadTrainingInput) {
   std::vector<std::vector<float>> x = {{1, 2}, {3, 4}};
   EXPECT_EQ(SvmClassifier::Train(x, {1, 1}, 1, 1).status().code(),

@@ -1,6 +1,7 @@
 #include "core/detect/detector.h"
 
 #include <filesystem>
+#include <functional>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -44,6 +45,43 @@ std::vector<Frame> TrainingFrames() {
     frames.push_back(RenderFrame(s, LevelCamera(1.16)));
   }
   return frames;
+}
+
+TEST(DetectorRobustnessTest, OptionsOutOfRangeAreInvalidArgumentNamingTheOption) {
+  EXPECT_TRUE(ValidateDetectorOptions(v1::DetectorOptions()).ok());
+  struct Case {
+    const char* name;
+    std::function<void(v1::DetectorOptions*)> set;
+  };
+  const std::vector<Case> cases = {
+      // Once an abort in PCL's octree, and an uncaught bad_alloc.
+      {"supervoxels.voxel_resolution_m", [](auto* o) { o->mutable_supervoxels()->set_voxel_resolution_m(1e-9); }},
+      {"preprocess.outlier_window_radius_px", [](auto* o) { o->mutable_preprocess()->set_outlier_window_radius_px(100000); }},
+      // Once accepted with 0 detections.
+      {"preprocess.outlier_mean_k", [](auto* o) { o->mutable_preprocess()->set_outlier_mean_k(-1); }},
+      {"preprocess.max_range_m", [](auto* o) {
+         o->mutable_preprocess()->set_min_range_m(5);
+         o->mutable_preprocess()->set_max_range_m(1);
+       }},
+      {"classifier.cluster_tolerance_m", [](auto* o) { o->mutable_classifier()->set_cluster_tolerance_m(-1); }},
+      {"supervoxels.seed_resolution_m", [](auto* o) { o->mutable_supervoxels()->set_seed_resolution_m(0.01); }},
+      {"baseline.cluster_tolerance_m", [](auto* o) { o->mutable_baseline()->set_cluster_tolerance_m(0); }},
+  };
+  Scene s;
+  AddLyingPerson(&s, 2.5, 0.0, 1);
+  const Frame frame = RenderFrame(s, LevelCamera(1.16));
+  for (const Case& c : cases) {
+    v1::DetectorOptions o;
+    c.set(&o);
+    const absl::Status v = ValidateDetectorOptions(o);
+    EXPECT_EQ(v.code(), absl::StatusCode::kInvalidArgument) << c.name;
+    EXPECT_NE(v.message().find(c.name), std::string::npos) << v.message();
+    // Every detector checks before it runs.
+    auto baseline = CreateBaselineDetector(o)->Detect(frame, DetectRequest());
+    EXPECT_EQ(baseline.status().code(), absl::StatusCode::kInvalidArgument) << c.name;
+    auto sv = CreateSupervoxelDetector(o, ModelSet())->Detect(frame, DetectRequest());
+    EXPECT_EQ(sv.status().code(), absl::StatusCode::kInvalidArgument) << c.name;
+  }
 }
 
 TEST(DetectorRobustnessTest, EmptyFrameGivesADiagnostic) {

@@ -84,6 +84,33 @@ TEST(PngTest, TruncatedPngIsDataLoss) {
   EXPECT_THAT(r.status().message(), HasSubstr("t.png"));
 }
 
+TEST(PngTest, AHeaderClaimingMorePixelsThanTheFileHoldsIsRefusedBeforeAllocating) {
+  TempDir dir;
+  ASSERT_TRUE(WritePng(dir.file("d.png"), Gradient16(64, 64)).ok());
+  auto full = ReadFileToString(dir.file("d.png"));
+  ASSERT_TRUE(full.ok());
+  // IHDR's width and height (bytes 16..23), set to 100000 x 100000: the
+  // file's 8 kB could never inflate to 20 GB of rows. (The chunk CRC no
+  // longer matches; libpng checks it only after the header has been read.)
+  std::string big = *full;
+  const unsigned char side[4] = {0x00, 0x01, 0x86, 0xA0};
+  for (int i = 0; i < 4; ++i) big[16 + i] = big[20 + i] = static_cast<char>(side[i]);
+  WriteTextFile(dir.file("big.png"), big);
+  auto r = ReadPng(dir.file("big.png"));
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.status().message(), HasSubstr("big.png"));
+}
+
+TEST(PgmTest, AHeaderClaimingMoreSamplesThanTheFileHoldsIsDataLoss) {
+  TempDir dir;
+  WriteTextFile(dir.file("big.pgm"), "P5\n100000 100000\n255\nabc");
+  auto r = ReadPgm(dir.file("big.pgm"));
+  ASSERT_EQ(r.status().code(), absl::StatusCode::kDataLoss);
+  EXPECT_THAT(r.status().message(), HasSubstr("big.pgm"));
+  WriteTextFile(dir.file("big2.pgm"), "P2\n3000 3000\n255\n1 2 3\n");
+  EXPECT_EQ(ReadPgm(dir.file("big2.pgm")).status().code(), absl::StatusCode::kDataLoss);
+}
+
 TEST(PngTest, NotAPngAndMissingFile) {
   TempDir dir;
   WriteTextFile(dir.file("x.png"), "hello, not an image");

@@ -178,6 +178,15 @@ TEST(MapIoTest, BadMetadataIsInvalidArgument) {
   EXPECT_EQ(LoadMapYaml(dir.file("c.yaml")).status().code(), absl::StatusCode::kInvalidArgument);
   WriteTextFile(dir.file("d.yaml"), "image: [unclosed\n");
   EXPECT_EQ(LoadMapYaml(dir.file("d.yaml")).status().code(), absl::StatusCode::kInvalidArgument);
+  // Thresholds out of [0, 1], free above occupied, NaN: the scale mode
+  // divides by their difference.
+  for (const char* t : {"occupied_thresh: 0.1\nfree_thresh: 0.9\n", "occupied_thresh: .nan\nfree_thresh: 0.2\n",
+                        "occupied_thresh: 0.5\nfree_thresh: 0.5\n", "occupied_thresh: 1.5\nfree_thresh: 0.2\n"}) {
+    WriteTextFile(dir.file("e.yaml"), std::string("image: i.pgm\nresolution: 0.05\nnegate: 0\norigin: [0, 0, 0]\n") + t);
+    auto m = LoadMapYaml(dir.file("e.yaml"));
+    EXPECT_EQ(m.status().code(), absl::StatusCode::kInvalidArgument) << t;
+    EXPECT_THAT(std::string(m.status().message()), ::testing::HasSubstr("free_thresh")) << t;
+  }
 }
 
 }  // namespace

@@ -92,6 +92,29 @@ TEST(SequenceTest, MissingFrameFileIsNotFound) {
   EXPECT_THAT(f.status().message(), HasSubstr("000000.png"));
 }
 
+TEST(SequenceTest, AMissingLabelImageOfALabelledSequenceIsNotFound) {
+  TempDir dir;
+  const auto info = SmallCamera(SequenceKind::kStatic);
+  auto w = SequenceWriter::Create(dir.path(), info);
+  ASSERT_TRUE(w.ok());
+  LabelImage labels;
+  labels.width = info.camera.width;
+  labels.height = info.camera.height;
+  labels.data.assign(static_cast<size_t>(labels.width) * labels.height, 0);
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_TRUE(w->AddFrame(0.1 * i, Depth(info.camera, 900), &labels, nullptr).ok());
+  }
+  ASSERT_TRUE(w->Finish().ok());
+  std::filesystem::remove(dir.file("labels/000001.png"));
+  auto seq = Sequence::Open(dir.path());
+  ASSERT_TRUE(seq.ok());
+  EXPECT_TRUE(seq->LoadFrame(0).ok());
+  // Read as a frame without people it would be scored wrong.
+  auto f = seq->LoadFrame(1);
+  ASSERT_EQ(f.status().code(), absl::StatusCode::kNotFound);
+  EXPECT_THAT(f.status().message(), HasSubstr("000001.png"));
+}
+
 TEST(SequenceTest, ImageOfTheWrongSizeIsInvalidArgument) {
   TempDir dir;
   SequenceInfo info = SmallCamera(SequenceKind::kStatic);

@@ -135,6 +135,7 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
         seqs, refs, threads,
         [&](int thread, size_t i, const OpenedSequence& seq, const Frame& frame) -> absl::Status {
           FrameOutcome& o = outcomes[i];
+          FW_RETURN_IF_ERROR(CheckGroundTruth(seq.sequence, frame, options.visibility));
           o.people = VisiblePeopleXY(seq.sequence, frame, options.visibility, &o.people_pixels);
           auto r = sv[thread]->Detect(frame, request);
           if (!r.ok()) return Annotate(r.status(), frame.source);

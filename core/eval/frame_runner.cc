@@ -96,6 +96,27 @@ std::vector<Eigen::Vector2d> VisiblePeopleXY(const Sequence& seq, const Frame& f
   return xy;
 }
 
+absl::Status CheckGroundTruth(const Sequence& seq, const Frame& frame,
+                              const VisibilityOptions& options) {
+  if (!frame.labels) return absl::OkStatus();
+  const PointCloud cloud = FrameCloud(frame);
+  for (const auto& [id, n] : VisiblePeopleWithPixels(cloud, options)) {
+    bool located = false;
+    for (const PersonLocation& p : seq.people()) located |= p.id == id;
+    if (!located) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          frame.source, ": the labels show person ", id, " (", n,
+          " pixels) but the sequence's people.txt has no line for it"));
+    }
+    if (!frame.T_map_camera) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          frame.source, ": person ", id,
+          " is visible but the frame has no pose: people.txt is in the map frame (add poses.txt)"));
+    }
+  }
+  return absl::OkStatus();
+}
+
 ProgressFn StderrProgress() {
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   auto last_decile = std::make_shared<int>(-1);

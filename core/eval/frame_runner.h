@@ -60,6 +60,14 @@ std::vector<Eigen::Vector2d> VisiblePeopleXY(const Sequence& seq, const Frame& f
                                              const VisibilityOptions& options,
                                              std::vector<int>* pixels = nullptr);
 
+// The ground truth of a frame agrees with itself: every person its labels
+// show as visible has a people.txt entry, and people.txt's map-frame
+// positions have the frame's pose to be compared with detections.
+// INVALID_ARGUMENT naming the frame and what is missing otherwise (scored
+// as they are, such frames count their people as absent, silently).
+absl::Status CheckGroundTruth(const Sequence& seq, const Frame& frame,
+                              const VisibilityOptions& options);
+
 // A progress bar on stderr ("stage [#####     ] 42/100"), redrawn in place
 // when stderr is a terminal and every 10% otherwise.
 ProgressFn StderrProgress();

@@ -323,6 +323,7 @@ absl::StatusOr<SampleSet> CollectSamples(
   FW_RETURN_IF_ERROR(ForEachFrame(
       seqs, refs, threads,
       [&](int thread, size_t i, const OpenedSequence& seq, const Frame& frame) -> absl::Status {
+        FW_RETURN_IF_ERROR(CheckGroundTruth(seq.sequence, frame, VisibilityOptions()));
         auto r = detectors[thread]->Detect(frame, request);
         if (!r.ok()) return Annotate(r.status(), frame.source);
         collect(seq, frame, *r, &per_frame[i]);

@@ -121,6 +121,10 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
     FW_ASSIGN_OR_RETURN(auto seqs, OpenDatasets({dataset}));
     const std::vector<FrameRef> refs =
         ListFrames(seqs, options.frame_stride, options.max_frames_per_sequence);
+    if (refs.empty()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(dataset, ": no frames to evaluate (empty depth.txt?)"));
+    }
     const int threads = std::max(1, options.threads);
     std::vector<std::unique_ptr<DetectorInterface>> sv, base;
     for (int t = 0; t < threads; ++t) {
@@ -247,7 +251,9 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
         obs.detections = outcomes[i].sv;
         auto view = MakeCameraView(frame, seq.info().camera);
         if (view.ok()) obs.view = *view;
-        FW_RETURN_IF_ERROR(fusion->AddFrame("robot", obs).status());
+        if (auto fused = fusion->AddFrame("robot", obs); !fused.ok()) {
+          return Annotate(fused.status(), frame.source);
+        }
       }
       // "After the whole patrol": the validation that follows the last
       // frame runs too (as the server does when a patrol ends).

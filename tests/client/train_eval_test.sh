@@ -175,3 +175,24 @@ for path, dims in ((sys.argv[1], 9), (sys.argv[2], 12)):
             assert all(0 <= v <= 1 for v in ctx) and sum(ctx) <= 1 + 1e-4, ctx
 print("detect --patches writes the patch and cluster features")
 PY
+# Bad input to the offline commands: a clear error naming the problem and
+# a non-zero exit, never a run on nothing or a crash.
+expect_error() {  # expect_error PATTERN COMMAND...: fails unless COMMAND fails and says PATTERN
+  local pattern="$1"; shift
+  if "$@" >"$work/err.log" 2>&1; then echo "accepted: $*"; exit 1; fi
+  grep -q -- "$pattern" "$work/err.log" || { echo "no '$pattern' in the error of: $*"; cat "$work/err.log"; exit 1; }
+}
+seq_dir="$(dirname "$(find "$work/test" -name sequence.yaml | head -1)")"
+cp -r "$seq_dir" "$work/empty"
+grep '^#' "$seq_dir/depth.txt" > "$work/empty/depth.txt" || true
+expect_error "no frames" "$fw" eval --data "$work/empty" --models "$work/models"
+cp -r "$seq_dir" "$work/nopose"
+rm "$work/nopose/poses.txt"
+sed -i 's/^kind: patrol/kind: static/' "$work/nopose/sequence.yaml"
+expect_error "no poses.txt" "$fw" fuse "$work/nopose" --models "$work/models"
+expect_error "no pose" "$fw" eval --data "$work/nopose" --models "$work/models"
+expect_error "not in range" "$fw" sim --preset lab-a --frames -5 --out "$work/neg"
+[ ! -e "$work/neg" ] || { echo "sim wrote output for --frames -5"; exit 1; }
+printf 'preprocess: {outlier_window_radius_px: 100000}\n' > "$work/huge-window.yaml"
+expect_error "outlier_window_radius_px" "$fw" detect "$seq_dir" --models "$work/models" --config "$work/huge-window.yaml"
+echo "bad input to eval, fuse, sim and detect is refused with a clear error"

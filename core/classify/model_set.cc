@@ -31,7 +31,15 @@ absl::StatusOr<ModelSet> LoadModelSet(const std::string& dir) {
   ModelSet set;
   set.source = dir;
   const std::string meta_path = dir + "/metadata.yaml";
-  if (fs::exists(meta_path, ec)) {
+  // Without it the models would run without the options they were trained
+  // with (another pre-processing, another neighbour rule) and no feature
+  // version could be checked: refused rather than run differently.
+  if (!fs::exists(meta_path, ec)) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        meta_path, ": missing (floorwatch train writes it beside the SVMs: feature version and "
+                   "the detector options the models were trained with)"));
+  }
+  {
     std::ifstream in(meta_path, std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();

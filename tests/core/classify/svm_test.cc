@@ -326,6 +326,10 @@ TEST(ModelSetTest, LoadsWithoutClusterModelAndRefusesOtherFeatureVersions) {
   ASSERT_TRUE(loaded.ok()) << loaded.status();
   EXPECT_FALSE(loaded->has_cluster());
 
+  std::filesystem::remove(dir.file("metadata.yaml"));
+  const auto no_meta = LoadModelSet(dir.path());
+  EXPECT_EQ(no_meta.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(std::string(no_meta.status().message()), ::testing::HasSubstr("metadata.yaml: missing"));
   std::ofstream(dir.file("metadata.yaml")) << "feature_version: " << kFeatureVersion + 1 << "\n";
   EXPECT_EQ(LoadModelSet(dir.path()).status().code(), absl::StatusCode::kFailedPrecondition);
   EXPECT_EQ(LoadModelSet(dir.file("nope")).status().code(), absl::StatusCode::kNotFound);

@@ -323,9 +323,11 @@ void RegisterBenchCommand(CLI::App& app, int* exit_code) {
   auto* sub = app.add_subcommand("bench", "Measure the detector's speed against the stock-PCL build");
   sub->add_option("sequence", args->sequence, "Sequence folder (or dataset)")->required();
   sub->add_option("--json", args->json, "Write the figures as JSON to FILE");
-  sub->add_option("--frames", args->frames, "Frames to run (cycled if the sequence is shorter)");
+  sub->add_option("--frames", args->frames, "Frames to run (cycled if the sequence is shorter)")
+      ->check(CLI::Range(1, 1000000));
   sub->add_option("--reference-frames", args->reference_frames,
-                  "Frames for the (slow) reference, at most --frames");
+                  "Frames for the (slow) reference, at most --frames")
+      ->check(CLI::Range(0, 1000000));
   sub->add_option("--models", args->models, "Models folder (default models/default)");
   sub->add_option("--config", args->config, "YAML DetectorOptions");
   sub->add_flag("--filter-agreement", args->filter_agreement,

@@ -195,4 +195,5 @@ expect_error "not in range" "$fw" sim --preset lab-a --frames -5 --out "$work/ne
 [ ! -e "$work/neg" ] || { echo "sim wrote output for --frames -5"; exit 1; }
 printf 'preprocess: {outlier_window_radius_px: 100000}\n' > "$work/huge-window.yaml"
 expect_error "outlier_window_radius_px" "$fw" detect "$seq_dir" --models "$work/models" --config "$work/huge-window.yaml"
-echo "bad input to eval, fuse, sim and detect is refused with a clear error"
+expect_error "not in range" "$fw" bench "$seq_dir" --frames -1 --models "$work/models"
+echo "bad input to eval, fuse, sim, detect and bench is refused with a clear error"

@@ -87,7 +87,7 @@ void RegisterEvalCommand(CLI::App& app, int* exit_code) {
   auto a = std::make_shared<EvalArgs>();
   sub->add_option("--data", a->data, "Dataset or sequence folders (labelled)")->required();
   sub->add_option("--models", a->models, "Models folder")->capture_default_str();
-  sub->add_option("--json", a->json, "Write the figures as JSON (docs/reports.md)");
+  sub->add_option("--json", a->json, "Write the figures as JSON (the keys of ../shared/docs/reports.md)");
   sub->add_option("--report", a->report, "Write the tables as Markdown");
   sub->add_option("--pr-plot", a->pr_plot, "Write a precision-recall plot (PNG)");
   sub->add_option("--config", a->config, "Detector options YAML");

@@ -3,7 +3,7 @@
 # /etc/floorwatch/floorwatch-server.yaml; the layout is in deploy/README.md).
 # Every key is a field of server/config.proto; an unknown key is an error.
 # Relative paths are relative to this file. Flags on the command line
-# override these values.
+# override these values, except --site, which adds a site to `sites`.
 listen_address: "127.0.0.1:50051"   # loopback unless TLS (or allow_insecure_remote)
 models_dir: "/opt/floorwatch/models/default"
 sites:

@@ -104,6 +104,16 @@ nlohmann::json MetricsJson(const CvMetrics& m, bool counts) {
 
 }  // namespace
 
+void RecordValidated(const std::vector<AlertEvent>& events, std::map<uint64_t, Eigen::Vector2d>* ever) {
+  for (const AlertEvent& e : events) {
+    if (e.type == AlertEventType::kCleared) {
+      if (e.merged_into != 0) ever->erase(e.person.id);
+      continue;
+    }
+    (*ever)[e.person.id] = e.person.location.head<2>();
+  }
+}
+
 absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, const ModelSet& models,
                                           const ProgressFn& progress) {
   if (!models.has_patch() || !models.has_cluster()) {
@@ -242,6 +252,11 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
       const Sequence& seq = seqs[s]->sequence;
       if (seq.info().kind != SequenceKind::kPatrol) continue;
       FW_ASSIGN_OR_RETURN(auto fusion, SiteFusion::Create(options.fusion, options.map, seq.map()));
+      // Algorithm 1's set of validated people only grows (P <- P u loc_i):
+      // a person the alert lifecycle later clears by looking at an empty
+      // place still counts, at its last location; one merged into an older
+      // alert was that alert's body and is dropped (docs/fusion.md).
+      std::map<uint64_t, Eigen::Vector2d> ever;
       for (size_t i = 0; i < refs.size(); ++i) {
         if (refs[i].sequence != s) continue;
         FW_ASSIGN_OR_RETURN(Frame frame, seq.LoadFrame(refs[i].frame));
@@ -251,15 +266,17 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
         obs.detections = outcomes[i].sv;
         auto view = MakeCameraView(frame, seq.info().camera);
         if (view.ok()) obs.view = *view;
-        if (auto fused = fusion->AddFrame("robot", obs); !fused.ok()) {
-          return Annotate(fused.status(), frame.source);
-        }
+        auto fused = fusion->AddFrame("robot", obs);
+        if (!fused.ok()) return Annotate(fused.status(), frame.source);
+        RecordValidated(*fused, &ever);
       }
       // "After the whole patrol": the validation that follows the last
       // frame runs too (as the server does when a patrol ends).
-      FW_RETURN_IF_ERROR(fusion->AdvanceTo(fusion->Snapshot().next_validation, "robot").status());
+      auto last = fusion->AdvanceTo(fusion->Snapshot().next_validation, "robot");
+      if (!last.ok()) return last.status();
+      RecordValidated(*last, &ever);
       std::vector<Eigen::Vector2d> validated;
-      for (const Person& p : fusion->People()) validated.push_back(p.location.head<2>());
+      for (const auto& [id, xy] : ever) validated.push_back(xy);
       dr.multi_view.push_back({seq.info().name.empty() ? seq.dir() : seq.info().name,
                                ScorePatrol(validated, seq.people(), options.match_distance_m)});
     }

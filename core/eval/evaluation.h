@@ -13,6 +13,8 @@
 #ifndef FLOORWATCH_CORE_EVAL_EVALUATION_H_
 #define FLOORWATCH_CORE_EVAL_EVALUATION_H_
 
+#include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,7 @@
 #include "core/classify/model_set.h"
 #include "core/eval/frame_runner.h"
 #include "core/eval/matching.h"
+#include "core/fusion/fusion.h"
 #include "floorwatch/v1/options.pb.h"
 
 namespace floorwatch {
@@ -86,6 +89,13 @@ struct EvaluationReport {
 };
 
 // FAILED_PRECONDITION when the models lack either SVM.
+// Table V's set of people validated during a patrol, from the fusion's
+// events in order (Algorithm 1's set only grows): CONFIRMED and UPDATED put a
+// person at its location; CLEARED by looking keeps it (at its last
+// location); CLEARED by a merge drops it (it was the older alert's body).
+void RecordValidated(const std::vector<AlertEvent>& events,
+                     std::map<uint64_t, Eigen::Vector2d>* validated);
+
 absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, const ModelSet& models,
                                           const ProgressFn& progress = nullptr);
 

@@ -1,5 +1,7 @@
-// Ground-truth scoring of detections, as §IV of the paper and
-// ../shared/docs/dataset-format.md count them.
+// Ground-truth scoring of detections: the paper's metrics (§IV), counted
+// as ../shared/docs/dataset-format.md defines them (the paper gives the
+// formulas only; visibility and TN, a frame with no visible person and no
+// detection, are the data contract's).
 //
 //   std::vector<int> match;   // detection -> truth index or -1
 //   int tp = MatchOneToOne(detections_xy, truth_xy, 1.0, &match);

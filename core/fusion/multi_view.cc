@@ -107,7 +107,7 @@ std::vector<ValidatedCluster> MultiViewAnalyser::Validate(double now) {
   kept.reserve(clusters_.size());
   size_t remaining = 0;
   for (DetectionCluster& c : clusters_) {
-    // Lines 3-10: for every pair more than t^ apart the older is removed;
+    // Lines 3-7 (the listing's numbering): for every pair more than t^ apart the older is removed;
     // equivalently, keep what is within t^ of the newest (the newest is never
     // the older of a pair, and anything more than t^ older than it is the
     // older of that pair).
@@ -118,7 +118,7 @@ std::vector<ValidatedCluster> MultiViewAnalyser::Validate(double now) {
                                         return newest - d.timestamp > max_age;
                                       }),
                        c.detections.end());
-    // Lines 11-17.
+    // Lines 8-14.
     const double t_m = c.FirstTime();
     const double t_M = c.LastTime();
     const double count = static_cast<double>(c.detections.size());

@@ -27,8 +27,8 @@
 // Speed: the stock StatisticalOutlierRemoval on the full-resolution ROI
 // (a k-d tree and 50-NN queries per point) costs ~200 ms per Kinect frame.
 // Here, on organised clouds, the 50 nearest neighbours of a point are looked
-// for among the ROI points of its (2r+1)^2 pixel window (r = 4: 80
-// candidates), which is where a depth image's nearest 3-D neighbours are;
+// for among the ROI points of its (2r+1)^2 pixel window (r = 5 by default:
+// 120 candidates), which is where a depth image's nearest 3-D neighbours are;
 // the rest of the test (mean distance > global mean + 0.3 std => outlier) is
 // the stock one. Unorganised clouds: the stock test on the centroids of
 // outlier_voxel_m (2 cm) voxels, each voxel's verdict applied to its points.

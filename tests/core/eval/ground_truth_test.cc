@@ -1,10 +1,11 @@
-// CheckGroundTruth: frames whose labels, people.txt and poses disagree are
+// RecordValidated (Table V scoring) and CheckGroundTruth: frames whose labels, people.txt and poses disagree are
 // refused before they are scored (scored as they are, their people would
 // count as absent without a word).
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "core/eval/evaluation.h"
 #include "core/eval/frame_runner.h"
 #include "core/io/sequence.h"
 #include "tests/testing/temp_dir.h"
@@ -60,6 +61,37 @@ TEST(CheckGroundTruthTest, AVisiblePersonNeedsAPeopleLineAndAPose) {
   const absl::Status p = CheckGroundTruth(*no_pose, *f3, VisibilityOptions());
   EXPECT_EQ(p.code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(p.message().find("no pose"), std::string::npos) << p.message();
+}
+
+}  // namespace
+}  // namespace floorwatch
+
+namespace floorwatch {
+namespace {
+
+AlertEvent Event(AlertEventType type, uint64_t id, double x, uint64_t merged_into = 0) {
+  AlertEvent e;
+  e.type = type;
+  e.person.id = id;
+  e.person.location = Eigen::Vector3d(x, 0.0, 0.0);
+  e.merged_into = merged_into;
+  return e;
+}
+
+TEST(RecordValidatedTest, KeepsPeopleClearedByLookingAndDropsMergedOnes) {
+  std::map<uint64_t, Eigen::Vector2d> validated;
+  RecordValidated({Event(AlertEventType::kConfirmed, 1, 2.0), Event(AlertEventType::kConfirmed, 2, 3.2)},
+                  &validated);
+  // 2 came within 1 m of 1: the same body, merged into the older alert.
+  RecordValidated({Event(AlertEventType::kUpdated, 1, 2.4), Event(AlertEventType::kCleared, 2, 3.2, 1)},
+                  &validated);
+  // 3 was a false confirmation, later cleared by looking at an empty place:
+  // still a false positive of the patrol (Algorithm 1's set only grows).
+  RecordValidated({Event(AlertEventType::kConfirmed, 3, 6.0)}, &validated);
+  RecordValidated({Event(AlertEventType::kCleared, 3, 6.0)}, &validated);
+  ASSERT_EQ(validated.size(), 2u);
+  EXPECT_DOUBLE_EQ(validated.at(1).x(), 2.4);
+  EXPECT_DOUBLE_EQ(validated.at(3).x(), 6.0);
 }
 
 }  // namespace

@@ -280,6 +280,10 @@ int RunDetect(const DetectArgs& a) {
   }
   std::cout << absl::StrFormat("%d frame(s), %d with a detection, %d error(s)\n", frames,
                                with_detections, failures);
+  if (frames == 0) {
+    std::cerr << "floorwatch detect: " << a.sequence << ": no frames (empty depth.txt?)\n";
+    return 1;
+  }
   return failures > 0 ? 1 : 0;
 }
 

@@ -1,6 +1,7 @@
 #include "core/common/options_io.h"
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <google/protobuf/util/json_util.h>
@@ -116,6 +117,25 @@ absl::Status MergeOptionsFromYamlNode(const YAML::Node& node, google::protobuf::
   return absl::OkStatus();
 }
 
+absl::Status CheckYamlKeysUnique(const YAML::Node& node, const std::string& source) {
+  if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : YamlToJson(kv.first);
+      if (!seen.insert(key).second) {
+        return absl::InvalidArgumentError(absl::StrCat(source, ":", kv.first.Mark().line + 1,
+                                                       ": key '", key, "' given twice"));
+      }
+      if (absl::Status s = CheckYamlKeysUnique(kv.second, source); !s.ok()) return s;
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) {
+      if (absl::Status s = CheckYamlKeysUnique(item, source); !s.ok()) return s;
+    }
+  }
+  return absl::OkStatus();
+}
+
 absl::Status MergeOptionsFromYaml(const std::string& yaml_text, google::protobuf::Message* message,
                                   const std::string& source) {
   YAML::Node node;
@@ -125,6 +145,7 @@ absl::Status MergeOptionsFromYaml(const std::string& yaml_text, google::protobuf
     return absl::InvalidArgumentError(absl::StrCat(source, ": YAML error at line ", e.mark.line + 1,
                                                    ": ", e.msg));
   }
+  if (absl::Status s = CheckYamlKeysUnique(node, source); !s.ok()) return s;
   return MergeOptionsFromYamlNode(node, message, source);
 }
 

@@ -42,6 +42,11 @@ std::string OptionsToJson(const google::protobuf::Message& message);
 // would say, e.g. {"classifier": {"min_positive_neighbours": 3}}.
 std::string SetOptionsToJson(const google::protobuf::Message& message);
 
+// INVALID_ARGUMENT naming `source`, the key and its line when a mapping in
+// `node` (at any depth) has the same key twice: yaml-cpp keeps both and a
+// lookup quietly takes one of them.
+absl::Status CheckYamlKeysUnique(const YAML::Node& node, const std::string& source);
+
 // Converts a YAML node to JSON text (maps, sequences, scalars: numbers and
 // booleans are emitted bare, other scalars quoted).
 std::string YamlToJson(const YAML::Node& node);

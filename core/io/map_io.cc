@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "absl/strings/str_cat.h"
+#include "core/common/options_io.h"
 #include "absl/strings/str_format.h"
 #include "core/common/status_macros.h"
 #include "core/io/image_io.h"
@@ -106,6 +107,7 @@ absl::StatusOr<OccupancyMap> LoadMapYaml(const std::string& yaml_path) {
         absl::StrCat(yaml_path, ":", e.mark.line + 1, ": YAML syntax error: ", e.msg));
   }
   if (!doc.IsMap()) return absl::InvalidArgumentError(absl::StrCat(yaml_path, ": not a YAML mapping"));
+  if (absl::Status s = CheckYamlKeysUnique(doc, yaml_path); !s.ok()) return s;
   MapLoadParameters params;
   std::string image;
   double resolution = 0;

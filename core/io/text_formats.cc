@@ -12,6 +12,7 @@
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "core/common/options_io.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
@@ -106,6 +107,7 @@ absl::StatusOr<SequenceInfo> ParseSequenceYaml(const std::string& text, const st
   if (!root.IsMap()) {
     return absl::InvalidArgumentError(absl::StrCat(source, ": must be a YAML mapping"));
   }
+  if (absl::Status s = CheckYamlKeysUnique(root, source); !s.ok()) return s;
   SequenceInfo info;
   bool have_format = false, have_camera = false;
   auto where = [&](const YAML::Node& n) {

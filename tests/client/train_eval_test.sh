@@ -186,6 +186,7 @@ seq_dir="$(dirname "$(find "$work/test" -name sequence.yaml | head -1)")"
 cp -r "$seq_dir" "$work/empty"
 grep '^#' "$seq_dir/depth.txt" > "$work/empty/depth.txt" || true
 expect_error "no frames" "$fw" eval --data "$work/empty" --models "$work/models"
+expect_error "no frames" "$fw" detect "$work/empty" --models "$work/models"
 cp -r "$seq_dir" "$work/nopose"
 rm "$work/nopose/poses.txt"
 sed -i 's/^kind: patrol/kind: static/' "$work/nopose/sequence.yaml"

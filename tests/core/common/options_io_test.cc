@@ -48,6 +48,15 @@ TEST(OptionsTest, UnknownKeyIsAnError) {
   EXPECT_DOUBLE_EQ(o.preprocess().max_height_m(), 0.66);  // untouched
 }
 
+TEST(OptionsTest, AKeyGivenTwiceIsAnError) {
+  v1::DetectorOptions o;
+  const auto s = MergeOptionsFromYaml(
+      "classifier:\n  min_positive_neighbours: 3\n  min_positive_neighbours: 5\n", &o, "t.yaml");
+  ASSERT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(s.message(), ::testing::HasSubstr("t.yaml:3"));
+  EXPECT_THAT(s.message(), ::testing::HasSubstr("min_positive_neighbours"));
+}
+
 TEST(OptionsTest, WrongTypeAndBadSyntaxAreErrors) {
   v1::DetectorOptions o;
   EXPECT_EQ(MergeOptionsFromYaml("preprocess: {outlier_mean_k: many}\n", &o).code(),

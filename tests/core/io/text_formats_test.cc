@@ -62,6 +62,15 @@ TEST(SequenceYamlTest, UnknownKeyIsAnErrorNamingKeyAndLine) {
   EXPECT_THAT(info.status().message(), HasSubstr("depht_scale"));
 }
 
+TEST(SequenceYamlTest, AKeyGivenTwiceIsAnErrorNamingKeyAndLine) {
+  // yaml-cpp keeps both; a lookup would quietly take one of them.
+  const std::string text = std::string(kGoodYaml) + "kind: static\n";
+  auto info = ParseSequenceYaml(text, "seq/sequence.yaml");
+  ASSERT_EQ(info.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(info.status().message(), HasSubstr("seq/sequence.yaml:13"));
+  EXPECT_THAT(info.status().message(), HasSubstr("'kind' given twice"));
+}
+
 TEST(SequenceYamlTest, UnknownCameraKeyIsAnError) {
   std::string text = kGoodYaml;
   text.replace(text.find("  fx:"), 5, "  fz:");

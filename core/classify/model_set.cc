@@ -15,14 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-absl::Status CheckDims(const SvmClassifier& svm, int expected, const std::string& what) {
-  if (svm.dimensions() != expected) {
-    return absl::FailedPreconditionError(absl::StrCat(what, " has ", svm.dimensions(),
-                                                      " features, this build expects ", expected));
-  }
-  return absl::OkStatus();
-}
-
 }  // namespace
 
 absl::StatusOr<ModelSet> LoadModelSet(const std::string& dir) {
@@ -70,7 +62,18 @@ absl::StatusOr<ModelSet> LoadModelSet(const std::string& dir) {
   }
   auto patch = SvmClassifier::Load(dir + "/patch.svm", dir + "/patch.scale");
   if (!patch.ok()) return patch.status();
-  if (absl::Status s = CheckDims(*patch, kPatchFeatureCount, dir + "/patch.svm"); !s.ok()) return s;
+  {
+    // Table I's 16 features, or 21 with the context; the metadata must say which.
+    const bool context = set.detector_options.classifier().patch_context_features();
+    const int expected = PatchFeatureCount(context);
+    if (patch->dimensions() != expected) {
+      return absl::FailedPreconditionError(absl::StrCat(
+          dir, "/patch.svm has ", patch->dimensions(), " features, but its metadata.yaml says ",
+          expected, " (detector.classifier.patch_context_features: ", context ? "true" : "false",
+          "); this build knows ", PatchFeatureCount(false), " (Table I) or ", PatchFeatureCount(true),
+          " (with the context)"));
+    }
+  }
   set.patch = std::make_shared<const SvmClassifier>(*std::move(patch));
   if (fs::exists(dir + "/cluster.svm", ec)) {
     auto cluster = SvmClassifier::Load(dir + "/cluster.svm", dir + "/cluster.scale");

@@ -91,6 +91,8 @@ class SupervoxelDetector final : public DetectorInterface {
                                                    : models.cluster_threshold.value_or(c.cluster_threshold());
     // The cluster SVM's input decides the cluster feature set; without one
     // (training collects cluster samples) the options do.
+    patch_context_ = models.has_patch() ? models.patch->dimensions() == PatchFeatureCount(true)
+                                        : c.patch_context_features();
     if (models.has_cluster()) {
       const int dims = models.cluster->dimensions();
       cluster_heights_ = dims == ClusterFeatureCount(true, false) || dims == ClusterFeatureCount(true, true);
@@ -129,6 +131,9 @@ class SupervoxelDetector final : public DetectorInterface {
     for (size_t i = 0; i < patches.size(); ++i) {
       features[i] = PatchFeatures(roi.points, roi.height, patches[i], up,
                                   options_.classifier().patch_shape_from_voxels());
+    }
+    if (patch_context_) {
+      AppendPatchContextFeatures(patches, options_.classifier().patch_context_radius_m(), &features);
     }
     r.timings.patch_features_ms = lap.Lap();
 
@@ -258,6 +263,7 @@ class SupervoxelDetector final : public DetectorInterface {
   ModelSet models_;
   bool reference_;
   double patch_threshold_ = 0;
+  bool patch_context_ = false;  // the patch SVM takes Table I's 16 + 5 context features
   double cluster_threshold_ = 0;
   bool cluster_heights_ = false;
   bool cluster_context_ = false;
@@ -444,6 +450,9 @@ absl::Status ValidateDetectorOptions(const v1::DetectorOptions& options) {
                            c.min_positive_neighbours(), "must be >= 0"));
   FW_RETURN_IF_ERROR(Check(c.neighbour_radius_m() > 0 && c.neighbour_radius_m() <= 10, "classifier.neighbour_radius_m",
                            c.neighbour_radius_m(), "must be in (0, 10] m"));
+  FW_RETURN_IF_ERROR(Check(c.patch_context_radius_m() > 0 && c.patch_context_radius_m() <= 10,
+                           "classifier.patch_context_radius_m", c.patch_context_radius_m(),
+                           "must be in (0, 10] m"));
   FW_RETURN_IF_ERROR(Check(c.cluster_tolerance_m() > 0 && c.cluster_tolerance_m() <= 10, "classifier.cluster_tolerance_m",
                            c.cluster_tolerance_m(), "must be in (0, 10] m"));
   FW_RETURN_IF_ERROR(Check(c.min_cluster_patches() >= 1, "classifier.min_cluster_patches", c.min_cluster_patches(), "must be >= 1"));

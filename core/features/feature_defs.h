@@ -21,6 +21,13 @@ inline constexpr int kClusterFeatureCountWithHeights = kClusterFeatureCount + kC
 // And 3 of what surrounds the cluster in the depth image, after the others
 // (ClassifierOptions::cluster_context_features; cluster_context.h).
 inline constexpr int kClusterContextFeatureCount = 3;
+// Beyond the paper: 5 patch features of the patch's surroundings, after
+// Table I's 16 (ClassifierOptions::patch_context_features;
+// PatchContextFeatures in patch_features.h).
+inline constexpr int kPatchContextFeatureCount = 5;
+constexpr int PatchFeatureCount(bool context) {
+  return kPatchFeatureCount + (context ? kPatchContextFeatureCount : 0);
+}
 // The cluster feature count of a set: 9, 15 (heights), 12 (context) or 18.
 constexpr int ClusterFeatureCount(bool heights, bool context) {
   return kClusterFeatureCount + (heights ? kClusterHeightFeatureCount : 0) +

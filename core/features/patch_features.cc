@@ -1,7 +1,10 @@
 #include "core/features/patch_features.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 #include "core/features/obb.h"
 
@@ -77,6 +80,66 @@ std::vector<float> PatchFeatures(const std::vector<Eigen::Vector3f>& points,
   f[14] = static_cast<float>(D / std::max(W, kMin));
   f[15] = static_cast<float>(H / std::max(D, kMin));
   return f;
+}
+
+void AppendPatchContextFeatures(const std::vector<Patch>& patches, double radius,
+                                std::vector<std::vector<float>>* features) {
+  const size_t n = std::min(patches.size(), features->size());
+  if (n == 0 || !(radius > 0)) return;
+  // A horizontal grid of cell `radius`: the neighbours of a patch are in its
+  // cell and the 8 around it.
+  const double inv = 1.0 / radius;
+  auto cell_of = [&](size_t i) {
+    return std::pair<int64_t, int64_t>(static_cast<int64_t>(std::floor(patches[i].centroid.x() * inv)),
+                                       static_cast<int64_t>(std::floor(patches[i].centroid.y() * inv)));
+  };
+  auto key = [](int64_t x, int64_t y) {
+    return (static_cast<uint64_t>(x) << 32) ^ (static_cast<uint64_t>(y) & 0xffffffffull);
+  };
+  std::unordered_map<uint64_t, std::vector<int>> grid;
+  grid.reserve(n);
+  for (size_t i = 0; i < n; ++i) {
+    if (!patches[i].centroid.allFinite()) continue;
+    const auto [cx, cy] = cell_of(i);
+    grid[key(cx, cy)].push_back(static_cast<int>(i));
+  }
+  const double r2 = radius * radius;
+  std::vector<std::array<float, kPatchContextFeatureCount>> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    std::array<float, kPatchContextFeatureCount>& f = out[i];
+    f.fill(0.0f);
+    if (!patches[i].centroid.allFinite()) continue;
+    const auto [cx, cy] = cell_of(i);
+    int count = 0;
+    double top_max = -1e30, top_sum = 0, top_sq = 0, angle_sum = 0;
+    for (int64_t dx = -1; dx <= 1; ++dx) {
+      for (int64_t dy = -1; dy <= 1; ++dy) {
+        auto it = grid.find(key(cx + dx, cy + dy));
+        if (it == grid.end()) continue;
+        for (int j : it->second) {
+          const Eigen::Vector2f d = patches[j].centroid.head<2>() - patches[i].centroid.head<2>();
+          if (d.squaredNorm() > r2) continue;
+          const std::vector<float>& fj = (*features)[j];
+          const double top = fj[5];
+          ++count;
+          top_max = std::max(top_max, top);
+          top_sum += top;
+          top_sq += top * top;
+          angle_sum += fj[3];
+        }
+      }
+    }
+    if (count == 0) continue;  // cannot happen: the patch itself is in range
+    const double mean = top_sum / count;
+    f[0] = static_cast<float>(count);
+    f[1] = static_cast<float>(top_max);
+    f[2] = static_cast<float>(mean);
+    f[3] = static_cast<float>(std::sqrt(std::max(0.0, top_sq / count - mean * mean)));
+    f[4] = static_cast<float>(angle_sum / count);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    (*features)[i].insert((*features)[i].end(), out[i].begin(), out[i].end());
+  }
 }
 
 }  // namespace floorwatch

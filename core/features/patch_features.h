@@ -61,6 +61,21 @@ std::vector<float> PatchFeatures(const std::vector<Eigen::Vector3f>& points,
                                  const std::vector<float>& heights, const Patch& patch,
                                  const Eigen::Vector3d& up, bool shape_from_voxels = false);
 
+// Beyond the paper (ClassifierOptions::patch_context_features): appends to
+// each patch's Table I features 5 of the patches around it, those whose
+// centroids lie within `radius` metres of its own along the floor (the work
+// frame's x-y plane; the patch itself included), from their Table I
+// features (`features[j]`, at least 16 each):
+//   16: context count     = how many patches                    1
+//   17: context top max   = the highest top height (feature 5)  m
+//   18: context top mean  = the mean top height                 m
+//   19: context top std   = the standard deviation of the tops  m
+//   20: context angle     = the mean of their angle means (3)   degrees
+// A patch of a body lying in the open has body around it, low and level; a
+// cushion has a backrest or an armrest beside it, a bag little around it.
+void AppendPatchContextFeatures(const std::vector<Patch>& patches, double radius,
+                                std::vector<std::vector<float>>* features);
+
 // The patch's gravity-aligned OBB (the one features 7..15 use).
 OrientedBox PatchObb(const std::vector<Eigen::Vector3f>& points, const Patch& patch,
                      const Eigen::Vector3d& up);

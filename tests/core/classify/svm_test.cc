@@ -396,5 +396,34 @@ TEST(ModelSetTest, ClusterSvmDimensionsMustMatchTheContextFeatureOption) {
   EXPECT_TRUE(LoadModelSet(both.path()).ok());
 }
 
+TEST(ModelSetTest, PatchSvmDimensionsMustMatchThePatchContextOption) {
+  std::vector<std::vector<float>> p16, p21, c9;
+  std::vector<int> y16, y21, y9;
+  MakeBlobs(40, kPatchFeatureCount, 3, &p16, &y16);
+  MakeBlobs(40, PatchFeatureCount(true), 4, &p21, &y21);
+  MakeBlobs(40, kClusterFeatureCount, 5, &c9, &y9);
+  ModelSet set;
+  set.patch = std::make_shared<SvmClassifier>(*SvmClassifier::Train(p21, y21, 1, 0.1));
+  set.cluster = std::make_shared<SvmClassifier>(*SvmClassifier::Train(c9, y9, 1, 0.1));
+  set.metadata_yaml = "detector: {\"classifier\": {\"patch_context_features\": true}}\n";
+  ScopedDir dir;
+  ASSERT_TRUE(SaveModelSet(set, dir.path()).ok());
+  auto loaded = LoadModelSet(dir.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  EXPECT_EQ(loaded->patch->dimensions(), 21);
+
+  // 21 features, metadata without the option: refused, naming it.
+  std::ofstream(dir.file("metadata.yaml")) << "feature_version: " << kFeatureVersion << "\n";
+  auto refused = LoadModelSet(dir.path());
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(std::string(refused.status().message()), ::testing::HasSubstr("patch_context_features"));
+
+  // Table I's 16 with the option set: refused too.
+  set.patch = std::make_shared<SvmClassifier>(*SvmClassifier::Train(p16, y16, 1, 0.1));
+  ScopedDir dir16;
+  ASSERT_TRUE(SaveModelSet(set, dir16.path()).ok());
+  EXPECT_EQ(LoadModelSet(dir16.path()).status().code(), absl::StatusCode::kFailedPrecondition);
+}
+
 }  // namespace
 }  // namespace floorwatch

@@ -370,6 +370,53 @@ TEST(DetectorTest, HeightFeaturesFollowTheOptionAndThenTheClusterModel) {
   EXPECT_FALSE(r->detections.empty());
 }
 
+TEST(DetectorTest, PatchContextFeaturesFollowTheOptionAndThenThePatchModel) {
+  const std::vector<Frame> frames = TrainingFrames();
+  DetectRequest req;
+  req.keep_features = true;
+  v1::DetectorOptions ctx;
+  ctx.mutable_classifier()->set_patch_context_features(true);
+  // Without models the option decides: 21 features, Table I's 16 unchanged.
+  auto plain = CreateSupervoxelDetector({}, {})->Detect(frames[0], req);
+  auto more = CreateSupervoxelDetector(ctx, {})->Detect(frames[0], req);
+  ASSERT_TRUE(plain.ok() && more.ok());
+  ASSERT_FALSE(plain->patch_features.empty());
+  ASSERT_EQ(plain->patch_features.size(), more->patch_features.size());
+  for (size_t i = 0; i < more->patch_features.size(); ++i) {
+    ASSERT_EQ(plain->patch_features[i].size(), static_cast<size_t>(kPatchFeatureCount));
+    ASSERT_EQ(more->patch_features[i].size(), static_cast<size_t>(PatchFeatureCount(true)));
+    for (int k = 0; k < kPatchFeatureCount; ++k) EXPECT_EQ(more->patch_features[i][k], plain->patch_features[i][k]);
+    EXPECT_GE(more->patch_features[i][16], 1.0f);                                   // itself at least
+    EXPECT_GE(more->patch_features[i][17], more->patch_features[i][5] - 1e-6f);   // max top >= own top
+  }
+  // With a patch SVM, its size decides: a 21-feature SVM gets 21 with the
+  // option off, a 16-feature one 16 with it on.
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  auto collector = CreateSupervoxelDetector(ctx, {});
+  for (const Frame& f : frames) CollectSamples(collector.get(), f, &px, &py);
+  ModelSet models;
+  auto patch = SvmClassifier::Train(px, py, 1, 0.1);
+  ASSERT_TRUE(patch.ok());
+  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+  auto by_model = CreateSupervoxelDetector({}, models)->Detect(frames[0], req);
+  ASSERT_TRUE(by_model.ok()) << by_model.status();
+  ASSERT_FALSE(by_model->patch_features.empty());
+  EXPECT_EQ(by_model->patch_features[0].size(), static_cast<size_t>(PatchFeatureCount(true)));
+  std::vector<std::vector<float>> px16;
+  std::vector<int> py16;
+  auto bare = CreateSupervoxelDetector({}, {});
+  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px16, &py16);
+  ModelSet models16;
+  auto patch16 = SvmClassifier::Train(px16, py16, 1, 0.1);
+  ASSERT_TRUE(patch16.ok());
+  models16.patch = std::make_shared<SvmClassifier>(*std::move(patch16));
+  auto by_model16 = CreateSupervoxelDetector(ctx, models16)->Detect(frames[0], req);
+  ASSERT_TRUE(by_model16.ok()) << by_model16.status();
+  ASSERT_FALSE(by_model16->patch_features.empty());
+  EXPECT_EQ(by_model16->patch_features[0].size(), static_cast<size_t>(kPatchFeatureCount));
+}
+
 TEST(DetectorTest, ContextFeaturesFollowTheOptionAndThenTheClusterModel) {
   const std::vector<Frame> frames = TrainingFrames();
   auto bare = CreateSupervoxelDetector({}, {});

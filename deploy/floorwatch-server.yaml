@@ -15,6 +15,7 @@ max_queue: 32            # frames waiting for a worker, server-wide
 max_sessions: 16         # concurrent Patrol streams
 max_frame_bytes: 8388608 # largest request, bytes
 max_fps: 30              # per session
+session_idle_timeout_s: 300  # a Patrol stream silent this long is ended
 drain_timeout_s: 10      # on SIGTERM
 # tls:
 #   cert_file: "/etc/floorwatch/server.crt"

@@ -52,6 +52,9 @@ absl::Status ValidateServerConfig(const ServerConfig& c) {
   if (c.max_frame_bytes() < 1024) return bad("max_frame_bytes must be >= 1024");
   if (!(c.max_fps() >= 0)) return bad("max_fps must be >= 0");
   if (!(c.drain_timeout_s() >= 0)) return bad("drain_timeout_s must be >= 0");
+  if (!(c.session_idle_timeout_s() >= 0) || c.session_idle_timeout_s() > 1e7) {
+    return bad("session_idle_timeout_s must be in 0..1e7 (0 = no idle timeout)");
+  }
   std::set<std::string> ids;
   for (const SiteConfig& s : c.sites()) {
     if (s.id().empty()) return bad("sites[].id is empty");

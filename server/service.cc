@@ -166,10 +166,41 @@ absl::Status FallDetectorService::Load(ServiceDeps deps) {
   }
   state->pool = std::make_unique<WorkerPool>(config.workers(), config.max_queue());
   state->loaded.store(true);
+  StartIdleWatchdog();
   return absl::OkStatus();
 }
 
-FallDetectorService::~FallDetectorService() { StopWorkers(); }
+FallDetectorService::~FallDetectorService() {
+  StopIdleWatchdog();
+  StopWorkers();
+}
+
+// Every tick (a quarter of the timeout, at most 1 s) each open Patrol
+// stream that has waited longer than the timeout for its client is ended.
+void FallDetectorService::StartIdleWatchdog() {
+  const double timeout_s = state_->config.session_idle_timeout_s();
+  if (!(timeout_s > 0) || idle_thread_.joinable()) return;
+  const auto timeout = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(timeout_s));
+  const auto tick = std::min<std::chrono::steady_clock::duration>(timeout / 4, std::chrono::seconds(1));
+  idle_thread_ = std::thread([this, timeout, tick] {
+    std::unique_lock<std::mutex> lock(watchdog_mu_);
+    while (!watchdog_cv_.wait_for(lock, tick, [this] { return watchdog_stop_; })) {
+      const auto now = std::chrono::steady_clock::now();
+      std::lock_guard<std::mutex> streams(state_->streams_mu);
+      for (IdleStream* s : state_->streams) s->ExpireIfIdle(now, timeout);
+    }
+  });
+}
+
+void FallDetectorService::StopIdleWatchdog() {
+  {
+    std::lock_guard<std::mutex> lock(watchdog_mu_);
+    watchdog_stop_ = true;
+  }
+  watchdog_cv_.notify_all();
+  if (idle_thread_.joinable()) idle_thread_.join();
+}
 
 grpc::ServerBidiReactor<v1::PatrolRequest, v1::PatrolResponse>* FallDetectorService::Patrol(
     grpc::CallbackServerContext* ctx) {

@@ -20,6 +20,7 @@
 #include <mutex>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <grpcpp/grpcpp.h>
@@ -68,11 +69,22 @@ class AlertHub {
 
 struct Counters {
   std::atomic<uint64_t> sessions_created{0};
+  std::atomic<uint64_t> sessions_idle_expired{0};
   std::atomic<uint64_t> sessions_destroyed{0};
   std::atomic<uint64_t> frames_processed{0};
   std::atomic<uint64_t> frames_rejected{0};
   std::atomic<uint64_t> detect_frame_calls{0};
   std::atomic<uint64_t> alerts_logged{0};
+};
+
+// A stream the idle watchdog may end (the Patrol reactor). ExpireIfIdle
+// is called under ServiceState::streams_mu; the stream unregisters itself
+// (which takes that lock) before it is deleted.
+class IdleStream {
+ public:
+  virtual ~IdleStream() = default;
+  virtual void ExpireIfIdle(std::chrono::steady_clock::time_point now,
+                            std::chrono::steady_clock::duration timeout) = 0;
 };
 
 // Everything the handlers share. Thread-safe as documented per member.
@@ -98,6 +110,17 @@ struct ServiceState {
   std::map<std::string, int> event_counts;  // alert id -> events published this run
   std::mutex idle_mu;
   std::condition_variable idle_cv;
+  // Open Patrol streams, for the idle watchdog (session_idle_timeout_s).
+  std::mutex streams_mu;
+  std::set<IdleStream*> streams;
+  void RegisterStream(IdleStream* s) {
+    std::lock_guard<std::mutex> lock(streams_mu);
+    streams.insert(s);
+  }
+  void UnregisterStream(IdleStream* s) {
+    std::lock_guard<std::mutex> lock(streams_mu);
+    streams.erase(s);
+  }
 
   // UNAUTHENTICATED unless tokens is empty or the call carries
   // `authorization: Bearer <token>` with a known token.
@@ -150,7 +173,14 @@ class FallDetectorService final : public v1::FallDetector::CallbackService {
   ServiceState& state() { return *state_; }
 
  private:
+  void StartIdleWatchdog();
+  void StopIdleWatchdog();
+
   std::unique_ptr<ServiceState> state_;
+  std::thread idle_thread_;
+  std::mutex watchdog_mu_;
+  std::condition_variable watchdog_cv_;
+  bool watchdog_stop_ = false;
 };
 
 // Resident memory of this process, bytes (0 when unknown).

@@ -39,10 +39,17 @@ absl::StatusOr<SiteFrameOutput> Site::AddFrame(const std::string& robot_id, cons
   if (view.ok()) obs.view = *view;
   SiteFrameOutput out;
   std::lock_guard<std::mutex> lock(mu_);
-  const bool too_old = fusion_->FrameTooOld(obs.timestamp);
+  const bool duplicate = fusion_->AlreadyFused(robot_id, obs.timestamp);
+  const bool too_old = !duplicate && fusion_->FrameTooOld(obs.timestamp);
   const double site_now = fusion_->now();
   auto events = fusion_->AddFrame(robot_id, obs, &out.verified);
   if (!events.ok()) return events.status();
+  if (duplicate) {
+    out.diagnostics.push_back(absl::StrFormat(
+        "robot %s already sent a frame at %.6f s (a frame resent after a reconnect?): its "
+        "detections are not fused again",
+        robot_id, obs.timestamp));
+  }
   if (too_old) {
     out.diagnostics.push_back(absl::StrFormat(
         "frame at %.3f s is more than max_age_s = %g s behind the site's clock (%.3f s): its "

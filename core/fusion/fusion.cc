@@ -109,6 +109,7 @@ SiteFusion::SiteFusion(const v1::FusionOptions& options, std::optional<MapVerifi
 void SiteFusion::RunValidation(double t, const std::string& robot_id,
                                std::vector<AlertEvent>* events) {
   ++validations_;
+  PruneFrameTimes(t);
   const size_t first_event = events->size();
   std::map<uint64_t, Eigen::Vector3d> before;
   for (const auto& [id, state] : people_) before[id] = state.person.location;
@@ -356,6 +357,14 @@ absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AddFrame(const std::string& 
     }
   }
 
+  if (AlreadyFused(robot_id, t)) {
+    ++duplicate_frames_;
+    if (verified != nullptr) *verified = std::move(detections);
+    auto& last_time = robot_last_time_[robot_id];
+    last_time = std::max(last_time, t);
+    return std::vector<AlertEvent>{};
+  }
+
   std::vector<AlertEvent> events;
   if (!started_) {
     started_ = true;
@@ -370,6 +379,7 @@ absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AddFrame(const std::string& 
   ++frames_;
 
   const bool too_old = t < now_ - options_.max_age_s();
+  if (!too_old) robot_frame_times_[robot_id].insert(t);
   std::vector<bool> detected_near(people_.size(), false);
   for (const Detection& d : detections) {
     ++detections_;
@@ -469,7 +479,22 @@ FusionSnapshot SiteFusion::Snapshot() const {
   s.rejected_detections = rejected_;
   s.evicted_detections = analyser_.num_evicted();
   s.validations = validations_;
+  s.duplicate_frames = duplicate_frames_;
   return s;
+}
+
+bool SiteFusion::AlreadyFused(const std::string& robot_id, double timestamp) const {
+  auto it = robot_frame_times_.find(robot_id);
+  return it != robot_frame_times_.end() && it->second.count(timestamp) > 0;
+}
+
+void SiteFusion::PruneFrameTimes(double t) {
+  const double oldest = t - options_.max_age_s();
+  for (auto it = robot_frame_times_.begin(); it != robot_frame_times_.end();) {
+    std::set<double>& times = it->second;
+    times.erase(times.begin(), times.lower_bound(oldest));
+    it = times.empty() ? robot_frame_times_.erase(it) : std::next(it);
+  }
 }
 
 }  // namespace floorwatch

@@ -69,6 +69,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -149,6 +150,7 @@ struct FusionSnapshot {
   uint64_t rejected_detections = 0;  // by map verification (or no pose)
   uint64_t evicted_detections = 0;   // by the max_detections bound
   uint64_t validations = 0;          // Algorithm 1 runs
+  uint64_t duplicate_frames = 0;     // resent frames not fused again (AlreadyFused)
 };
 
 class SiteFusion {
@@ -182,6 +184,13 @@ class SiteFusion {
     return started_ && timestamp < now_ - options_.max_age_s();
   }
   double now() const { return now_; }
+  // True when a frame of `robot_id` at exactly `timestamp` has already been
+  // fused (within the last max_age_s of the site's clock), in this session
+  // or an earlier one: a frame resent after a reconnect. AddFrame then
+  // map-verifies its detections for the caller but fuses nothing (no
+  // detection, no clearing look, no frame counted) and returns no events;
+  // counted in FusionSnapshot::duplicate_frames.
+  bool AlreadyFused(const std::string& robot_id, double timestamp) const;
 
   // Runs the validations due at or before sensor time `timestamp` (no
   // detections added, nothing cleared); their events carry `robot_id`.
@@ -217,6 +226,11 @@ class SiteFusion {
   MultiViewAnalyser analyser_;
   std::map<uint64_t, PersonState> people_;
   std::map<std::string, double> robot_last_time_;
+  // Timestamps of each robot's fused frames not older than now_ - max_age_s
+  // (kept across ResetRobotClock, so a resent frame is recognised).
+  std::map<std::string, std::set<double>> robot_frame_times_;
+  void PruneFrameTimes(double t);  // drops times older than t - max_age_s
+  uint64_t duplicate_frames_ = 0;
   bool started_ = false;
   double now_ = 0.0;
   double t0_ = 0.0;                 // first frame's timestamp

@@ -29,9 +29,10 @@ void PersonToProto(const Person& p, const std::string& alert_id, v1::ValidatedPe
 }
 
 class PatrolReactor final
-    : public grpc::ServerBidiReactor<v1::PatrolRequest, v1::PatrolResponse> {
+    : public grpc::ServerBidiReactor<v1::PatrolRequest, v1::PatrolResponse>, public IdleStream {
  public:
   PatrolReactor(ServiceState* state, grpc::CallbackServerContext* ctx) : state_(state), ctx_(ctx) {
+    state_->RegisterStream(this);  // before mu_: the watchdog takes streams_mu, then mu_
     std::lock_guard<std::mutex> lock(mu_);
     grpc::Status auth = state_->CheckAuth(ctx);
     if (!auth.ok()) {
@@ -39,12 +40,13 @@ class PatrolReactor final
     } else if (state_->draining.load()) {
       FinishLocked(grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down"));
     } else {
-      StartRead(&request_);
+      StartReadLocked();
     }
   }
 
   void OnReadDone(bool ok) override {
     std::lock_guard<std::mutex> lock(mu_);
+    reading_ = false;
     if (finished_) return;
     if (!ok) {  // the robot closed its side (or the call was cancelled)
       if (session_open_ && !cancelled_ && !ctx_->IsCancelled()) {
@@ -89,7 +91,7 @@ class PatrolReactor final
     } else if (state_->draining.load()) {
       FinishLocked(grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down"));
     } else {
-      StartRead(&request_);
+      StartReadLocked();
     }
   }
 
@@ -100,11 +102,31 @@ class PatrolReactor final
   }
 
   void OnDone() override {
+    state_->UnregisterStream(this);
     ReleaseSession();
     delete this;
   }
 
+  // The idle watchdog (session_idle_timeout_s): ends the stream when it has
+  // waited longer than `timeout` for the client's next message.
+  void ExpireIfIdle(std::chrono::steady_clock::time_point now,
+                    std::chrono::steady_clock::duration timeout) override {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (finished_ || busy_ || !reading_ || now - read_started_ <= timeout) return;
+    state_->counters.sessions_idle_expired.fetch_add(1);
+    FinishLocked(grpc::Status(
+        grpc::StatusCode::DEADLINE_EXCEEDED,
+        absl::StrCat("no message for ", state_->config.session_idle_timeout_s(),
+                     " s (session_idle_timeout_s): the session is closed; open a new Patrol stream")));
+  }
+
  private:
+  void StartReadLocked() {
+    reading_ = true;
+    read_started_ = std::chrono::steady_clock::now();
+    StartRead(&request_);
+  }
+
   // The session stops counting as active before its final status is sent:
   // a robot that has seen its stream finish and then ends another robot's
   // patrol on the site must find it gone (ServiceTest.TheEndOfAPatrol...).
@@ -322,6 +344,8 @@ class PatrolReactor final
   bool finished_ = false;
   bool cancelled_ = false;
   bool busy_ = false;  // a frame is being processed or a response written
+  bool reading_ = false;  // waiting for the client's next message, since read_started_
+  std::chrono::steady_clock::time_point read_started_;
   // Session.
   bool session_open_ = false;
   std::atomic<bool> released_{false};  // the active-session counts were decremented

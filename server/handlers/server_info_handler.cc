@@ -33,6 +33,7 @@ grpc::ServerUnaryReactor* HandleGetServerInfo(ServiceState* state,
   v1::Counters* c = response->mutable_counters();
   c->set_sessions_created(state->counters.sessions_created.load());
   c->set_sessions_destroyed(state->counters.sessions_destroyed.load());
+  c->set_sessions_idle_expired(state->counters.sessions_idle_expired.load());
   c->set_frames_processed(state->counters.frames_processed.load());
   c->set_frames_rejected(state->counters.frames_rejected.load());
   c->set_detect_frame_calls(state->counters.detect_frame_calls.load());

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "server/config.h"
 #include "server/convert.h"
 #include "server/health_check.h"
 #include "tests/server/server_test_util.h"
@@ -366,6 +367,37 @@ TEST_F(ServiceTest, ARobotWhoseClockWasResetCanPatrolAgain) {
   EXPECT_TRUE(noted);
 }
 
+TEST_F(ServiceTest, FramesResentAfterAReconnectAreNotFusedTwice) {
+  StartServer(config_);  // validation every 1 s, min_detections 3
+  const v1::SessionStart start = TestStart("rs");
+  // Two frames with a detection, then the link drops; the robot reconnects
+  // and resends both. Fused again they would make 4 detections, and the
+  // validation at the end of the patrol would confirm a person on 2.
+  ASSERT_TRUE(RunPatrol(&start, {TestFrame(100.0, 2000), TestFrame(100.1, 2000)}).ok());
+  std::vector<v1::PatrolResponse> responses;
+  grpc::Status s =
+      RunPatrol(&start, {TestFrame(100.0, 2000), TestFrame(100.1, 2000)}, &responses);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  ASSERT_EQ(responses.size(), 3u);
+  for (size_t i = 1; i < responses.size(); ++i) {
+    const v1::FrameResult& f = responses[i].frame();
+    EXPECT_EQ(f.kept_size(), 1);  // still detected and answered
+    EXPECT_EQ(f.alerts_size(), 0);
+    bool noted = false;
+    for (const std::string& d : f.diagnostics()) noted |= d.find("already sent") != std::string::npos;
+    EXPECT_TRUE(noted);
+  }
+  grpc::ClientContext list_ctx;
+  v1::ListAlertsResponse list;
+  ASSERT_TRUE(stub_->ListAlerts(&list_ctx, v1::ListAlertsRequest(), &list).ok());
+  EXPECT_EQ(list.alerts_size(), 0);
+  // A third frame, new, is fused: 3 detections, confirmed at the patrol's end.
+  ASSERT_TRUE(RunPatrol(&start, {TestFrame(100.2, 2000)}).ok());
+  grpc::ClientContext list_ctx2;
+  ASSERT_TRUE(stub_->ListAlerts(&list_ctx2, v1::ListAlertsRequest(), &list).ok());
+  EXPECT_EQ(list.alerts_size(), 1);
+}
+
 TEST_F(ServiceTest, SecondStreamOfTheSameRobotIsAlreadyExists) {
   StartServer(config_);
   grpc::ClientContext ctx;
@@ -386,6 +418,53 @@ TEST_F(ServiceTest, SecondStreamOfTheSameRobotIsAlreadyExists) {
   EXPECT_TRUE(RunPatrol(&same, {TestFrame(2.0, 2000)}).ok());
   v1::ServerInfo info = Info();
   EXPECT_EQ(info.counters().sessions_destroyed(), info.counters().sessions_created());
+}
+
+TEST_F(ServiceTest, AStreamThatSendsNothingIsEndedAfterTheIdleTimeout) {
+  config_.set_session_idle_timeout_s(0.6);
+  StartServer(config_);
+  // A robot that keeps sending (every 0.2 s for 1.4 s) is never idle.
+  grpc::ClientContext busy_ctx;
+  auto busy = stub_->Patrol(&busy_ctx);
+  v1::PatrolRequest start;
+  *start.mutable_start() = TestStart("busy");
+  ASSERT_TRUE(busy->Write(start));
+  v1::PatrolResponse resp;
+  ASSERT_TRUE(busy->Read(&resp));
+  // One that opens its session and then sends nothing.
+  grpc::ClientContext idle_ctx;
+  auto idle = stub_->Patrol(&idle_ctx);
+  *start.mutable_start() = TestStart("stuck");
+  ASSERT_TRUE(idle->Write(start));
+  ASSERT_TRUE(idle->Read(&resp));
+  EXPECT_EQ(Info().active_sessions(), 2);
+  for (int i = 0; i < 7; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    ASSERT_TRUE(busy->Write(TestFrame(1.0 + 0.2 * i, 2000)));
+    ASSERT_TRUE(busy->Read(&resp)) << i;
+  }
+  // The stuck one was ended with DEADLINE_EXCEEDED and its slot freed.
+  EXPECT_FALSE(idle->Read(&resp));
+  grpc::Status s = idle->Finish();
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED) << s.error_message();
+  EXPECT_NE(s.error_message().find("session_idle_timeout_s"), std::string::npos) << s.error_message();
+  v1::ServerInfo info = Info();
+  EXPECT_EQ(info.active_sessions(), 1);
+  EXPECT_EQ(info.counters().sessions_idle_expired(), 1u);
+  // Its robot id is free again.
+  const v1::SessionStart again = TestStart("stuck");
+  EXPECT_TRUE(RunPatrol(&again, {TestFrame(5.0, 2000)}).ok());
+  busy->WritesDone();
+  EXPECT_TRUE(busy->Finish().ok());
+  info = Info();
+  EXPECT_EQ(info.counters().sessions_destroyed(), info.counters().sessions_created());
+}
+
+TEST_F(ServiceTest, IdleTimeoutOutOfRangeIsAConfigError) {
+  config_.set_session_idle_timeout_s(-1);
+  EXPECT_EQ(server::ValidateServerConfig(config_).code(), absl::StatusCode::kInvalidArgument);
+  config_.set_session_idle_timeout_s(0);  // no timeout
+  EXPECT_TRUE(server::ValidateServerConfig(config_).ok());
 }
 
 TEST_F(ServiceTest, IntrinsicsWhoseFrameCannotFitIsResourceExhausted) {

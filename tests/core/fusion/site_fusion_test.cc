@@ -494,6 +494,49 @@ TEST(SiteFusionTest, ARobotWhoseClockWasResetIsAcceptedAfterResetRobotClock) {
   EXPECT_DOUBLE_EQ(site->now(), 100.0);  // the site's clock does not go back
 }
 
+TEST(SiteFusionTest, AFrameResentInANewSessionIsNotFusedTwice) {
+  // Robot a sends 4 frames with a detection (below n^ = 5), reconnects and
+  // resends the last two before going on. Counted twice, they would make 6
+  // detections and a confirmation at the validation at 10 s.
+  auto site = MakeSite();
+  std::vector<AlertEvent> events;
+  for (int i = 0; i < 4; ++i) {
+    for (auto& e : Add(*site, "a", Obs(1.0 + i, {At(2.0, 0.0)}))) events.push_back(e);
+  }
+  site->ResetRobotClock("a");  // the new session
+  EXPECT_TRUE(site->AlreadyFused("a", 3.0));
+  EXPECT_TRUE(site->AlreadyFused("a", 4.0));
+  EXPECT_FALSE(site->AlreadyFused("a", 4.5));
+  EXPECT_FALSE(site->AlreadyFused("b", 3.0));  // another robot's frame at that time is its own
+  for (double t : {3.0, 4.0}) {
+    std::vector<Detection> verified;
+    auto r = site->AddFrame("a", Obs(t, {At(2.0, 0.0)}), &verified);
+    ASSERT_TRUE(r.ok()) << r.status();
+    EXPECT_TRUE(r->empty());
+    EXPECT_EQ(verified.size(), 1u);  // still map-verified for the caller
+  }
+  const FusionSnapshot snap = site->Snapshot();
+  EXPECT_EQ(snap.duplicate_frames, 2u);
+  EXPECT_EQ(snap.frames, 4u);
+  EXPECT_EQ(snap.detections, 4u);
+  // Frames after the resent ones go on; nothing was confirmed with 4 + 1.
+  for (auto& e : Add(*site, "a", Obs(11.0))) events.push_back(e);
+  EXPECT_TRUE(events.empty());
+  // A fifth real detection confirms at the next validation (20 s).
+  for (auto& e : Add(*site, "a", Obs(12.0, {At(2.0, 0.0)}))) events.push_back(e);
+  for (auto& e : Add(*site, "a", Obs(21.0))) events.push_back(e);
+  EXPECT_TRUE(events.empty());  // 5 over 11 s: below f^ = 1 Hz, as without the resend
+}
+
+TEST(SiteFusionTest, FrameTimesOfDuplicatesAreForgottenAfterMaxAge) {
+  auto site = MakeSite();
+  ASSERT_TRUE(site->AddFrame("a", Obs(1.0)).ok());
+  EXPECT_TRUE(site->AlreadyFused("a", 1.0));
+  ASSERT_TRUE(site->AddFrame("a", Obs(100.0)).ok());  // validations ran, 1.0 is older than 60 s
+  EXPECT_FALSE(site->AlreadyFused("a", 1.0));
+  EXPECT_TRUE(site->AlreadyFused("a", 100.0));
+}
+
 TEST(SiteFusionTest, ALaggingRobotStillContributesUnlessItsFramesAreTooOld) {
   // Robot a runs at t = 100.., robot b's frames arrive 70 s behind: older
   // than now - max_age_s, so they are counted but not clustered.

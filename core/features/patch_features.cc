@@ -110,8 +110,11 @@ void AppendPatchContextFeatures(const std::vector<Patch>& patches, double radius
     f.fill(0.0f);
     if (!patches[i].centroid.allFinite()) continue;
     const auto [cx, cy] = cell_of(i);
-    int count = 0;
-    double top_max = -1e30, top_sum = 0, top_sq = 0, angle_sum = 0;
+    // Weighted by their point counts, so the sparse fragments a noisy
+    // sensor leaves of the floor around a body (a few points each) hardly
+    // move the features; a patch's neighbours lie at about its range, so
+    // their point counts compare like their areas.
+    double w_sum = 0, w_sq = 0, top_max = -1e30, top_sum = 0, top_sq = 0, angle_sum = 0;
     for (int64_t dx = -1; dx <= 1; ++dx) {
       for (int64_t dy = -1; dy <= 1; ++dy) {
         auto it = grid.find(key(cx + dx, cy + dy));
@@ -121,21 +124,23 @@ void AppendPatchContextFeatures(const std::vector<Patch>& patches, double radius
           if (d.squaredNorm() > r2) continue;
           const std::vector<float>& fj = (*features)[j];
           const double top = fj[5];
-          ++count;
+          const double w = static_cast<double>(std::max<size_t>(1, patches[j].points.size()));
+          w_sum += w;
+          w_sq += w * w;
           top_max = std::max(top_max, top);
-          top_sum += top;
-          top_sq += top * top;
-          angle_sum += fj[3];
+          top_sum += w * top;
+          top_sq += w * top * top;
+          angle_sum += w * fj[3];
         }
       }
     }
-    if (count == 0) continue;  // cannot happen: the patch itself is in range
-    const double mean = top_sum / count;
-    f[0] = static_cast<float>(count);
+    if (!(w_sum > 0)) continue;  // cannot happen: the patch itself is in range
+    const double mean = top_sum / w_sum;
+    f[0] = static_cast<float>(w_sum * w_sum / w_sq);
     f[1] = static_cast<float>(top_max);
     f[2] = static_cast<float>(mean);
-    f[3] = static_cast<float>(std::sqrt(std::max(0.0, top_sq / count - mean * mean)));
-    f[4] = static_cast<float>(angle_sum / count);
+    f[3] = static_cast<float>(std::sqrt(std::max(0.0, top_sq / w_sum - mean * mean)));
+    f[4] = static_cast<float>(angle_sum / w_sum);
   }
   for (size_t i = 0; i < n; ++i) {
     (*features)[i].insert((*features)[i].end(), out[i].begin(), out[i].end());

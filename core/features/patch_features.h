@@ -65,14 +65,19 @@ std::vector<float> PatchFeatures(const std::vector<Eigen::Vector3f>& points,
 // each patch's Table I features 5 of the patches around it, those whose
 // centroids lie within `radius` metres of its own along the floor (the work
 // frame's x-y plane; the patch itself included), from their Table I
-// features (`features[j]`, at least 16 each):
-//   16: context count     = how many patches                    1
+// features (`features[j]`, at least 16 each). Each neighbour j weighs its
+// number of points n_j:
+//   16: context count     = (sum n_j)^2 / sum n_j^2, how many patches of
+//                           equal size they are worth              1
 //   17: context top max   = the highest top height (feature 5)  m
-//   18: context top mean  = the mean top height                 m
-//   19: context top std   = the standard deviation of the tops  m
-//   20: context angle     = the mean of their angle means (3)   degrees
+//   18: context top mean  = the n-weighted mean top height      m
+//   19: context top std   = the n-weighted standard deviation of the tops  m
+//   20: context angle     = the n-weighted mean of their angle means (3)   degrees
 // A patch of a body lying in the open has body around it, low and level; a
 // cushion has a backrest or an armrest beside it, a bag little around it.
+// The weights keep the sparse fragments of floor a noisy sensor leaves
+// around a body (a few points each, 2.7 times the patches with the
+// held-out noise model) from swamping the plain counts and means.
 void AppendPatchContextFeatures(const std::vector<Patch>& patches, double radius,
                                 std::vector<std::vector<float>>* features);
 

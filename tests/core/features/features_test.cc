@@ -153,9 +153,10 @@ std::vector<float> TableIWith(float angle_mean, float top) {
 
 TEST(PatchContextFeaturesTest, NeighboursWithinTheRadiusAlongTheFloor) {
   // Three patches within 0.4 m of the first (one 0.3 m above it: along the
-  // floor only x-y counts), one 0.41 m away, one far.
+  // floor only x-y counts), one 0.41 m away, one far. Equal point counts.
   std::vector<Patch> patches = {PatchAt(0, 0), PatchAt(0.2f, 0), PatchAt(0, 0.39f),
                                 PatchAt(0.41f, 0), PatchAt(5, 5)};
+  for (Patch& p : patches) p.points.assign(10, 0);
   patches[1].centroid.z() = 0.5f;
   std::vector<std::vector<float>> f = {TableIWith(10, 0.20f), TableIWith(20, 0.40f),
                                        TableIWith(30, 0.30f), TableIWith(80, 0.60f),
@@ -165,21 +166,39 @@ TEST(PatchContextFeaturesTest, NeighboursWithinTheRadiusAlongTheFloor) {
   EXPECT_EQ(PatchFeatureCount(true), 21);
   // Patch 0: itself, 1 and 2. Tops 0.2, 0.4, 0.3: max 0.4, mean 0.3,
   // population std sqrt(((0.1)^2 + 0 + (0.1)^2) / 3); angles 10, 20, 30.
-  EXPECT_FLOAT_EQ(f[0][16], 3.0f);
+  EXPECT_NEAR(f[0][16], 3.0f, 1e-5);
   EXPECT_NEAR(f[0][17], 0.40f, 1e-6);
   EXPECT_NEAR(f[0][18], 0.30f, 1e-6);
   EXPECT_NEAR(f[0][19], std::sqrt(0.02f / 3.0f), 1e-5);
   EXPECT_NEAR(f[0][20], 20.0f, 1e-4);
   // Patch 3 (0.41, 0): patch 1 (0.21 away) and patch 2 (sqrt(0.41^2 +
   // 0.39^2) = 0.566 away, out); patch 0 is 0.41 away, out.
-  EXPECT_FLOAT_EQ(f[3][16], 2.0f);
+  EXPECT_NEAR(f[3][16], 2.0f, 1e-5);
   EXPECT_NEAR(f[3][17], 0.60f, 1e-6);
   // The lone patch sees itself only: its own top, no spread.
-  EXPECT_FLOAT_EQ(f[4][16], 1.0f);
+  EXPECT_NEAR(f[4][16], 1.0f, 1e-6);
   EXPECT_NEAR(f[4][18], 0.10f, 1e-6);
   EXPECT_FLOAT_EQ(f[4][19], 0.0f);
   // Table I's 16 are left as they were.
   EXPECT_FLOAT_EQ(f[2][5], 0.30f);
+}
+
+TEST(PatchContextFeaturesTest, SparseFragmentsAroundABodyWeighLittle) {
+  // A 200-point patch at top 0.3 m, 45 degrees, and four 2-point fragments
+  // of floor around it (top 0.05 m, 10 degrees).
+  std::vector<Patch> patches = {PatchAt(0, 0), PatchAt(0.1f, 0), PatchAt(-0.1f, 0), PatchAt(0, 0.1f),
+                                PatchAt(0, -0.1f)};
+  patches[0].points.assign(200, 0);
+  for (size_t i = 1; i < patches.size(); ++i) patches[i].points.assign(2, 0);
+  std::vector<std::vector<float>> f = {TableIWith(45, 0.3f), TableIWith(10, 0.05f),
+                                       TableIWith(10, 0.05f), TableIWith(10, 0.05f),
+                                       TableIWith(10, 0.05f)};
+  AppendPatchContextFeatures(patches, 0.4, &f);
+  // Worth (208)^2 / (200^2 + 4 * 4) = 1.08 patches, not 5.
+  EXPECT_NEAR(f[0][16], 208.0 * 208.0 / (40000.0 + 16.0), 1e-3);
+  EXPECT_NEAR(f[0][17], 0.30f, 1e-6);  // the highest top is not weighted
+  EXPECT_NEAR(f[0][18], (200 * 0.3 + 8 * 0.05) / 208.0, 1e-5);
+  EXPECT_NEAR(f[0][20], (200 * 45.0 + 8 * 10.0) / 208.0, 1e-3);
 }
 
 TEST(PatchContextFeaturesTest, NeighboursAcrossGridCellsAndNegativeCoordinates) {
@@ -188,14 +207,14 @@ TEST(PatchContextFeaturesTest, NeighboursAcrossGridCellsAndNegativeCoordinates) 
                                 PatchAt(-0.02f, 0.02f)};
   std::vector<std::vector<float>> f(3, TableIWith(0, 0.1f));
   AppendPatchContextFeatures(patches, 0.4, &f);
-  for (const auto& v : f) EXPECT_FLOAT_EQ(v[16], 3.0f);
+  for (const auto& v : f) EXPECT_NEAR(v[16], 3.0f, 1e-5);  // empty patches weigh 1 point
 }
 
 TEST(PatchContextFeaturesTest, NonFinitePatchGetsZeros) {
   std::vector<Patch> patches = {PatchAt(0, 0), PatchAt(NAN, 0)};
   std::vector<std::vector<float>> f(2, TableIWith(0, 0.1f));
   AppendPatchContextFeatures(patches, 0.4, &f);
-  EXPECT_FLOAT_EQ(f[0][16], 1.0f);  // the NaN patch is nobody's neighbour
+  EXPECT_NEAR(f[0][16], 1.0f, 1e-6);  // the NaN patch is nobody's neighbour
   for (int k = 16; k < 21; ++k) EXPECT_FLOAT_EQ(f[1][k], 0.0f);
 }
 

@@ -172,7 +172,8 @@ class SupervoxelDetector final : public DetectorInterface {
     r.timings.clustering_ms = lap.Lap();
 
     // Cluster features.
-    ClusterFeatureInput in{&roi.points, &patches, &decision, up, &roi.height, cluster_heights_};
+    ClusterFeatureInput in{&roi.points, &patches, &decision, up, &roi.height, cluster_heights_,
+                           co.cluster_share_by_points()};
     std::vector<ClusterDescription> desc;
     desc.reserve(clusters.size());
     for (const auto& c : clusters) desc.push_back(DescribeCluster(in, c));

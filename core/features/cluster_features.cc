@@ -33,15 +33,30 @@ ClusterDescription DescribeCluster(const ClusterFeatureInput& in, const std::vec
   for (int i : point_idx) sum += (*in.points)[i].cast<double>();
   if (!point_idx.empty()) c.centroid = sum / static_cast<double>(point_idx.size());
   c.num_positive = static_cast<int>(members.size());
+  size_t box_points = 0;  // points of the patches in the box, members or not
   for (const auto& p : patches) {
-    c.num_patches += ObbContains(c.obb, p.centroid.cast<double>(), 1e-6);
+    const bool inside = ObbContains(c.obb, p.centroid.cast<double>(), 1e-6);
+    c.num_patches += inside;
+    if (inside) box_points += p.points.size();
   }
   c.num_patches = std::max(c.num_patches, c.num_positive);
   c.features[0] = static_cast<float>(c.obb.extents.x());
   c.features[1] = static_cast<float>(c.obb.extents.z());
   c.features[2] = static_cast<float>(c.obb.extents.y());
   c.features[3] = static_cast<float>(c.num_positive);
-  c.features[4] = c.num_patches > 0 ? static_cast<float>(c.num_positive) / c.num_patches : 0.0f;
+  if (in.share_by_points) {
+    // Members whose centroid falls outside the box still count in whole.
+    size_t members_outside = 0;
+    for (int m : members) {
+      if (!ObbContains(c.obb, patches[m].centroid.cast<double>(), 1e-6)) {
+        members_outside += patches[m].points.size();
+      }
+    }
+    const size_t total = box_points + members_outside;
+    c.features[4] = total > 0 ? static_cast<float>(point_idx.size()) / static_cast<float>(total) : 0.0f;
+  } else {
+    c.features[4] = c.num_patches > 0 ? static_cast<float>(c.num_positive) / c.num_patches : 0.0f;
+  }
   for (int m : members) c.features[5 + DecisionBin((*in.decisions)[m])] += 1.0f;
   if (heights && !point_idx.empty()) {
     std::vector<float> h;

@@ -13,7 +13,11 @@
 //      4: share of positive patches = members / patches whose centroid lies
 //         inside the cluster's OBB (members included; negative and filtered
 //         patches in the box count against it), 0..1. The paper's "number
-//         of positive and negative patches in it".
+//         of positive and negative patches in it". With share_by_points
+//         (beyond the paper) the members' points over the points of all
+//         the patches in the box, so that the floor fragments a noisy
+//         sensor leaves inside a body's box (a few points each) hardly
+//         count against it.
 //   5..8: histogram of the members' patch-SVM decision values, counts, bins
 //         [0, 0.25) [0.25, 0.5) [0.5, 1) [1, inf). A member whose value is
 //         below 0 (possible only when the patch threshold is negative) goes
@@ -57,6 +61,10 @@ struct ClusterFeatureInput {
   // height_features.
   const std::vector<float>* heights = nullptr;
   bool height_features = false;  // 15 features instead of 9
+  // Feature 4 as a share of points, not of patches (ClassifierOptions::
+  // cluster_share_by_points): the members' points over the points of all
+  // patches in the box.
+  bool share_by_points = false;
 };
 
 struct ClusterDescription {

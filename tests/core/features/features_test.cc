@@ -255,6 +255,39 @@ TEST(ClusterFeaturesTest, CountsSharesAndBins) {
   EXPECT_EQ(c.features[8], 1.0f);
 }
 
+TEST(ClusterFeaturesTest, ShareByPointsWeighsEachPatchByItsPoints) {
+  // Two member patches of 10 points each along x, and inside their box two
+  // negative fragments of 1 point each; one more negative far away.
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<Patch> patches(5);
+  auto add = [&](int patch, Eigen::Vector3f p) {
+    patches[patch].points.push_back(static_cast<int>(pts.size()));
+    pts.push_back(p);
+  };
+  for (int i = 0; i < 10; ++i) add(0, {0.02f * i, 0, 0.1f + 0.01f * (i % 2)});
+  for (int i = 0; i < 10; ++i) add(1, {0.8f + 0.02f * i, 0, 0.1f + 0.01f * (i % 2)});
+  add(2, {0.4f, 0, 0.105f});
+  add(3, {0.5f, 0, 0.105f});
+  add(4, {5, 5, 0.1f});
+  for (Patch& p : patches) {
+    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+    for (int k : p.points) sum += pts[k];
+    p.centroid = sum / static_cast<float>(p.points.size());
+  }
+  std::vector<float> dec = {0.6f, 0.6f, -1.0f, -1.0f, -1.0f};
+  ClusterFeatureInput in{&pts, &patches, &dec, Eigen::Vector3d::UnitZ()};
+  const ClusterDescription by_patch = DescribeCluster(in, {0, 1});
+  EXPECT_EQ(by_patch.num_patches, 4);
+  EXPECT_NEAR(by_patch.features[4], 0.5f, 1e-6);  // 2 of 4 patches
+  in.share_by_points = true;
+  const ClusterDescription by_points = DescribeCluster(in, {0, 1});
+  EXPECT_NEAR(by_points.features[4], 20.0f / 22.0f, 1e-6);  // 20 of 22 points
+  // The other features are the same.
+  for (int k = 0; k < kClusterFeatureCount; ++k) {
+    if (k != 4) EXPECT_EQ(by_points.features[k], by_patch.features[k]) << k;
+  }
+}
+
 TEST(ClusterFeaturesTest, HeightProfileOfTheMembersPoints) {
   // One member patch of 10 points at heights 0.04, 0.14, ..., 0.94 m and a
   // negative patch whose points must not count.

@@ -12,7 +12,7 @@
 # default models' training data: model sets trained with it, three such
 # folders added (v42) or every preset-sensor folder made with it (v43),
 # were not better on validation nor through the held-out noise model
-# (docs/results.md, "Latest round").
+# (docs/results.md, "Previous round: one detection per body").
 noise: {noise_scale_jitter: 0.5, sigma_exponent_max: 2.2, incidence_exponent_max: 1.2,
         lateral_smoothing_px: 0.0, lateral_smoothing_max_px: 1.5,
         correlated_sigma_1m_mm: 0.5, correlated_sigma_max_1m_mm: 4.0,

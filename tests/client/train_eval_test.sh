@@ -175,6 +175,34 @@ for path, dims in ((sys.argv[1], 9), (sys.argv[2], 12)):
             assert all(0 <= v <= 1 for v in ctx) and sum(ctx) <= 1 + 1e-4, ctx
 print("detect --patches writes the patch and cluster features")
 PY
+# Trained with the patch context and the share in points, the models record
+# both, their patch SVM takes 21 features and detect computes 21 (with a
+# share in points in 0..1); a patch SVM copied from a 16-feature set is refused.
+printf 'classifier: {min_positive_neighbours: 5, patch_context_features: true, cluster_share_by_points: true}\n' \
+  > "$work/patch-context.yaml"
+"$fw" train --data "$work/train" --data "$work/train-patrols" --out "$work/models-pctx" --no-search \
+  --threads 2 --config "$work/patch-context.yaml" >"$work/train-pctx.log" 2>&1 \
+  || { cat "$work/train-pctx.log"; exit 1; }
+grep -q '"patch_context_features":true' "$work/models-pctx/metadata.yaml" \
+  && grep -q '"cluster_share_by_points":true' "$work/models-pctx/metadata.yaml" \
+  || { echo "metadata lacks the patch context / share options"; exit 1; }
+"$fw" detect "$work/test" --models "$work/models-pctx" --patches --json "$work/patches-pctx.jsonl" \
+  >/dev/null || { echo "detect --patches with patch context models failed"; exit 1; }
+/usr/bin/python3 - "$work/patches-pctx.jsonl" <<'PY'
+import json, sys
+frames = [json.loads(l) for l in open(sys.argv[1])]
+patches = [p for f in frames for p in f["patches"]]
+clusters = [c for f in frames for c in f["clusters"]]
+assert patches and all(len(p["features"]) == 21 for p in patches), {len(p["features"]) for p in patches}
+assert all(p["features"][16] >= 1 - 1e-4 for p in patches)  # at least the patch itself
+assert all(0 < c["features"][4] <= 1 for c in clusters), [c["features"][4] for c in clusters]
+print("patch context models: 21 patch features, the share in points")
+PY
+cp "$work/models/patch.svm" "$work/models/patch.scale" "$work/models-pctx/"
+if "$fw" detect "$work/test" --models "$work/models-pctx" >"$work/pctx-swap.log" 2>&1; then
+  echo "a 16-feature patch SVM was accepted in a patch-context model set"; exit 1
+fi
+grep -q "patch_context_features" "$work/pctx-swap.log" || { cat "$work/pctx-swap.log"; exit 1; }
 # Bad input to the offline commands: a clear error naming the problem and
 # a non-zero exit, never a run on nothing or a crash.
 expect_error() {  # expect_error PATTERN COMMAND...: fails unless COMMAND fails and says PATTERN

@@ -430,6 +430,12 @@ absl::Status ValidateDetectorOptions(const v1::DetectorOptions& options) {
   FW_RETURN_IF_ERROR(Check(p.floor_max_offset_m() > 0, "preprocess.floor_max_offset_m", p.floor_max_offset_m(), "must be > 0"));
   FW_RETURN_IF_ERROR(Check(p.outlier_window_step_px() >= 1, "preprocess.outlier_window_step_px",
                            p.outlier_window_step_px(), "must be >= 1"));
+  FW_RETURN_IF_ERROR(Check(p.depth_smoothing_radius_px() >= 0 && p.depth_smoothing_radius_px() <= 16,
+                           "preprocess.depth_smoothing_radius_px", p.depth_smoothing_radius_px(),
+                           "must be in [0, 16] (0 = off)"));
+  FW_RETURN_IF_ERROR(Check(p.depth_smoothing_sigma_at_1m_m() > 0 && p.depth_smoothing_sigma_at_1m_m() <= 1,
+                           "preprocess.depth_smoothing_sigma_at_1m_m", p.depth_smoothing_sigma_at_1m_m(),
+                           "must be in (0, 1] m"));
   const v1::SupervoxelOptions& v = options.supervoxels();
   FW_RETURN_IF_ERROR(Check(v.voxel_resolution_m() >= 0.005 && v.voxel_resolution_m() <= 1,
                            "supervoxels.voxel_resolution_m", v.voxel_resolution_m(), "must be in [0.005, 1] m"));

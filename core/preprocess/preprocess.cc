@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <unordered_map>
 
@@ -405,6 +406,27 @@ void RunOutlierFilter(const PointCloud& cloud, const v1::PreprocessOptions& o, O
   KeepOnly(keep, roi);
 }
 
+// PreprocessOptions::depth_smoothing_radius_px: each ROI point moved along
+// its ray to the bilateral average depth of its pixel window, its height
+// taken again from the floor plane of its range band.
+void SmoothAlongRays(const PointCloud& cloud, const v1::PreprocessOptions& o, Roi* roi) {
+  if (o.depth_smoothing_radius_px() <= 0 || !cloud.organised() || roi->points.empty()) return;
+  const std::vector<float> z = SmoothedDepths(cloud, roi->pixel, o.depth_smoothing_radius_px(),
+                                              o.depth_smoothing_sigma_at_1m_m());
+  const Eigen::Isometry3f T = roi->T_work_camera.cast<float>();
+  const Eigen::Vector3f cam = T.translation();
+  const float split = static_cast<float>(o.floor_split_m());
+  for (size_t i = 0; i < roi->points.size(); ++i) {
+    const Eigen::Vector3f& q = cloud.points[roi->pixel[i]];
+    if (!(q.z() > 0.0f)) continue;
+    const Eigen::Vector3f p = T * (q * (z[i] / q.z()));
+    const float rh = std::hypot(p.x() - cam.x(), p.y() - cam.y());
+    const Plane& pl = rh < split ? roi->near_floor.plane : roi->far_floor.plane;
+    roi->points[i] = p;
+    roi->height[i] = static_cast<float>(pl.SignedDistance(p));
+  }
+}
+
 }  // namespace
 
 double EstimateFocalLength(const PointCloud& cloud) {
@@ -622,6 +644,56 @@ std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points
   return keep;
 }
 
+std::vector<float> SmoothedDepths(const PointCloud& cloud, const std::vector<int>& pixels,
+                                  int radius_px, double sigma_at_1m_m) {
+  std::vector<float> out(pixels.size(), std::numeric_limits<float>::quiet_NaN());
+  if (!cloud.organised()) return out;
+  const int w = static_cast<int>(cloud.width);
+  const int h = static_cast<int>(cloud.height);
+  const int r = std::max(0, radius_px);
+  const int side = 2 * r + 1;
+  // Spatial Gaussian of r/2 pixels (at least half a pixel), tabulated.
+  const float ss = std::max(0.5f, 0.5f * static_cast<float>(r));
+  std::vector<float> ws(static_cast<size_t>(side) * side);
+  for (int dv = -r; dv <= r; ++dv) {
+    for (int du = -r; du <= r; ++du) {
+      ws[(dv + r) * side + du + r] = std::exp(-static_cast<float>(du * du + dv * dv) / (2.0f * ss * ss));
+    }
+  }
+  const float s1 = static_cast<float>(sigma_at_1m_m);
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    const int px = pixels[i];
+    if (px < 0 || px >= w * h) continue;
+    const float z0 = cloud.points[px].z();
+    if (!IsFinite(cloud.points[px])) continue;
+    const float sr = s1 * std::max(1.0f, z0 * z0);
+    const float inv = 1.0f / (2.0f * sr * sr);
+    const float cut = 9.0f * sr * sr;  // beyond 3 sigma: another surface
+    const int u0 = px % w;
+    const int v0 = px / w;
+    float sum = 0.0f;
+    float wsum = 0.0f;
+    for (int dv = -r; dv <= r; ++dv) {
+      const int v = v0 + dv;
+      if (v < 0 || v >= h) continue;
+      for (int du = -r; du <= r; ++du) {
+        const int u = u0 + du;
+        if (u < 0 || u >= w) continue;
+        const Eigen::Vector3f& q = cloud.points[v * w + u];
+        if (!IsFinite(q)) continue;
+        const float d = q.z() - z0;
+        const float d2 = d * d;
+        if (d2 > cut) continue;
+        const float wt = ws[(dv + r) * side + du + r] * std::exp(-d2 * inv);
+        sum += wt * q.z();
+        wsum += wt;
+      }
+    }
+    out[i] = sum / wsum;  // wsum >= 1: the point itself
+  }
+  return out;
+}
+
 absl::StatusOr<Roi> Preprocess(const PointCloud& cloud, const std::optional<Pose>& T_map_camera,
                                const v1::PreprocessOptions& options, OutlierFilter filter) {
   if (absl::Status s = ValidateInput(cloud, T_map_camera); !s.ok()) return s;
@@ -647,6 +719,7 @@ absl::StatusOr<Roi> Preprocess(const PointCloud& cloud, const std::optional<Pose
   FitFloors(c, options, &roi);
   RemoveFloor(c, cloud, options, &roi);
   RunOutlierFilter(cloud, options, filter, &roi);
+  SmoothAlongRays(cloud, options, &roi);
   if (roi.points.empty()) roi.diagnostics.push_back("nothing above the floor in the region of interest");
   return roi;
 }
@@ -785,6 +858,7 @@ absl::StatusOr<Roi> PreprocessReference(const PointCloud& cloud,
     KeepOnly(StockOutlierFilter(roi.points, o.outlier_mean_k(), o.outlier_stddev_mul(),
                                 depth.empty() ? nullptr : &depth),
              &roi);
+    SmoothAlongRays(cloud, o, &roi);
   } catch (const std::exception& e) {
     return absl::InternalError(absl::StrCat("preprocess reference: PCL threw: ", e.what()));
   }

@@ -140,6 +140,15 @@ std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points
                                       const std::vector<float>* pixel_pitch = nullptr,
                                       const std::vector<float>* normalise = nullptr);
 
+// The depth smoothing of PreprocessOptions::depth_smoothing_radius_px: for
+// each index in `pixels` (into an organised optical-frame cloud), the
+// bilateral average of the optical depth z over the valid pixels of its
+// (2r+1)x(2r+1) window: spatial Gaussian of r/2 px, range Gaussian of
+// sigma_at_1m_m * max(1, z^2) m, cut at 3 sigma. NaN for an invalid pixel
+// or an unorganised cloud. Exposed for tests.
+std::vector<float> SmoothedDepths(const PointCloud& cloud, const std::vector<int>& pixels,
+                                  int radius_px, double sigma_at_1m_m);
+
 // The focal length, pixels, of an organised optical-frame cloud, from the
 // horizontal spread of its points (u = fx * x / z + cx) over sampled pairs of
 // valid pixels in the same row; 0 when it cannot be told.

@@ -57,6 +57,8 @@ TEST(DetectorRobustnessTest, OptionsOutOfRangeAreInvalidArgumentNamingTheOption)
       // Once an abort in PCL's octree, and an uncaught bad_alloc.
       {"supervoxels.voxel_resolution_m", [](auto* o) { o->mutable_supervoxels()->set_voxel_resolution_m(1e-9); }},
       {"preprocess.outlier_window_radius_px", [](auto* o) { o->mutable_preprocess()->set_outlier_window_radius_px(100000); }},
+      {"preprocess.depth_smoothing_radius_px", [](auto* o) { o->mutable_preprocess()->set_depth_smoothing_radius_px(-1); }},
+      {"preprocess.depth_smoothing_sigma_at_1m_m", [](auto* o) { o->mutable_preprocess()->set_depth_smoothing_sigma_at_1m_m(0); }},
       // Once accepted with 0 detections.
       {"preprocess.outlier_mean_k", [](auto* o) { o->mutable_preprocess()->set_outlier_mean_k(-1); }},
       {"preprocess.max_range_m", [](auto* o) {

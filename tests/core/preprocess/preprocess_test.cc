@@ -348,6 +348,118 @@ TEST(PreprocessTest, RangeNormalisedOutlierTestKeepsFarSurfacesAndDropsStrayPoin
   }
 }
 
+// A wall 2 m away on the left half of the image and 3 m away on the right,
+// with depth noise of 5 mm along the rays (a fixed seed).
+PointCloud StepWall(double noise_m, uint32_t seed) {
+  PointCloud c;
+  c.width = 40;
+  c.height = 30;
+  const double f = 60;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0.0, noise_m);
+  for (int v = 0; v < c.height; ++v) {
+    for (int u = 0; u < c.width; ++u) {
+      const double z = (u < c.width / 2 ? 2.0 : 3.0) + n(rng);
+      c.points.emplace_back(static_cast<float>((u - 19.5) / f * z), static_cast<float>((v - 14.5) / f * z),
+                            static_cast<float>(z));
+    }
+  }
+  return c;
+}
+
+double Rms(const std::vector<double>& e) {
+  double s = 0;
+  for (double x : e) s += x * x;
+  return std::sqrt(s / static_cast<double>(e.size()));
+}
+
+TEST(SmoothedDepthsTest, AveragesTheNoiseAndKeepsADepthStep) {
+  const PointCloud c = StepWall(0.005, 7);
+  std::vector<int> pixels(c.points.size());
+  for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = static_cast<int>(i);
+  // 5x5 window; the range weight at 2 m is 0.003 * 4 = 12 mm, at 3 m 27 mm,
+  // far below the 1 m step.
+  const std::vector<float> z = SmoothedDepths(c, pixels, 2, 0.003);
+  ASSERT_EQ(z.size(), pixels.size());
+  std::vector<double> raw, smooth;
+  for (int v = 2; v < c.height - 2; ++v) {
+    for (int u = 0; u < c.width; ++u) {
+      const size_t i = static_cast<size_t>(v * c.width + u);
+      const double truth = u < c.width / 2 ? 2.0 : 3.0;
+      ASSERT_TRUE(std::isfinite(z[i]));
+      // Beside the step each side keeps its own depth.
+      EXPECT_NEAR(z[i], truth, 0.02) << u << "," << v;
+      if (u >= 2 && u < c.width - 2 && std::abs(u - c.width / 2) > 2) {
+        raw.push_back(c.points[i].z() - truth);
+        smooth.push_back(z[i] - truth);
+      }
+    }
+  }
+  // A Gaussian window of 1 px over 5x5: the noise falls by more than half.
+  EXPECT_LT(Rms(smooth), 0.5 * Rms(raw)) << Rms(smooth) << " vs " << Rms(raw);
+  // Radius 0: the depth itself.
+  const std::vector<float> same = SmoothedDepths(c, pixels, 0, 0.003);
+  for (size_t i = 0; i < same.size(); ++i) EXPECT_EQ(same[i], c.points[i].z());
+}
+
+TEST(SmoothedDepthsTest, InvalidPixelsAreSkippedAndUnorganisedCloudsGetNaN) {
+  PointCloud c = StepWall(0.0, 1);
+  const int centre = 10 * c.width + 5;
+  for (int du = -1; du <= 1; ++du) c.points[centre + c.width + du] = Eigen::Vector3f::Constant(NAN);
+  const std::vector<float> z = SmoothedDepths(c, {centre, centre + c.width, -1, 1 << 30}, 2, 0.003);
+  EXPECT_NEAR(z[0], 2.0f, 1e-5f);   // its invalid neighbours do not count
+  EXPECT_TRUE(std::isnan(z[1]));    // an invalid pixel
+  EXPECT_TRUE(std::isnan(z[2]));    // indices outside the image
+  EXPECT_TRUE(std::isnan(z[3]));
+  PointCloud flat = c;
+  flat.width = static_cast<int>(c.points.size());
+  flat.height = 1;
+  EXPECT_TRUE(std::isnan(SmoothedDepths(flat, {centre}, 2, 0.003)[0]));
+}
+
+TEST(PreprocessTest, DepthSmoothingMovesPointsAlongTheirRaysAndTakesHeightsAgain) {
+  Pose T;
+  PointCloud c = FloorCloud(&T, true);
+  // Depth noise of 8 mm along every ray.
+  std::mt19937 rng(3);
+  std::normal_distribution<float> n(0.0f, 0.008f);
+  const PointCloud clean = c;
+  for (auto& q : c.points) {
+    if (IsFinite(q)) q *= 1.0f + n(rng) / q.norm();
+  }
+  v1::PreprocessOptions o;
+  auto plain = Preprocess(c, T, o);
+  o.set_depth_smoothing_radius_px(2);
+  auto smoothed = Preprocess(c, T, o);
+  ASSERT_TRUE(plain.ok() && smoothed.ok());
+  ASSERT_GT(smoothed->points.size(), 50u);
+  ASSERT_EQ(smoothed->points.size(), plain->points.size());  // same points kept, then moved
+  std::vector<double> e_plain, e_smooth;
+  const Eigen::Isometry3f T_camera_work = smoothed->T_work_camera.inverse().cast<float>();
+  for (size_t i = 0; i < smoothed->points.size(); ++i) {
+    ASSERT_EQ(smoothed->pixel[i], plain->pixel[i]);
+    // Along the ray of its pixel.
+    const Eigen::Vector3f ray = clean.points[smoothed->pixel[i]].normalized();
+    const Eigen::Vector3f q = T_camera_work * smoothed->points[i];
+    EXPECT_GT(q.normalized().dot(ray), 1.0f - 1e-5f);
+    // Heights from the floor plane again (the floor is z = 0 here).
+    EXPECT_NEAR(smoothed->height[i], smoothed->points[i].z(), 0.01f);
+    e_plain.push_back(plain->points[i].x() - 2.0);  // the cube's front face, x = 2
+    e_smooth.push_back(smoothed->points[i].x() - 2.0);
+  }
+  EXPECT_LT(Rms(e_smooth), 0.7 * Rms(e_plain)) << Rms(e_smooth) << " vs " << Rms(e_plain);
+  // Off by default, and unorganised clouds are left as they are.
+  PointCloud flat = c;
+  flat.width = static_cast<int>(c.points.size());
+  flat.height = 1;
+  auto a = Preprocess(flat, T, o);
+  o.set_depth_smoothing_radius_px(0);
+  auto b = Preprocess(flat, T, o);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a->points.size(), b->points.size());
+  for (size_t i = 0; i < a->points.size(); ++i) EXPECT_EQ(a->points[i], b->points[i]);
+}
+
 TEST(EstimateFocalLengthTest, RecoversFxOfAnOrganisedCloud) {
   PointCloud c;
   c.width = 64;

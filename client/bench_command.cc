@@ -149,6 +149,7 @@ struct RunStats {
   std::vector<std::vector<double>> stage_ms = std::vector<std::vector<double>>(8);
   std::vector<double> run_wall_ms, run_cpu_ms;  // per run, in order
   double patches = 0, roi_points = 0, detections = 0;
+  absl::Status first_error;  // of the first run that failed
 };
 
 // Wall and CPU time of the first `n` runs.
@@ -174,7 +175,10 @@ RunStats Run(DetectorInterface* det, const std::vector<Frame>& frames, int n) {
     s.wall_ms += wall;
     s.run_wall_ms.push_back(wall);
     s.run_cpu_ms.push_back(cpu);
-    if (!r.ok()) continue;
+    if (!r.ok()) {
+      if (s.first_error.ok()) s.first_error = r.status();
+      continue;
+    }
     ++s.frames;
     for (int k = 0; k < 8; ++k) s.stage_ms[k].push_back(StageMs(r->timings, k));
     s.patches += r->patches.size();
@@ -253,6 +257,13 @@ int RunBench(const BenchArgs& a) {
       frames.size(), width, height, n, nref, load_before);
   const RunStats ps = Run(fast.get(), frames, n);
   const RunStats rs = Run(ref.get(), frames, nref);
+  // A benchmark of runs that failed measures nothing.
+  for (const RunStats* s : {&ps, &rs}) {
+    if (!s->first_error.ok()) {
+      std::cerr << "floorwatch bench: a run failed: " << s->first_error << "\n";
+      return 1;
+    }
+  }
   // The speed-up compares the same frames: the reference ran on the first
   // nref of the fast run's frames, so the fast time of those runs is used.
   const auto [fast_wall, fast_cpu] = FirstRunsMs(ps, nref);

@@ -59,13 +59,19 @@ struct Connection {
     sub->add_option("--server", server, "server address host:port")->capture_default_str();
     sub->add_option("--token", token, "bearer token (default: $FLOORWATCH_TOKEN)");
     sub->add_option("--tls-ca", tls_ca, "PEM CA of the server certificate (enables TLS)");
-    sub->add_option("--tls-cert", tls_cert, "PEM client certificate (mTLS)");
-    sub->add_option("--tls-key", tls_key, "PEM client key (mTLS)");
+    sub->add_option("--tls-cert", tls_cert, "PEM client certificate (mTLS; enables TLS, with gRPC's default roots without --tls-ca)");
+    sub->add_option("--tls-key", tls_key, "PEM client key (mTLS, with --tls-cert)");
   }
 
   std::shared_ptr<grpc::Channel> Channel(std::string* error) const {
     std::shared_ptr<grpc::ChannelCredentials> creds;
-    if (tls_ca.empty()) {
+    if (tls_cert.empty() != tls_key.empty()) {
+      *error = "--tls-cert and --tls-key go together (mTLS)";
+      return nullptr;
+    }
+    // TLS when any --tls-* is given; without --tls-ca the server
+    // certificate is checked against gRPC's default roots.
+    if (tls_ca.empty() && tls_cert.empty()) {
       creds = grpc::InsecureChannelCredentials();
     } else {
       grpc::SslCredentialsOptions opts;
@@ -331,6 +337,7 @@ int RunWatch(const WatchArgs& a) {
   }
   auto stub = v1::FallDetector::NewStub(channel);
   int received = 0;
+  bool state_warned = false;
   double backoff = 0.25;
   auto disconnected_since = Clock::now();
   for (;;) {
@@ -354,7 +361,14 @@ int RunWatch(const WatchArgs& a) {
                                    e.num_detections(), e.sensor_time_s(), e.event_id(),
                                    e.merged_into().empty() ? "" : " merged_into=" + e.merged_into())
                 << std::flush;
-      if (!a.state_file.empty()) WriteStringToFile(a.state_file, std::to_string(last)).IgnoreError();
+      if (!a.state_file.empty()) {
+        absl::Status w = WriteStringToFile(a.state_file, std::to_string(last));
+        if (!w.ok() && !state_warned) {  // said once; the events still print
+          std::cerr << "floorwatch watch: cannot save the position to --state-file: " << w.message()
+                    << "\n";
+          state_warned = true;
+        }
+      }
       if (a.count > 0 && ++received >= a.count) {
         ctx.TryCancel();
         reader->Finish();
@@ -362,9 +376,19 @@ int RunWatch(const WatchArgs& a) {
       }
     }
     grpc::Status s = reader->Finish();
+    if (s.error_code() == grpc::StatusCode::OUT_OF_RANGE && last > 0) {
+      // The server's log does not reach our position: it was reset or
+      // replaced. Missing an alert is worse than seeing one twice.
+      std::cerr << "floorwatch watch: " << StatusText(s) << "; replaying its log from the start\n";
+      last = 0;
+      continue;
+    }
     if (s.error_code() == grpc::StatusCode::UNAUTHENTICATED ||
+        s.error_code() == grpc::StatusCode::PERMISSION_DENIED ||
         s.error_code() == grpc::StatusCode::INVALID_ARGUMENT ||
-        s.error_code() == grpc::StatusCode::NOT_FOUND) {
+        s.error_code() == grpc::StatusCode::NOT_FOUND ||
+        s.error_code() == grpc::StatusCode::UNIMPLEMENTED ||
+        s.error_code() == grpc::StatusCode::OUT_OF_RANGE) {
       std::cerr << "floorwatch watch: " << StatusText(s) << "\n";
       return 1;
     }

@@ -2,7 +2,9 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <mutex>
 #include <optional>
 
@@ -162,7 +164,8 @@ class SqliteAlertLog final : public AlertLogInterface {
                                    " ORDER BY sequence LIMIT ?2;");
     Stmt st(db_, sql);
     if (!st.ok()) return Error("read events");
-    st.Bind(1, static_cast<int64_t>(after));
+    // SQLite integers are signed: a sequence beyond INT64_MAX is after every event.
+    st.Bind(1, static_cast<int64_t>(std::min<uint64_t>(after, INT64_MAX)));
     st.Bind(2, static_cast<int64_t>(limit));
     if (!site_id.empty()) st.Bind(3, site_id);
     std::vector<v1::AlertEvent> out;

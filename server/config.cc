@@ -1,5 +1,6 @@
 #include "server/config.h"
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -51,9 +52,15 @@ absl::Status ValidateServerConfig(const ServerConfig& c) {
   if (c.max_sessions() < 1) return bad("max_sessions must be >= 1");
   if (c.max_frame_bytes() < 1024) return bad("max_frame_bytes must be >= 1024");
   if (!(c.max_fps() >= 0)) return bad("max_fps must be >= 0");
-  if (!(c.drain_timeout_s() >= 0)) return bad("drain_timeout_s must be >= 0");
-  if (!(c.session_idle_timeout_s() >= 0) || c.session_idle_timeout_s() > 1e7) {
-    return bad("session_idle_timeout_s must be in 0..1e7 (0 = no idle timeout)");
+  if (!(c.recent_alerts_s() >= 0) || !std::isfinite(c.recent_alerts_s())) {
+    return bad("recent_alerts_s must be >= 0 and finite");
+  }
+  if (!(c.drain_timeout_s() >= 0) || c.drain_timeout_s() > 86400) {
+    return bad("drain_timeout_s must be in 0..86400");
+  }
+  if (!(c.session_idle_timeout_s() >= 0) || c.session_idle_timeout_s() > 1e7 ||
+      (c.session_idle_timeout_s() > 0 && c.session_idle_timeout_s() < 0.01)) {
+    return bad("session_idle_timeout_s must be 0 (no idle timeout) or in 0.01..1e7");
   }
   std::set<std::string> ids;
   for (const SiteConfig& s : c.sites()) {

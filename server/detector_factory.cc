@@ -16,6 +16,12 @@ absl::StatusOr<ServiceDeps> MakeDefaultDeps(const ServerConfig& config) {
   auto shared = std::make_shared<const ModelSet>(std::move(*models));
   ServiceDeps deps;
   const v1::DetectorOptions options = config.detector();
+  // Checked here, once, with the models' own options under them: a bad
+  // `detector:` block must stop the server at startup, not fail every
+  // robot's frames with an error that blames the frame.
+  if (absl::Status s = ValidateDetectorOptions(EffectiveDetectorOptions(options, *shared)); !s.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat("config: ", s.message()));
+  }
   deps.detector_factory = [shared, options]() { return CreateSupervoxelDetector(options, *shared); };
   v1::ModelInfo patch;
   patch.set_name("patch_svm");

@@ -7,8 +7,9 @@
 //   server->Shutdown();   // drain (in-flight frames finish), then stop
 //
 // Health: the standard grpc.health.v1 service reports SERVING for "" and
-// "floorwatch.v1.FallDetector" once Start returns (models and maps are
-// loaded before the port opens), NOT_SERVING from the start of Shutdown.
+// "floorwatch.v1.FallDetector" once Start returns. The port opens first and
+// says NOT_SERVING (every FallDetector call UNAVAILABLE) while the models and
+// maps load; NOT_SERVING again from the start of Shutdown.
 #ifndef FLOORWATCH_SERVER_SERVER_H_
 #define FLOORWATCH_SERVER_SERVER_H_
 
@@ -28,15 +29,17 @@ class FloorwatchServer {
   // Validates the config, builds the service (loads maps, detectors, alert
   // log, tokens), binds the listen address. FAILED_PRECONDITION when the
   // address cannot be bound; others as ValidateServerConfig and
-  // FallDetectorService::Create.
+  // FallDetectorService::Load.
   static absl::StatusOr<std::unique_ptr<FloorwatchServer>> Start(const ServerConfig& config,
                                                                  ServiceDeps deps);
   ~FloorwatchServer();  // Shutdown()
 
   int port() const { return port_; }
-  // Drain: health NOT_SERVING, new work refused, in-flight frames finish
-  // (up to config.drain_timeout_s); then the server stops (open streams are
-  // cancelled after a 1 s grace). Idempotent.
+  // Drain: health NOT_SERVING, new work refused, streams waiting for their
+  // client end with UNAVAILABLE, in-flight frames finish and are answered
+  // (up to config.drain_timeout_s) and their streams end with UNAVAILABLE;
+  // then the server stops (what is still open is cancelled after a 1 s
+  // grace). Idempotent.
   void Shutdown();
   // Blocks until the server has shut down.
   void Wait();

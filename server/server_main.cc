@@ -39,10 +39,12 @@ int Run(int argc, char** argv) {
   app.add_option("--tls-cert", tls_cert, "PEM certificate chain (enables TLS)");
   app.add_option("--tls-key", tls_key, "PEM private key");
   app.add_option("--tls-client-ca", tls_client_ca, "PEM CA for client certificates (mTLS)");
-  app.add_option("--workers", workers, "detector worker threads");
-  app.add_option("--max-sessions", max_sessions, "concurrent Patrol sessions");
-  app.add_option("--max-fps", max_fps, "frames per second per session (0 = no limit)");
-  app.add_option("--max-frame-bytes", max_frame_bytes, "largest request message, bytes");
+  app.add_option("--workers", workers, "detector worker threads")->check(CLI::PositiveNumber);
+  app.add_option("--max-sessions", max_sessions, "concurrent Patrol sessions")->check(CLI::PositiveNumber);
+  app.add_option("--max-fps", max_fps, "frames per second per session (0 = no limit)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--max-frame-bytes", max_frame_bytes, "largest request message, bytes")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--allow-insecure-remote", allow_insecure_remote,
                "allow a non-loopback address without TLS");
   try {

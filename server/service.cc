@@ -15,14 +15,22 @@ namespace floorwatch::server {
 // ---------------------------------------------------------------- AlertHub
 
 absl::StatusOr<std::vector<v1::AlertEvent>> AlertHub::Publish(
-    const std::vector<v1::AlertEvent>& events) {
+    const std::vector<v1::AlertEvent>& events, size_t* appended) {
   std::vector<v1::AlertEvent> stored;
+  absl::Status failed;
   for (const v1::AlertEvent& e : events) {
     auto s = log_->Append(e);
-    if (!s.ok()) return s.status();
+    if (!s.ok()) {
+      failed = s.status();
+      break;
+    }
     stored.push_back(std::move(*s));
   }
+  if (appended != nullptr) *appended = stored.size();
+  // What was stored is durable: its subscribers hear of it now, not at
+  // some later append.
   if (!stored.empty()) NotifyAll();
+  if (!failed.ok()) return failed;
   return stored;
 }
 
@@ -73,8 +81,7 @@ absl::StatusOr<std::vector<v1::AlertEvent>> ServiceState::PublishEvents(
     v1::AlertEvent a;
     const std::string alert_id = AlertId(site_id, e.person.id);
     a.set_alert_id(alert_id);
-    // The n-th event of this alert in this run: unique, and the same on a
-    // retried append of the same event.
+    // The n-th event of this alert in this run: unique within the run.
     int n = 0;
     {
       std::lock_guard<std::mutex> lock(event_counts_mu);
@@ -106,8 +113,9 @@ absl::StatusOr<std::vector<v1::AlertEvent>> ServiceState::PublishEvents(
     out.push_back(std::move(a));
   }
   if (out.empty()) return out;
-  auto stored = hub->Publish(out);
-  if (stored.ok()) counters.alerts_logged.fetch_add(stored->size());
+  size_t appended = 0;
+  auto stored = hub->Publish(out, &appended);
+  counters.alerts_logged.fetch_add(appended);
   return stored;
 }
 
@@ -247,6 +255,8 @@ grpc::ServerUnaryReactor* FallDetectorService::GetServerInfo(
 void FallDetectorService::BeginDrain() {
   state_->draining.store(true);
   if (state_->hub) state_->hub->NotifyAll();
+  std::lock_guard<std::mutex> lock(state_->streams_mu);
+  for (IdleStream* s : state_->streams) s->EndIfWaiting();
 }
 
 bool FallDetectorService::WaitIdle(std::chrono::steady_clock::time_point deadline) {

@@ -3,8 +3,9 @@
 // its subscribers, counters) and the grpc::CallbackService that dispatches
 // each RPC to its handler in server/handlers/.
 //
-//   FW_ASSIGN_OR_RETURN(auto service, FallDetectorService::Create(config, deps));
+//   auto service = std::make_unique<FallDetectorService>(config);
 //   builder.RegisterService(service.get());
+//   FW_RETURN_IF_ERROR(service->Load(std::move(deps)));  // UNAVAILABLE until then
 //   ...
 //   service->BeginDrain();          // on SIGTERM: refuse new work
 //   service->WaitIdle(deadline);    // in-flight frames finish
@@ -51,8 +52,11 @@ class AlertHub {
  public:
   explicit AlertHub(AlertLogInterface* log) : log_(log) {}
   // Appends the events (durably) then notifies every subscriber. Returns the
-  // stored events (sequence set); on error nothing more is appended.
-  absl::StatusOr<std::vector<v1::AlertEvent>> Publish(const std::vector<v1::AlertEvent>& events);
+  // stored events (sequence set); on error nothing more is appended, the
+  // subscribers are still told of the events stored before it, and
+  // `appended` (when given) counts those.
+  absl::StatusOr<std::vector<v1::AlertEvent>> Publish(const std::vector<v1::AlertEvent>& events,
+                                                      size_t* appended = nullptr);
   uint64_t Subscribe(std::function<void()> notify);
   void Unsubscribe(uint64_t id);
   // Calls every subscriber (used on drain so streams notice).
@@ -77,14 +81,17 @@ struct Counters {
   std::atomic<uint64_t> alerts_logged{0};
 };
 
-// A stream the idle watchdog may end (the Patrol reactor). ExpireIfIdle
-// is called under ServiceState::streams_mu; the stream unregisters itself
-// (which takes that lock) before it is deleted.
+// A stream the idle watchdog or the drain may end (the Patrol reactor).
+// Both are called under ServiceState::streams_mu; the stream unregisters
+// itself (which takes that lock) before it is deleted.
 class IdleStream {
  public:
   virtual ~IdleStream() = default;
   virtual void ExpireIfIdle(std::chrono::steady_clock::time_point now,
                             std::chrono::steady_clock::duration timeout) = 0;
+  // On drain: a stream waiting for its client's next message ends now with
+  // UNAVAILABLE (one with a frame in flight ends after answering it).
+  virtual void EndIfWaiting() = 0;
 };
 
 // Everything the handlers share. Thread-safe as documented per member.
@@ -163,7 +170,8 @@ class FallDetectorService final : public v1::FallDetector::CallbackService {
                                           const v1::GetServerInfoRequest* request,
                                           v1::ServerInfo* response) override;
 
-  // New Patrol/DetectFrame calls get UNAVAILABLE; open streams end after
+  // New Patrol/DetectFrame calls get UNAVAILABLE; Patrol streams waiting
+  // for their client end now with UNAVAILABLE, busy ones after answering
   // their in-flight frame; alert streams end.
   void BeginDrain();
   // Waits until no frame is in flight or the deadline passes; true if idle.

@@ -16,7 +16,10 @@ grpc::ServerUnaryReactor* HandleListAlerts(ServiceState* state, grpc::CallbackSe
     reactor->Finish(auth);
     return reactor;
   }
-  if (!std::isfinite(request->recent_s()) || request->recent_s() < 0) {
+  const double recent_s = request->only_active()      ? 0.0
+                          : request->recent_s() == 0.0 ? state->config.recent_alerts_s()
+                                                       : request->recent_s();
+  if (!std::isfinite(recent_s) || recent_s < 0) {
     reactor->Finish(grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "recent_s must be >= 0"));
     return reactor;
   }
@@ -27,8 +30,8 @@ grpc::ServerUnaryReactor* HandleListAlerts(ServiceState* state, grpc::CallbackSe
   }
   // recent_s beyond the Unix epoch's age (or any huge value) lists everything.
   const double now_ms = static_cast<double>(NowUnixMs());
-  const double window_ms = request->recent_s() * 1000.0;
-  const int64_t since = request->recent_s() <= 0 ? INT64_MAX
+  const double window_ms = recent_s * 1000.0;
+  const int64_t since = recent_s <= 0 ? INT64_MAX
                         : window_ms >= now_ms   ? 0
                                                 : NowUnixMs() - static_cast<int64_t>(window_ms);
   auto alerts = state->alert_log->ListAlerts(request->site_id(), since);

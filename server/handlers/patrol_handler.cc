@@ -104,6 +104,10 @@ class PatrolReactor final
   void OnDone() override {
     state_->UnregisterStream(this);
     ReleaseSession();
+    // A worker (ProcessFrame) may have called Finish under mu_ and not yet
+    // released it; gRPC runs a bidi reactor's OnDone on another thread, so
+    // wait for that unlock before the reactor is freed.
+    { std::lock_guard<std::mutex> lock(mu_); }
     delete this;
   }
 
@@ -118,6 +122,12 @@ class PatrolReactor final
         grpc::StatusCode::DEADLINE_EXCEEDED,
         absl::StrCat("no message for ", state_->config.session_idle_timeout_s(),
                      " s (session_idle_timeout_s): the session is closed; open a new Patrol stream")));
+  }
+
+  void EndIfWaiting() override {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (finished_ || busy_ || !reading_) return;
+    FinishLocked(grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down"));
   }
 
  private:
@@ -178,9 +188,12 @@ class PatrolReactor final
       Reject(grpc::StatusCode::INVALID_ARGUMENT, "start.depth_scale must be positive");
       return;
     }
-    // The smallest frame of these intrinsics (a 16-bit depth image) must fit
-    // the server's message limit, or no frame of the session could arrive.
-    const uint64_t min_frame_bytes = 2ull * static_cast<uint64_t>(k->width) * k->height;
+    // The smallest frame of these intrinsics (a 16-bit depth image and the
+    // message around it: timestamp, pose, field tags, under 128 bytes) must
+    // fit the server's message limit, or no frame of the session could arrive.
+    constexpr uint64_t kFrameEnvelopeBytes = 128;
+    const uint64_t min_frame_bytes =
+        2ull * static_cast<uint64_t>(k->width) * k->height + kFrameEnvelopeBytes;
     if (min_frame_bytes > state_->config.max_frame_bytes()) {
       Reject(grpc::StatusCode::RESOURCE_EXHAUSTED,
              absl::StrCat("start.intrinsics: a ", k->width, "x", k->height, " depth frame is ",

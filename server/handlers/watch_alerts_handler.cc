@@ -5,6 +5,7 @@
 #include <deque>
 #include <mutex>
 
+#include "absl/strings/str_cat.h"
 #include "server/convert.h"
 #include "server/handlers/handlers.h"
 
@@ -22,6 +23,17 @@ class WatchAlertsReactor final : public grpc::ServerWriteReactor<v1::AlertEvent>
     if (auth.ok() && !site_id_.empty() && state_->sites.count(site_id_) == 0) {
       auth = grpc::Status(grpc::StatusCode::NOT_FOUND,
                           "site_id: unknown site/map id '" + site_id_ + "'");
+    }
+    // A sequence this log never reached: the subscriber resumes from
+    // another (or a reset) log, and would silently get nothing until this
+    // one caught up. It is told, and chooses where to start again.
+    if (const uint64_t last = state_->hub->log()->LastSequence();
+        auth.ok() && request->after_sequence() > last) {
+      auth = grpc::Status(grpc::StatusCode::OUT_OF_RANGE,
+                          absl::StrCat("after_sequence ", request->after_sequence(),
+                                       " is beyond the last event of this server's log (", last,
+                                       "): the log was reset or replaced; resume from 0 to get "
+                                       "every event it holds"));
     }
     if (!auth.ok()) {
       std::lock_guard<std::mutex> lock(mu_);

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <memory>
 #include <regex>
 #include <thread>
@@ -254,6 +255,36 @@ TEST(ServiceCommandsTest, WatchResumesAfterServerRestartWithoutLoss) {
   int saved = 0;
   state >> saved;
   EXPECT_EQ(saved, 4);
+}
+
+TEST(ServiceCommandsTest, WatchFromBeyondAResetLogReplaysItFromTheStart) {
+  TempDir dir;
+  const std::string seq = WriteSequence(dir.file("seq"), 25, 10.0, 2000);
+  ServerProcess server(dir.path(), 0);
+  const int port = server.WaitPort();
+  ASSERT_GT(port, 0);
+  const std::string addr = "127.0.0.1:" + std::to_string(port);
+  std::string out;
+  ASSERT_EQ(RunCommand(Floorwatch() + " stream " + seq + " --server " + addr +
+                           " --rate max --quiet >/dev/null 2>&1",
+                       &out),
+            0);
+  // The state file remembers #500 of a log that no longer exists.
+  { std::ofstream(dir.file("watch.state")) << "500\n"; }
+  out.clear();
+  ASSERT_EQ(RunCommand(Floorwatch() + " watch --server " + addr + " --count 1 --give-up 10 --state-file " +
+                           dir.file("watch.state") + " 2>" + dir.file("watch.err"),
+                       &out),
+            0);
+  EXPECT_NE(out.find("#1 CONFIRMED"), std::string::npos) << out;
+  std::ifstream err(dir.file("watch.err"));
+  const std::string errors((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  EXPECT_NE(errors.find("OUT_OF_RANGE"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("replaying its log from the start"), std::string::npos) << errors;
+  std::ifstream state(dir.file("watch.state"));
+  int saved = 0;
+  state >> saved;
+  EXPECT_EQ(saved, 1);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "server/config.h"
 #include "server/convert.h"
+#include "server/detector_factory.h"
 #include "server/health_check.h"
 #include "tests/server/server_test_util.h"
 #include "tests/testing/temp_dir.h"
@@ -272,6 +273,46 @@ TEST_F(ServiceTest, WatchAlertsDeliversLiveEventsThenClearedWithIncreasingSequen
   ASSERT_EQ(list.alerts_size(), 1);
   EXPECT_FALSE(list.alerts(0).active());
   EXPECT_GT(list.alerts(0).cleared_unix_ms(), 0);
+  // Without recent_s the server's recent_alerts_s (1 h) applies;
+  // only_active lists only active alerts.
+  {
+    grpc::ClientContext c;
+    v1::ListAlertsResponse r;
+    ASSERT_TRUE(stub_->ListAlerts(&c, v1::ListAlertsRequest(), &r).ok());
+    EXPECT_EQ(r.alerts_size(), 1);
+  }
+  {
+    grpc::ClientContext c;
+    v1::ListAlertsRequest only_active;
+    only_active.set_only_active(true);
+    v1::ListAlertsResponse r;
+    ASSERT_TRUE(stub_->ListAlerts(&c, only_active, &r).ok());
+    EXPECT_EQ(r.alerts_size(), 0);
+  }
+  // A subscriber resuming beyond this log's last event (a log that was
+  // reset, another server) is told so, rather than waiting in silence.
+  for (uint64_t after : {list.last_sequence() + 1, std::numeric_limits<uint64_t>::max()}) {
+    grpc::ClientContext c;
+    v1::WatchAlertsRequest w;
+    w.set_after_sequence(after);
+    auto beyond = stub_->WatchAlerts(&c, w);
+    v1::AlertEvent none;
+    EXPECT_FALSE(beyond->Read(&none));
+    grpc::Status s = beyond->Finish();
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::OUT_OF_RANGE) << after << ": " << s.error_message();
+    EXPECT_NE(s.error_message().find("resume from 0"), std::string::npos) << s.error_message();
+  }
+  // At the last event it waits for new ones (nothing to replay).
+  {
+    grpc::ClientContext c;
+    c.set_deadline(std::chrono::system_clock::now() + std::chrono::milliseconds(300));
+    v1::WatchAlertsRequest w;
+    w.set_after_sequence(list.last_sequence());
+    auto at_end = stub_->WatchAlerts(&c, w);
+    v1::AlertEvent none;
+    EXPECT_FALSE(at_end->Read(&none));
+    EXPECT_EQ(at_end->Finish().error_code(), grpc::StatusCode::DEADLINE_EXCEEDED);
+  }
 }
 
 // ---------------------------------------------------------------- bad input
@@ -463,8 +504,45 @@ TEST_F(ServiceTest, AStreamThatSendsNothingIsEndedAfterTheIdleTimeout) {
 TEST_F(ServiceTest, IdleTimeoutOutOfRangeIsAConfigError) {
   config_.set_session_idle_timeout_s(-1);
   EXPECT_EQ(server::ValidateServerConfig(config_).code(), absl::StatusCode::kInvalidArgument);
+  // Below 10 ms the watchdog's tick would round to nothing and spin.
+  config_.set_session_idle_timeout_s(1e-9);
+  EXPECT_EQ(server::ValidateServerConfig(config_).code(), absl::StatusCode::kInvalidArgument);
   config_.set_session_idle_timeout_s(0);  // no timeout
   EXPECT_TRUE(server::ValidateServerConfig(config_).ok());
+}
+
+#if defined(FLOORWATCH_HAVE_DETECT)
+TEST(DetectorFactoryTest, BadDetectorOptionsStopTheServerAtStartup) {
+  server::ServerConfig c;
+  c.set_models_dir(std::string(FLOORWATCH_SOURCE_DIR) + "/models/default");
+  ASSERT_TRUE(server::MakeDefaultDeps(c).ok());
+  // Once accepted: the server said SERVING and failed every robot's frame
+  // with INVALID_ARGUMENT, as if the frame were at fault.
+  c.mutable_detector()->mutable_preprocess()->set_outlier_mean_k(-1);
+  auto deps = server::MakeDefaultDeps(c);
+  ASSERT_FALSE(deps.ok());
+  EXPECT_EQ(deps.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(deps.status().message().find("config: detector option preprocess.outlier_mean_k"),
+            std::string::npos)
+      << deps.status();
+}
+#endif
+
+TEST_F(ServiceTest, DrainAndRecentAlertsOutOfRangeAreConfigErrors) {
+  for (double bad : {-1.0, std::numeric_limits<double>::infinity(), 1e17}) {
+    server::ServerConfig c = config_;
+    c.set_drain_timeout_s(bad);  // once an int64 overflow when converted to ms
+    absl::Status s = server::ValidateServerConfig(c);
+    EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << bad;
+    EXPECT_NE(s.message().find("drain_timeout_s"), std::string::npos) << s.message();
+  }
+  for (double bad : {-1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    server::ServerConfig c = config_;
+    c.set_recent_alerts_s(bad);
+    absl::Status s = server::ValidateServerConfig(c);
+    EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << bad;
+    EXPECT_NE(s.message().find("recent_alerts_s"), std::string::npos) << s.message();
+  }
 }
 
 TEST_F(ServiceTest, IntrinsicsWhoseFrameCannotFitIsResourceExhausted) {
@@ -589,6 +667,24 @@ TEST_F(ServiceTest, CancelledStreamCleansUpItsSession) {
   EXPECT_EQ(info.active_sessions(), 0);
   EXPECT_EQ(info.counters().sessions_created(), 1u);
   EXPECT_EQ(info.counters().sessions_destroyed(), info.counters().sessions_created());
+}
+
+TEST_F(ServiceTest, ShutdownEndsAStreamWaitingForItsClientWithUnavailable) {
+  StartServer(config_);
+  grpc::ClientContext ctx;
+  auto stream = stub_->Patrol(&ctx);
+  v1::PatrolRequest start;
+  *start.mutable_start() = TestStart();
+  ASSERT_TRUE(stream->Write(start));
+  v1::PatrolResponse resp;
+  ASSERT_TRUE(stream->Read(&resp));
+  // The robot sends nothing more; the drain ends its stream at once, with
+  // the drain's status (not a cancellation when the server stops).
+  server_->Shutdown();
+  EXPECT_FALSE(stream->Read(&resp));
+  grpc::Status s = stream->Finish();
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::UNAVAILABLE) << s.error_message();
+  EXPECT_NE(s.error_message().find("shutting down"), std::string::npos) << s.error_message();
 }
 
 TEST_F(ServiceTest, ShutdownLetsTheInFlightFrameFinish) {

@@ -71,6 +71,11 @@ int RunInfo(const std::vector<std::string>& paths) {
           seq->map() ? absl::StrFormat("%dx%d @ %.3f m", seq->map()->width, seq->map()->height,
                                        seq->map()->resolution)
                      : std::string("none"));
+      if (seq->size() == 0) {  // readable, but nothing to check or to run on
+        std::cerr << "floorwatch info: " << dir << ": no frames (empty depth.txt?)\n";
+        ++failures;
+        continue;
+      }
       // Ground truth: which people are visible (dataset-format.md's rule),
       // per frame and over the whole sequence.
       std::map<int, int> frames_visible;

@@ -215,6 +215,7 @@ cp -r "$seq_dir" "$work/empty"
 grep '^#' "$seq_dir/depth.txt" > "$work/empty/depth.txt" || true
 expect_error "no frames" "$fw" eval --data "$work/empty" --models "$work/models"
 expect_error "no frames" "$fw" detect "$work/empty" --models "$work/models"
+expect_error "no frames" "$fw" info "$work/empty"
 cp -r "$seq_dir" "$work/nopose"
 rm "$work/nopose/poses.txt"
 sed -i 's/^kind: patrol/kind: static/' "$work/nopose/sequence.yaml"

@@ -7,7 +7,9 @@
 // SIGTERM / SIGINT: drain (refuse new work, finish in-flight frames), stop.
 #include <signal.h>
 
+#include <climits>
 #include <clocale>
+#include <cstdint>
 #include <iostream>
 #include <thread>
 
@@ -39,12 +41,13 @@ int Run(int argc, char** argv) {
   app.add_option("--tls-cert", tls_cert, "PEM certificate chain (enables TLS)");
   app.add_option("--tls-key", tls_key, "PEM private key");
   app.add_option("--tls-client-ca", tls_client_ca, "PEM CA for client certificates (mTLS)");
-  app.add_option("--workers", workers, "detector worker threads")->check(CLI::PositiveNumber);
-  app.add_option("--max-sessions", max_sessions, "concurrent Patrol sessions")->check(CLI::PositiveNumber);
+  app.add_option("--workers", workers, "detector worker threads")->check(CLI::Range(1, 256));
+  app.add_option("--max-sessions", max_sessions, "concurrent Patrol sessions")
+      ->check(CLI::Range(1, 1000000));
   app.add_option("--max-fps", max_fps, "frames per second per session (0 = no limit)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 10000.0));
   app.add_option("--max-frame-bytes", max_frame_bytes, "largest request message, bytes")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(uint64_t{1024}, uint64_t{INT32_MAX}));
   app.add_flag("--allow-insecure-remote", allow_insecure_remote,
                "allow a non-loopback address without TLS");
   try {

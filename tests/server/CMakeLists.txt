@@ -57,3 +57,10 @@ if(FLOORWATCH_OPENSSL)
   floorwatch_cc_test(NAME server_tls_test SRCS tls_test.cc
     DEPS floorwatch_server_testing LABELS server)
 endif()
+
+# floorwatch-server's numeric flags out of range are refused at parse time.
+if(TARGET floorwatch-server)
+  add_test(NAME server_flags_out_of_range_test
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/server_flags_test.sh $<TARGET_FILE:floorwatch-server>)
+  set_tests_properties(server_flags_out_of_range_test PROPERTIES LABELS server TIMEOUT 60)
+endif()

@@ -1,5 +1,6 @@
 // floorwatch eval --data DIR... [--models DIR] [--json FILE] [--report FILE.md]
-// [--pr-plot FILE.png]: the paper's tables on labelled data.
+// [--pr-plot FILE.png] [--config FILE] [--fusion-config FILE]: the paper's
+// tables on labelled data.
 #include <iostream>
 
 #include "absl/strings/str_format.h"
@@ -16,7 +17,7 @@ namespace {
 struct EvalArgs {
   std::vector<std::string> data;
   std::string models = kDefaultModelsDir;
-  std::string json, report, pr_plot, config;
+  std::string json, report, pr_plot, config, fusion_config;
   int stride = 1;
   size_t max_frames = 0;
   int threads = 2;
@@ -38,6 +39,14 @@ int RunEval(const EvalArgs& a) {
   opts.reference_detector = a.reference;
   if (!a.config.empty()) {
     const absl::Status s = MergeOptionsFromYamlFile(a.config, &opts.detector);
+    if (!s.ok()) {
+      std::cerr << "floorwatch eval: " << s.message() << "\n";
+      return 2;
+    }
+  }
+  if (!a.fusion_config.empty()) {
+    absl::Status s = MergeOptionsFromYamlFile(a.fusion_config, &opts.fusion);
+    if (s.ok()) s = ValidateFusionOptions(opts.fusion);
     if (!s.ok()) {
       std::cerr << "floorwatch eval: " << s.message() << "\n";
       return 2;
@@ -91,6 +100,8 @@ void RegisterEvalCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--report", a->report, "Write the tables as Markdown");
   sub->add_option("--pr-plot", a->pr_plot, "Write a precision-recall plot (PNG)");
   sub->add_option("--config", a->config, "Detector options YAML");
+  sub->add_option("--fusion-config", a->fusion_config,
+                  "Multi-view FusionOptions YAML for Table V (default: the paper's values)");
   sub->add_option("--stride", a->stride, "Use every k-th frame")->check(CLI::PositiveNumber);
   sub->add_option("--max-frames", a->max_frames, "At most this many frames per sequence (0 = all)");
   sub->add_option("--threads", a->threads, "Worker threads")->check(CLI::Range(1, 64));

@@ -25,5 +25,6 @@ drain_timeout_s: 10      # on SIGTERM
 # Paper parameters (proto/floorwatch/v1/options.proto), only what changes:
 # fusion:
 #   validation_period_s: 10
+#   min_detection_ratio: 0.25  # fewer false alarms for a few briefly seen people (docs/fusion.md)
 # map_verification:
 #   occupied_threshold: 0.30

@@ -60,6 +60,10 @@ absl::Status ValidateFusionOptions(const v1::FusionOptions& o) {
   FW_RETURN_IF_ERROR(RequirePositive(o.view_max_range_m(), "view_max_range_m"));
   FW_RETURN_IF_ERROR(RequireNonNegative(o.occlusion_tolerance_m(), "occlusion_tolerance_m"));
   FW_RETURN_IF_ERROR(RequirePositive(o.max_view_gap_s(), "max_view_gap_s"));
+  if (!(o.min_detection_ratio() >= 0 && o.min_detection_ratio() <= 1)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "FusionOptions.min_detection_ratio = %g, must be in 0..1", o.min_detection_ratio()));
+  }
   if (o.min_detections() < 1) {
     return absl::InvalidArgumentError(
         absl::StrFormat("FusionOptions.min_detections = %d, must be >= 1", o.min_detections()));
@@ -381,6 +385,7 @@ absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AddFrame(const std::string& 
   const bool too_old = t < now_ - options_.max_age_s();
   if (!too_old) robot_frame_times_[robot_id].insert(t);
   std::vector<bool> detected_near(people_.size(), false);
+  std::vector<uint64_t> joined;  // clusters this frame's detections joined
   for (const Detection& d : detections) {
     ++detections_;
     if (!d.map_ok) ++rejected_;
@@ -390,7 +395,7 @@ absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AddFrame(const std::string& 
     // lying against furniture is often detected on its footprint).
     const bool holds = d.map_ok || (frame.in_map_frame && d.centroid.allFinite());
     if (too_old || !holds) continue;
-    if (d.map_ok) analyser_.Add({d.centroid, t, robot_id, d.score});
+    if (d.map_ok) joined.push_back(analyser_.Add({d.centroid, t, robot_id, d.score}));
     size_t i = 0;
     for (auto& [id, state] : people_) {
       if (PlanarDistance(state.person.location, d.centroid) < options_.same_person_distance_m()) {
@@ -401,6 +406,13 @@ absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AddFrame(const std::string& 
       }
       ++i;
     }
+  }
+
+  // Which pending clusters this frame looked at (the min_detection_ratio gate).
+  if (frame.view.has_value() && !too_old) {
+    analyser_.CountLooks(t, joined, [&](const Eigen::Vector3d& p) {
+      return ObservePoint(*frame.view, p, options_) == Visibility::kObserved;
+    });
   }
 
   // Clearing rule.
@@ -470,6 +482,7 @@ FusionSnapshot SiteFusion::Snapshot() const {
     cs.id = c.id;
     cs.location = c.Mean();
     cs.num_detections = static_cast<int>(c.detections.size());
+    cs.num_looks = static_cast<int>(c.looks.size());
     cs.first_time = c.FirstTime();
     cs.last_time = c.LastTime();
     s.clusters.push_back(cs);

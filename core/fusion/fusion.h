@@ -136,6 +136,7 @@ struct ClusterSummary {
   uint64_t id = 0;
   Eigen::Vector3d location = Eigen::Vector3d::Zero();
   int num_detections = 0;
+  int num_looks = 0;  // frames that looked at its place (FusionOptions.min_detection_ratio)
   double first_time = 0.0;
   double last_time = 0.0;
 };

@@ -74,6 +74,18 @@ uint64_t MultiViewAnalyser::Add(const TimedDetection& d) {
   return id;
 }
 
+void MultiViewAnalyser::CountLooks(double t, const std::vector<uint64_t>& joined,
+                                   const std::function<bool(const Eigen::Vector3d&)>& observed) {
+  for (DetectionCluster& c : clusters_) {
+    if (c.detections.empty()) continue;
+    const bool detected = std::find(joined.begin(), joined.end(), c.id) != joined.end();
+    if (!detected && !observed(c.Mean())) continue;
+    // Looks are kept in time order; a frame of a robot that lags behind the
+    // others is inserted at its place.
+    c.looks.insert(std::upper_bound(c.looks.begin(), c.looks.end(), t), t);
+  }
+}
+
 void MultiViewAnalyser::EvictOldest() {
   // The globally oldest detection; ties: the older cluster, then the earlier
   // insertion.
@@ -118,6 +130,8 @@ std::vector<ValidatedCluster> MultiViewAnalyser::Validate(double now) {
                                         return newest - d.timestamp > max_age;
                                       }),
                        c.detections.end());
+    c.looks.erase(c.looks.begin(),
+                  std::lower_bound(c.looks.begin(), c.looks.end(), newest - max_age));
     // Lines 8-14.
     const double t_m = c.FirstTime();
     const double t_M = c.LastTime();
@@ -125,8 +139,11 @@ std::vector<ValidatedCluster> MultiViewAnalyser::Validate(double now) {
     const double span = t_M - t_m;
     const double frequency =
         span > 0 ? count / span : std::numeric_limits<double>::infinity();
+    // Gate 4 (beyond the paper): detections per frame that looked at the place.
+    const bool ratio_ok = options_.min_detection_ratio() <= 0 || c.looks.empty() ||
+                          count >= options_.min_detection_ratio() * static_cast<double>(c.looks.size());
     if (frequency >= options_.min_frequency_hz() &&
-        static_cast<int>(c.detections.size()) >= options_.min_detections()) {
+        static_cast<int>(c.detections.size()) >= options_.min_detections() && ratio_ok) {
       ValidatedCluster v;
       v.cluster_id = c.id;
       v.location = c.Mean();
@@ -140,6 +157,7 @@ std::vector<ValidatedCluster> MultiViewAnalyser::Validate(double now) {
         v.robot_ids.push_back(d.robot_id);
       }
       v.mean_score = score / count;
+      v.num_looks = static_cast<int>(c.looks.size());
       std::sort(v.robot_ids.begin(), v.robot_ids.end());
       v.robot_ids.erase(std::unique(v.robot_ids.begin(), v.robot_ids.end()), v.robot_ids.end());
       validated.push_back(std::move(v));

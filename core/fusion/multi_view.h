@@ -29,6 +29,14 @@
 //      location is the mean of its detections, and — as in the paper — it is
 //      removed from the cluster set (later detections at the same place form
 //      a new cluster; SiteFusion maps it back to the same person).
+//   4. beyond the paper, off by default (min_detection_ratio = 0): when the
+//      cluster's place was looked at by frames with a view (CountLooks), the
+//      detections per look must reach min_detection_ratio. Both paper gates
+//      count detections per second, so they depend on the frame rate; this
+//      one counts them per frame that could have seen the place, so clutter
+//      that fires on a few frames in ten fails it at any frame rate while a
+//      person glimpsed briefly but detected in most of those frames passes.
+//      A cluster no frame with a view looked at is not held by it.
 // Clusters are visited in creation order, so the output is deterministic.
 //
 // Beyond the paper, for bounded memory: at validation, clusters whose newest
@@ -42,6 +50,7 @@
 #define FLOORWATCH_CORE_FUSION_MULTI_VIEW_H_
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -62,6 +71,9 @@ struct TimedDetection {
 struct DetectionCluster {
   uint64_t id = 0;                        // creation order, unique per analyser
   std::vector<TimedDetection> detections;  // in insertion order
+  // Sensor times of the frames that looked at the cluster's place (see
+  // CountLooks), non-decreasing; pruned with the detections.
+  std::vector<double> looks;
   Eigen::Vector3d Mean() const;
   double FirstTime() const;  // t_m
   double LastTime() const;   // t_M
@@ -76,6 +88,7 @@ struct ValidatedCluster {
   double last_time = 0.0;                              // t_M
   double frequency_hz = 0.0;                           // f_i (infinity when t_M == t_m)
   double mean_score = 0.0;
+  int num_looks = 0;                                   // frames that looked at it (CountLooks)
   std::vector<std::string> robot_ids;                  // sorted, unique
 };
 
@@ -87,6 +100,15 @@ class MultiViewAnalyser {
   // Assigns d to a cluster by complete linkage (see above). Returns the id of
   // the cluster it joined or created.
   uint64_t Add(const TimedDetection& d);
+
+  // Beyond the paper: records that the frame at sensor time `t` looked at
+  // every cluster that a detection of this frame joined (`joined`, ids
+  // returned by Add) and at every cluster whose mean `observed` says the
+  // frame saw (view.h's ObservePoint). One look per cluster per call; call it
+  // once per frame that carries a view, after its Add calls. Used by the
+  // min_detection_ratio gate.
+  void CountLooks(double t, const std::vector<uint64_t>& joined,
+                  const std::function<bool(const Eigen::Vector3d&)>& observed);
 
   // One run of Algorithm 1 at sensor time `now`: prunes, validates, removes
   // validated clusters from the set and returns them in cluster-creation order.

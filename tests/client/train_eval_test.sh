@@ -226,4 +226,13 @@ expect_error "not in range" "$fw" sim --preset lab-a --frames -5 --out "$work/ne
 printf 'preprocess: {outlier_window_radius_px: 100000}\n' > "$work/huge-window.yaml"
 expect_error "outlier_window_radius_px" "$fw" detect "$seq_dir" --models "$work/models" --config "$work/huge-window.yaml"
 expect_error "not in range" "$fw" bench "$seq_dir" --frames -1 --models "$work/models"
+printf 'min_detection_ratio: 2.0\n' > "$work/bad-fusion.yaml"
+expect_error "min_detection_ratio = 2, must be in 0..1" "$fw" eval --data "$seq_dir" --models "$work/models" \
+  --fusion-config "$work/bad-fusion.yaml"
+expect_error "min_detection_ratio = 2, must be in 0..1" "$fw" fuse "$seq_dir" --models "$work/models" \
+  --fusion-config "$work/bad-fusion.yaml"
+printf 'min_detection_ratio: 0.25\n' > "$work/ratio-fusion.yaml"
+"$fw" eval --data "$seq_dir" --models "$work/models" --fusion-config "$work/ratio-fusion.yaml" \
+  --json "$work/eval-ratio.json" >"$work/eval-ratio.log" 2>&1 || { cat "$work/eval-ratio.log"; exit 1; }
+grep -q '"multi_view"' "$work/eval-ratio.json" || { echo "eval --fusion-config wrote no multi_view"; exit 1; }
 echo "bad input to eval, fuse, sim, detect and bench is refused with a clear error"

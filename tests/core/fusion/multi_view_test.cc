@@ -153,5 +153,91 @@ TEST(MultiViewAnalyserTest, MaxDetectionsBoundsMemoryByDroppingTheOldest) {
   EXPECT_DOUBLE_EQ(a.clusters().front().FirstTime(), 5.0);
 }
 
+// --- min_detection_ratio (beyond the paper) --------------------------------
+
+// Five detections at (0, 0) over 4 s, then `extra_looks` frames that looked
+// at the place without a detection.
+MultiViewAnalyser RatioCase(double min_ratio, int extra_looks) {
+  v1::FusionOptions o;
+  o.set_min_detection_ratio(min_ratio);
+  MultiViewAnalyser a(o);
+  const auto sees_everything = [](const Eigen::Vector3d&) { return true; };
+  for (int i = 0; i < 5; ++i) {
+    const uint64_t id = a.Add(D(0.0, 0.0, i));
+    a.CountLooks(i, {id}, sees_everything);
+  }
+  for (int i = 0; i < extra_looks; ++i) a.CountLooks(4.0 + 0.1 * (i + 1), {}, sees_everything);
+  return a;
+}
+
+TEST(MultiViewAnalyserTest, RatioGateIsOffByDefault) {
+  MultiViewAnalyser a = RatioCase(0.0, 95);  // 5 detections in 100 looks
+  std::vector<ValidatedCluster> v = a.Validate(10);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].num_looks, 100);
+}
+
+TEST(MultiViewAnalyserTest, RatioGateCountsDetectionsPerLook) {
+  // 5 of 20 looks = 0.25: passes a 0.25 gate (inclusive), fails 0.3.
+  MultiViewAnalyser at = RatioCase(0.25, 15);
+  EXPECT_EQ(at.Validate(10).size(), 1u);
+  MultiViewAnalyser above = RatioCase(0.3, 15);
+  EXPECT_TRUE(above.Validate(10).empty());
+  EXPECT_EQ(above.clusters().size(), 1u);  // kept: more detections may come
+  // 5 of 21 looks: just below 0.25.
+  MultiViewAnalyser below = RatioCase(0.25, 16);
+  EXPECT_TRUE(below.Validate(10).empty());
+}
+
+TEST(MultiViewAnalyserTest, RatioGateDoesNotHoldAClusterNoViewLookedAt) {
+  v1::FusionOptions o;
+  o.set_min_detection_ratio(1.0);
+  MultiViewAnalyser a(o);
+  for (int i = 0; i < 5; ++i) a.Add(D(0.0, 0.0, i));  // frames without views: no CountLooks
+  std::vector<ValidatedCluster> v = a.Validate(10);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].num_looks, 0);
+}
+
+TEST(MultiViewAnalyserTest, CountLooksCountsOneLookPerFrameAndOnlyWhereItLooked) {
+  MultiViewAnalyser a{v1::FusionOptions()};
+  const uint64_t here = a.Add(D(0.0, 0.0, 0));
+  const uint64_t there = a.Add(D(5.0, 0.0, 0));
+  a.Add(D(0.2, 0.0, 0));  // a second detection of `here` in the same frame
+  // The frame joined `here` twice; the view sees nothing at x > 2.
+  const auto sees_near = [](const Eigen::Vector3d& p) { return p.x() < 2.0; };
+  a.CountLooks(0, {here, here}, sees_near);
+  // A later frame without detections that sees only near places.
+  a.CountLooks(1, {}, sees_near);
+  // A detection joining a place the view says it does not observe is a look
+  // there (and the view still sees `here`).
+  a.CountLooks(2, {there}, sees_near);
+  ASSERT_EQ(a.clusters().size(), 2u);
+  EXPECT_EQ(a.clusters()[0].id, here);
+  EXPECT_EQ(a.clusters()[0].looks, (std::vector<double>{0, 1, 2}));
+  EXPECT_EQ(a.clusters()[1].looks, (std::vector<double>{2}));
+}
+
+TEST(MultiViewAnalyserTest, LooksAreAgedOutWithTheDetections) {
+  v1::FusionOptions o;
+  o.set_min_detection_ratio(0.5);
+  MultiViewAnalyser a(o);
+  const auto sees_everything = [](const Eigen::Vector3d&) { return true; };
+  // 100 empty looks at the place long ago, older than t^ = 60 s before the
+  // detections: they do not count against them.
+  const uint64_t id = a.Add(D(0.0, 0.0, 0));
+  a.CountLooks(0, {id}, sees_everything);
+  for (int i = 1; i <= 100; ++i) a.CountLooks(0.1 * i, {}, sees_everything);
+  for (int i = 0; i < 6; ++i) {
+    const uint64_t j = a.Add(D(0.0, 0.0, 100 + i));
+    ASSERT_EQ(j, id);
+    a.CountLooks(100 + i, {j}, sees_everything);
+  }
+  std::vector<ValidatedCluster> v = a.Validate(110);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].num_detections, 6);  // the detection at t = 0 aged out too
+  EXPECT_EQ(v[0].num_looks, 6);
+}
+
 }  // namespace
 }  // namespace floorwatch

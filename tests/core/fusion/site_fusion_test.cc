@@ -576,6 +576,44 @@ TEST(SiteFusionTest, InvalidOptionsNameTheField) {
             std::string::npos);
 }
 
+TEST(SiteFusionTest, MinDetectionRatioMustBeAFraction) {
+  for (double bad : {-0.1, 1.5, std::nan("")}) {
+    v1::FusionOptions options;
+    options.set_min_detection_ratio(bad);
+    absl::StatusOr<std::unique_ptr<SiteFusion>> site = SiteFusion::Create(options);
+    EXPECT_EQ(site.status().code(), absl::StatusCode::kInvalidArgument) << bad;
+    EXPECT_NE(site.status().message().find("min_detection_ratio"), std::string::npos);
+  }
+}
+
+// Something that fires on one frame in five while the robot looks at it for
+// 10 s at 5 fps: the paper's gates confirm it (10 detections at 1 Hz), the
+// ratio gate at 0.25 does not; a place detected in every frame it is seen
+// passes; frames without a view leave the paper's behaviour.
+TEST(SiteFusionTest, MinDetectionRatioTurnsDownWhatFiresOnFewOfTheFramesThatSawIt) {
+  auto floor_behind = ConstantDepth(5.0);
+  auto run = [&](double ratio, int every, bool views) {
+    v1::FusionOptions options;
+    options.set_min_detection_ratio(ratio);
+    auto site = MakeSite(options);
+    int confirmed = 0;
+    for (int i = 0; i <= 52; ++i) {
+      const double t = 0.2 * i;
+      FrameObservation o = Obs(t);
+      if (i % every == 0 && t < 10.0) o.detections.push_back(At(2.0, 0.0));
+      if (views) o.view = MakeView(t, LookingAlong({0, 0, 0.5}, 0.0), floor_behind.get());
+      for (const AlertEvent& e : Add(*site, "r1", o)) {
+        confirmed += e.type == AlertEventType::kConfirmed;
+      }
+    }
+    return confirmed;
+  };
+  EXPECT_EQ(run(0.0, 5, true), 1);   // the paper's gates alone
+  EXPECT_EQ(run(0.25, 5, true), 0);  // 10 detections in 50 looks
+  EXPECT_EQ(run(0.25, 1, true), 1);  // detected in every frame that saw it
+  EXPECT_EQ(run(0.25, 5, false), 1); // no views: nothing to count looks with
+}
+
 TEST(SiteFusionTest, AdvanceToRunsPendingValidations) {
   auto site = MakeSite();
   FeedPerson(*site, 0, 6, 2.0, 0.0);

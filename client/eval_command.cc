@@ -1,5 +1,5 @@
 // floorwatch eval --data DIR... [--models DIR] [--json FILE] [--report FILE.md]
-// [--pr-plot FILE.png] [--config FILE] [--fusion-config FILE]: the paper's
+// [--pr-plot FILE.png] [--config FILE] [--fusion-config FILE] [--map-config FILE]: the paper's
 // tables on labelled data.
 #include <iostream>
 
@@ -17,7 +17,7 @@ namespace {
 struct EvalArgs {
   std::vector<std::string> data;
   std::string models = kDefaultModelsDir;
-  std::string json, report, pr_plot, config, fusion_config;
+  std::string json, report, pr_plot, config, fusion_config, map_config;
   int stride = 1;
   size_t max_frames = 0;
   int threads = 2;
@@ -47,6 +47,13 @@ int RunEval(const EvalArgs& a) {
   if (!a.fusion_config.empty()) {
     absl::Status s = MergeOptionsFromYamlFile(a.fusion_config, &opts.fusion);
     if (s.ok()) s = ValidateFusionOptions(opts.fusion);
+    if (!s.ok()) {
+      std::cerr << "floorwatch eval: " << s.message() << "\n";
+      return 2;
+    }
+  }
+  if (!a.map_config.empty()) {
+    const absl::Status s = MergeOptionsFromYamlFile(a.map_config, &opts.map);
     if (!s.ok()) {
       std::cerr << "floorwatch eval: " << s.message() << "\n";
       return 2;
@@ -102,6 +109,8 @@ void RegisterEvalCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--config", a->config, "Detector options YAML");
   sub->add_option("--fusion-config", a->fusion_config,
                   "Multi-view FusionOptions YAML for Table V (default: the paper's values)");
+  sub->add_option("--map-config", a->map_config,
+                  "MapVerificationOptions YAML for the map-verified rows (default: the paper's)");
   sub->add_option("--stride", a->stride, "Use every k-th frame")->check(CLI::PositiveNumber);
   sub->add_option("--max-frames", a->max_frames, "At most this many frames per sequence (0 = all)");
   sub->add_option("--threads", a->threads, "Worker threads")->check(CLI::Range(1, 64));

@@ -1,5 +1,5 @@
 // floorwatch fuse SEQUENCE... [--models DIR] [--method sv|baseline|reference|labels]
-//   [--config FILE] [--fusion-config FILE] [--verbose]
+//   [--config FILE] [--fusion-config FILE] [--map-config FILE] [--verbose]
 // Runs the single-view detector on the frames of one or more patrol
 // sequences of the same site (each sequence is one robot, named after the
 // sequence), verifies the detections against the site's map and fuses them
@@ -43,6 +43,7 @@ struct FuseArgs {
   std::string method = "sv";
   std::string config;
   std::string fusion_config;
+  std::string map_config;
   bool verbose = false;
   int label_min_points = 500;
 };
@@ -118,6 +119,13 @@ int RunFuse(const FuseArgs& a) {
       return 1;
     }
   }
+  v1::MapVerificationOptions map_options;
+  if (!a.map_config.empty()) {
+    if (auto s = MergeOptionsFromYamlFile(a.map_config, &map_options); !s.ok()) {
+      std::cerr << "floorwatch fuse: " << s.message() << "\n";
+      return 1;
+    }
+  }
   std::unique_ptr<DetectorInterface> detector;
   if (a.method == "labels") {
     // no detector: ground-truth labels
@@ -170,7 +178,7 @@ int RunFuse(const FuseArgs& a) {
   if (!map.has_value()) {
     std::cerr << "floorwatch fuse: no sequence has a map; detections are not map-verified\n";
   }
-  auto site = SiteFusion::Create(fusion_options, v1::MapVerificationOptions(), map);
+  auto site = SiteFusion::Create(fusion_options, map_options, map);
   if (!site.ok()) {
     std::cerr << "floorwatch fuse: " << site.status().message() << "\n";
     return 1;
@@ -321,6 +329,7 @@ void RegisterFuseCommand(CLI::App& app, int* exit_code) {
                   "--method labels: fewest visible points of a person to detect it (500)");
   sub->add_option("--config", args->config, "DetectorOptions YAML");
   sub->add_option("--fusion-config", args->fusion_config, "FusionOptions YAML");
+  sub->add_option("--map-config", args->map_config, "MapVerificationOptions YAML");
   sub->add_flag("--verbose", args->verbose,
                 "Also print each frame's detections with their map verdicts, and whether "
                 "each active person's place is observed by the frame");

@@ -231,6 +231,11 @@ expect_error "min_detection_ratio = 2, must be in 0..1" "$fw" eval --data "$seq_
   --fusion-config "$work/bad-fusion.yaml"
 expect_error "min_detection_ratio = 2, must be in 0..1" "$fw" fuse "$seq_dir" --models "$work/models" \
   --fusion-config "$work/bad-fusion.yaml"
+printf 'occupied_threshold: 2\n' > "$work/bad-map.yaml"
+expect_error "occupied_threshold = 2" "$fw" eval --data "$seq_dir" --models "$work/models" \
+  --map-config "$work/bad-map.yaml"
+expect_error "occupied_threshold = 2" "$fw" fuse "$seq_dir" --models "$work/models" \
+  --map-config "$work/bad-map.yaml"
 printf 'min_detection_ratio: 0.25\n' > "$work/ratio-fusion.yaml"
 "$fw" eval --data "$seq_dir" --models "$work/models" --fusion-config "$work/ratio-fusion.yaml" \
   --json "$work/eval-ratio.json" >"$work/eval-ratio.log" 2>&1 || { cat "$work/eval-ratio.log"; exit 1; }

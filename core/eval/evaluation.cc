@@ -277,8 +277,21 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
       RecordValidated(*last, &ever);
       std::vector<Eigen::Vector2d> validated;
       for (const auto& [id, xy] : ever) validated.push_back(xy);
+      // Frames in which each person of people.txt was visible (the frames'
+      // visible people are people.txt's map-frame locations).
+      std::vector<int> frames_visible(seq.people().size(), 0);
+      for (size_t i = 0; i < refs.size(); ++i) {
+        if (refs[i].sequence != s) continue;
+        for (const Eigen::Vector2d& v : outcomes[i].people) {
+          for (size_t k = 0; k < seq.people().size(); ++k) {
+            const PersonLocation& p = seq.people()[k];
+            if (std::abs(p.x - v.x()) < 1e-9 && std::abs(p.y - v.y()) < 1e-9) ++frames_visible[k];
+          }
+        }
+      }
       dr.multi_view.push_back({seq.info().name.empty() ? seq.dir() : seq.info().name,
-                               ScorePatrol(validated, seq.people(), options.match_distance_m)});
+                               ScorePatrol(validated, seq.people(), options.match_distance_m,
+                                           &frames_visible, options.fusion.min_detections())});
     }
     report.datasets.push_back(std::move(dr));
   }
@@ -318,8 +331,8 @@ std::string ReportTables(const EvaluationReport& r) {
     if (!d.multi_view.empty()) {
       absl::StrAppend(&out, "  Multi-view, after the whole patrol:\n");
       for (const MultiViewRow& m : d.multi_view) {
-        absl::StrAppendFormat(&out, "    %-30s TP/P %d/%d  FP %d\n", m.sequence, m.score.tp, m.score.p,
-                              m.score.fp);
+        absl::StrAppendFormat(&out, "    %-30s TP/P %d/%d  FP %d   (seen: %d/%d)\n", m.sequence,
+                              m.score.tp, m.score.p, m.score.fp, m.score.tp_seen, m.score.p_seen);
       }
     }
     const char* kBucket[] = {"200-1k px", "1k-3k px", "3k-10k px", ">=10k px"};
@@ -360,7 +373,8 @@ std::string ReportJson(const EvaluationReport& r) {
     dj["multi_view"] = nlohmann::json::array();
     for (const MultiViewRow& m : d.multi_view) {
       dj["multi_view"].push_back({{"sequence", m.sequence}, {"p", m.score.p}, {"tp", m.score.tp},
-                                  {"fp", m.score.fp}});
+                                  {"fp", m.score.fp}, {"p_seen", m.score.p_seen},
+                                  {"tp_seen", m.score.tp_seen}});
     }
     for (const auto& [key, curve] : {std::pair{"single_view", &d.pr_single_view},
                                      std::pair{"baseline", &d.pr_baseline}}) {
@@ -403,9 +417,10 @@ std::string ReportMarkdown(const EvaluationReport& r) {
     absl::StrAppend(&out, header, row("Baseline (B)", d.baseline), row("Single-view (SV)", d.single_view),
                     row("SV + Map verification (MV)", d.single_view_map), "\n");
     if (!d.multi_view.empty()) {
-      absl::StrAppend(&out, "| Sequence | TP/P | FP |\n|---|---|---|\n");
+      absl::StrAppend(&out, "| Sequence | TP/P | FP | TP/P of the people seen |\n|---|---|---|---|\n");
       for (const MultiViewRow& m : d.multi_view) {
-        absl::StrAppendFormat(&out, "| %s | %d/%d | %d |\n", m.sequence, m.score.tp, m.score.p, m.score.fp);
+        absl::StrAppendFormat(&out, "| %s | %d/%d | %d | %d/%d |\n", m.sequence, m.score.tp, m.score.p,
+                              m.score.fp, m.score.tp_seen, m.score.p_seen);
       }
       absl::StrAppend(&out, "\n");
     }

@@ -97,13 +97,26 @@ void ScoreFrame(const std::vector<Eigen::Vector2d>& detections,
 }
 
 MultiViewScore ScorePatrol(const std::vector<Eigen::Vector2d>& validated,
-                           const std::vector<PersonLocation>& people, double max_distance) {
+                           const std::vector<PersonLocation>& people, double max_distance,
+                           const std::vector<int>* frames_visible, int min_frames) {
   std::vector<Eigen::Vector2d> truth;
   for (const PersonLocation& p : people) truth.emplace_back(p.x, p.y);
   MultiViewScore s;
   s.p = static_cast<int>(truth.size());
-  s.tp = MatchOneToOne(validated, truth, max_distance);
+  std::vector<int> match;
+  s.tp = MatchOneToOne(validated, truth, max_distance, &match);
   s.fp = static_cast<int>(validated.size()) - s.tp;
+  if (frames_visible != nullptr) {
+    std::vector<bool> found(truth.size(), false);
+    for (int m : match) {
+      if (m >= 0) found[static_cast<size_t>(m)] = true;
+    }
+    for (size_t i = 0; i < truth.size() && i < frames_visible->size(); ++i) {
+      if ((*frames_visible)[i] < min_frames) continue;
+      ++s.p_seen;
+      if (found[i]) ++s.tp_seen;
+    }
+  }
   return s;
 }
 

@@ -63,13 +63,20 @@ void ScoreFrame(const std::vector<Eigen::Vector2d>& detections,
 
 // After a whole patrol: validated people against every person of
 // people.txt. TP = matched people, FP = unmatched validated people, P = all.
+// Beyond the paper's table: with `frames_visible` (per person of `people`,
+// the frames of the patrol in which the person was visible), p_seen counts
+// the people visible in at least `min_frames` frames and tp_seen those of
+// them matched (the same one-to-one matching as TP); without it both stay 0.
 struct MultiViewScore {
   int p = 0;
   int tp = 0;
   int fp = 0;
+  int p_seen = 0;
+  int tp_seen = 0;
 };
 MultiViewScore ScorePatrol(const std::vector<Eigen::Vector2d>& validated,
-                           const std::vector<PersonLocation>& people, double max_distance = 1.0);
+                           const std::vector<PersonLocation>& people, double max_distance = 1.0,
+                           const std::vector<int>* frames_visible = nullptr, int min_frames = 1);
 
 }  // namespace floorwatch
 

@@ -78,6 +78,8 @@ for m in ("baseline", "single_view", "single_view_map"):
     assert total > 0, r
     assert abs(r["accuracy"] - (r["tp"] + r["tn"]) / total) < 1e-9, r
 assert len(d["multi_view"]) == 1 and d["multi_view"][0]["p"] == 4, d["multi_view"]
+mv = d["multi_view"][0]
+assert 0 <= mv["tp_seen"] <= mv["tp"] and mv["tp_seen"] <= mv["p_seen"] <= mv["p"], mv
 assert "patch" in j["classifiers"] and "cluster" in j["classifiers"]
 # The PR sweep scores what the detector reports: at the cluster threshold in
 # use (0) it gives the single-view precision and recall, one detection per

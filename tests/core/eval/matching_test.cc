@@ -93,6 +93,23 @@ TEST(ScorePatrolTest, CountsPeopleFoundAndFalseAlarms) {
   EXPECT_EQ(s.p, 4);
   EXPECT_EQ(s.tp, 2);
   EXPECT_EQ(s.fp, 1);
+  EXPECT_EQ(s.p_seen, 0);  // no visibility given
+  EXPECT_EQ(s.tp_seen, 0);
+}
+
+TEST(ScorePatrolTest, PeopleSeenCountsThoseVisibleInEnoughFrames) {
+  const std::vector<PersonLocation> people = {{1, 0, 0}, {2, 4, 0}, {3, 0, 4}, {4, 4, 4}};
+  // Person 1 found and seen in 12 frames, 2 found but seen in only 3 (a
+  // detection can come from a frame the visibility rule does not count),
+  // 3 seen in 5 and missed, 4 never seen.
+  const std::vector<int> frames = {12, 3, 5, 0};
+  const MultiViewScore s =
+      ScorePatrol({{0.3, 0.2}, {4.5, 0.1}, {2, 2}}, people, 1.0, &frames, 5);
+  EXPECT_EQ(s.p, 4);
+  EXPECT_EQ(s.tp, 2);
+  EXPECT_EQ(s.fp, 1);
+  EXPECT_EQ(s.p_seen, 2);   // people 1 and 3 (5 frames is enough: inclusive)
+  EXPECT_EQ(s.tp_seen, 1);  // person 1
 }
 
 }  // namespace

@@ -83,6 +83,14 @@ void MultiViewAnalyser::CountLooks(double t, const std::vector<uint64_t>& joined
     // Looks are kept in time order; a frame of a robot that lags behind the
     // others is inserted at its place.
     c.looks.insert(std::upper_bound(c.looks.begin(), c.looks.end(), t), t);
+    // Memory bound: at most kMaxLooksPerDetection looks per detection held
+    // (the oldest are forgotten), so all looks together stay within
+    // kMaxLooksPerDetection * max_detections.
+    const size_t cap = kMaxLooksPerDetection * c.detections.size();
+    if (c.looks.size() > cap) {
+      c.looks.erase(c.looks.begin(),
+                    c.looks.begin() + static_cast<std::ptrdiff_t>(c.looks.size() - cap));
+    }
   }
 }
 

@@ -107,8 +107,12 @@ class MultiViewAnalyser {
   // frame saw (view.h's ObservePoint). One look per cluster per call; call it
   // once per frame that carries a view, after its Add calls. Used by the
   // min_detection_ratio gate.
+  // A cluster holds at most kMaxLooksPerDetection looks per detection (the
+  // oldest are forgotten), which bounds memory with max_detections; a
+  // min_detection_ratio below 1 / kMaxLooksPerDetection acts as that.
   void CountLooks(double t, const std::vector<uint64_t>& joined,
                   const std::function<bool(const Eigen::Vector3d&)>& observed);
+  static constexpr size_t kMaxLooksPerDetection = 64;
 
   // One run of Algorithm 1 at sensor time `now`: prunes, validates, removes
   // validated clusters from the set and returns them in cluster-creation order.

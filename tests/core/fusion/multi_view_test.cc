@@ -218,6 +218,21 @@ TEST(MultiViewAnalyserTest, CountLooksCountsOneLookPerFrameAndOnlyWhereItLooked)
   EXPECT_EQ(a.clusters()[1].looks, (std::vector<double>{2}));
 }
 
+TEST(MultiViewAnalyserTest, LooksPerDetectionAreBounded) {
+  MultiViewAnalyser a{v1::FusionOptions()};
+  const uint64_t id = a.Add(D(0.0, 0.0, 0));
+  const auto sees_everything = [](const Eigen::Vector3d&) { return true; };
+  a.CountLooks(0, {id}, sees_everything);
+  for (int i = 1; i < 1000; ++i) a.CountLooks(0.01 * i, {}, sees_everything);
+  ASSERT_EQ(a.clusters().size(), 1u);
+  const std::vector<double>& looks = a.clusters()[0].looks;
+  ASSERT_EQ(looks.size(), MultiViewAnalyser::kMaxLooksPerDetection);
+  EXPECT_DOUBLE_EQ(looks.back(), 9.99);  // the newest are kept
+  a.Add(D(0.1, 0.0, 10));                // a second detection: room for twice as many
+  for (int i = 0; i < 1000; ++i) a.CountLooks(10 + 0.01 * i, {}, sees_everything);
+  EXPECT_EQ(a.clusters()[0].looks.size(), 2 * MultiViewAnalyser::kMaxLooksPerDetection);
+}
+
 TEST(MultiViewAnalyserTest, LooksAreAgedOutWithTheDetections) {
   v1::FusionOptions o;
   o.set_min_detection_ratio(0.5);

@@ -204,6 +204,24 @@ int RunFuse(const FuseArgs& a) {
   size_t detections = 0, rejected = 0;
   double last_t = -std::numeric_limits<double>::infinity();
   std::string last_robot;
+  // --verbose: after each validation, the clusters still pending and what
+  // holds them (their detections, span and looks; docs/fusion.md).
+  uint64_t validations_printed = 0;
+  auto print_pending_after_validation = [&](double t) {
+    const FusionSnapshot snap = (*site)->Snapshot();
+    if (snap.validations == validations_printed) return;
+    validations_printed = snap.validations;
+    for (const ClusterSummary& c : snap.clusters) {
+      const double span = c.last_time - c.first_time;
+      std::cout << absl::StrFormat(
+          "t=%9.3f  pending cluster %llu at (%.2f, %.2f): %d detection(s) over %.2f s, %d look(s)%s\n",
+          t, static_cast<unsigned long long>(c.id), c.location.x(), c.location.y(),
+          c.num_detections, span, c.num_looks,
+          c.num_looks > 0 ? absl::StrFormat(" (%.2f detections per look)",
+                                            static_cast<double>(c.num_detections) / c.num_looks)
+                          : std::string());
+    }
+  };
   for (const Item& item : order) {
     const RobotSequence& rs = robots[item.robot];
     auto frame = rs.sequence.LoadFrame(item.frame);
@@ -264,6 +282,7 @@ int RunFuse(const FuseArgs& a) {
       std::cout << Describe(e) << "\n";
       ++events;
     }
+    if (a.verbose) print_pending_after_validation(frame->timestamp);
     last_t = std::max(last_t, frame->timestamp);
     last_robot = rs.robot_id;
   }
@@ -276,6 +295,7 @@ int RunFuse(const FuseArgs& a) {
         std::cout << Describe(e) << "  (end-of-patrol validation)\n";
         ++events;
       }
+      if (a.verbose) print_pending_after_validation(flush);
     }
   }
 
@@ -331,8 +351,9 @@ void RegisterFuseCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--fusion-config", args->fusion_config, "FusionOptions YAML");
   sub->add_option("--map-config", args->map_config, "MapVerificationOptions YAML");
   sub->add_flag("--verbose", args->verbose,
-                "Also print each frame's detections with their map verdicts, and whether "
-                "each active person's place is observed by the frame");
+                "Also print each frame's detections with their map verdicts, whether "
+                "each active person's place is observed by the frame, and after each "
+                "validation the clusters still pending (detections, span, looks)");
   sub->callback([args, exit_code] { *exit_code = RunFuse(*args); });
 }
 

@@ -205,6 +205,27 @@ if "$fw" detect "$work/test" --models "$work/models-pctx" >"$work/pctx-swap.log"
   echo "a 16-feature patch SVM was accepted in a patch-context model set"; exit 1
 fi
 grep -q "patch_context_features" "$work/pctx-swap.log" || { cat "$work/pctx-swap.log"; exit 1; }
+# fuse: the ground-truth labels of the demo patrol as detections confirm the
+# person in view within 1 m; with n^ raised out of reach the cluster stays
+# pending, and --verbose reports it with its looks (every frame that
+# detected it is one, so looks >= detections).
+demo_seq="$(dirname "$(find "$work/test" -name sequence.yaml | head -1)")"
+"$fw" fuse "$demo_seq" --method labels >"$work/fuse.log" 2>&1 || { cat "$work/fuse.log"; exit 1; }
+grep -q "CONFIRMED person 1" "$work/fuse.log" || { echo "fuse confirmed nobody"; cat "$work/fuse.log"; exit 1; }
+grep -Eq "nearest active person 0\.[0-9]+ m" "$work/fuse.log" || { echo "no confirmation within 1 m"; cat "$work/fuse.log"; exit 1; }
+printf 'min_detections: 1000\n' > "$work/hold.yaml"
+"$fw" fuse "$demo_seq" --method labels --verbose --fusion-config "$work/hold.yaml" >"$work/fuse-hold.log" 2>&1 \
+  || { cat "$work/fuse-hold.log"; exit 1; }
+/usr/bin/python3 - "$work/fuse-hold.log" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+assert "CONFIRMED" not in text, "confirmed with n^ = 1000"
+m = re.findall(r"pending cluster \d+ at \([-\d.]+, [-\d.]+\): (\d+) detection\(s\) over [\d.]+ s, (\d+) look\(s\)", text)
+assert m, "no pending cluster printed"
+n, looks = max((int(a), int(b)) for a, b in m)
+assert n >= 5 and looks >= n, (n, looks)
+print("fuse: pending cluster with %d detections, %d looks" % (n, looks))
+PY
 # Bad input to the offline commands: a clear error naming the problem and
 # a non-zero exit, never a run on nothing or a crash.
 expect_error() {  # expect_error PATTERN COMMAND...: fails unless COMMAND fails and says PATTERN

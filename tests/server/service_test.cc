@@ -528,6 +528,28 @@ TEST(DetectorFactoryTest, BadDetectorOptionsStopTheServerAtStartup) {
 }
 #endif
 
+// Fusion and map options of the config reach every site: bad ones stop the
+// server at startup (INVALID_ARGUMENT naming the site and the field), a good
+// beyond-the-paper one starts it.
+TEST_F(ServiceTest, BadFusionOptionsStopTheServerAtStartup) {
+  server::ServerConfig bad = config_;
+  bad.mutable_fusion()->set_min_detection_ratio(3);
+  auto s = FloorwatchServer::Start(bad, FakeDeps());
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(s.status().message().find("min_detection_ratio"), std::string::npos) << s.status();
+  EXPECT_NE(s.status().message().find("site '"), std::string::npos) << s.status();
+  server::ServerConfig bad_map = config_;
+  bad_map.mutable_map_verification()->set_occupied_threshold(0);
+  auto m = FloorwatchServer::Start(bad_map, FakeDeps());
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(m.status().message().find("occupied_threshold"), std::string::npos) << m.status();
+  config_.mutable_fusion()->set_min_detection_ratio(0.25);
+  StartServer(config_);
+  ExpectStillServing();
+}
+
 TEST_F(ServiceTest, DrainAndRecentAlertsOutOfRangeAreConfigErrors) {
   for (double bad : {-1.0, std::numeric_limits<double>::infinity(), 1e17}) {
     server::ServerConfig c = config_;

@@ -174,11 +174,9 @@ class SupervoxelDetector final : public DetectorInterface {
     // Cluster features.
     ClusterFeatureInput in{&roi.points, &patches, &decision, up, &roi.height, cluster_heights_,
                            co.cluster_share_by_points()};
-    std::vector<ClusterDescription> desc;
-    desc.reserve(clusters.size());
-    for (const auto& c : clusters) desc.push_back(DescribeCluster(in, c));
+    ClusterContextInput ctx;
+    ClusterContextScratch scratch;
     if (cluster_context_ && !clusters.empty()) {
-      ClusterContextInput ctx;
       ctx.cloud = &cloud;
       ctx.pixel = &roi.pixel;
       ctx.patches = &patches;
@@ -187,18 +185,67 @@ class SupervoxelDetector final : public DetectorInterface {
         r.diagnostics.push_back(
             "cluster context features need an organised cloud (a depth image); they are 0");
       }
-      ClusterContextScratch scratch;
-      for (size_t c = 0; c < clusters.size(); ++c) {
-        const auto f = ClusterContext(ctx, clusters[c], &scratch);
-        desc[c].features.insert(desc[c].features.end(), f.begin(), f.end());
-      }
     }
+    auto describe = [&](const std::vector<int>& members) {
+      ClusterDescription d = DescribeCluster(in, members);
+      if (cluster_context_) {
+        const auto f = ClusterContext(ctx, members, &scratch);
+        d.features.insert(d.features.end(), f.begin(), f.end());
+      }
+      return d;
+    };
+    std::vector<ClusterDescription> desc;
+    desc.reserve(clusters.size());
+    for (const auto& c : clusters) desc.push_back(describe(c));
     r.timings.cluster_features_ms = lap.Lap();
 
     // Cluster SVM.
     const bool classify = models_.has_cluster() && !request.skip_cluster_svm;
     if (!clusters.empty() && !models_.has_cluster() && !request.skip_cluster_svm) {
       r.diagnostics.push_back("no cluster SVM in the models: clusters are not classified");
+    }
+    std::vector<double> scores(clusters.size(), 0.0);
+    if (classify) {
+      for (size_t c = 0; c < clusters.size(); ++c) scores[c] = models_.cluster->DecisionValue(desc[c].features);
+    }
+    // Beyond the paper, opt-in: a rejected cluster split again
+    // (rejected_split_tolerance_m); its parts replace it when one passes.
+    if (classify && co.rejected_split_tolerance_m() > 0) {
+      const size_t n = clusters.size();
+      std::vector<bool> use(patches.size(), false);
+      for (size_t c = 0; c < n; ++c) {
+        if (scores[c] >= cluster_threshold_ ||
+            static_cast<int>(clusters[c].size()) < 2 * co.min_cluster_patches()) {
+          continue;
+        }
+        for (int m : clusters[c]) use[m] = true;
+        std::vector<std::vector<int>> parts =
+            EuclideanClusters(centroids, use, co.rejected_split_tolerance_m());
+        for (int m : clusters[c]) use[m] = false;
+        parts.erase(std::remove_if(parts.begin(), parts.end(),
+                                   [&](const std::vector<int>& p) {
+                                     return static_cast<int>(p.size()) < co.min_cluster_patches();
+                                   }),
+                    parts.end());
+        if (parts.size() < 2) continue;
+        std::vector<ClusterDescription> part_desc;
+        std::vector<double> part_scores;
+        bool any = false;
+        for (const auto& p : parts) {
+          part_desc.push_back(describe(p));
+          part_scores.push_back(models_.cluster->DecisionValue(part_desc.back().features));
+          any = any || part_scores.back() >= cluster_threshold_;
+        }
+        if (!any) continue;
+        clusters[c] = std::move(parts[0]);
+        desc[c] = std::move(part_desc[0]);
+        scores[c] = part_scores[0];
+        for (size_t k = 1; k < parts.size(); ++k) {
+          clusters.push_back(std::move(parts[k]));
+          desc.push_back(std::move(part_desc[k]));
+          scores.push_back(part_scores[k]);
+        }
+      }
     }
     std::vector<int> patch_cluster(patches.size(), -1);
     std::vector<Eigen::Vector2d> positive_xy;  // work frame: z along the floor normal
@@ -212,7 +259,7 @@ class SupervoxelDetector final : public DetectorInterface {
       d.obb = ToOutput(desc[c].obb, roi.T_out_work);
       d.num_patches = desc[c].num_patches;
       d.num_positive = desc[c].num_positive;
-      d.score = classify ? models_.cluster->DecisionValue(desc[c].features) : 0.0;
+      d.score = scores[c];
       r.clusters.push_back(d);
       if (classify && d.score >= cluster_threshold_) {
         r.detections.push_back(d);
@@ -467,6 +514,9 @@ absl::Status ValidateDetectorOptions(const v1::DetectorOptions& options) {
                            "classifier.max_cluster_length_m", c.max_cluster_length_m(), "must be >= 0 (0 = off)"));
   FW_RETURN_IF_ERROR(Check(c.min_split_tolerance_m() > 0 && Finite(c.min_split_tolerance_m()),
                            "classifier.min_split_tolerance_m", c.min_split_tolerance_m(), "must be > 0"));
+  FW_RETURN_IF_ERROR(Check(c.rejected_split_tolerance_m() >= 0 && c.rejected_split_tolerance_m() <= 10,
+                           "classifier.rejected_split_tolerance_m", c.rejected_split_tolerance_m(),
+                           "must be in [0, 10] m (0 = off)"));
   FW_RETURN_IF_ERROR(Check(c.detection_merge_radius_m() >= 0 && Finite(c.detection_merge_radius_m()),
                            "classifier.detection_merge_radius_m", c.detection_merge_radius_m(), "must be >= 0 (0 = off)"));
   const v1::BaselineOptions& b = options.baseline();

@@ -68,6 +68,7 @@ TEST(DetectorRobustnessTest, OptionsOutOfRangeAreInvalidArgumentNamingTheOption)
       {"classifier.cluster_tolerance_m", [](auto* o) { o->mutable_classifier()->set_cluster_tolerance_m(-1); }},
       {"supervoxels.seed_resolution_m", [](auto* o) { o->mutable_supervoxels()->set_seed_resolution_m(0.01); }},
       {"baseline.cluster_tolerance_m", [](auto* o) { o->mutable_baseline()->set_cluster_tolerance_m(0); }},
+      {"classifier.rejected_split_tolerance_m", [](auto* o) { o->mutable_classifier()->set_rejected_split_tolerance_m(-0.25); }},
   };
   Scene s;
   AddLyingPerson(&s, 2.5, 0.0, 1);
@@ -534,6 +535,81 @@ TEST(DetectorTest, DetectionCentreFollowsTheOption) {
   }
   // The point mean is another estimate (near points are denser).
   EXPECT_GT(moved, 1e-3);
+}
+
+// rejected_split_tolerance_m (0.25 m by default): two people lying end to end 0.5 m apart make
+// one 3.7 m cluster at the paper's 1.0 m; with the long-cluster split off,
+// a cluster SVM that knows one body but not two rejects it. Clustered again
+// at 0.25 m it falls into the two bodies, which it accepts.
+TEST(DetectorTest, ARejectedClusterSplitAgainFindsThePeopleInIt) {
+  const std::vector<Frame> frames = TrainingFrames();
+  auto bare = CreateSupervoxelDetector({}, {});
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
+  ModelSet models;
+  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
+  ASSERT_TRUE(patch.ok());
+  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+
+  v1::DetectorOptions paper;
+  paper.mutable_classifier()->set_max_cluster_length_m(0);
+  paper.mutable_classifier()->set_rejected_split_tolerance_m(0);
+  DetectRequest req;
+  req.keep_features = true;
+  // One body per cluster are the positives; two bodies' worth (twice as
+  // long, twice the patches and histogram) the negatives.
+  std::vector<std::vector<float>> cx;
+  std::vector<int> cy;
+  for (const Frame& f : frames) {
+    auto r = CreateSupervoxelDetector(paper, models)->Detect(f, req);
+    ASSERT_TRUE(r.ok()) << r.status();
+    for (size_t c = 0; c < r->clusters.size(); ++c) {
+      const std::vector<float>& one = r->cluster_features[c];
+      if (one[0] < 1.2f) continue;  // a body, not a leg or the box
+      cx.push_back(one);
+      cy.push_back(1);
+      std::vector<float> two = one;
+      two[0] = 2 * one[0] + 0.5f;
+      for (int i : {3, 5, 6, 7, 8}) two[i] = 2 * one[i];
+      cx.push_back(two);
+      cy.push_back(-1);
+    }
+  }
+  ASSERT_GE(std::count(cy.begin(), cy.end(), 1), 3);
+  auto cluster = SvmClassifier::Train(cx, cy, 10, 0.5);
+  ASSERT_TRUE(cluster.ok());
+  models.cluster = std::make_shared<SvmClassifier>(*std::move(cluster));
+
+  Scene s;
+  AddLyingPerson(&s, 3.2, -1.1, 1);  // y -1.95 .. -0.25
+  AddLyingPerson(&s, 3.2, 1.1, 2);   // y 0.25 .. 1.95
+  const Frame frame = RenderFrame(s, LevelCamera(1.16));
+  auto off = CreateSupervoxelDetector(paper, models)->Detect(frame, req);
+  ASSERT_TRUE(off.ok()) << off.status();
+  ASSERT_EQ(off->clusters.size(), 1u);
+  EXPECT_GT(off->clusters[0].obb.extents.maxCoeff(), 3.0);
+  EXPECT_TRUE(off->detections.empty());
+
+  v1::DetectorOptions split = paper;
+  split.mutable_classifier()->set_rejected_split_tolerance_m(0.25);
+  auto on = CreateSupervoxelDetector(split, models)->Detect(frame, req);
+  ASSERT_TRUE(on.ok()) << on.status();
+  // The parts replace the cluster, in `clusters` and in the patches'
+  // cluster index, and both pass.
+  ASSERT_EQ(on->clusters.size(), 2u);
+  ASSERT_EQ(on->detections.size(), 2u);
+  std::vector<double> ys;
+  for (const Detection& d : on->detections) {
+    EXPECT_NEAR(d.centroid.x(), 3.2, 0.35);
+    ys.push_back(d.centroid.y());
+  }
+  std::sort(ys.begin(), ys.end());
+  EXPECT_NEAR(ys[0], -1.1, 0.5);
+  EXPECT_NEAR(ys[1], 1.1, 0.5);
+  int members = 0;
+  for (const PatchResult& p : on->patches) members += p.cluster >= 0;
+  EXPECT_EQ(members, on->clusters[0].num_positive + on->clusters[1].num_positive);
 }
 
 TEST(BaselineTest, AcceptsAPersonSizedLowBoxAndRejectsATallOne) {

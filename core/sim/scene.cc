@@ -1155,12 +1155,17 @@ struct Builder {
     return out;
   }
 
+  // Whether p lies in the footprint of structure or furniture geometry
+  // between the map's lowest height and kPlacementMaxHeightM, table tops
+  // included. Fixed, not the map's top (patrol.map_max_height_m): the
+  // scenes, and so every frame, are the same whatever map is written.
+  static constexpr double kPlacementMaxHeightM = 1.0;
   bool InMapFootprint(const Vec2& p) const {
     const auto& po = opt.patrol();
     for (const auto& o : scene.objects) {
       if (o.kind != ObjectKind::kStructure && o.kind != ObjectKind::kFurniture) continue;
       for (const auto& fp : o.footprints) {
-        if (fp.z_max < po.map_min_height_m() || fp.z_min > po.map_max_height_m()) continue;
+        if (fp.z_max < po.map_min_height_m() || fp.z_min > kPlacementMaxHeightM) continue;
         if (InsideConvex(fp.polygon, p)) return true;
       }
     }
@@ -1210,7 +1215,8 @@ struct Builder {
       cx /= placed.vertices.size();
       cy /= placed.vertices.size();
       // Partly under a table is fine, but the centroid (the ground truth
-      // position) must not be in the map's occupied space.
+      // position) must not be in a furniture footprint, table tops
+      // included (so it is never in the map's occupied space either).
       if (InMapFootprint(Vec2(cx, cy))) continue;
       SceneObject o = BodyObject(std::move(placed), "fallen_person", ObjectKind::kFallenPerson, mat,
                                  static_cast<uint16_t>(id));

@@ -168,12 +168,14 @@ TEST(SceneTest, MapCellsMatchTheFootprintsOfTheStaticObjects) {
   const v1::SimOptions o = SmallOptions();
   auto scene = BuildScene(EnvironmentKind::kLabB, o, Body(), {}, 5);
   ASSERT_TRUE(scene.ok()) << scene.status();
+  // The default is a laser-like map: geometry between 0.05 and 0.4 m.
+  EXPECT_EQ(o.patrol().map_max_height_m(), 0.4);
   const OccupancyMap map = BuildStaticMap(*scene, 0.05, o.patrol());
   int furniture_cells = 0;
   for (const auto& obj : scene->objects) {
     const bool static_obj = obj.kind == ObjectKind::kStructure || obj.kind == ObjectKind::kFurniture;
     for (const auto& fp : obj.footprints) {
-      if (fp.z_max < 0.05 || fp.z_min > 1.0) continue;
+      if (fp.z_max < 0.05 || fp.z_min > 0.4) continue;
       OccupancyMap mine = map;
       std::fill(mine.data.begin(), mine.data.end(), 0);
       RasterizeFootprint(fp, 1, &mine);
@@ -204,6 +206,45 @@ TEST(SceneTest, MapCellsMatchTheFootprintsOfTheStaticObjects) {
     }
   }
   EXPECT_GT(free_cells, 0.3 * room.volume() / (0.05 * 0.05));
+}
+
+// Table tops (furniture geometry only above 0.4 m) are free in the default
+// map and occupied with map_max_height_m 1.0, and the map does not change
+// the scene: the same seed places the same people either way.
+TEST(SceneTest, TableTopsAreInTheMapOnlyWhenAskedAndTheSceneDoesNotDependOnIt) {
+  v1::SimOptions laser = SmallOptions();
+  v1::SimOptions tops = laser;
+  tops.mutable_patrol()->set_map_max_height_m(1.0);
+  Rng rng_a(4), rng_b(4);
+  const std::vector<FallenSpec> specs_a = {RandomFallenSpec(laser, &rng_a), RandomFallenSpec(laser, &rng_a),
+                                           RandomFallenSpec(laser, &rng_a)};
+  const std::vector<FallenSpec> specs_b = {RandomFallenSpec(tops, &rng_b), RandomFallenSpec(tops, &rng_b),
+                                           RandomFallenSpec(tops, &rng_b)};
+  auto a = BuildScene(EnvironmentKind::kLabB, laser, Body(), specs_a, 5);
+  auto b = BuildScene(EnvironmentKind::kLabB, tops, Body(), specs_b, 5);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a->people.size(), 3u);
+  ASSERT_EQ(a->people.size(), b->people.size());
+  for (size_t i = 0; i < a->people.size(); ++i) {
+    EXPECT_EQ(a->people[i].x, b->people[i].x);
+    EXPECT_EQ(a->people[i].y, b->people[i].y);
+  }
+  ASSERT_EQ(a->objects.size(), b->objects.size());
+  const OccupancyMap map_laser = BuildStaticMap(*a, 0.05, laser.patrol());
+  const OccupancyMap map_tops = BuildStaticMap(*a, 0.05, tops.patrol());
+  // Cells under high geometry only: occupied with the tops, free without.
+  int top_cells = 0, free_in_laser = 0;
+  for (size_t i = 0; i < map_tops.data.size(); ++i) {
+    if (map_tops.data[i] != OccupancyMap::kOccupied || map_laser.data[i] == OccupancyMap::kOccupied) continue;
+    ++top_cells;
+    free_in_laser += map_laser.data[i] == OccupancyMap::kFree;
+  }
+  EXPECT_GT(top_cells, 50);  // Lab B has tables and desks
+  EXPECT_EQ(free_in_laser, top_cells);
+  // Everything the laser map holds, the map with the tops holds too.
+  for (size_t i = 0; i < map_laser.data.size(); ++i) {
+    if (map_laser.data[i] == OccupancyMap::kOccupied) ASSERT_EQ(map_tops.data[i], OccupancyMap::kOccupied);
+  }
 }
 
 TEST(SceneTest, FallenPeopleAreNotInTheMapButHaveIds) {

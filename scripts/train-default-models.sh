@@ -24,9 +24,13 @@ data="$out/data"
 cfg="$here/scripts/sim"
 mkdir -p "$data"
 
+# Bumped when the simulator's defaults change what a seed makes, so that
+# folders made before are made again (laser-map: the static map holds
+# geometry up to 0.4 m, not the table tops; the frames are unchanged).
+sim_revision=laser-map
 sim() {  # folder preset seed [extra args]; skipped when made with these arguments
   local dir=$1 preset=$2 seed=$3; shift 3
-  local what="$preset $seed $*"
+  local what="$preset $seed $* [$sim_revision]"
   if [ "$(cat "$dir/.complete" 2>/dev/null)" != "$what" ]; then
     rm -rf "$dir"
     "$fw" sim --preset "$preset" --seed "$seed" --out "$dir" "$@"

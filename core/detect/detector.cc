@@ -208,8 +208,9 @@ class SupervoxelDetector final : public DetectorInterface {
     if (classify) {
       for (size_t c = 0; c < clusters.size(); ++c) scores[c] = models_.cluster->DecisionValue(desc[c].features);
     }
-    // Beyond the paper, opt-in: a rejected cluster split again
-    // (rejected_split_tolerance_m); its parts replace it when one passes.
+    // Beyond the paper (on by default, 0 = off): a rejected cluster split
+    // again (rejected_split_tolerance_m); its parts replace it when one
+    // passes. Its cost counts in cluster_svm_ms.
     if (classify && co.rejected_split_tolerance_m() > 0) {
       const size_t n = clusters.size();
       std::vector<bool> use(patches.size(), false);

@@ -69,6 +69,13 @@ struct DetectionResult {
   std::vector<PatchResult> patches;
   std::vector<std::vector<float>> patch_features;    // when requested, one per patch
   std::vector<std::vector<float>> cluster_features;  // when requested, one per cluster
+  // Only with DetectRequest::part_clusters_tolerance_m (training): per
+  // cluster, -1 for the detector's own clusters, else the index of the
+  // cluster it is a part of; and each cluster's member patches (indices
+  // into `patches`). Parts come after the detector's own clusters, and the
+  // patches' `cluster` index names their own cluster, not a part.
+  std::vector<int> cluster_parent;
+  std::vector<std::vector<int>> cluster_members;
   StageTimings timings;
   std::vector<std::string> diagnostics;    // human-readable notes ("no floor in view", ...)
   Plane floor;                             // the floor used, in the output frame
@@ -85,6 +92,13 @@ struct DetectRequest {
   // empty. For training the cluster SVM. The same happens when the models
   // have no cluster SVM (with a diagnostic).
   bool skip_cluster_svm = false;
+  // For training the cluster SVM on what the rejected-cluster split
+  // (ClassifierOptions::rejected_split_tolerance_m) shows it: when > 0 and
+  // clusters are not classified, every cluster that single linkage at this
+  // tolerance cuts into two or more parts of min_cluster_patches or more
+  // (with at least twice that many members) is reported again as its
+  // parts, after the detector's own clusters (cluster_parent).
+  double part_clusters_tolerance_m = 0.0;
 };
 
 // A single-view detector. Implementations are final; create with the

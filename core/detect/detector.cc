@@ -248,11 +248,39 @@ class SupervoxelDetector final : public DetectorInterface {
         }
       }
     }
+    // Training only: the parts the split would try, as extra clusters.
+    std::vector<int> parent(clusters.size(), -1);
+    const bool report_parts = !classify && request.part_clusters_tolerance_m > 0;
+    if (report_parts) {
+      const size_t n = clusters.size();
+      std::vector<bool> use(patches.size(), false);
+      for (size_t c = 0; c < n; ++c) {
+        if (static_cast<int>(clusters[c].size()) < 2 * co.min_cluster_patches()) continue;
+        for (int m : clusters[c]) use[m] = true;
+        std::vector<std::vector<int>> parts =
+            EuclideanClusters(centroids, use, request.part_clusters_tolerance_m);
+        for (int m : clusters[c]) use[m] = false;
+        parts.erase(std::remove_if(parts.begin(), parts.end(),
+                                   [&](const std::vector<int>& p) {
+                                     return static_cast<int>(p.size()) < co.min_cluster_patches();
+                                   }),
+                    parts.end());
+        if (parts.size() < 2) continue;
+        for (auto& p : parts) {
+          desc.push_back(describe(p));
+          clusters.push_back(std::move(p));
+          scores.push_back(0.0);
+          parent.push_back(static_cast<int>(c));
+        }
+      }
+    }
     std::vector<int> patch_cluster(patches.size(), -1);
     std::vector<Eigen::Vector2d> positive_xy;  // work frame: z along the floor normal
     std::vector<double> positive_score;
     for (size_t c = 0; c < clusters.size(); ++c) {
-      for (int m : clusters[c]) patch_cluster[m] = static_cast<int>(c);
+      if (parent[c] < 0) {
+        for (int m : clusters[c]) patch_cluster[m] = static_cast<int>(c);
+      }
       Detection d;
       const Eigen::Vector3d centre = ClusterCentre(co.detection_centre(), clusters[c], patches,
                                                    decision, desc[c].centroid);
@@ -268,6 +296,10 @@ class SupervoxelDetector final : public DetectorInterface {
         positive_score.push_back(d.score);
       }
       if (request.keep_features) r.cluster_features.push_back(desc[c].features);
+    }
+    if (report_parts) {
+      r.cluster_parent = parent;
+      r.cluster_members = clusters;
     }
     // Beyond the paper: one detection per body (detection_merge_radius_m).
     const std::vector<int> distinct =

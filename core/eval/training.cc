@@ -251,10 +251,36 @@ constexpr double kClusterPositivePersonShare = 0.5;
 void CollectClusterSamples(const DetectionResult& result,
                            const std::vector<Eigen::Vector2d>& people_xy, SampleSet* out) {
   const size_t n = std::min(result.clusters.size(), result.cluster_features.size());
+  // The detector's own clusters are matched one to one; a part
+  // (DetectRequest::part_clusters_tolerance_m) is matched on its own, to
+  // the nearest person within 1 m, since it shares its body with the
+  // cluster it was cut from.
+  const bool with_parts = result.cluster_parent.size() == n && result.cluster_members.size() == n;
+  auto is_part = [&](size_t i) { return with_parts && result.cluster_parent[i] >= 0; };
+  bool frame_labelled = false;
+  for (const PatchResult& p : result.patches) frame_labelled = frame_labelled || p.label_fraction > 0.0f;
   std::vector<Eigen::Vector2d> xy;
-  for (size_t i = 0; i < n; ++i) xy.push_back(result.clusters[i].centroid.head<2>());
-  std::vector<int> match;
-  MatchOneToOne(xy, people_xy, 1.0, &match);
+  std::vector<size_t> own;
+  for (size_t i = 0; i < n; ++i) {
+    if (is_part(i)) continue;
+    own.push_back(i);
+    xy.push_back(result.clusters[i].centroid.head<2>());
+  }
+  std::vector<int> own_match;
+  MatchOneToOne(xy, people_xy, 1.0, &own_match);
+  std::vector<int> match(n, -1);
+  for (size_t k = 0; k < own.size(); ++k) match[own[k]] = own_match[k];
+  for (size_t i = 0; i < n; ++i) {
+    if (!is_part(i)) continue;
+    double best = 1.0;
+    for (size_t p = 0; p < people_xy.size(); ++p) {
+      const double d = (people_xy[p] - result.clusters[i].centroid.head<2>()).norm();
+      if (d <= best) {
+        best = d;
+        match[i] = static_cast<int>(p);
+      }
+    }
+  }
   for (size_t i = 0; i < n; ++i) {
     // A cluster whose footprint (grown by 0.3 m) holds two or more people
     // is several bodies merged: neither a person nor a non-person example,
@@ -276,11 +302,22 @@ void CollectClusterSamples(const DetectionResult& result,
     // person. Mostly-other clusters are negatives; mixed ones are not used.
     int members = 0, person = 0;
     bool labelled = false;
-    for (const PatchResult& p : result.patches) {
-      if (p.cluster != static_cast<int>(i)) continue;
+    auto count = [&](const PatchResult& p) {
       ++members;
       if (p.label != 0) labelled = true;
       person += p.label != 0 && p.label_fraction >= 0.5f;
+    };
+    if (with_parts) {
+      for (int m : result.cluster_members[i]) {
+        if (m >= 0 && static_cast<size_t>(m) < result.patches.size()) count(result.patches[m]);
+      }
+      // A part with no person patch in a labelled frame is clutter cut
+      // from beside a body (within 1 m of it, so matched), a negative.
+      if (is_part(i)) labelled = labelled || frame_labelled;
+    } else {
+      for (const PatchResult& p : result.patches) {
+        if (p.cluster == static_cast<int>(i)) count(p);
+      }
     }
     int label = match[i] >= 0 ? 1 : -1;
     if (label == 1 && labelled && members > 0) {
@@ -312,7 +349,8 @@ absl::StatusOr<SampleSet> CollectSamples(
     const std::vector<std::unique_ptr<OpenedSequence>>& seqs, const std::vector<FrameRef>& refs,
     int threads, int group_frames,
     const std::function<std::unique_ptr<DetectorInterface>()>& make_detector,
-    const CollectFn& collect, const ProgressFn& progress, const std::string& stage) {
+    const CollectFn& collect, const ProgressFn& progress, const std::string& stage,
+    double part_clusters_tolerance_m = 0.0) {
   threads = std::max(1, threads);
   std::vector<std::unique_ptr<DetectorInterface>> detectors;
   for (int t = 0; t < threads; ++t) detectors.push_back(make_detector());
@@ -320,6 +358,7 @@ absl::StatusOr<SampleSet> CollectSamples(
   DetectRequest request;
   request.keep_patches = true;
   request.keep_features = true;
+  request.part_clusters_tolerance_m = part_clusters_tolerance_m;
   FW_RETURN_IF_ERROR(ForEachFrame(
       seqs, refs, threads,
       [&](int thread, size_t i, const OpenedSequence& seq, const Frame& frame) -> absl::Status {
@@ -520,7 +559,7 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
                 CollectClusterSamples(r, VisiblePeopleXY(seq.sequence, frame, options.visibility),
                                       out);
               },
-              progress, stage));
+              progress, stage, options.cluster_part_samples_tolerance_m));
       cluster_samples.Append(fold_samples);
     }
   }
@@ -568,6 +607,10 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
                         options.cv_group_frames, options.grid.select_tolerance,
                         options.cluster_select_tolerance.value_or(options.grid.select_tolerance),
                         report.crossfit_folds);
+  if (options.cluster_part_samples_tolerance_m > 0) {
+    absl::StrAppendFormat(&meta, "cluster_part_samples_tolerance_m: %.3g\n",
+                          options.cluster_part_samples_tolerance_m);
+  }
   absl::StrAppend(&meta, "cluster_decision_offsets: [",
                   absl::StrJoin(offsets, ", ", [](std::string* o, double v) {
                     absl::StrAppendFormat(o, "%.3g", v);

@@ -162,6 +162,14 @@ struct TrainingOptions {
   // block of furniture with many weak positive patches is not a person,
   // rather than relying on the patch SVM's calibration.
   std::vector<double> cluster_decision_offsets = {0.0};
+  // Beyond the paper, opt-in: the cluster SVM is also trained on the parts
+  // the rejected-cluster split (ClassifierOptions::
+  // rejected_split_tolerance_m) makes at this tolerance, metres, so that it
+  // has seen a body cut from the clutter beside it, and the clutter
+  // without the body (DetectRequest::part_clusters_tolerance_m). A part is
+  // labelled like any cluster: positive within 1 m of a person with at
+  // least half its patches on people, negative with under 20 %. 0 = off.
+  double cluster_part_samples_tolerance_m = 0.0;
   GridSearchOptions grid;
   v1::DetectorOptions detector;
   VisibilityOptions visibility;

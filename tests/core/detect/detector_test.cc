@@ -577,14 +577,35 @@ TEST(DetectorTest, ARejectedClusterSplitAgainFindsThePeopleInIt) {
     }
   }
   ASSERT_GE(std::count(cy.begin(), cy.end(), 1), 3);
-  auto cluster = SvmClassifier::Train(cx, cy, 10, 0.5);
-  ASSERT_TRUE(cluster.ok());
-  models.cluster = std::make_shared<SvmClassifier>(*std::move(cluster));
-
   Scene s;
   AddLyingPerson(&s, 3.2, -1.1, 1);  // y -1.95 .. -0.25
   AddLyingPerson(&s, 3.2, 1.1, 2);   // y 0.25 .. 1.95
   const Frame frame = RenderFrame(s, LevelCamera(1.16));
+
+  // Training (no cluster SVM yet) with part_clusters_tolerance_m: the
+  // cluster is reported, then its two parts, which name it as parent; the
+  // patches keep the cluster's index.
+  {
+    DetectRequest parts_req = req;
+    parts_req.part_clusters_tolerance_m = 0.25;
+    auto t = CreateSupervoxelDetector(paper, models)->Detect(frame, parts_req);
+    ASSERT_TRUE(t.ok()) << t.status();
+    ASSERT_EQ(t->clusters.size(), 3u);
+    ASSERT_EQ(t->cluster_features.size(), 3u);
+    EXPECT_EQ(t->cluster_parent, (std::vector<int>{-1, 0, 0}));
+    ASSERT_EQ(t->cluster_members.size(), 3u);
+    EXPECT_EQ(t->cluster_members[1].size() + t->cluster_members[2].size(), t->cluster_members[0].size());
+    for (const PatchResult& p : t->patches) EXPECT_LE(p.cluster, 0);
+    // Without the request: the detector's own clusters only, no records.
+    auto plain = CreateSupervoxelDetector(paper, models)->Detect(frame, req);
+    ASSERT_TRUE(plain.ok());
+    EXPECT_EQ(plain->clusters.size(), 1u);
+    EXPECT_TRUE(plain->cluster_parent.empty());
+  }
+
+  auto cluster = SvmClassifier::Train(cx, cy, 10, 0.5);
+  ASSERT_TRUE(cluster.ok());
+  models.cluster = std::make_shared<SvmClassifier>(*std::move(cluster));
   auto off = CreateSupervoxelDetector(paper, models)->Detect(frame, req);
   ASSERT_TRUE(off.ok()) << off.status();
   ASSERT_EQ(off->clusters.size(), 1u);

@@ -263,5 +263,48 @@ TEST(CollectTest, AClusterOverTwoPeopleIsNotUsed) {
   EXPECT_EQ(s.y[0], 1);
 }
 
+// TrainingOptions::cluster_part_samples_tolerance_m: the parts the
+// detector reports after its own clusters are labelled each on its own
+// (not one to one with the cluster they were cut from), by their own
+// member patches.
+TEST(CollectTest, PartsOfAClusterAreLabelledByTheirOwnPatches) {
+  DetectionResult r;
+  // A cluster of 10 patches, 6 on the person at (0.2, 0) and 4 on a chair
+  // beside it; cut into the body (patches 0-5) and the chair (6-9).
+  for (int k = 0; k < 10; ++k) {
+    PatchResult p;
+    p.cluster = 0;
+    p.label = k < 6 ? 1 : 0;
+    p.label_fraction = k < 6 ? 0.9f : 0.0f;
+    r.patches.push_back(p);
+  }
+  auto add = [&](double x, int parent, std::vector<int> members) {
+    Detection d;
+    d.centroid = d.obb.center = Eigen::Vector3d(x, 0, 0.2);
+    d.obb.extents = Eigen::Vector3d(0.8, 0.5, 0.3);
+    r.clusters.push_back(d);
+    r.cluster_features.push_back({static_cast<float>(r.clusters.size())});
+    r.cluster_parent.push_back(parent);
+    r.cluster_members.push_back(std::move(members));
+  };
+  add(0.5, -1, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9});
+  add(0.1, 0, {0, 1, 2, 3, 4, 5});
+  add(1.0, 0, {6, 7, 8, 9});
+  SampleSet s;
+  CollectClusterSamples(r, {{0.2, 0.0}}, &s);
+  ASSERT_EQ(s.y.size(), 3u);
+  EXPECT_EQ(s.y[0], 1);   // the whole: 60 % person, matched
+  EXPECT_EQ(s.y[1], 1);   // the body: matched too, though the whole took the person
+  EXPECT_EQ(s.y[2], -1);  // the chair: 0.8 m from the person, no person patch
+
+  // Without the parts' records the three are one-to-one candidates for the
+  // one person: only one of them can be positive.
+  r.cluster_parent.clear();
+  r.cluster_members.clear();
+  SampleSet plain;
+  CollectClusterSamples(r, {{0.2, 0.0}}, &plain);
+  EXPECT_EQ(plain.positives(), 1u);
+}
+
 }  // namespace
 }  // namespace floorwatch

@@ -211,23 +211,28 @@ class SupervoxelDetector final : public DetectorInterface {
     // Beyond the paper (on by default, 0 = off): a rejected cluster split
     // again (rejected_split_tolerance_m); its parts replace it when one
     // passes. Its cost counts in cluster_svm_ms.
+    // A cluster's members clustered again at `tolerance`; parts smaller
+    // than min_cluster_patches dropped.
+    std::vector<bool> use(patches.size(), false);
+    auto split = [&](const std::vector<int>& members, double tolerance) {
+      for (int m : members) use[m] = true;
+      std::vector<std::vector<int>> parts = EuclideanClusters(centroids, use, tolerance);
+      for (int m : members) use[m] = false;
+      parts.erase(std::remove_if(parts.begin(), parts.end(),
+                                 [&](const std::vector<int>& p) {
+                                   return static_cast<int>(p.size()) < co.min_cluster_patches();
+                                 }),
+                  parts.end());
+      return parts;
+    };
     if (classify && co.rejected_split_tolerance_m() > 0) {
       const size_t n = clusters.size();
-      std::vector<bool> use(patches.size(), false);
       for (size_t c = 0; c < n; ++c) {
         if (scores[c] >= cluster_threshold_ ||
             static_cast<int>(clusters[c].size()) < 2 * co.min_cluster_patches()) {
           continue;
         }
-        for (int m : clusters[c]) use[m] = true;
-        std::vector<std::vector<int>> parts =
-            EuclideanClusters(centroids, use, co.rejected_split_tolerance_m());
-        for (int m : clusters[c]) use[m] = false;
-        parts.erase(std::remove_if(parts.begin(), parts.end(),
-                                   [&](const std::vector<int>& p) {
-                                     return static_cast<int>(p.size()) < co.min_cluster_patches();
-                                   }),
-                    parts.end());
+        std::vector<std::vector<int>> parts = split(clusters[c], co.rejected_split_tolerance_m());
         if (parts.size() < 2) continue;
         std::vector<ClusterDescription> part_desc;
         std::vector<double> part_scores;
@@ -253,18 +258,9 @@ class SupervoxelDetector final : public DetectorInterface {
     const bool report_parts = !classify && request.part_clusters_tolerance_m > 0;
     if (report_parts) {
       const size_t n = clusters.size();
-      std::vector<bool> use(patches.size(), false);
       for (size_t c = 0; c < n; ++c) {
         if (static_cast<int>(clusters[c].size()) < 2 * co.min_cluster_patches()) continue;
-        for (int m : clusters[c]) use[m] = true;
-        std::vector<std::vector<int>> parts =
-            EuclideanClusters(centroids, use, request.part_clusters_tolerance_m);
-        for (int m : clusters[c]) use[m] = false;
-        parts.erase(std::remove_if(parts.begin(), parts.end(),
-                                   [&](const std::vector<int>& p) {
-                                     return static_cast<int>(p.size()) < co.min_cluster_patches();
-                                   }),
-                    parts.end());
+        std::vector<std::vector<int>> parts = split(clusters[c], request.part_clusters_tolerance_m);
         if (parts.size() < 2) continue;
         for (auto& p : parts) {
           desc.push_back(describe(p));

@@ -34,6 +34,7 @@ struct TrainArgs {
   size_t max_cluster_positives = 3000;
   std::vector<double> cluster_offsets = {0.0};
   double cluster_part_samples = 0.0;
+  bool cluster_log_counts = false;
   int crossfit_folds = 3;
   int group_frames = 150;
   double select_tolerance = 0.01;
@@ -90,6 +91,7 @@ int RunTrain(const TrainArgs& a, const std::string& command_line) {
   opts.max_cluster_positives = a.max_cluster_positives;
   opts.cluster_decision_offsets = a.cluster_offsets;
   opts.cluster_part_samples_tolerance_m = a.cluster_part_samples;
+  opts.cluster_log_counts = a.cluster_log_counts;
   opts.crossfit_folds = a.crossfit_folds;
   opts.cv_group_frames = a.group_frames;
   opts.grid.select_tolerance = a.select_tolerance;
@@ -163,6 +165,9 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
                   "Also train the cluster SVM on the parts of each cluster at this tolerance, m, as "
                   "the rejected-cluster split makes them (0 = off)")
       ->check(CLI::Range(0.0, 10.0));
+  sub->add_flag("--cluster-log-counts", a->cluster_log_counts,
+                "Scale the cluster SVM's patch counts as log(1 + n) before min/max (recorded in "
+                "cluster.scale)");
   sub->add_option("--threads", a->threads, "Worker threads")->check(CLI::Range(1, 64));
   sub->add_option("--seed", a->seed, "Random seed (subsampling, folds)");
   sub->add_option("--crossfit-folds", a->crossfit_folds,
@@ -208,6 +213,7 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
       cmd += " --cluster-offsets " + list;
     }
     if (a->cluster_part_samples > 0) cmd += absl::StrFormat(" --cluster-part-samples %g", a->cluster_part_samples);
+    if (a->cluster_log_counts) cmd += " --cluster-log-counts";
     if (!a->config.empty()) cmd += " --config " + a->config;
     if (a->crossfit_folds != 3) cmd += " --crossfit-folds " + std::to_string(a->crossfit_folds);
     if (a->group_frames != 150) cmd += " --group-frames " + std::to_string(a->group_frames);

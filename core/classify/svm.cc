@@ -88,10 +88,22 @@ absl::Status ValidateTrainingSet(const std::vector<std::vector<float>>& features
 
 // ---------------------------------------------------------------- scaling
 
-absl::StatusOr<FeatureScaling> FeatureScaling::Fit(const std::vector<std::vector<float>>& features) {
+namespace {
+inline double MapLog1p(double v) { return std::log1p(std::max(v, 0.0)); }
+}  // namespace
+
+absl::StatusOr<FeatureScaling> FeatureScaling::Fit(const std::vector<std::vector<float>>& features,
+                                                   const std::vector<bool>& log1p_dims) {
   if (features.empty()) return absl::InvalidArgumentError("scaling: no samples");
   const size_t dims = features[0].size();
+  if (!log1p_dims.empty() && log1p_dims.size() != dims) {
+    return absl::InvalidArgumentError(absl::StrCat("scaling: ", log1p_dims.size(),
+                                                   " log1p flags for ", dims, " features"));
+  }
   FeatureScaling s;
+  if (std::find(log1p_dims.begin(), log1p_dims.end(), true) != log1p_dims.end()) {
+    s.log1p_ = log1p_dims;
+  }
   s.min_.assign(dims, std::numeric_limits<double>::infinity());
   s.max_.assign(dims, -std::numeric_limits<double>::infinity());
   for (size_t i = 0; i < features.size(); ++i) {
@@ -100,10 +112,10 @@ absl::StatusOr<FeatureScaling> FeatureScaling::Fit(const std::vector<std::vector
                                                      features[i].size(), " features, expected ", dims));
     }
     for (size_t j = 0; j < dims; ++j) {
-      const double v = features[i][j];
-      if (!std::isfinite(v)) {
+      if (!std::isfinite(features[i][j])) {
         return absl::InvalidArgumentError(absl::StrCat("scaling: sample ", i, " feature ", j, " not finite"));
       }
+      const double v = !s.log1p_.empty() && s.log1p_[j] ? MapLog1p(features[i][j]) : features[i][j];
       s.min_[j] = std::min(s.min_[j], v);
       s.max_[j] = std::max(s.max_[j], v);
     }
@@ -112,19 +124,24 @@ absl::StatusOr<FeatureScaling> FeatureScaling::Fit(const std::vector<std::vector
 }
 
 void FeatureScaling::Apply(const float* x, double* out) const {
+  const bool any_log = !log1p_.empty();
   for (size_t j = 0; j < min_.size(); ++j) {
     const double range = max_[j] - min_[j];
-    out[j] = range > 0 ? -1.0 + 2.0 * (static_cast<double>(x[j]) - min_[j]) / range : 0.0;
+    const double v = any_log && log1p_[j] ? MapLog1p(x[j]) : static_cast<double>(x[j]);
+    out[j] = range > 0 ? -1.0 + 2.0 * (v - min_[j]) / range : 0.0;
   }
 }
 
 absl::Status FeatureScaling::Save(const std::string& path) const {
-  std::string text = "floorwatch-scale v1\n";
+  const bool v2 = !log1p_.empty();
+  std::string text = v2 ? "floorwatch-scale v2\n" : "floorwatch-scale v1\n";
   {
     CNumericLocale c_locale;
     absl::StrAppend(&text, min_.size(), "\n");
     for (size_t j = 0; j < min_.size(); ++j) {
-      absl::StrAppendFormat(&text, "%.17g %.17g\n", min_[j], max_[j]);
+      absl::StrAppendFormat(&text, "%.17g %.17g", min_[j], max_[j]);
+      if (v2) absl::StrAppend(&text, log1p_[j] ? " 1" : " 0");
+      absl::StrAppend(&text, "\n");
     }
   }
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -144,9 +161,10 @@ absl::StatusOr<FeatureScaling> FeatureScaling::Load(const std::string& path) {
   lines.imbue(std::locale::classic());
   std::string magic1, magic2;
   lines >> magic1 >> magic2;
-  if (magic1 != "floorwatch-scale" || magic2 != "v1") {
-    return absl::DataLossError(absl::StrCat(path, ": not a floorwatch-scale v1 file"));
+  if (magic1 != "floorwatch-scale" || (magic2 != "v1" && magic2 != "v2")) {
+    return absl::DataLossError(absl::StrCat(path, ": not a floorwatch-scale v1 or v2 file"));
   }
+  const bool v2 = magic2 == "v2";
   long dims = -1;
   lines >> dims;
   if (!lines || dims <= 0 || dims > 100000) {
@@ -155,10 +173,19 @@ absl::StatusOr<FeatureScaling> FeatureScaling::Load(const std::string& path) {
   FeatureScaling s;
   s.min_.resize(dims);
   s.max_.resize(dims);
+  if (v2) s.log1p_.assign(dims, false);
   for (long j = 0; j < dims; ++j) {
     lines >> s.min_[j] >> s.max_[j];
     if (!lines || !std::isfinite(s.min_[j]) || !std::isfinite(s.max_[j]) || s.max_[j] < s.min_[j]) {
       return absl::DataLossError(absl::StrCat(path, ": bad min/max on line ", j + 3));
+    }
+    if (v2) {
+      int flag = -1;
+      lines >> flag;
+      if (!lines || (flag != 0 && flag != 1)) {
+        return absl::DataLossError(absl::StrCat(path, ": bad log1p flag (0 or 1) on line ", j + 3));
+      }
+      s.log1p_[j] = flag == 1;
     }
   }
   return s;
@@ -269,14 +296,15 @@ int SvmClassifier::num_support_vectors() const { return model_ ? model_->l : 0; 
 
 absl::StatusOr<SvmClassifier> SvmClassifier::Train(const std::vector<std::vector<float>>& features,
                                                    const std::vector<int>& labels, double C,
-                                                   double gamma) {
+                                                   double gamma,
+                                                   const std::vector<bool>& log1p_dims) {
   SilenceLibsvmOnce();
   if (!(C > 0) || !std::isfinite(C)) return absl::InvalidArgumentError(absl::StrCat("svm: C must be > 0, got ", C));
   if (!(gamma > 0) || !std::isfinite(gamma)) {
     return absl::InvalidArgumentError(absl::StrCat("svm: gamma must be > 0, got ", gamma));
   }
   if (absl::Status s = ValidateTrainingSet(features, labels); !s.ok()) return s;
-  auto scaling = FeatureScaling::Fit(features);
+  auto scaling = FeatureScaling::Fit(features, log1p_dims);
   if (!scaling.ok()) return scaling.status();
 
   const int dims = scaling->dimensions();
@@ -566,7 +594,8 @@ namespace {
 // Trains on every fold but one and scores the held-out one, for each fold.
 absl::StatusOr<CvMetrics> RunFolds(const std::vector<std::vector<float>>& features,
                                    const std::vector<int>& labels, const std::vector<int>& fold_of,
-                                   int folds, double C, double gamma) {
+                                   int folds, double C, double gamma,
+                                   const std::vector<bool>& log1p_dims) {
   CvMetrics total;
   for (int f = 0; f < folds; ++f) {
     std::vector<std::vector<float>> train_x, test_x;
@@ -581,7 +610,7 @@ absl::StatusOr<CvMetrics> RunFolds(const std::vector<std::vector<float>>& featur
       }
     }
     if (test_y.empty()) continue;
-    auto model = SvmClassifier::Train(train_x, train_y, C, gamma);
+    auto model = SvmClassifier::Train(train_x, train_y, C, gamma, log1p_dims);
     if (!model.ok()) return model.status();
     const CvMetrics m = ScoreDecisions(model->DecisionValues(test_x), test_y);
     total.tp += m.tp;
@@ -597,7 +626,8 @@ absl::StatusOr<CvMetrics> RunFolds(const std::vector<std::vector<float>>& featur
 
 absl::StatusOr<CvMetrics> CrossValidate(const std::vector<std::vector<float>>& features,
                                         const std::vector<int>& labels, double C, double gamma,
-                                        int folds, uint64_t seed) {
+                                        int folds, uint64_t seed,
+                                        const std::vector<bool>& log1p_dims) {
   if (absl::Status s = ValidateTrainingSet(features, labels); !s.ok()) return s;
   if (folds < 2) return absl::InvalidArgumentError(absl::StrCat("cv: folds must be >= 2, got ", folds));
   std::vector<size_t> pos, neg;
@@ -612,13 +642,14 @@ absl::StatusOr<CvMetrics> CrossValidate(const std::vector<std::vector<float>>& f
   std::vector<int> fold_of(labels.size());
   for (size_t k = 0; k < pos.size(); ++k) fold_of[pos[k]] = static_cast<int>(k % folds);
   for (size_t k = 0; k < neg.size(); ++k) fold_of[neg[k]] = static_cast<int>(k % folds);
-  return RunFolds(features, labels, fold_of, folds, C, gamma);
+  return RunFolds(features, labels, fold_of, folds, C, gamma, log1p_dims);
 }
 
 absl::StatusOr<CvMetrics> CrossValidateGrouped(const std::vector<std::vector<float>>& features,
                                                const std::vector<int>& labels,
                                                const std::vector<int64_t>& groups, double C,
-                                               double gamma, int folds, uint64_t seed) {
+                                               double gamma, int folds, uint64_t seed,
+                                               const std::vector<bool>& log1p_dims) {
   if (absl::Status s = ValidateTrainingSet(features, labels); !s.ok()) return s;
   if (folds < 2) return absl::InvalidArgumentError(absl::StrCat("cv: folds must be >= 2, got ", folds));
   if (groups.size() != labels.size()) {
@@ -644,7 +675,7 @@ absl::StatusOr<CvMetrics> CrossValidateGrouped(const std::vector<std::vector<flo
     fill[f] += idx->size();
     for (size_t i : *idx) fold_of[i] = f;
   }
-  return RunFolds(features, labels, fold_of, folds, C, gamma);
+  return RunFolds(features, labels, fold_of, folds, C, gamma, log1p_dims);
 }
 
 }  // namespace floorwatch

@@ -44,17 +44,31 @@ struct svm_node;
 
 namespace floorwatch {
 
-// Per-dimension min/max scaling to [-1, 1].
+// Per-dimension min/max scaling to [-1, 1], optionally after log(1 + x) on
+// chosen dimensions.
+//
+// The log is for heavy-tailed counts (the cluster SVM's patch counts run
+// from 3 to ~200, and min/max scaling puts every partly seen body's 5-20
+// patches within 0.15 of each other, where an RBF kernel hardly tells them
+// apart). Dimensions marked log1p are mapped x -> log(1 + max(x, 0)) before
+// the min/max (and min/max are those of the mapped values). A scaling with
+// no log1p dimension is written as "floorwatch-scale v1" exactly as before;
+// one with any as "floorwatch-scale v2", a third column 0/1 per line.
 class FeatureScaling {
  public:
   FeatureScaling() = default;
-  // INVALID_ARGUMENT on no samples, ragged vectors or non-finite values.
-  static absl::StatusOr<FeatureScaling> Fit(const std::vector<std::vector<float>>& features);
-  // Scales one vector; the size must be dimensions() (checked by callers).
+  // INVALID_ARGUMENT on no samples, ragged vectors or non-finite values, or
+  // a non-empty `log1p_dims` whose size is not the features'.
+  static absl::StatusOr<FeatureScaling> Fit(const std::vector<std::vector<float>>& features,
+                                            const std::vector<bool>& log1p_dims = {});
+  // Maps and scales one vector; the size must be dimensions() (checked by
+  // callers).
   void Apply(const float* x, double* out) const;
   int dimensions() const { return static_cast<int>(min_.size()); }
   const std::vector<double>& min() const { return min_; }
   const std::vector<double>& max() const { return max_; }
+  // Per dimension, whether log1p is applied first (empty = none).
+  const std::vector<bool>& log1p_dims() const { return log1p_; }
 
   // Text file I/O; INTERNAL / NOT_FOUND / DATA_LOSS naming the path.
   absl::Status Save(const std::string& path) const;
@@ -63,6 +77,7 @@ class FeatureScaling {
  private:
   std::vector<double> min_;
   std::vector<double> max_;
+  std::vector<bool> log1p_;  // empty or dimensions() entries
 };
 
 // Binary classification figures; precision/recall/F0.5 are for class +1 and
@@ -86,9 +101,11 @@ class SvmClassifier {
   // Trains a C-SVC with an RBF kernel. INVALID_ARGUMENT on empty/ragged/
   // non-finite input, labels other than +1/-1, a single class, C <= 0 or
   // gamma <= 0.
+  // `log1p_dims`: FeatureScaling's (empty = plain min/max).
   static absl::StatusOr<SvmClassifier> Train(const std::vector<std::vector<float>>& features,
                                              const std::vector<int>& labels, double C,
-                                             double gamma);
+                                             double gamma,
+                                             const std::vector<bool>& log1p_dims = {});
 
   // Signed decision value, positive = class +1. `x` must have dimensions()
   // entries (aborts otherwise: a programmer error). 0 when not trained.
@@ -150,7 +167,8 @@ class SvmClassifier {
 // than folds.
 absl::StatusOr<CvMetrics> CrossValidate(const std::vector<std::vector<float>>& features,
                                         const std::vector<int>& labels, double C, double gamma,
-                                        int folds, uint64_t seed);
+                                        int folds, uint64_t seed,
+                                        const std::vector<bool>& log1p_dims = {});
 
 // The same with the folds made of whole groups (`groups[i]` = the group of
 // sample i, e.g. a stretch of frames of one sequence): every group is in
@@ -162,7 +180,8 @@ absl::StatusOr<CvMetrics> CrossValidate(const std::vector<std::vector<float>>& f
 absl::StatusOr<CvMetrics> CrossValidateGrouped(const std::vector<std::vector<float>>& features,
                                                const std::vector<int>& labels,
                                                const std::vector<int64_t>& groups, double C,
-                                               double gamma, int folds, uint64_t seed);
+                                               double gamma, int folds, uint64_t seed,
+                                               const std::vector<bool>& log1p_dims = {});
 
 // Scores already-computed decision values against +1/-1 labels.
 CvMetrics ScoreDecisions(const std::vector<double>& decisions, const std::vector<int>& labels,

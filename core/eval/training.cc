@@ -193,8 +193,10 @@ absl::StatusOr<GridSearchResult> GridSearch(const SampleSet& samples,
   result.grouped = options.grouped && result.cv_groups >= static_cast<size_t>(options.folds);
   auto cross_validate = [&](double C, double gamma) {
     return result.grouped
-               ? CrossValidateGrouped(cv.x, cv.y, cv.group, C, gamma, options.folds, options.seed)
-               : CrossValidate(cv.x, cv.y, C, gamma, options.folds, options.seed);
+               ? CrossValidateGrouped(cv.x, cv.y, cv.group, C, gamma, options.folds, options.seed,
+                                      options.log1p_dims)
+               : CrossValidate(cv.x, cv.y, C, gamma, options.folds, options.seed,
+                               options.log1p_dims);
   };
   // Fail fast on data that cannot be cross-validated.
   FW_RETURN_IF_ERROR(cross_validate(result.grid[0].C, result.grid[0].gamma).status());
@@ -398,7 +400,8 @@ absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options, 
                       double default_C, double default_gamma, size_t max_positives,
                       uint64_t seed, double hard_share, double select_tolerance,
                       const ProgressFn& progress, const std::string& name,
-                      SvmTrainingSummary* summary, SvmClassifier* model) {
+                      SvmTrainingSummary* summary, SvmClassifier* model,
+                      const std::vector<bool>& log1p_dims = {}) {
   summary->samples = samples.y.size();
   summary->positives = samples.positives();
   if (summary->positives == 0 || summary->positives == summary->samples) {
@@ -418,12 +421,14 @@ absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options, 
     GridSearchOptions grid = options.grid;
     grid.seed = seed;
     grid.select_tolerance = select_tolerance;
+    grid.log1p_dims = log1p_dims;
     FW_ASSIGN_OR_RETURN(summary->search,
                         GridSearch(balanced, grid, progress, absl::StrCat(name, " grid search")));
     summary->C = summary->search.best.C;
     summary->gamma = summary->search.best.gamma;
   }
-  FW_ASSIGN_OR_RETURN(*model, SvmClassifier::Train(balanced.x, balanced.y, summary->C, summary->gamma));
+  FW_ASSIGN_OR_RETURN(*model, SvmClassifier::Train(balanced.x, balanced.y, summary->C,
+                                                   summary->gamma, log1p_dims));
   summary->training_fit = ScoreDecisions(model->DecisionValues(balanced.x), balanced.y);
   return absl::OkStatus();
 }
@@ -564,13 +569,19 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
     }
   }
   auto cluster_model = std::make_shared<SvmClassifier>();
+  std::vector<bool> cluster_log1p;
+  if (options.cluster_log_counts && !cluster_samples.x.empty()) {
+    cluster_log1p.assign(cluster_samples.x[0].size(), false);
+    for (const int d : kClusterLog1pFeatures) cluster_log1p[d] = true;
+  }
   FW_RETURN_IF_ERROR(TrainOne(cluster_samples, options,
                               options.cluster_negatives_per_positive.value_or(
                                   options.negatives_per_positive),
                               312.5, 2.25e-3,
                               options.max_cluster_positives, options.seed + 1, /*hard_share=*/0.0,
                               options.cluster_select_tolerance.value_or(options.grid.select_tolerance),
-                              progress, "cluster SVM", &report.cluster, cluster_model.get()));
+                              progress, "cluster SVM", &report.cluster, cluster_model.get(),
+                              cluster_log1p));
 
   report.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -607,6 +618,7 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
                         options.cv_group_frames, options.grid.select_tolerance,
                         options.cluster_select_tolerance.value_or(options.grid.select_tolerance),
                         report.crossfit_folds);
+  if (options.cluster_log_counts) absl::StrAppend(&meta, "cluster_log_counts: true\n");
   if (options.cluster_part_samples_tolerance_m > 0) {
     absl::StrAppendFormat(&meta, "cluster_part_samples_tolerance_m: %.3g\n",
                           options.cluster_part_samples_tolerance_m);

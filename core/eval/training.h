@@ -91,6 +91,9 @@ struct GridSearchOptions {
   // gamma) is chosen -- the one-standard-error rule of thumb, which prefers
   // the smoother model when the data cannot tell them apart.
   double select_tolerance = 0.01;
+  // FeatureScaling's log1p dimensions for every model the search trains
+  // (empty = plain min/max).
+  std::vector<bool> log1p_dims;
 };
 
 struct GridPoint {
@@ -170,6 +173,12 @@ struct TrainingOptions {
   // labelled like any cluster: positive within 1 m of a person with at
   // least half its patches on people, negative with under 20 %. 0 = off.
   double cluster_part_samples_tolerance_m = 0.0;
+  // Beyond the paper, opt-in: the cluster SVM scales its five patch counts
+  // (positive patches and the four decision bins; kClusterLog1pFeatures) as
+  // log(1 + n) before min/max, so that 5 and 15 patches are as far apart
+  // as 50 and 150 (FeatureScaling). Recorded in cluster.scale, so the
+  // detector applies it by itself.
+  bool cluster_log_counts = false;
   GridSearchOptions grid;
   v1::DetectorOptions detector;
   VisibilityOptions visibility;

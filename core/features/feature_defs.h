@@ -29,6 +29,10 @@ constexpr int PatchFeatureCount(bool context) {
   return kPatchFeatureCount + (context ? kPatchContextFeatureCount : 0);
 }
 // The cluster feature count of a set: 9, 15 (heights), 12 (context) or 18.
+// The cluster features that are counts of patches (num_positive and the
+// four decision bins), which TrainingOptions::cluster_log_counts scales as
+// log(1 + n).
+inline constexpr int kClusterLog1pFeatures[] = {3, 5, 6, 7, 8};
 constexpr int ClusterFeatureCount(bool heights, bool context) {
   return kClusterFeatureCount + (heights ? kClusterHeightFeatureCount : 0) +
          (context ? kClusterContextFeatureCount : 0);

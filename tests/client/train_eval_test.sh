@@ -205,6 +205,26 @@ if "$fw" detect "$work/test" --models "$work/models-pctx" >"$work/pctx-swap.log"
   echo "a 16-feature patch SVM was accepted in a patch-context model set"; exit 1
 fi
 grep -q "patch_context_features" "$work/pctx-swap.log" || { cat "$work/pctx-swap.log"; exit 1; }
+# --cluster-log-counts: cluster.scale is a v2 file with log1p on the five
+# patch counts (num_positive and the four bins) only, the metadata and the
+# command say so, and detect applies it from the file alone.
+"$fw" train --data "$work/train" --data "$work/train-patrols" --out "$work/models-log" --no-search \
+  --threads 2 --config "$work/detector.yaml" --cluster-log-counts >"$work/train-log.log" 2>&1 \
+  || { cat "$work/train-log.log"; exit 1; }
+/usr/bin/python3 - "$work/models-log" "$work/models" <<'PY'
+import sys
+lines = open(sys.argv[1] + "/cluster.scale").read().split("\n")
+assert lines[0] == "floorwatch-scale v2", lines[0]
+flags = [int(l.split()[2]) for l in lines[2:2 + int(lines[1])]]
+assert flags == [0, 0, 0, 1, 0, 1, 1, 1, 1], flags
+assert open(sys.argv[2] + "/cluster.scale").read().startswith("floorwatch-scale v1\n")
+assert open(sys.argv[1] + "/patch.scale").read().startswith("floorwatch-scale v1\n")
+meta = open(sys.argv[1] + "/metadata.yaml").read()
+assert "\ncluster_log_counts: true\n" in meta and "--cluster-log-counts" in meta
+print("cluster log counts: v2 scaling, flags", flags)
+PY
+"$fw" detect "$work/test" --models "$work/models-log" >/dev/null \
+  || { echo "detect with log-count models failed"; exit 1; }
 # fuse: the ground-truth labels of the demo patrol as detections confirm the
 # person in view within 1 m; with n^ raised out of reach the cluster stays
 # pending, and --verbose reports it with its looks (every frame that

@@ -1,6 +1,7 @@
 #include "core/classify/svm.h"
 
 #include <clocale>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -208,6 +209,101 @@ TEST(FeatureScalingTest, MapsTrainingRangeToMinusOneOne) {
   const float b[2] = {7.5f, 9.0f};
   s->Apply(b, out);
   EXPECT_DOUBLE_EQ(out[0], 0.5);
+}
+
+TEST(FeatureScalingTest, Log1pDimensionsAreMappedBeforeTheMinMax) {
+  // Dimension 0 a count from 0 to e^3 - 1, dimension 1 plain.
+  const float top = static_cast<float>(std::exp(3.0) - 1.0);
+  auto s = FeatureScaling::Fit({{0.0f, 0.0f}, {top, 10.0f}}, {true, false});
+  ASSERT_TRUE(s.ok()) << s.status();
+  ASSERT_EQ(s->log1p_dims(), (std::vector<bool>{true, false}));
+  EXPECT_DOUBLE_EQ(s->min()[0], 0.0);
+  EXPECT_NEAR(s->max()[0], 3.0, 1e-6);
+  double out[2];
+  const float mid[2] = {static_cast<float>(std::exp(1.5) - 1.0), 5.0f};
+  s->Apply(mid, out);
+  EXPECT_NEAR(out[0], 0.0, 1e-6);  // log1p puts e^1.5 - 1 half-way, not near -1
+  EXPECT_DOUBLE_EQ(out[1], 0.0);
+  const float negative[2] = {-4.0f, 0.0f};  // a count cannot be negative: read as 0
+  s->Apply(negative, out);
+  EXPECT_DOUBLE_EQ(out[0], -1.0);
+  // Flags of the wrong size, and no flag set (plain min/max, written as v1).
+  EXPECT_EQ(FeatureScaling::Fit({{0.0f, 0.0f}}, {true}).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  auto plain = FeatureScaling::Fit({{0.0f, 0.0f}, {1.0f, 1.0f}}, {false, false});
+  ASSERT_TRUE(plain.ok());
+  EXPECT_TRUE(plain->log1p_dims().empty());
+}
+
+TEST(FeatureScalingTest, Log1pScalingIsSavedAsVersion2AndPlainAsVersion1) {
+  ScopedDir dir;
+  auto logged = FeatureScaling::Fit({{0.0f, 1.0f}, {100.0f, 2.0f}}, {true, false});
+  ASSERT_TRUE(logged.ok());
+  ASSERT_TRUE(logged->Save(dir.file("v2.scale")).ok());
+  std::ifstream in(dir.file("v2.scale"));
+  std::string magic, version;
+  in >> magic >> version;
+  EXPECT_EQ(version, "v2");
+  auto back = FeatureScaling::Load(dir.file("v2.scale"));
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_EQ(back->log1p_dims(), logged->log1p_dims());
+  const float x[2] = {7.0f, 1.5f};
+  double a[2], b[2];
+  logged->Apply(x, a);
+  back->Apply(x, b);
+  EXPECT_DOUBLE_EQ(a[0], b[0]);
+  EXPECT_DOUBLE_EQ(a[1], b[1]);
+
+  auto plain = FeatureScaling::Fit({{0.0f, 1.0f}, {100.0f, 2.0f}});
+  ASSERT_TRUE(plain.ok());
+  ASSERT_TRUE(plain->Save(dir.file("v1.scale")).ok());
+  std::ifstream in1(dir.file("v1.scale"));
+  in1 >> magic >> version;
+  EXPECT_EQ(version, "v1");
+
+  // A v2 file whose flag is not 0 or 1, or is missing: DATA_LOSS naming the file.
+  std::ofstream(dir.file("bad2.scale")) << "floorwatch-scale v2\n2\n0 1 1\n0 1 2\n";
+  auto bad = FeatureScaling::Load(dir.file("bad2.scale"));
+  EXPECT_EQ(bad.status().code(), absl::StatusCode::kDataLoss);
+  EXPECT_THAT(bad.status().message(), ::testing::HasSubstr("log1p flag"));
+  std::ofstream(dir.file("short2.scale")) << "floorwatch-scale v2\n1\n0 1\n";
+  EXPECT_EQ(FeatureScaling::Load(dir.file("short2.scale")).status().code(),
+            absl::StatusCode::kDataLoss);
+  std::ofstream(dir.file("v3.scale")) << "floorwatch-scale v3\n1\n0 1\n";
+  EXPECT_EQ(FeatureScaling::Load(dir.file("v3.scale")).status().code(),
+            absl::StatusCode::kDataLoss);
+}
+
+TEST(SvmClassifierTest, AModelTrainedWithLog1pCountsTakesRawCountsAfterSaveAndLoad) {
+  // Positives have few counts (1-9), negatives many (10-400); after log1p a
+  // small gamma separates them, and the loaded model must map raw inputs
+  // the same way.
+  std::vector<std::vector<float>> x;
+  std::vector<int> y;
+  std::mt19937 rng(7);
+  for (int i = 0; i < 200; ++i) {
+    const bool pos = i % 2 == 0;
+    std::uniform_real_distribution<float> count(pos ? 1.0f : 10.0f, pos ? 9.0f : 400.0f);
+    std::normal_distribution<float> other(0.0f, 1.0f);
+    x.push_back({count(rng), other(rng)});
+    y.push_back(pos ? 1 : -1);
+  }
+  auto svm = SvmClassifier::Train(x, y, 8.0, 1.0, {true, false});
+  ASSERT_TRUE(svm.ok()) << svm.status();
+  EXPECT_EQ(svm->scaling().log1p_dims(), (std::vector<bool>{true, false}));
+  EXPECT_GT(svm->DecisionValue({3.0f, 0.0f}), 0.0);
+  EXPECT_LT(svm->DecisionValue({60.0f, 0.0f}), 0.0);
+  ScopedDir dir;
+  ASSERT_TRUE(svm->Save(dir.file("m.svm"), dir.file("m.scale")).ok());
+  auto loaded = SvmClassifier::Load(dir.file("m.svm"), dir.file("m.scale"));
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  for (size_t i = 0; i < x.size(); i += 9) {
+    EXPECT_NEAR(loaded->DecisionValue(x[i]), svm->DecisionValue(x[i]), 1e-6);
+  }
+  // Cross-validation passes the flags to every fold's model.
+  auto cv = CrossValidate(x, y, 8.0, 1.0, 5, 1, {true, false});
+  ASSERT_TRUE(cv.ok()) << cv.status();
+  EXPECT_GT(cv->accuracy, 0.95);
 }
 
 TEST(CrossValidateTest, IsReproducibleBySeedAndScoresSeparableDataHigh) {

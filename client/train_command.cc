@@ -35,6 +35,8 @@ struct TrainArgs {
   std::vector<double> cluster_offsets = {0.0};
   double cluster_part_samples = 0.0;
   bool cluster_log_counts = false;
+  bool patch_quantile_scaling = false;
+  bool cluster_quantile_scaling = false;
   int crossfit_folds = 3;
   int group_frames = 150;
   double select_tolerance = 0.01;
@@ -92,6 +94,8 @@ int RunTrain(const TrainArgs& a, const std::string& command_line) {
   opts.cluster_decision_offsets = a.cluster_offsets;
   opts.cluster_part_samples_tolerance_m = a.cluster_part_samples;
   opts.cluster_log_counts = a.cluster_log_counts;
+  opts.patch_quantile_scaling = a.patch_quantile_scaling;
+  opts.cluster_quantile_scaling = a.cluster_quantile_scaling;
   opts.crossfit_folds = a.crossfit_folds;
   opts.cv_group_frames = a.group_frames;
   opts.grid.select_tolerance = a.select_tolerance;
@@ -168,6 +172,12 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
   sub->add_flag("--cluster-log-counts", a->cluster_log_counts,
                 "Scale the cluster SVM's patch counts as log(1 + n) before min/max (recorded in "
                 "cluster.scale)");
+  sub->add_flag("--patch-quantile-scaling", a->patch_quantile_scaling,
+                "Scale each patch feature by its training quantiles instead of its min/max "
+                "(recorded in patch.scale)");
+  sub->add_flag("--cluster-quantile-scaling", a->cluster_quantile_scaling,
+                "Scale each cluster feature by its training quantiles (overrides "
+                "--cluster-log-counts; recorded in cluster.scale)");
   sub->add_option("--threads", a->threads, "Worker threads")->check(CLI::Range(1, 64));
   sub->add_option("--seed", a->seed, "Random seed (subsampling, folds)");
   sub->add_option("--crossfit-folds", a->crossfit_folds,
@@ -214,6 +224,8 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
     }
     if (a->cluster_part_samples > 0) cmd += absl::StrFormat(" --cluster-part-samples %g", a->cluster_part_samples);
     if (a->cluster_log_counts) cmd += " --cluster-log-counts";
+    if (a->patch_quantile_scaling) cmd += " --patch-quantile-scaling";
+    if (a->cluster_quantile_scaling) cmd += " --cluster-quantile-scaling";
     if (!a->config.empty()) cmd += " --config " + a->config;
     if (a->crossfit_folds != 3) cmd += " --crossfit-folds " + std::to_string(a->crossfit_folds);
     if (a->group_frames != 150) cmd += " --group-frames " + std::to_string(a->group_frames);

@@ -89,20 +89,39 @@ absl::Status ValidateTrainingSet(const std::vector<std::vector<float>>& features
 // ---------------------------------------------------------------- scaling
 
 namespace {
+
 inline double MapLog1p(double v) { return std::log1p(std::max(v, 0.0)); }
+
+constexpr int kQuantileIntervals = 32;  // 33 knots: the 0th, 1/32th, ..., 100th percentile
+
+// x's place among nondecreasing knots, 0..knots.size() - 1: linear between
+// neighbouring knots, the middle of a run of knots equal to x, clamped at
+// the ends.
+double QuantilePosition(const std::vector<double>& k, double x) {
+  const auto lo = std::lower_bound(k.begin(), k.end(), x);
+  const auto hi = std::upper_bound(lo, k.end(), x);
+  const double n = static_cast<double>(k.size() - 1);
+  if (lo != hi) return 0.5 * (static_cast<double>(lo - k.begin()) + static_cast<double>(hi - k.begin()) - 1);
+  if (lo == k.begin()) return 0.0;
+  if (lo == k.end()) return n;
+  const size_t i = static_cast<size_t>(lo - k.begin()) - 1;
+  return static_cast<double>(i) + (x - k[i]) / (k[i + 1] - k[i]);
+}
+
 }  // namespace
 
 absl::StatusOr<FeatureScaling> FeatureScaling::Fit(const std::vector<std::vector<float>>& features,
-                                                   const std::vector<bool>& log1p_dims) {
+                                                   const std::vector<ScaleMode>& modes) {
   if (features.empty()) return absl::InvalidArgumentError("scaling: no samples");
   const size_t dims = features[0].size();
-  if (!log1p_dims.empty() && log1p_dims.size() != dims) {
-    return absl::InvalidArgumentError(absl::StrCat("scaling: ", log1p_dims.size(),
-                                                   " log1p flags for ", dims, " features"));
+  if (!modes.empty() && modes.size() != dims) {
+    return absl::InvalidArgumentError(absl::StrCat("scaling: ", modes.size(),
+                                                   " scale modes for ", dims, " features"));
   }
   FeatureScaling s;
-  if (std::find(log1p_dims.begin(), log1p_dims.end(), true) != log1p_dims.end()) {
-    s.log1p_ = log1p_dims;
+  if (std::any_of(modes.begin(), modes.end(), [](ScaleMode m) { return m != ScaleMode::kMinMax; })) {
+    s.modes_ = modes;
+    s.knots_.resize(dims);
   }
   s.min_.assign(dims, std::numeric_limits<double>::infinity());
   s.max_.assign(dims, -std::numeric_limits<double>::infinity());
@@ -115,32 +134,66 @@ absl::StatusOr<FeatureScaling> FeatureScaling::Fit(const std::vector<std::vector
       if (!std::isfinite(features[i][j])) {
         return absl::InvalidArgumentError(absl::StrCat("scaling: sample ", i, " feature ", j, " not finite"));
       }
-      const double v = !s.log1p_.empty() && s.log1p_[j] ? MapLog1p(features[i][j]) : features[i][j];
+      const double v = s.mode(j) == ScaleMode::kLog1p ? MapLog1p(features[i][j]) : features[i][j];
       s.min_[j] = std::min(s.min_[j], v);
       s.max_[j] = std::max(s.max_[j], v);
     }
   }
+  for (size_t j = 0; j < dims; ++j) {
+    if (s.mode(j) != ScaleMode::kQuantile) continue;
+    std::vector<double> col(features.size());
+    for (size_t i = 0; i < features.size(); ++i) col[i] = features[i][j];
+    std::sort(col.begin(), col.end());
+    std::vector<double>& k = s.knots_[j];
+    k.resize(kQuantileIntervals + 1);
+    for (int q = 0; q <= kQuantileIntervals; ++q) {
+      k[q] = col[static_cast<size_t>(std::llround(static_cast<double>(q) * (col.size() - 1) /
+                                                  kQuantileIntervals))];
+    }
+    // Quantile dimensions come out in [-1, 1] already; the min/max stage
+    // is then the identity (or 0 for a constant dimension).
+    s.min_[j] = -1.0;
+    s.max_[j] = k.front() < k.back() ? 1.0 : -1.0;
+  }
   return s;
 }
 
+double FeatureScaling::Map(size_t j, double x) const {
+  switch (mode(j)) {
+    case ScaleMode::kLog1p:
+      return MapLog1p(x);
+    case ScaleMode::kQuantile: {
+      const std::vector<double>& k = knots_[j];
+      return -1.0 + 2.0 * QuantilePosition(k, x) / static_cast<double>(k.size() - 1);
+    }
+    case ScaleMode::kMinMax:
+      break;
+  }
+  return x;
+}
+
 void FeatureScaling::Apply(const float* x, double* out) const {
-  const bool any_log = !log1p_.empty();
+  const bool plain = modes_.empty();
   for (size_t j = 0; j < min_.size(); ++j) {
     const double range = max_[j] - min_[j];
-    const double v = any_log && log1p_[j] ? MapLog1p(x[j]) : static_cast<double>(x[j]);
+    const double v = plain ? static_cast<double>(x[j]) : Map(j, x[j]);
     out[j] = range > 0 ? -1.0 + 2.0 * (v - min_[j]) / range : 0.0;
   }
 }
 
 absl::Status FeatureScaling::Save(const std::string& path) const {
-  const bool v2 = !log1p_.empty();
+  const bool v2 = !modes_.empty();
   std::string text = v2 ? "floorwatch-scale v2\n" : "floorwatch-scale v1\n";
   {
     CNumericLocale c_locale;
     absl::StrAppend(&text, min_.size(), "\n");
     for (size_t j = 0; j < min_.size(); ++j) {
       absl::StrAppendFormat(&text, "%.17g %.17g", min_[j], max_[j]);
-      if (v2) absl::StrAppend(&text, log1p_[j] ? " 1" : " 0");
+      if (v2) absl::StrAppend(&text, " ", static_cast<int>(modes_[j]));
+      if (mode(j) == ScaleMode::kQuantile) {
+        absl::StrAppend(&text, " ", knots_[j].size());
+        for (double k : knots_[j]) absl::StrAppendFormat(&text, " %.9g", k);
+      }
       absl::StrAppend(&text, "\n");
     }
   }
@@ -173,19 +226,36 @@ absl::StatusOr<FeatureScaling> FeatureScaling::Load(const std::string& path) {
   FeatureScaling s;
   s.min_.resize(dims);
   s.max_.resize(dims);
-  if (v2) s.log1p_.assign(dims, false);
+  if (v2) {
+    s.modes_.assign(dims, ScaleMode::kMinMax);
+    s.knots_.resize(dims);
+  }
   for (long j = 0; j < dims; ++j) {
     lines >> s.min_[j] >> s.max_[j];
     if (!lines || !std::isfinite(s.min_[j]) || !std::isfinite(s.max_[j]) || s.max_[j] < s.min_[j]) {
       return absl::DataLossError(absl::StrCat(path, ": bad min/max on line ", j + 3));
     }
-    if (v2) {
-      int flag = -1;
-      lines >> flag;
-      if (!lines || (flag != 0 && flag != 1)) {
-        return absl::DataLossError(absl::StrCat(path, ": bad log1p flag (0 or 1) on line ", j + 3));
+    if (!v2) continue;
+    int mode = -1;
+    lines >> mode;
+    if (!lines || mode < 0 || mode > 2) {
+      return absl::DataLossError(
+          absl::StrCat(path, ": bad scale mode (0 min/max, 1 log1p, 2 quantile) on line ", j + 3));
+    }
+    s.modes_[j] = static_cast<ScaleMode>(mode);
+    if (s.modes_[j] != ScaleMode::kQuantile) continue;
+    long n = -1;
+    lines >> n;
+    if (!lines || n < 2 || n > 10000) {
+      return absl::DataLossError(absl::StrCat(path, ": bad quantile knot count on line ", j + 3));
+    }
+    std::vector<double>& k = s.knots_[j];
+    k.resize(n);
+    for (long q = 0; q < n; ++q) {
+      lines >> k[q];
+      if (!lines || !std::isfinite(k[q]) || (q > 0 && k[q] < k[q - 1])) {
+        return absl::DataLossError(absl::StrCat(path, ": bad quantile knots on line ", j + 3));
       }
-      s.log1p_[j] = flag == 1;
     }
   }
   return s;
@@ -297,14 +367,14 @@ int SvmClassifier::num_support_vectors() const { return model_ ? model_->l : 0; 
 absl::StatusOr<SvmClassifier> SvmClassifier::Train(const std::vector<std::vector<float>>& features,
                                                    const std::vector<int>& labels, double C,
                                                    double gamma,
-                                                   const std::vector<bool>& log1p_dims) {
+                                                   const std::vector<ScaleMode>& modes) {
   SilenceLibsvmOnce();
   if (!(C > 0) || !std::isfinite(C)) return absl::InvalidArgumentError(absl::StrCat("svm: C must be > 0, got ", C));
   if (!(gamma > 0) || !std::isfinite(gamma)) {
     return absl::InvalidArgumentError(absl::StrCat("svm: gamma must be > 0, got ", gamma));
   }
   if (absl::Status s = ValidateTrainingSet(features, labels); !s.ok()) return s;
-  auto scaling = FeatureScaling::Fit(features, log1p_dims);
+  auto scaling = FeatureScaling::Fit(features, modes);
   if (!scaling.ok()) return scaling.status();
 
   const int dims = scaling->dimensions();
@@ -595,7 +665,7 @@ namespace {
 absl::StatusOr<CvMetrics> RunFolds(const std::vector<std::vector<float>>& features,
                                    const std::vector<int>& labels, const std::vector<int>& fold_of,
                                    int folds, double C, double gamma,
-                                   const std::vector<bool>& log1p_dims) {
+                                   const std::vector<ScaleMode>& modes) {
   CvMetrics total;
   for (int f = 0; f < folds; ++f) {
     std::vector<std::vector<float>> train_x, test_x;
@@ -610,7 +680,7 @@ absl::StatusOr<CvMetrics> RunFolds(const std::vector<std::vector<float>>& featur
       }
     }
     if (test_y.empty()) continue;
-    auto model = SvmClassifier::Train(train_x, train_y, C, gamma, log1p_dims);
+    auto model = SvmClassifier::Train(train_x, train_y, C, gamma, modes);
     if (!model.ok()) return model.status();
     const CvMetrics m = ScoreDecisions(model->DecisionValues(test_x), test_y);
     total.tp += m.tp;
@@ -627,7 +697,7 @@ absl::StatusOr<CvMetrics> RunFolds(const std::vector<std::vector<float>>& featur
 absl::StatusOr<CvMetrics> CrossValidate(const std::vector<std::vector<float>>& features,
                                         const std::vector<int>& labels, double C, double gamma,
                                         int folds, uint64_t seed,
-                                        const std::vector<bool>& log1p_dims) {
+                                        const std::vector<ScaleMode>& modes) {
   if (absl::Status s = ValidateTrainingSet(features, labels); !s.ok()) return s;
   if (folds < 2) return absl::InvalidArgumentError(absl::StrCat("cv: folds must be >= 2, got ", folds));
   std::vector<size_t> pos, neg;
@@ -642,14 +712,14 @@ absl::StatusOr<CvMetrics> CrossValidate(const std::vector<std::vector<float>>& f
   std::vector<int> fold_of(labels.size());
   for (size_t k = 0; k < pos.size(); ++k) fold_of[pos[k]] = static_cast<int>(k % folds);
   for (size_t k = 0; k < neg.size(); ++k) fold_of[neg[k]] = static_cast<int>(k % folds);
-  return RunFolds(features, labels, fold_of, folds, C, gamma, log1p_dims);
+  return RunFolds(features, labels, fold_of, folds, C, gamma, modes);
 }
 
 absl::StatusOr<CvMetrics> CrossValidateGrouped(const std::vector<std::vector<float>>& features,
                                                const std::vector<int>& labels,
                                                const std::vector<int64_t>& groups, double C,
                                                double gamma, int folds, uint64_t seed,
-                                               const std::vector<bool>& log1p_dims) {
+                                               const std::vector<ScaleMode>& modes) {
   if (absl::Status s = ValidateTrainingSet(features, labels); !s.ok()) return s;
   if (folds < 2) return absl::InvalidArgumentError(absl::StrCat("cv: folds must be >= 2, got ", folds));
   if (groups.size() != labels.size()) {
@@ -675,7 +745,7 @@ absl::StatusOr<CvMetrics> CrossValidateGrouped(const std::vector<std::vector<flo
     fill[f] += idx->size();
     for (size_t i : *idx) fold_of[i] = f;
   }
-  return RunFolds(features, labels, fold_of, folds, C, gamma, log1p_dims);
+  return RunFolds(features, labels, fold_of, folds, C, gamma, modes);
 }
 
 }  // namespace floorwatch

@@ -44,40 +44,52 @@ struct svm_node;
 
 namespace floorwatch {
 
-// Per-dimension min/max scaling to [-1, 1], optionally after log(1 + x) on
-// chosen dimensions.
-//
-// The log is for heavy-tailed counts (the cluster SVM's patch counts run
-// from 3 to ~200, and min/max scaling puts every partly seen body's 5-20
-// patches within 0.15 of each other, where an RBF kernel hardly tells them
-// apart). Dimensions marked log1p are mapped x -> log(1 + max(x, 0)) before
-// the min/max (and min/max are those of the mapped values). A scaling with
-// no log1p dimension is written as "floorwatch-scale v1" exactly as before;
-// one with any as "floorwatch-scale v2", a third column 0/1 per line.
+// How one feature dimension is mapped before the min/max to [-1, 1].
+//  * kMinMax: as is (svm-scale's default, the paper's).
+//  * kLog1p: log(1 + max(x, 0)), for heavy-tailed counts: the cluster SVM's
+//    patch counts run from 3 to ~200, and min/max puts every partly seen
+//    body's 5-20 patches within 0.15 of each other, where an RBF kernel
+//    hardly tells them apart.
+//  * kQuantile: the training values' empirical distribution, 33 knots (the
+//    0th, 1/32nd, ..., 100th percentile), linear between knots and clamped
+//    beyond the ends, to [-1, 1]: each dimension's samples spread evenly
+//    whatever its tails (a patch's elongation h/d has median 1.7 and
+//    maximum 176).
+enum class ScaleMode : uint8_t { kMinMax = 0, kLog1p = 1, kQuantile = 2 };
+
+// Per-dimension scaling to [-1, 1]: each dimension's ScaleMode, then the
+// min/max of the mapped training values. A scaling with every dimension
+// kMinMax is written as "floorwatch-scale v1" exactly as before ("min max"
+// per line); any other as "floorwatch-scale v2", a mode column (0, 1, 2)
+// after min and max and, for kQuantile, the knot count and the knots.
 class FeatureScaling {
  public:
   FeatureScaling() = default;
   // INVALID_ARGUMENT on no samples, ragged vectors or non-finite values, or
-  // a non-empty `log1p_dims` whose size is not the features'.
+  // a non-empty `modes` whose size is not the features'. Empty `modes` = all
+  // kMinMax.
   static absl::StatusOr<FeatureScaling> Fit(const std::vector<std::vector<float>>& features,
-                                            const std::vector<bool>& log1p_dims = {});
+                                            const std::vector<ScaleMode>& modes = {});
   // Maps and scales one vector; the size must be dimensions() (checked by
   // callers).
   void Apply(const float* x, double* out) const;
   int dimensions() const { return static_cast<int>(min_.size()); }
   const std::vector<double>& min() const { return min_; }
   const std::vector<double>& max() const { return max_; }
-  // Per dimension, whether log1p is applied first (empty = none).
-  const std::vector<bool>& log1p_dims() const { return log1p_; }
+  // Per dimension (empty = every dimension kMinMax).
+  const std::vector<ScaleMode>& modes() const { return modes_; }
+  ScaleMode mode(size_t j) const { return modes_.empty() ? ScaleMode::kMinMax : modes_[j]; }
 
   // Text file I/O; INTERNAL / NOT_FOUND / DATA_LOSS naming the path.
   absl::Status Save(const std::string& path) const;
   static absl::StatusOr<FeatureScaling> Load(const std::string& path);
 
  private:
+  double Map(size_t j, double x) const;  // the mode's mapping of dimension j
   std::vector<double> min_;
   std::vector<double> max_;
-  std::vector<bool> log1p_;  // empty or dimensions() entries
+  std::vector<ScaleMode> modes_;             // empty or dimensions() entries
+  std::vector<std::vector<double>> knots_;   // per kQuantile dimension
 };
 
 // Binary classification figures; precision/recall/F0.5 are for class +1 and
@@ -101,11 +113,11 @@ class SvmClassifier {
   // Trains a C-SVC with an RBF kernel. INVALID_ARGUMENT on empty/ragged/
   // non-finite input, labels other than +1/-1, a single class, C <= 0 or
   // gamma <= 0.
-  // `log1p_dims`: FeatureScaling's (empty = plain min/max).
+  // `modes`: FeatureScaling's (empty = plain min/max).
   static absl::StatusOr<SvmClassifier> Train(const std::vector<std::vector<float>>& features,
                                              const std::vector<int>& labels, double C,
                                              double gamma,
-                                             const std::vector<bool>& log1p_dims = {});
+                                             const std::vector<ScaleMode>& modes = {});
 
   // Signed decision value, positive = class +1. `x` must have dimensions()
   // entries (aborts otherwise: a programmer error). 0 when not trained.
@@ -168,7 +180,7 @@ class SvmClassifier {
 absl::StatusOr<CvMetrics> CrossValidate(const std::vector<std::vector<float>>& features,
                                         const std::vector<int>& labels, double C, double gamma,
                                         int folds, uint64_t seed,
-                                        const std::vector<bool>& log1p_dims = {});
+                                        const std::vector<ScaleMode>& modes = {});
 
 // The same with the folds made of whole groups (`groups[i]` = the group of
 // sample i, e.g. a stretch of frames of one sequence): every group is in
@@ -181,7 +193,7 @@ absl::StatusOr<CvMetrics> CrossValidateGrouped(const std::vector<std::vector<flo
                                                const std::vector<int>& labels,
                                                const std::vector<int64_t>& groups, double C,
                                                double gamma, int folds, uint64_t seed,
-                                               const std::vector<bool>& log1p_dims = {});
+                                               const std::vector<ScaleMode>& modes = {});
 
 // Scores already-computed decision values against +1/-1 labels.
 CvMetrics ScoreDecisions(const std::vector<double>& decisions, const std::vector<int>& labels,

@@ -194,9 +194,9 @@ absl::StatusOr<GridSearchResult> GridSearch(const SampleSet& samples,
   auto cross_validate = [&](double C, double gamma) {
     return result.grouped
                ? CrossValidateGrouped(cv.x, cv.y, cv.group, C, gamma, options.folds, options.seed,
-                                      options.log1p_dims)
+                                      options.scale_modes)
                : CrossValidate(cv.x, cv.y, C, gamma, options.folds, options.seed,
-                               options.log1p_dims);
+                               options.scale_modes);
   };
   // Fail fast on data that cannot be cross-validated.
   FW_RETURN_IF_ERROR(cross_validate(result.grid[0].C, result.grid[0].gamma).status());
@@ -401,7 +401,7 @@ absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options, 
                       uint64_t seed, double hard_share, double select_tolerance,
                       const ProgressFn& progress, const std::string& name,
                       SvmTrainingSummary* summary, SvmClassifier* model,
-                      const std::vector<bool>& log1p_dims = {}) {
+                      const std::vector<ScaleMode>& scale_modes = {}) {
   summary->samples = samples.y.size();
   summary->positives = samples.positives();
   if (summary->positives == 0 || summary->positives == summary->samples) {
@@ -421,14 +421,14 @@ absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options, 
     GridSearchOptions grid = options.grid;
     grid.seed = seed;
     grid.select_tolerance = select_tolerance;
-    grid.log1p_dims = log1p_dims;
+    grid.scale_modes = scale_modes;
     FW_ASSIGN_OR_RETURN(summary->search,
                         GridSearch(balanced, grid, progress, absl::StrCat(name, " grid search")));
     summary->C = summary->search.best.C;
     summary->gamma = summary->search.best.gamma;
   }
   FW_ASSIGN_OR_RETURN(*model, SvmClassifier::Train(balanced.x, balanced.y, summary->C,
-                                                   summary->gamma, log1p_dims));
+                                                   summary->gamma, scale_modes));
   summary->training_fit = ScoreDecisions(model->DecisionValues(balanced.x), balanced.y);
   return absl::OkStatus();
 }
@@ -487,11 +487,15 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
           },
           progress, "patch samples"));
   auto patch_model = std::make_shared<SvmClassifier>();
+  std::vector<ScaleMode> patch_modes;
+  if (options.patch_quantile_scaling && !patch_samples.x.empty()) {
+    patch_modes.assign(patch_samples.x[0].size(), ScaleMode::kQuantile);
+  }
   FW_RETURN_IF_ERROR(TrainOne(patch_samples, options, options.negatives_per_positive, 62.5, 0.51,
                               options.max_patch_positives,
                               options.seed, options.hard_negative_share,
                               options.grid.select_tolerance, progress, "patch SVM", &report.patch,
-                              patch_model.get()));
+                              patch_model.get(), patch_modes));
 
   // 2. Cluster samples: the pipeline with a patch SVM gives the clusters of
   //    positive patches and their features. Cross-fitting: the frames are
@@ -539,8 +543,9 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
           TrainingSet(rest, options.negatives_per_positive, 62.5, 0.51, options.max_patch_positives,
                       options.seed + 11 + f, options.hard_negative_share, nullptr, "", nullptr));
       if (progress) progress(absl::StrCat("patch SVM cross-fit ", f + 1, "/", folds), 0, 1);
-      FW_ASSIGN_OR_RETURN(SvmClassifier m, SvmClassifier::Train(balanced.x, balanced.y,
-                                                                report.patch.C, report.patch.gamma));
+      FW_ASSIGN_OR_RETURN(SvmClassifier m,
+                          SvmClassifier::Train(balanced.x, balanced.y, report.patch.C,
+                                               report.patch.gamma, patch_modes));
       fold_model = std::make_shared<SvmClassifier>(std::move(m));
     }
     ModelSet with_patch;
@@ -569,10 +574,15 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
     }
   }
   auto cluster_model = std::make_shared<SvmClassifier>();
-  std::vector<bool> cluster_log1p;
-  if (options.cluster_log_counts && !cluster_samples.x.empty()) {
-    cluster_log1p.assign(cluster_samples.x[0].size(), false);
-    for (const int d : kClusterLog1pFeatures) cluster_log1p[d] = true;
+  std::vector<ScaleMode> cluster_modes;
+  if (!cluster_samples.x.empty()) {
+    const size_t dims = cluster_samples.x[0].size();
+    if (options.cluster_quantile_scaling) {
+      cluster_modes.assign(dims, ScaleMode::kQuantile);
+    } else if (options.cluster_log_counts) {
+      cluster_modes.assign(dims, ScaleMode::kMinMax);
+      for (const int d : kClusterLog1pFeatures) cluster_modes[d] = ScaleMode::kLog1p;
+    }
   }
   FW_RETURN_IF_ERROR(TrainOne(cluster_samples, options,
                               options.cluster_negatives_per_positive.value_or(
@@ -581,7 +591,7 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
                               options.max_cluster_positives, options.seed + 1, /*hard_share=*/0.0,
                               options.cluster_select_tolerance.value_or(options.grid.select_tolerance),
                               progress, "cluster SVM", &report.cluster, cluster_model.get(),
-                              cluster_log1p));
+                              cluster_modes));
 
   report.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -619,6 +629,8 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
                         options.cluster_select_tolerance.value_or(options.grid.select_tolerance),
                         report.crossfit_folds);
   if (options.cluster_log_counts) absl::StrAppend(&meta, "cluster_log_counts: true\n");
+  if (options.patch_quantile_scaling) absl::StrAppend(&meta, "patch_quantile_scaling: true\n");
+  if (options.cluster_quantile_scaling) absl::StrAppend(&meta, "cluster_quantile_scaling: true\n");
   if (options.cluster_part_samples_tolerance_m > 0) {
     absl::StrAppendFormat(&meta, "cluster_part_samples_tolerance_m: %.3g\n",
                           options.cluster_part_samples_tolerance_m);

@@ -91,9 +91,9 @@ struct GridSearchOptions {
   // gamma) is chosen -- the one-standard-error rule of thumb, which prefers
   // the smoother model when the data cannot tell them apart.
   double select_tolerance = 0.01;
-  // FeatureScaling's log1p dimensions for every model the search trains
-  // (empty = plain min/max).
-  std::vector<bool> log1p_dims;
+  // FeatureScaling's modes for every model the search trains (empty =
+  // plain min/max).
+  std::vector<ScaleMode> scale_modes;
 };
 
 struct GridPoint {
@@ -179,6 +179,12 @@ struct TrainingOptions {
   // as 50 and 150 (FeatureScaling). Recorded in cluster.scale, so the
   // detector applies it by itself.
   bool cluster_log_counts = false;
+  // Beyond the paper, opt-in: every feature of the patch SVM / of the
+  // cluster SVM scaled by its training quantiles (ScaleMode::kQuantile)
+  // instead of its min/max; for the cluster SVM this overrides
+  // cluster_log_counts. Recorded in the .scale files.
+  bool patch_quantile_scaling = false;
+  bool cluster_quantile_scaling = false;
   GridSearchOptions grid;
   v1::DetectorOptions detector;
   VisibilityOptions visibility;

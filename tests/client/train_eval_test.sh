@@ -225,6 +225,27 @@ print("cluster log counts: v2 scaling, flags", flags)
 PY
 "$fw" detect "$work/test" --models "$work/models-log" >/dev/null \
   || { echo "detect with log-count models failed"; exit 1; }
+# --patch-quantile-scaling --cluster-quantile-scaling: every dimension of
+# both scalings in mode 2 with 33 nondecreasing knots; detect runs on them.
+"$fw" train --data "$work/train" --data "$work/train-patrols" --out "$work/models-q" --no-search \
+  --threads 2 --config "$work/detector.yaml" --patch-quantile-scaling --cluster-quantile-scaling \
+  >"$work/train-q.log" 2>&1 || { cat "$work/train-q.log"; exit 1; }
+/usr/bin/python3 - "$work/models-q" <<'PY'
+import sys
+for name, dims in (("patch", 16), ("cluster", 9)):
+    lines = open("%s/%s.scale" % (sys.argv[1], name)).read().split("\n")
+    assert lines[0] == "floorwatch-scale v2" and int(lines[1]) == dims, lines[:2]
+    for l in lines[2:2 + dims]:
+        f = l.split()
+        assert f[2] == "2" and int(f[3]) == 33 and len(f) == 4 + 33, l
+        k = [float(v) for v in f[4:]]
+        assert k == sorted(k), l
+meta = open(sys.argv[1] + "/metadata.yaml").read()
+assert "\npatch_quantile_scaling: true\n" in meta and "\ncluster_quantile_scaling: true\n" in meta
+print("quantile scaling: both .scale files in mode 2")
+PY
+"$fw" detect "$work/test" --models "$work/models-q" >/dev/null \
+  || { echo "detect with quantile-scaled models failed"; exit 1; }
 # fuse: the ground-truth labels of the demo patrol as detections confirm the
 # person in view within 1 m; with n^ raised out of reach the cluster stays
 # pending, and --verbose reports it with its looks (every frame that

@@ -214,9 +214,9 @@ TEST(FeatureScalingTest, MapsTrainingRangeToMinusOneOne) {
 TEST(FeatureScalingTest, Log1pDimensionsAreMappedBeforeTheMinMax) {
   // Dimension 0 a count from 0 to e^3 - 1, dimension 1 plain.
   const float top = static_cast<float>(std::exp(3.0) - 1.0);
-  auto s = FeatureScaling::Fit({{0.0f, 0.0f}, {top, 10.0f}}, {true, false});
+  auto s = FeatureScaling::Fit({{0.0f, 0.0f}, {top, 10.0f}}, {ScaleMode::kLog1p, ScaleMode::kMinMax});
   ASSERT_TRUE(s.ok()) << s.status();
-  ASSERT_EQ(s->log1p_dims(), (std::vector<bool>{true, false}));
+  ASSERT_EQ(s->modes(), (std::vector<ScaleMode>{ScaleMode::kLog1p, ScaleMode::kMinMax}));
   EXPECT_DOUBLE_EQ(s->min()[0], 0.0);
   EXPECT_NEAR(s->max()[0], 3.0, 1e-6);
   double out[2];
@@ -228,16 +228,16 @@ TEST(FeatureScalingTest, Log1pDimensionsAreMappedBeforeTheMinMax) {
   s->Apply(negative, out);
   EXPECT_DOUBLE_EQ(out[0], -1.0);
   // Flags of the wrong size, and no flag set (plain min/max, written as v1).
-  EXPECT_EQ(FeatureScaling::Fit({{0.0f, 0.0f}}, {true}).status().code(),
+  EXPECT_EQ(FeatureScaling::Fit({{0.0f, 0.0f}}, {ScaleMode::kLog1p}).status().code(),
             absl::StatusCode::kInvalidArgument);
-  auto plain = FeatureScaling::Fit({{0.0f, 0.0f}, {1.0f, 1.0f}}, {false, false});
+  auto plain = FeatureScaling::Fit({{0.0f, 0.0f}, {1.0f, 1.0f}}, {ScaleMode::kMinMax, ScaleMode::kMinMax});
   ASSERT_TRUE(plain.ok());
-  EXPECT_TRUE(plain->log1p_dims().empty());
+  EXPECT_TRUE(plain->modes().empty());
 }
 
 TEST(FeatureScalingTest, Log1pScalingIsSavedAsVersion2AndPlainAsVersion1) {
   ScopedDir dir;
-  auto logged = FeatureScaling::Fit({{0.0f, 1.0f}, {100.0f, 2.0f}}, {true, false});
+  auto logged = FeatureScaling::Fit({{0.0f, 1.0f}, {100.0f, 2.0f}}, {ScaleMode::kLog1p, ScaleMode::kMinMax});
   ASSERT_TRUE(logged.ok());
   ASSERT_TRUE(logged->Save(dir.file("v2.scale")).ok());
   std::ifstream in(dir.file("v2.scale"));
@@ -246,7 +246,7 @@ TEST(FeatureScalingTest, Log1pScalingIsSavedAsVersion2AndPlainAsVersion1) {
   EXPECT_EQ(version, "v2");
   auto back = FeatureScaling::Load(dir.file("v2.scale"));
   ASSERT_TRUE(back.ok()) << back.status();
-  EXPECT_EQ(back->log1p_dims(), logged->log1p_dims());
+  EXPECT_EQ(back->modes(), logged->modes());
   const float x[2] = {7.0f, 1.5f};
   double a[2], b[2];
   logged->Apply(x, a);
@@ -262,16 +262,73 @@ TEST(FeatureScalingTest, Log1pScalingIsSavedAsVersion2AndPlainAsVersion1) {
   EXPECT_EQ(version, "v1");
 
   // A v2 file whose flag is not 0 or 1, or is missing: DATA_LOSS naming the file.
-  std::ofstream(dir.file("bad2.scale")) << "floorwatch-scale v2\n2\n0 1 1\n0 1 2\n";
+  std::ofstream(dir.file("bad2.scale")) << "floorwatch-scale v2\n2\n0 1 1\n0 1 3\n";
   auto bad = FeatureScaling::Load(dir.file("bad2.scale"));
   EXPECT_EQ(bad.status().code(), absl::StatusCode::kDataLoss);
-  EXPECT_THAT(bad.status().message(), ::testing::HasSubstr("log1p flag"));
+  EXPECT_THAT(bad.status().message(), ::testing::HasSubstr("scale mode"));
+  // Quantile knots that decrease, or fewer than the count says.
+  std::ofstream(dir.file("knots.scale")) << "floorwatch-scale v2\n1\n-1 1 2 3 0 2 1\n";
+  EXPECT_THAT(FeatureScaling::Load(dir.file("knots.scale")).status().message(),
+              ::testing::HasSubstr("quantile knots"));
+  std::ofstream(dir.file("few.scale")) << "floorwatch-scale v2\n1\n-1 1 2 3 0 2\n";
+  EXPECT_EQ(FeatureScaling::Load(dir.file("few.scale")).status().code(),
+            absl::StatusCode::kDataLoss);
   std::ofstream(dir.file("short2.scale")) << "floorwatch-scale v2\n1\n0 1\n";
   EXPECT_EQ(FeatureScaling::Load(dir.file("short2.scale")).status().code(),
             absl::StatusCode::kDataLoss);
   std::ofstream(dir.file("v3.scale")) << "floorwatch-scale v3\n1\n0 1\n";
   EXPECT_EQ(FeatureScaling::Load(dir.file("v3.scale")).status().code(),
             absl::StatusCode::kDataLoss);
+}
+
+TEST(FeatureScalingTest, QuantileDimensionsSpreadTheSamplesEvenlyWhateverTheirTails) {
+  // 0..99 and one far outlier: min/max would put every ordinary sample
+  // within 0.02 of -1; the quantiles spread them over [-1, 1].
+  std::vector<std::vector<float>> x;
+  for (int i = 0; i < 100; ++i) x.push_back({static_cast<float>(i), 3.0f});
+  x.push_back({10000.0f, 3.0f});
+  auto s = FeatureScaling::Fit(x, {ScaleMode::kQuantile, ScaleMode::kQuantile});
+  ASSERT_TRUE(s.ok()) << s.status();
+  double out[2];
+  const float mid[2] = {50.0f, 3.0f};
+  s->Apply(mid, out);
+  EXPECT_NEAR(out[0], 0.0, 0.05);
+  EXPECT_DOUBLE_EQ(out[1], 0.0);  // a constant dimension, as with min/max
+  const float low[2] = {-5.0f, 3.0f}, high[2] = {1e6f, 3.0f};
+  s->Apply(low, out);
+  EXPECT_DOUBLE_EQ(out[0], -1.0);  // clamped beyond the training range
+  s->Apply(high, out);
+  EXPECT_DOUBLE_EQ(out[0], 1.0);
+  // Monotonic between knots.
+  double prev = -2;
+  for (float v = 0; v < 100; v += 0.5f) {
+    const float p[2] = {v, 3.0f};
+    s->Apply(p, out);
+    EXPECT_GE(out[0], prev);
+    prev = out[0];
+  }
+  // A value many samples share maps to the middle of its run of knots.
+  std::vector<std::vector<float>> ties;
+  for (int i = 0; i < 50; ++i) ties.push_back({0.0f});
+  for (int i = 0; i < 50; ++i) ties.push_back({static_cast<float>(i + 1)});
+  auto t = FeatureScaling::Fit(ties, {ScaleMode::kQuantile});
+  ASSERT_TRUE(t.ok());
+  const float zero = 0.0f;
+  t->Apply(&zero, out);
+  EXPECT_NEAR(out[0], -0.5, 0.05);  // half the samples are 0: the middle of [-1, 0]
+  // Saved as v2 with its knots, and read back the same.
+  ScopedDir dir;
+  ASSERT_TRUE(s->Save(dir.file("q.scale")).ok());
+  auto back = FeatureScaling::Load(dir.file("q.scale"));
+  ASSERT_TRUE(back.ok()) << back.status();
+  for (float v : {-3.0f, 0.0f, 17.25f, 63.0f, 99.0f, 5000.0f}) {
+    const float p[2] = {v, 3.0f};
+    double a[2], b[2];
+    s->Apply(p, a);
+    back->Apply(p, b);
+    EXPECT_NEAR(a[0], b[0], 1e-7) << v;
+    EXPECT_DOUBLE_EQ(a[1], b[1]);
+  }
 }
 
 TEST(SvmClassifierTest, AModelTrainedWithLog1pCountsTakesRawCountsAfterSaveAndLoad) {
@@ -288,9 +345,9 @@ TEST(SvmClassifierTest, AModelTrainedWithLog1pCountsTakesRawCountsAfterSaveAndLo
     x.push_back({count(rng), other(rng)});
     y.push_back(pos ? 1 : -1);
   }
-  auto svm = SvmClassifier::Train(x, y, 8.0, 1.0, {true, false});
+  auto svm = SvmClassifier::Train(x, y, 8.0, 1.0, {ScaleMode::kLog1p, ScaleMode::kMinMax});
   ASSERT_TRUE(svm.ok()) << svm.status();
-  EXPECT_EQ(svm->scaling().log1p_dims(), (std::vector<bool>{true, false}));
+  EXPECT_EQ(svm->scaling().modes(), (std::vector<ScaleMode>{ScaleMode::kLog1p, ScaleMode::kMinMax}));
   EXPECT_GT(svm->DecisionValue({3.0f, 0.0f}), 0.0);
   EXPECT_LT(svm->DecisionValue({60.0f, 0.0f}), 0.0);
   ScopedDir dir;
@@ -301,7 +358,7 @@ TEST(SvmClassifierTest, AModelTrainedWithLog1pCountsTakesRawCountsAfterSaveAndLo
     EXPECT_NEAR(loaded->DecisionValue(x[i]), svm->DecisionValue(x[i]), 1e-6);
   }
   // Cross-validation passes the flags to every fold's model.
-  auto cv = CrossValidate(x, y, 8.0, 1.0, 5, 1, {true, false});
+  auto cv = CrossValidate(x, y, 8.0, 1.0, 5, 1, {ScaleMode::kLog1p, ScaleMode::kMinMax});
   ASSERT_TRUE(cv.ok()) << cv.status();
   EXPECT_GT(cv->accuracy, 0.95);
 }

@@ -11,8 +11,9 @@
 // Conventions:
 //  * labels are +1 (person) and -1 (not a person); Train needs both classes.
 //  * features are scaled per dimension from the training set's [min, max] to
-//    [-1, 1] (svm-scale's default); a dimension constant in training maps to
-//    0. The scaling is saved beside the model (FeatureScaling::Save) and
+//    [-1, 1] (svm-scale's default), optionally after a per-dimension mapping
+//    (ScaleMode: log1p or the training quantiles, opt-in at training); a
+//    dimension constant in training maps to 0. The scaling is saved beside the model (FeatureScaling::Save) and
 //    applied by DecisionValue, so callers always pass raw features.
 //  * C-SVC, RBF kernel exp(-gamma |u - v|^2), no probability estimates (-b 0).
 //  * DecisionValue is libsvm's svm_predict_values value with its sign fixed

@@ -496,11 +496,19 @@ std::vector<double> SvmClassifier::DecisionValues(const std::vector<std::vector<
   const Eigen::Map<const Eigen::RowVectorXf> sv_norm(sv_norm_f_.data(), l);
   const Eigen::Map<const Eigen::VectorXf> coef(coef_f_.data(), l);
   const float g = static_cast<float>(model_->param.gamma);
-  constexpr int kBlock = 32;  // samples per block: the block's kernel row fits in L2
+  // Samples are taken kBlock at a time and the support vectors kTile at a
+  // time, so the kernel tile (32 x 256 floats, 32 KB) stays in L1/L2
+  // between the product that makes it, the exp and the product with the
+  // coefficients. One kernel row of all support vectors (1 MB for 8,000)
+  // did not: the three passes over it ran from memory and took 2.3 ns per
+  // kernel value, the exp pass alone a quarter of the detector's CPU time.
+  constexpr int kBlock = 32;
+  constexpr int kTile = 256;
   std::vector<double> scaled(dims);
   RowMat x(kBlock, dims);
   Eigen::VectorXf x_norm(kBlock);
-  RowMat k(kBlock, l);
+  std::vector<float> k_buf(static_cast<size_t>(kBlock) * std::min(kTile, l));
+  Eigen::VectorXf sums(kBlock);
   for (size_t start = 0; start < features.size(); start += kBlock) {
     const int m = static_cast<int>(std::min<size_t>(kBlock, features.size() - start));
     for (int r = 0; r < m; ++r) {
@@ -513,11 +521,20 @@ std::vector<double> SvmClassifier::DecisionValues(const std::vector<std::vector<
       for (int j = 0; j < dims; ++j) x(r, j) = static_cast<float>(scaled[j]);
       x_norm(r) = x.row(r).squaredNorm();
     }
-    auto kb = k.topRows(m);
-    kb.noalias() = x.topRows(m) * sv.transpose();
-    kb = ((kb * -2.0f).rowwise() + sv_norm).colwise() + x_norm.head(m);
-    kb = (kb.array().max(0.0f) * -g).exp().matrix();
-    const Eigen::VectorXf sums = kb * coef;
+    sums.head(m).setZero();
+    for (int t0 = 0; t0 < l; t0 += kTile) {
+      const int n = std::min(kTile, l - t0);
+      Eigen::Map<RowMat> kt(k_buf.data(), m, n);  // contiguous, so the exp is vectorised
+      kt.noalias() = x.topRows(m) * sv.middleRows(t0, n).transpose();
+      // |x - s|^2 = |x|^2 + |s|^2 - 2 x.s, clamped at 0 against rounding.
+      kt = ((((kt * -2.0f).rowwise() + sv_norm.segment(t0, n)).colwise() + x_norm.head(m))
+                .array()
+                .max(0.0f) *
+            -g)
+               .exp()
+               .matrix();
+      sums.head(m).noalias() += kt * coef.segment(t0, n);
+    }
     for (int r = 0; r < m; ++r) out[start + r] = sign_ * (static_cast<double>(sums(r)) - rho_);
   }
   return out;

@@ -1,3 +1,12 @@
+// PCL_NO_PRECOMPILE: this file compiles PCL's SupervoxelClustering, its
+// k-d tree and FLANN's search from their headers instead of calling the
+// instances in libpcl_segmentation. The code is the same; the difference is
+// that this build has no OpenMP, so FLANN's per-query `omp parallel
+// num_threads(1)` regions are plain code here. In the library each of them
+// is a libgomp team start and barrier, a futex wake every time: 1.2 us a
+// region, and seed selection makes two per seed, ~1,300 a frame
+// (docs/performance.md). Must come before any PCL header.
+#define PCL_NO_PRECOMPILE
 #include "core/segmentation/supervoxels.h"
 
 #include <map>

@@ -1,7 +1,7 @@
 floorwatch_cc_library(
   NAME classify
-  HDRS svm.h model_set.h spatial.h
-  SRCS svm.cc model_set.cc spatial.cc
+  HDRS svm.h model_set.h spatial.h rbf_kernel.h
+  SRCS svm.cc model_set.cc spatial.cc rbf_kernel.cc
   DEPS floorwatch::features floorwatch::common floorwatch::options_proto floorwatch_libsvm yaml-cpp Eigen3::Eigen absl::status absl::statusor
        absl::strings absl::str_format
 )

@@ -19,6 +19,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "core/classify/rbf_kernel.h"
 #include "core/common/status_macros.h"
 
 namespace floorwatch {
@@ -499,9 +500,7 @@ std::vector<double> SvmClassifier::DecisionValues(const std::vector<std::vector<
   // Samples are taken kBlock at a time and the support vectors kTile at a
   // time, so the kernel tile (32 x 256 floats, 32 KB) stays in L1/L2
   // between the product that makes it, the exp and the product with the
-  // coefficients. One kernel row of all support vectors (1 MB for 8,000)
-  // did not: the three passes over it ran from memory and took 2.3 ns per
-  // kernel value, the exp pass alone a quarter of the detector's CPU time.
+  // coefficients.
   constexpr int kBlock = 32;
   constexpr int kTile = 256;
   std::vector<double> scaled(dims);
@@ -524,15 +523,12 @@ std::vector<double> SvmClassifier::DecisionValues(const std::vector<std::vector<
     sums.head(m).setZero();
     for (int t0 = 0; t0 < l; t0 += kTile) {
       const int n = std::min(kTile, l - t0);
-      Eigen::Map<RowMat> kt(k_buf.data(), m, n);  // contiguous, so the exp is vectorised
+      Eigen::Map<RowMat> kt(k_buf.data(), m, n);
       kt.noalias() = x.topRows(m) * sv.middleRows(t0, n).transpose();
-      // |x - s|^2 = |x|^2 + |s|^2 - 2 x.s, clamped at 0 against rounding.
-      kt = ((((kt * -2.0f).rowwise() + sv_norm.segment(t0, n)).colwise() + x_norm.head(m))
-                .array()
-                .max(0.0f) *
-            -g)
-               .exp()
-               .matrix();
+      // exp(-g max(0, |x|^2 + |s|^2 - 2 x.s)), a row at a time (rbf_kernel.h).
+      for (int r = 0; r < m; ++r) {
+        RbfFromDots(kt.row(r).data(), sv_norm_f_.data() + t0, n, x_norm(r), g);
+      }
       sums.head(m).noalias() += kt * coef.segment(t0, n);
     }
     for (int r = 0; r < m; ++r) out[start + r] = sign_ * (static_cast<double>(sums(r)) - rho_);

@@ -8,3 +8,8 @@ floorwatch_cc_test(
   SRCS spatial_test.cc
   DEPS floorwatch::classify
 )
+floorwatch_cc_test(
+  NAME rbf_kernel_test
+  SRCS rbf_kernel_test.cc
+  DEPS floorwatch::classify
+)

@@ -1,0 +1,95 @@
+#include "core/classify/rbf_kernel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace floorwatch {
+namespace {
+
+constexpr float kLo = -87.0f;
+constexpr float kLog2e = 1.44269504088896341f;
+constexpr float kLn2Hi = 0.693359375f;  // exact in 8 bits: k * kLn2Hi is exact
+constexpr float kLn2Lo = -2.12194440e-4f;
+// Cephes expf: exp(r) ~ 1 + r + r^2 (p0 r^5 + p1 r^4 + ... + p5), |r| <= ln2/2.
+constexpr float kP0 = 1.9875691500e-4f;
+constexpr float kP1 = 1.3981999507e-3f;
+constexpr float kP2 = 8.3334519073e-3f;
+constexpr float kP3 = 4.1665795894e-2f;
+constexpr float kP4 = 1.6666665459e-1f;
+constexpr float kP5 = 5.0000001201e-1f;
+
+inline float ExpScalar(float x) {
+  x = std::max(x, kLo);
+  const float k = std::nearbyint(x * kLog2e);
+  const float r = (x - k * kLn2Hi) - k * kLn2Lo;
+  float p = kP0;
+  p = p * r + kP1;
+  p = p * r + kP2;
+  p = p * r + kP3;
+  p = p * r + kP4;
+  p = p * r + kP5;
+  const float y = (p * r) * r + r + 1.0f;
+  const int32_t bits = (static_cast<int32_t>(k) + 127) << 23;
+  float scale;
+  std::memcpy(&scale, &bits, sizeof scale);
+  return y * scale;
+}
+
+#if defined(__SSE2__)
+inline __m128 Exp4(__m128 x) {
+  x = _mm_max_ps(x, _mm_set1_ps(kLo));
+  // Round to nearest (the default MXCSR mode) in one conversion.
+  const __m128i ki = _mm_cvtps_epi32(_mm_mul_ps(x, _mm_set1_ps(kLog2e)));
+  const __m128 k = _mm_cvtepi32_ps(ki);
+  const __m128 r = _mm_sub_ps(_mm_sub_ps(x, _mm_mul_ps(k, _mm_set1_ps(kLn2Hi))),
+                              _mm_mul_ps(k, _mm_set1_ps(kLn2Lo)));
+  __m128 p = _mm_set1_ps(kP0);
+  p = _mm_add_ps(_mm_mul_ps(p, r), _mm_set1_ps(kP1));
+  p = _mm_add_ps(_mm_mul_ps(p, r), _mm_set1_ps(kP2));
+  p = _mm_add_ps(_mm_mul_ps(p, r), _mm_set1_ps(kP3));
+  p = _mm_add_ps(_mm_mul_ps(p, r), _mm_set1_ps(kP4));
+  p = _mm_add_ps(_mm_mul_ps(p, r), _mm_set1_ps(kP5));
+  const __m128 y = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_mul_ps(p, r), r), r), _mm_set1_ps(1.0f));
+  const __m128 scale = _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(ki, _mm_set1_epi32(127)), 23));
+  return _mm_mul_ps(y, scale);
+}
+#endif
+
+}  // namespace
+
+void ExpNonPositive(float* v, int n) {
+  int j = 0;
+#if defined(__SSE2__)
+  for (; j + 4 <= n; j += 4) _mm_storeu_ps(v + j, Exp4(_mm_loadu_ps(v + j)));
+#endif
+  for (; j < n; ++j) v[j] = ExpScalar(v[j]);
+}
+
+void RbfFromDots(float* dots, const float* sv_norms, int n, float x_norm, float gamma) {
+  int j = 0;
+#if defined(__SSE2__)
+  const __m128 xn = _mm_set1_ps(x_norm);
+  const __m128 mg = _mm_set1_ps(-gamma);
+  const __m128 m2 = _mm_set1_ps(-2.0f);
+  const __m128 zero = _mm_setzero_ps();
+  for (; j + 4 <= n; j += 4) {
+    // The same operations, in the same order, as the scalar tail below.
+    const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_loadu_ps(dots + j), m2),
+                                            _mm_loadu_ps(sv_norms + j)),
+                                 xn);
+    _mm_storeu_ps(dots + j, Exp4(_mm_mul_ps(_mm_max_ps(d2, zero), mg)));
+  }
+#endif
+  for (; j < n; ++j) {
+    const float d2 = (dots[j] * -2.0f + sv_norms[j]) + x_norm;
+    dots[j] = ExpScalar(std::max(d2, 0.0f) * -gamma);
+  }
+}
+
+}  // namespace floorwatch

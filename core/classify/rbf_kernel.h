@@ -1,0 +1,33 @@
+// The RBF kernel values of one sample against a run of support vectors,
+// from the dot products already computed (SvmClassifier::DecisionValues):
+//
+//   RbfFromDots(dots, sv_norms, n, x_norm, gamma);
+//   // dots[j] = exp(-gamma * max(0, x_norm + sv_norms[j] - 2 * dots[j]))
+//
+// Why hand-written: this is the patch SVM's inner loop, n x (patches per
+// frame) values, 1.5 million a frame for 8,000 support vectors. glibc's
+// scalar expf took 4.1 ms of them a frame and Eigen's SSE2 packet exp
+// longer (its floor and ldexp are emulated without SSE4.1); here the
+// exponent is rounded with one conversion and 2^k is built in the float's
+// exponent bits, 4 lanes at a time (docs/performance.md).
+//
+// Accuracy: the argument is reduced as k ln 2 + r with |r| <= ln(2)/2 (ln 2
+// in two parts, Cody and Waite) and exp(r) is Cephes' degree-5 polynomial,
+// the one Eigen uses: within 2 ulp of the exact value (tests compare it with
+// std::exp over the whole range). Arguments below -87 give exp(-87)
+// (2e-38) instead of smaller values or 0: those kernel values are below the
+// float sum's rounding by thirty orders of magnitude.
+#ifndef FLOORWATCH_CORE_CLASSIFY_RBF_KERNEL_H_
+#define FLOORWATCH_CORE_CLASSIFY_RBF_KERNEL_H_
+
+namespace floorwatch {
+
+// exp(x) for x <= 0 (clamped at -87), element by element, in place.
+void ExpNonPositive(float* v, int n);
+
+// See above; dots is overwritten with the kernel values.
+void RbfFromDots(float* dots, const float* sv_norms, int n, float x_norm, float gamma);
+
+}  // namespace floorwatch
+
+#endif  // FLOORWATCH_CORE_CLASSIFY_RBF_KERNEL_H_

@@ -1,11 +1,18 @@
 // PCL_NO_PRECOMPILE: this file compiles PCL's SupervoxelClustering, its
 // k-d tree and FLANN's search from their headers instead of calling the
-// instances in libpcl_segmentation. The code is the same; the difference is
-// that this build has no OpenMP, so FLANN's per-query `omp parallel
-// num_threads(1)` regions are plain code here. In the library each of them
-// is a libgomp team start and barrier, a futex wake every time: 1.2 us a
-// region, and seed selection makes two per seed, ~1,300 a frame
-// (docs/performance.md). Must come before any PCL header.
+// instances in libpcl_segmentation. The code and its results are the same
+// (every patch of a whole test patrol compared, docs/performance.md); the
+// difference is that this build has no OpenMP, so FLANN's per-query
+// `omp parallel num_threads(1)` regions are plain code here. In the library
+// each of them is a libgomp team start and barrier with a futex wake, 1.2 us,
+// and seed selection makes two per seed, ~1,300 a frame: supervoxels took
+// 9.1 ms a frame, now 6.9.
+//
+// The executable's instances are the ones every caller in the process gets:
+// FLANN's index templates depend on the distance only, not the point type,
+// so libpcl's own k-d trees (the stock outlier removal of the reference
+// path, PreprocessReference) now run this build's FLANN search as well, the
+// same source without OpenMP. Must come before any PCL header.
 #define PCL_NO_PRECOMPILE
 #include "core/segmentation/supervoxels.h"
 

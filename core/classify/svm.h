@@ -127,10 +127,11 @@ class SvmClassifier {
   // The same through libsvm's svm_predict_values (for tests).
   double LibsvmDecisionValue(const std::vector<float>& x) const;
   // Many at once (the patch SVM's use): the RBF sum as a float matrix
-  // product, |x - s|^2 = |x|^2 + |s|^2 - 2 x.s over blocks of samples, and a
-  // vectorised exp. Equal to DecisionValue up to float rounding (|diff| <
-  // 1e-3 of the decision scale, tested); 1.5x faster than one at a time
-  // (150 patches x 3,400 SVs: 6.5 ms instead of 10 ms of CPU).
+  // product, |x - s|^2 = |x|^2 + |s|^2 - 2 x.s over tiles of 32 samples x
+  // 256 support vectors, and the SSE2 exp of rbf_kernel.h. Equal to
+  // DecisionValue up to float rounding (|diff| < 1e-3 of the decision
+  // scale, tested); 193 patches x 7,748 SVs take 3.5 ms a frame
+  // (docs/performance.md).
   std::vector<double> DecisionValues(const std::vector<std::vector<float>>& features) const;
   // +1 / -1 by DecisionValue >= threshold.
   int Predict(const std::vector<float>& x, double threshold = 0.0) const {

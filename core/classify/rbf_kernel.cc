@@ -24,8 +24,13 @@ constexpr float kP3 = 4.1665795894e-2f;
 constexpr float kP4 = 1.6666665459e-1f;
 constexpr float kP5 = 5.0000001201e-1f;
 
+// Both paths clamp to [kLo, 0] (positive arguments would overflow the
+// exponent bits) and pass NaN through: std::max / std::min return their
+// first argument when the comparison is false, as _mm_max_ps(c, x) /
+// _mm_min_ps(c, x) return their second.
 inline float ExpScalar(float x) {
-  x = std::max(x, kLo);
+  if (std::isnan(x)) return x;  // the int conversion below is undefined for NaN
+  x = std::min(std::max(x, kLo), 0.0f);
   const float k = std::nearbyint(x * kLog2e);
   const float r = (x - k * kLn2Hi) - k * kLn2Lo;
   float p = kP0;
@@ -43,7 +48,7 @@ inline float ExpScalar(float x) {
 
 #if defined(__SSE2__)
 inline __m128 Exp4(__m128 x) {
-  x = _mm_max_ps(x, _mm_set1_ps(kLo));
+  x = _mm_min_ps(_mm_setzero_ps(), _mm_max_ps(_mm_set1_ps(kLo), x));  // NaN stays NaN
   // Round to nearest (the default MXCSR mode) in one conversion.
   const __m128i ki = _mm_cvtps_epi32(_mm_mul_ps(x, _mm_set1_ps(kLog2e)));
   const __m128 k = _mm_cvtepi32_ps(ki);
@@ -83,7 +88,7 @@ void RbfFromDots(float* dots, const float* sv_norms, int n, float x_norm, float 
     const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_loadu_ps(dots + j), m2),
                                             _mm_loadu_ps(sv_norms + j)),
                                  xn);
-    _mm_storeu_ps(dots + j, Exp4(_mm_mul_ps(_mm_max_ps(d2, zero), mg)));
+    _mm_storeu_ps(dots + j, Exp4(_mm_mul_ps(_mm_max_ps(zero, d2), mg)));  // as std::max(d2, 0)
   }
 #endif
   for (; j < n; ++j) {

@@ -22,10 +22,12 @@
 
 namespace floorwatch {
 
-// exp(x) for x <= 0 (clamped at -87), element by element, in place.
+// exp(x) for x <= 0, element by element, in place: x is clamped to
+// [-87, 0] and NaN gives NaN, in the 4-lane path and the scalar tail alike.
 void ExpNonPositive(float* v, int n);
 
-// See above; dots is overwritten with the kernel values.
+// See above; dots is overwritten with the kernel values. gamma > 0 (as
+// SvmClassifier::Train and Load require); a NaN dot product gives NaN.
 void RbfFromDots(float* dots, const float* sv_norms, int n, float x_norm, float gamma);
 
 }  // namespace floorwatch

@@ -494,7 +494,6 @@ std::vector<double> SvmClassifier::DecisionValues(const std::vector<std::vector<
   }
   using RowMat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const Eigen::Map<const RowMat> sv(sv_f_.data(), l, dims);
-  const Eigen::Map<const Eigen::RowVectorXf> sv_norm(sv_norm_f_.data(), l);
   const Eigen::Map<const Eigen::VectorXf> coef(coef_f_.data(), l);
   const float g = static_cast<float>(model_->param.gamma);
   // Samples are taken kBlock at a time and the support vectors kTile at a
@@ -661,6 +660,10 @@ absl::StatusOr<SvmClassifier> SvmClassifier::Load(const std::string& model_path,
     return absl::FailedPreconditionError(absl::StrCat(
         model_path, ": its ", m->l, " support vectors use features 1..", max_index, " but ",
         scale_path, " scales ", scaling->dimensions(), ": the model and the scaling do not belong together"));
+  }
+  if (!(m->param.gamma > 0) || !std::isfinite(m->param.gamma)) {
+    return absl::DataLossError(absl::StrCat(model_path, ": gamma ", m->param.gamma,
+                                            " (an RBF model needs gamma > 0)"));
   }
   out.scaling_ = *std::move(scaling);
   out.sign_ = m->label[0] == 1 ? 1.0 : -1.0;

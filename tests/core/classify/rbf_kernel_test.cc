@@ -43,6 +43,24 @@ TEST(ExpNonPositiveTest, ExactAtZeroAndClampedFarBelow) {
   }
 }
 
+TEST(ExpNonPositiveTest, NanStaysNanAndPositiveArgumentsClampToOne) {
+  // In the 4 lanes (first 4) and in the scalar tail (last 3) alike.
+  std::vector<float> v = {NAN, 5.0f, 1e30f, INFINITY, NAN, 5.0f, INFINITY};
+  ExpNonPositive(v.data(), static_cast<int>(v.size()));
+  for (int i : {0, 4}) EXPECT_TRUE(std::isnan(v[i])) << i;
+  for (int i : {1, 2, 3, 5, 6}) EXPECT_EQ(v[i], 1.0f) << i;
+}
+
+TEST(RbfFromDotsTest, ANanDotGivesNanInLanesAndTail) {
+  std::vector<float> dots = {0.5f, NAN, 0.5f, 0.5f, 0.5f, NAN};
+  const std::vector<float> norms(dots.size(), 1.0f);
+  RbfFromDots(dots.data(), norms.data(), static_cast<int>(dots.size()), 1.0f, 0.5f);
+  EXPECT_TRUE(std::isnan(dots[1]));
+  EXPECT_TRUE(std::isnan(dots[5]));
+  EXPECT_NEAR(dots[0], std::exp(-0.5 * 1.0), 1e-6);  // |x|^2 + |s|^2 - 2 x.s = 1
+  EXPECT_NEAR(dots[4], std::exp(-0.5 * 1.0), 1e-6);
+}
+
 TEST(ExpNonPositiveTest, LanesAndTailAgreeBitForBit) {
   // The same values through the SSE lanes (offset 0) and the scalar tail
   // (a call of 3) must round the same.

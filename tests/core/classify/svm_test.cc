@@ -174,6 +174,63 @@ TEST(SvmClassifierTest, ATruncatedOrMismatchedModelFileIsRefused) {
   EXPECT_THAT(mixed.status().message(), ::testing::HasSubstr("do not belong together"));
 }
 
+TEST(SvmClassifierTest, AModelFileWithoutAPositiveGammaIsRefused) {
+  std::vector<std::vector<float>> x;
+  std::vector<int> y;
+  MakeBlobs(200, 4, 6, &x, &y);
+  auto svm = SvmClassifier::Train(x, y, 0.5, 2.0);
+  ASSERT_TRUE(svm.ok());
+  ScopedDir dir;
+  ASSERT_TRUE(svm->Save(dir.file("m.svm"), dir.file("m.scale")).ok());
+  std::ifstream in(dir.file("m.svm"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find("gamma ");
+  ASSERT_NE(at, std::string::npos);
+  const size_t end = text.find('\n', at);
+  // The kernel's exp is written for arguments <= 0 (rbf_kernel.h).
+  for (const char* g : {"0", "-0.5", "inf", "nan"}) {
+    std::ofstream(dir.file("g.svm")) << text.substr(0, at) << "gamma " << g << text.substr(end);
+    auto loaded = SvmClassifier::Load(dir.file("g.svm"), dir.file("m.scale"));
+    EXPECT_EQ(loaded.status().code(), absl::StatusCode::kDataLoss) << g;
+    EXPECT_THAT(loaded.status().message(), ::testing::HasSubstr("gamma")) << g;
+  }
+}
+
+TEST(SvmClassifierTest, BatchedEvaluationOverSeveralSupportVectorTiles) {
+  // Overlapping blobs and a soft margin: most samples become support
+  // vectors, more than one 256-wide tile of DecisionValues and not a
+  // multiple of it (nor of the 4 SSE lanes, for the scalar tail).
+  std::vector<std::vector<float>> x;
+  std::vector<int> y;
+  std::mt19937 rng(21);
+  std::normal_distribution<float> noise(0.0f, 1.0f);
+  for (int i = 0; i < 1400; ++i) {
+    const int label = i % 2 == 0 ? 1 : -1;
+    std::vector<float> f(16);
+    for (float& v : f) v = noise(rng);
+    f[0] += 0.4f * label;
+    x.push_back(f);
+    y.push_back(label);
+  }
+  auto svm = SvmClassifier::Train(x, y, 0.5, 0.51);
+  ASSERT_TRUE(svm.ok());
+  const int l = svm->num_support_vectors();
+  ASSERT_GT(l, 2 * 256) << "the test needs several tiles";
+  const std::vector<std::vector<float>> q(x.begin(), x.begin() + 75);
+  const std::vector<double> batch = svm->DecisionValues(q);
+  for (size_t i = 0; i < q.size(); ++i) {
+    const double one = svm->DecisionValue(q[i]);
+    EXPECT_NEAR(batch[i], one, 1e-3 * std::max(1.0, std::abs(one))) << "sample " << i << " of l " << l;
+  }
+  // A non-finite feature gives a NaN decision (never positive), whether the
+  // support vectors end in whole SSE lanes or in the scalar tail.
+  std::vector<std::vector<float>> bad = {q[0], q[1]};
+  bad[1][3] = NAN;
+  const std::vector<double> d = svm->DecisionValues(bad);
+  EXPECT_NEAR(d[0], svm->DecisionValue(q[0]), 1e-3);
+  EXPECT_TRUE(std::isnan(d[1])) << d[1];
+}
+
 TEST(SvmClassifierTest, RejectsBadTrainingInput) {
   std::vector<std::vector<float>> x = {{1, 2}, {3, 4}};
   EXPECT_EQ(SvmClassifier::Train(x, {1, 1}, 1, 1).status().code(),

@@ -12,7 +12,11 @@
 // FLANN's index templates depend on the distance only, not the point type,
 // so libpcl's own k-d trees (the stock outlier removal of the reference
 // path, PreprocessReference) now run this build's FLANN search as well, the
-// same source without OpenMP. Must come before any PCL header.
+// same source without OpenMP. This relies on the PCL and FLANN headers
+// being those of the installed libraries (the same Debian packages; rebuild
+// after upgrading either) and on this project's compiler flags being
+// Debian PCL's (no -march: Eigen's alignment must agree, now across all of
+// libpcl's k-d trees, not only here). Must come before any PCL header.
 #define PCL_NO_PRECOMPILE
 #include "core/segmentation/supervoxels.h"
 

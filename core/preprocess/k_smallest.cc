@@ -118,7 +118,7 @@ float SumOfKSmallest(const float* values, int padded, int valid, int k, float gu
       grow = c == c_lo && iter > 0 ? grow * 4.0f : 1.0f;  // nothing new below: jump farther
       lo = t, c_lo = c, s_lo = s;
     } else {
-      hi = t, c_hi = c;
+      hi = t;
     }
     // Few values left in [lo, hi): take the missing ones from them directly.
     if (hi < kNoValue && c_hi - c_lo <= 16) {
@@ -198,6 +198,96 @@ float SumOfKSmallest(const float* values, int padded, int valid, int k, float gu
   // at lo, the largest value below them is < lo, the tied ones are >= lo.
   *threshold = hi < kNoValue ? hi : lo;
   return s_lo + static_cast<float>(k - c_lo) * lo;
+}
+
+void CountBand(const float* values, int padded, float t, float below, float above, int* count,
+               float* sum, int* count_below, int* count_above) {
+#if defined(__SSE2__)
+  const __m128 tt = _mm_set1_ps(t), tb = _mm_set1_ps(below), ta = _mm_set1_ps(above);
+  __m128i c = _mm_setzero_si128(), cb = _mm_setzero_si128(), ca = _mm_setzero_si128();
+  __m128 s = _mm_setzero_ps();
+  for (int i = 0; i < padded; i += 4) {
+    const __m128 v = _mm_loadu_ps(values + i);
+    const __m128 lt = _mm_cmplt_ps(v, tt);
+    c = _mm_sub_epi32(c, _mm_castps_si128(lt));
+    cb = _mm_sub_epi32(cb, _mm_castps_si128(_mm_cmplt_ps(v, tb)));
+    ca = _mm_sub_epi32(ca, _mm_castps_si128(_mm_cmplt_ps(v, ta)));
+    s = _mm_add_ps(s, _mm_and_ps(lt, v));
+  }
+  alignas(16) int ci[4], bi[4], ai[4];
+  alignas(16) float si[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(ci), c);
+  _mm_store_si128(reinterpret_cast<__m128i*>(bi), cb);
+  _mm_store_si128(reinterpret_cast<__m128i*>(ai), ca);
+  _mm_store_ps(si, s);
+  *count = ci[0] + ci[1] + ci[2] + ci[3];
+  *count_below = bi[0] + bi[1] + bi[2] + bi[3];
+  *count_above = ai[0] + ai[1] + ai[2] + ai[3];
+  *sum = (si[0] + si[1]) + (si[2] + si[3]);
+#else
+  int c = 0, cb = 0, ca = 0;
+  float s = 0;
+  for (int i = 0; i < padded; ++i) {
+    const bool lt = values[i] < t;
+    c += lt;
+    cb += values[i] < below;
+    ca += values[i] < above;
+    s += lt ? values[i] : 0.0f;
+  }
+  *count = c;
+  *count_below = cb;
+  *count_above = ca;
+  *sum = s;
+#endif
+}
+
+float SumOfKSmallestWithin(const float* values, int padded, int valid, int k, int slack,
+                           float band, float guess, float* threshold) {
+  if (slack <= 0 || !(band > 0.0f) || !(guess > 0.0f && guess < kNoValue)) {
+    return SumOfKSmallest(values, padded, valid, k, guess, threshold);
+  }
+  // Bracket of the k-th value v: count(< lo) = c_lo < k <= c_hi = count(< hi),
+  // so lo <= v < hi; each pass counts at three points and narrows it.
+  float lo = 0.0f, hi = kNoValue;
+  int c_lo = 0, c_hi = valid;
+  float t = guess;
+  for (int iter = 0; iter < 6; ++iter) {
+    const float below = t * (1.0f - band), above = t * (1.0f + band);
+    int c, cb, ca;
+    float s;
+    CountBand(values, padded, t, below, above, &c, &s, &cb, &ca);
+    if (c == k) {
+      *threshold = t;
+      return s;
+    }
+    // Within the slack, and the values between t and the k-th all within
+    // the band around t: count them at t.
+    if ((c < k && k - c <= slack && ca >= k) || (c > k && c - k <= slack && cb <= k)) {
+      *threshold = t;
+      return s + static_cast<float>(k - c) * t;
+    }
+    const float at[3] = {below, t, above};
+    const int count[3] = {cb, c, ca};
+    for (int j = 0; j < 3; ++j) {
+      if (count[j] < k && at[j] > lo) lo = at[j], c_lo = count[j];
+      if (count[j] >= k && at[j] < hi) hi = at[j], c_hi = count[j];
+    }
+    if (hi < kNoValue && hi - lo <= 1e-6f * hi) break;  // ties: the exact search handles them
+    // Next trial: between the bracket's ends, where the count would reach
+    // k if it grew linearly between them; with no upper end yet, as on a
+    // surface (the count grows with the square of t), from the lower end.
+    float next;
+    if (hi < kNoValue) {
+      const float w = (static_cast<float>(k - c_lo) + 0.5f) / static_cast<float>(c_hi - c_lo);
+      next = lo + (hi - lo) * std::min(w, 1.0f);
+    } else {
+      next = c_lo > 0 ? lo * std::sqrt(static_cast<float>(k) / static_cast<float>(c_lo)) * 1.02f
+                      : 2.0f * std::max(lo, t);
+    }
+    if (!(next > lo && next < hi)) next = hi < kNoValue ? 0.5f * (lo + hi) : 2.0f * std::max(lo, t);
+    t = next;
+  }
+  return SumOfKSmallest(values, padded, valid, k, t, threshold);
 }
 
 void SqrtOrNoValue(const float* squares, int padded, float* out) {

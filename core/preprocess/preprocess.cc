@@ -178,6 +178,8 @@ Candidates Crop(const PointCloud& cloud, const v1::PreprocessOptions& o, Roi* ro
   const float max_h = static_cast<float>(o.max_height_m());
   const float split = static_cast<float>(o.floor_split_m());
   c.points.reserve(cloud.size() / 2);
+  c.range_h.reserve(cloud.size() / 2);
+  c.pixel.reserve(cloud.size() / 2);
   for (size_t i = 0; i < cloud.points.size(); ++i) {
     const Eigen::Vector3f& q = cloud.points[i];
     if (!IsFinite(q)) continue;
@@ -185,7 +187,10 @@ Candidates Crop(const PointCloud& cloud, const v1::PreprocessOptions& o, Roi* ro
     const float r2 = q.squaredNorm();
     if (r2 < min_r2 || r2 > max_r2) continue;
     const Eigen::Vector3f p = R * q + t;
-    const float rh = std::hypot(p.x() - t.x(), p.y() - t.y());
+    // sqrt, not std::hypot: no overflow to guard against at these ranges,
+    // and hypot's care cost ~1 ms a frame (perf).
+    const float dx = p.x() - t.x(), dy = p.y() - t.y();
+    const float rh = std::sqrt(dx * dx + dy * dy);
     const float band = base + tol * rh;
     if (p.z() < min_h - band || p.z() > max_h + band) continue;
     c.points.push_back(p);
@@ -360,7 +365,7 @@ void RunOutlierFilter(const PointCloud& cloud, const v1::PreprocessOptions& o, O
                                  o.outlier_mean_k(), o.outlier_window_stddev_mul(),
                                  o.outlier_window_radius_px(), o.outlier_window_step_px(),
                                  pitch.empty() ? nullptr : &pitch,
-                                 depth.empty() ? nullptr : &depth),
+                                 depth.empty() ? nullptr : &depth, o.outlier_window_k_slack()),
              roi);
     return;
   }
@@ -522,11 +527,18 @@ absl::StatusOr<Eigen::Isometry3d> FindFloorFromPrior(const PointCloud& cloud,
   return T;
 }
 
+// The band of SumOfKSmallestWithin with a slack: values within 2 % of the
+// trial threshold count at it. On a surface the window's distances near the
+// k-th (k = 50 of 120) lie about 1 % of it apart, so with a slack of 2 the
+// band usually holds the missing ones; the error is then at most 4 % of one
+// distance in a sum of 50.
+constexpr float kKSlackBand = 0.02f;
+
 std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points,
                                       const std::vector<int>& index_image, int width, int height,
                                       int k, double stddev_mul, int radius_px, int step_px,
                                       const std::vector<float>* pixel_pitch,
-                                      const std::vector<float>* normalise) {
+                                      const std::vector<float>* normalise, int k_slack) {
   const size_t n = points.size();
   std::vector<bool> keep(n, true);
   if (n == 0 || k <= 0) return keep;
@@ -614,7 +626,8 @@ std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points
     size_t m = static_cast<size_t>(found);
     const size_t kk_max = static_cast<size_t>(k_eff);
     if (m > kk_max) {
-      s = SumOfKSmallest(dist.data(), padded, found, k_eff, kth_guess, &kth_guess);
+      s = SumOfKSmallestWithin(dist.data(), padded, found, k_eff, k_slack, kKSlackBand, kth_guess,
+                               &kth_guess);
       m = kk_max;
     }
     const bool pad = pixel_pitch != nullptr && i < pixel_pitch->size();

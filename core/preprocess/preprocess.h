@@ -133,12 +133,16 @@ absl::StatusOr<FloorFit> FitFloorPlane(const std::vector<Eigen::Vector3f>& point
 // divides each point's mean distance before the test
 // (PreprocessOptions::outlier_range_normalised): points sparse for their
 // range are outliers, rather than all far points.
+//
+// `k_slack` (PreprocessOptions::outlier_window_k_slack): each sum of the k
+// nearest is SumOfKSmallestWithin's with that slack; 0 = exact.
 std::vector<bool> WindowOutlierFilter(const std::vector<Eigen::Vector3f>& points,
                                       const std::vector<int>& index_image, int width, int height,
                                       int k, double stddev_mul, int radius_px,
                                       int step_px = 1,
                                       const std::vector<float>* pixel_pitch = nullptr,
-                                      const std::vector<float>* normalise = nullptr);
+                                      const std::vector<float>* normalise = nullptr,
+                                      int k_slack = 0);
 
 // The depth smoothing of PreprocessOptions::depth_smoothing_radius_px: for
 // each index in `pixels` (into an organised optical-frame cloud), the

@@ -1,8 +1,10 @@
 #include "core/preprocess/k_smallest.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -113,6 +115,114 @@ TEST(SumOfKSmallestTest, ZeroDistancesAndHugeOutliers) {
   EXPECT_NEAR(SumOfKSmallest(p.data(), 8, 7, 6, 0.5f, &t), 1e6 + 0.003, 1.0);
 }
 
+TEST(CountBandTest, CountsBelowEachOfTheThreeThresholds) {
+  const std::vector<float> v = Padded({0.5f, 1.0f, 2.0f, 1.0f, 3.0f, 0.0f, 0.98f});
+  int c = -1, cb = -1, ca = -1;
+  float s = -1;
+  CountBand(v.data(), static_cast<int>(v.size()), 1.0f, 0.99f, 1.01f, &c, &s, &cb, &ca);
+  EXPECT_EQ(c, 3);   // 0.5, 0.0, 0.98
+  EXPECT_EQ(cb, 3);  // the same: nothing in [0.99, 1.0)
+  EXPECT_EQ(ca, 5);  // and both 1.0
+  EXPECT_FLOAT_EQ(s, 1.48f);
+}
+
+// The sorted values' bound: the result is never above the exact sum, and
+// below it by at most slack * band * t (t: the returned threshold).
+// With `tied` the values at the k-th are equal and the exact search's
+// threshold need not have k values below it (SumOfKSmallest).
+void ExpectWithinSlack(const std::vector<float>& p, int valid, int k, int slack, float band,
+                       float guess, const std::vector<float>& valid_values, const char* what,
+                       bool tied = false) {
+  float t = -1.0f;
+  const float s = SumOfKSmallestWithin(p.data(), static_cast<int>(p.size()), valid, k, slack, band,
+                                       guess, &t);
+  const double exact = SortedSum(valid_values, k);
+  const double rounding = 1e-5 * exact + 1e-6;
+  EXPECT_LE(s, exact + rounding) << what;
+  EXPECT_GE(s, exact - slack * band * t - rounding) << what;
+  int c;
+  float below;
+  CountAndSumBelow(p.data(), static_cast<int>(p.size()), t, &c, &below);
+  if (!tied) {
+    EXPECT_LE(std::abs(c - k), slack) << what << ": the threshold has k +- slack values below it";
+  }
+}
+
+TEST(SumOfKSmallestWithinTest, WithinTheBoundOnRandomWindows) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> near(0.0f, 0.05f), far(0.5f, 3.0f);
+  std::uniform_int_distribution<int> size(60, 168);
+  float guess = 0.01f;
+  int exact_hits = 0, trials = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int n = size(rng);
+    std::vector<float> v;
+    const int far_share = trial % 4;  // an object's edge: background beyond a gap
+    for (int i = 0; i < n; ++i) v.push_back(i * 4 < n * far_share ? far(rng) : near(rng));
+    std::vector<float> p = Padded(v);
+    const int k = std::min<int>(50, n - 1);
+    for (float g : {guess, 1000.0f, 1e-4f}) {
+      float t;
+      const float s = SumOfKSmallestWithin(p.data(), static_cast<int>(p.size()), n, k, 2, 0.02f, g, &t);
+      ExpectWithinSlack(p, n, k, 2, 0.02f, g, v, "random window");
+      exact_hits += std::abs(s - SortedSum(v, k)) <= 1e-5 * SortedSum(v, k) + 1e-6;
+      ++trials;
+      if (g == guess) guess = t;
+    }
+  }
+  // Not every answer is the exact one (else the slack would do nothing).
+  EXPECT_LT(exact_hits, trials);
+}
+
+TEST(SumOfKSmallestWithinTest, AGapAtTheKthGivesTheExactSum) {
+  // 48 near values, then the background 1 m away: the 49th and 50th nearest
+  // are far, and counting them at a threshold near the surface would make an
+  // edge point look like a surface point.
+  std::vector<float> v;
+  for (int i = 0; i < 48; ++i) v.push_back(0.01f + 0.0002f * static_cast<float>(i));
+  for (int i = 0; i < 40; ++i) v.push_back(1.0f + 0.01f * static_cast<float>(i));
+  const std::vector<float> p = Padded(v);
+  for (float g : {0.0197f, 0.02f, 0.03f, 0.5f}) {
+    float t;
+    const float s = SumOfKSmallestWithin(p.data(), static_cast<int>(p.size()), 88, 50, 2, 0.02f, g, &t);
+    EXPECT_NEAR(s, SortedSum(v, 50), 1e-5) << "guess " << g;
+  }
+  // A trial among the far values: there the band is 2 % of 1 m, and the
+  // bound holds.
+  for (float g : {0.99f, 1.005f, 1.02f}) ExpectWithinSlack(p, 88, 50, 2, 0.02f, g, v, "far guess");
+}
+
+TEST(SumOfKSmallestWithinTest, NoSlackOrNoGuessIsTheExactSearch) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> d(0.0f, 0.1f);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<float> v(120);
+    for (float& x : v) x = d(rng);
+    const std::vector<float> p = Padded(v);
+    for (auto [slack, band, g] : {std::tuple{0, 0.02f, 0.05f}, std::tuple{2, 0.0f, 0.05f},
+                                  std::tuple{2, 0.02f, 0.0f}}) {
+      float t1, t2;
+      const float within =
+          SumOfKSmallestWithin(p.data(), static_cast<int>(p.size()), 120, 50, slack, band, g, &t1);
+      const float exact = SumOfKSmallest(p.data(), static_cast<int>(p.size()), 120, 50, g, &t2);
+      EXPECT_EQ(within, exact);
+      EXPECT_EQ(t1, t2);
+    }
+  }
+}
+
+TEST(SumOfKSmallestWithinTest, TiedValuesAtTheKth) {
+  std::vector<float> v(10, 0.1f);
+  v.insert(v.end(), 20, 0.2f);
+  v.insert(v.end(), 10, 0.4f);
+  const std::vector<float> p = Padded(v);
+  for (int k : {5, 10, 15, 29, 30, 35}) {
+    for (float g : {0.1f, 0.2f, 0.3f}) {
+      ExpectWithinSlack(p, 40, k, 2, 0.02f, g, v, "ties", /*tied=*/true);
+    }
+  }
+}
+
 TEST(SqrtOrNoValueTest, MissingAndFarAreNoValue) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const std::vector<float> sq = {4.0f, nan, 2e12f, 0.0f};
@@ -180,6 +290,70 @@ TEST(WindowOutlierFilterTest, FullWindowMatchesSortingDefinition) {
     EXPECT_EQ(differ, 0) << "radius " << r << ", stddev_mul " << sd;
     EXPECT_GT(dropped, 20);  // the flying pixels at least
   }
+}
+
+// With a slack of 2 (PreprocessOptions::outlier_window_k_slack) each
+// point's mean may be below the exact one by slack * band * t / k (t: about
+// its k-th distance), and the frame's limit by the mean of that: a point
+// may only change sides within those margins of the limit.
+TEST(WindowOutlierFilterTest, WithASlackOnlyPointsAtTheLimitChangeSides) {
+  const int w = 160, h = 120, k = 50, r = 5, slack = 2;
+  const float band = 0.02f;  // kKSlackBand in preprocess.cc
+  std::mt19937 rng(5);
+  std::normal_distribution<float> noise(0.0f, 0.004f);
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<int> index(w * h, -1);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      if (u01(rng) < 0.1f) continue;
+      // A surface receding from 1 m to 4 m (every spacing between), a
+      // depth edge, flying pixels.
+      float z = u < 70 ? 1.0f + 3.0f * v / h : 2.5f;
+      if (u01(rng) < 0.02f) z = 0.5f + 3.0f * u01(rng);
+      index[v * w + u] = static_cast<int>(pts.size());
+      pts.emplace_back(z * (u - 80) / 365.0f, z * (v - 60) / 365.0f, z + z * noise(rng));
+    }
+  }
+  const std::vector<bool> exact = WindowOutlierFilter(pts, index, w, h, k, 0.0, r, 1);
+  const std::vector<bool> within =
+      WindowOutlierFilter(pts, index, w, h, k, 0.0, r, 1, nullptr, nullptr, slack);
+  std::vector<double> mean(pts.size()), margin(pts.size(), 0.0);
+  double s = 0, margins = 0;
+  int valid = 0;
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const int i = index[v * w + u];
+      if (i < 0) continue;
+      std::vector<float> d;
+      for (int dv = -r; dv <= r; ++dv) {
+        for (int du = -r; du <= r; ++du) {
+          const int uu = u + du, vv = v + dv;
+          if ((du == 0 && dv == 0) || uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
+          const int j = index[vv * w + uu];
+          if (j >= 0) d.push_back((pts[j] - pts[i]).norm());
+        }
+      }
+      const int kk = std::min<int>(k, static_cast<int>(d.size()));
+      if (kk == 0) continue;
+      std::sort(d.begin(), d.end());
+      mean[i] = SortedSum(d, kk) / kk;
+      const float t = d[std::min<size_t>(kk + slack, d.size()) - 1] * (1.0f + band);
+      margin[i] = slack * band * t / kk;
+      s += mean[i], margins += margin[i], ++valid;
+    }
+  }
+  const double limit = s / valid, shift = margins / valid;
+  int changed = 0, allowed = 0, dropped = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    dropped += !within[i];
+    if (within[i] == exact[i]) continue;
+    ++changed;
+    allowed += std::abs(mean[i] - limit) <= margin[i] + shift + 1e-5 * limit;
+  }
+  EXPECT_EQ(changed, allowed) << "only points within the margins of the limit change sides";
+  EXPECT_LT(changed, static_cast<int>(pts.size()) / 100);
+  EXPECT_GT(dropped, 20);  // the flying pixels at least
 }
 
 }  // namespace

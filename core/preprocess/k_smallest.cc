@@ -118,7 +118,7 @@ float SumOfKSmallest(const float* values, int padded, int valid, int k, float gu
       grow = c == c_lo && iter > 0 ? grow * 4.0f : 1.0f;  // nothing new below: jump farther
       lo = t, c_lo = c, s_lo = s;
     } else {
-      hi = t;
+      hi = t, c_hi = c;
     }
     // Few values left in [lo, hi): take the missing ones from them directly.
     if (hi < kNoValue && c_hi - c_lo <= 16) {

@@ -260,9 +260,11 @@ float SumOfKSmallestWithin(const float* values, int padded, int valid, int k, in
       *threshold = t;
       return s;
     }
-    // Within the slack, and the values between t and the k-th all within
-    // the band around t: count them at t.
-    if ((c < k && k - c <= slack && ca >= k) || (c > k && c - k <= slack && cb <= k)) {
+    // Within the slack, and the k-th value and those between it and t all
+    // within the band around t: count them at t. (c < k: the k-th is at or
+    // above t and below t * (1 + band); c > k: below t and, as fewer than k
+    // values lie below t * (1 - band), at or above that.)
+    if ((c < k && k - c <= slack && ca >= k) || (c > k && c - k <= slack && cb < k)) {
       *threshold = t;
       return s + static_cast<float>(k - c) * t;
     }
@@ -285,6 +287,7 @@ float SumOfKSmallestWithin(const float* values, int padded, int valid, int k, in
                       : 2.0f * std::max(lo, t);
     }
     if (!(next > lo && next < hi)) next = hi < kNoValue ? 0.5f * (lo + hi) : 2.0f * std::max(lo, t);
+    if (!(next < kNoValue)) break;  // beyond every value: the exact search
     t = next;
   }
   return SumOfKSmallest(values, padded, valid, k, t, threshold);

@@ -35,21 +35,24 @@ float SumOfKSmallest(const float* values, int padded, int valid, int k, float gu
                      float* threshold);
 
 // As SumOfKSmallest, but it may stop at a trial threshold t with c =
-// count(< t) within `slack` of k, when the values between t and the k-th
-// all lie within t * (1 +- band) (one pass counts below t, t * (1 - band)
-// and t * (1 + band)): it returns sum(< t) + (k - c) * t, the |k - c|
-// values between counted at t. So it is never above the exact sum and at
-// most slack * band * t below it (e.g. 2 * 0.02 * t, against a sum of k
-// values around t), and where the values near the k-th are spread (a
-// point at an edge, with background beyond a gap) it goes on to the exact
-// sum. For the window outlier filter (PreprocessOptions::
-// outlier_window_k_slack), where it makes 2.6 passes a point (7.6 % of the
-// points going on to the exact search) against the exact search's 5.6: the
-// statistic is the mean of ~50 distances against a frame-wide threshold,
-// and the window already stands in for the 3-D k nearest. Needs a guess
-// > 0; without one, for slack <= 0 or band <= 0, and when 6 trials do not
-// get there (ties, or spread values near the k-th), it is SumOfKSmallest.
-// *threshold gets the last trial (the next call's guess).
+// count(< t) within `slack` of k, when the k-th value and the values between
+// it and t all lie within t * (1 +- band) (one pass counts below t,
+// t * (1 - band) and t * (1 + band)): it returns sum(< t) + (k - c) * t, the
+// |k - c| values between counted at t. So it is never above the exact sum
+// and at most slack * band * t below it, where t is within the band of the
+// k-th value v_k: about slack * band * v_k in all (2 * 2 % of one distance
+// with the filter's values), never below 0 (for band * (slack + 1) < 1).
+// Where the values near the k-th
+// are spread (a point at an edge, with background beyond a gap before or
+// after the k-th) it goes on to the exact sum. For the window outlier
+// filter (PreprocessOptions::outlier_window_k_slack), where it makes 2.6
+// passes a point (7.6 % of the points going on to the exact search)
+// against the exact search's 5.6: the statistic is the mean of ~50
+// distances against a frame-wide threshold, and the window already stands
+// in for the 3-D k nearest. Needs a guess > 0; without one, for slack <= 0
+// or band <= 0, and when 6 trials do not get there (ties, spread values
+// near the k-th), it is SumOfKSmallest. *threshold gets the trial it
+// stopped at, or the exact search's threshold (the next call's guess).
 float SumOfKSmallestWithin(const float* values, int padded, int valid, int k, int slack,
                            float band, float guess, float* threshold);
 

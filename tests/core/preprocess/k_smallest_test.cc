@@ -126,8 +126,9 @@ TEST(CountBandTest, CountsBelowEachOfTheThreeThresholds) {
   EXPECT_FLOAT_EQ(s, 1.48f);
 }
 
-// The sorted values' bound: the result is never above the exact sum, and
-// below it by at most slack * band * t (t: the returned threshold).
+// The bound: the result is never above the exact sum, and below it by at
+// most slack * band / (1 - band) * v_k (v_k: the k-th smallest value), as
+// the threshold it stops at lies within the band of v_k.
 // With `tied` the values at the k-th are equal and the exact search's
 // threshold need not have k values below it (SumOfKSmallest).
 void ExpectWithinSlack(const std::vector<float>& p, int valid, int k, int slack, float band,
@@ -137,9 +138,13 @@ void ExpectWithinSlack(const std::vector<float>& p, int valid, int k, int slack,
   const float s = SumOfKSmallestWithin(p.data(), static_cast<int>(p.size()), valid, k, slack, band,
                                        guess, &t);
   const double exact = SortedSum(valid_values, k);
+  std::vector<float> sorted = valid_values;
+  std::sort(sorted.begin(), sorted.end());
+  const double vk = sorted[k - 1];
   const double rounding = 1e-5 * exact + 1e-6;
   EXPECT_LE(s, exact + rounding) << what;
-  EXPECT_GE(s, exact - slack * band * t - rounding) << what;
+  EXPECT_GE(s, exact - slack * band / (1.0 - band) * vk - rounding) << what;
+  EXPECT_GE(s, 0.0f) << what;
   int c;
   float below;
   CountAndSumBelow(p.data(), static_cast<int>(p.size()), t, &c, &below);
@@ -190,6 +195,30 @@ TEST(SumOfKSmallestWithinTest, AGapAtTheKthGivesTheExactSum) {
   // A trial among the far values: there the band is 2 % of 1 m, and the
   // bound holds.
   for (float g : {0.99f, 1.005f, 1.02f}) ExpectWithinSlack(p, 88, 50, 2, 0.02f, g, v, "far guess");
+}
+
+TEST(SumOfKSmallestWithinTest, AGapAfterTheKthGivesTheExactSum) {
+  // 50 near values, then the background from 0.985 m on: with a guess
+  // among the far values (the previous pixel across a depth edge), the
+  // 51st and 52nd lie within 2 % below t = 1, but the 50th does not, and
+  // counting from t would take 2 * (t - 0.99) off, as much as a near
+  // distance (a review's case).
+  std::vector<float> v;
+  for (int i = 0; i < 50; ++i) v.push_back(0.01f + 0.0002f * static_cast<float>(i));
+  for (int i = 0; i < 40; ++i) v.push_back(0.985f + 0.01f * static_cast<float>(i));
+  const std::vector<float> p = Padded(v);
+  for (float g : {1.0f, 0.999f, 1.004f, 0.0199f}) {
+    float t;
+    const float s = SumOfKSmallestWithin(p.data(), static_cast<int>(p.size()), 90, 50, 2, 0.02f, g, &t);
+    EXPECT_NEAR(s, SortedSum(v, 50), 1e-5) << "guess " << g;
+    ExpectWithinSlack(p, 90, 50, 2, 0.02f, g, v, "gap after the k-th");
+  }
+  // k = 1 with a zero distance (a duplicate point) before the gap: never
+  // below 0.
+  const std::vector<float> z = Padded({0.0f, 0.99f, 0.995f, 1.0f, 1.2f});
+  float t;
+  EXPECT_NEAR(SumOfKSmallestWithin(z.data(), static_cast<int>(z.size()), 5, 1, 2, 0.02f, 1.0f, &t),
+              0.0, 1e-9);
 }
 
 TEST(SumOfKSmallestWithinTest, NoSlackOrNoGuessIsTheExactSearch) {
@@ -353,6 +382,9 @@ TEST(WindowOutlierFilterTest, WithASlackOnlyPointsAtTheLimitChangeSides) {
   }
   EXPECT_EQ(changed, allowed) << "only points within the margins of the limit change sides";
   EXPECT_LT(changed, static_cast<int>(pts.size()) / 100);
+  // The scene (fixed seed) has points at the limit: some do change sides,
+  // so the slack was used (5 of 17,246 when this test was written).
+  EXPECT_GE(changed, 1);
   EXPECT_GT(dropped, 20);  // the flying pixels at least
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iterator>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -346,6 +347,39 @@ TEST(PreprocessTest, RangeNormalisedOutlierTestKeepsFarSurfacesAndDropsStrayPoin
     EXPECT_GT(far_with, 0.7);
     EXPECT_GT(near_with, 0.8);
   }
+}
+
+// PreprocessOptions::outlier_window_k_slack reaches the fast filter: on the
+// two boxes, the exact search (0) and the default slack (2) keep nearly the
+// same points, and not exactly the same ones.
+TEST(PreprocessTest, TheKSlackOptionReachesTheWindowFilter) {
+  Pose T;
+  std::vector<int> speck;
+  PointCloud cloud = TwoBoxCloud(&T, &speck);
+  // Depth noise along the rays (a fixed seed), so the window distances are
+  // not the regular grid's ties.
+  std::mt19937 rng(3);
+  std::normal_distribution<float> noise(0.0f, 0.004f);
+  for (Eigen::Vector3f& p : cloud.points) {
+    if (std::isfinite(p.z())) p *= 1.0f + noise(rng) / p.z();
+  }
+  v1::PreprocessOptions exact, slack;
+  exact.set_outlier_range_normalised(true);
+  slack.set_outlier_range_normalised(true);
+  exact.set_outlier_window_k_slack(0);
+  ASSERT_EQ(slack.outlier_window_k_slack(), 2);  // the default
+  auto a = Preprocess(cloud, T, exact);
+  auto b = Preprocess(cloud, T, slack);
+  ASSERT_TRUE(a.ok() && b.ok());
+  std::vector<int> pa = a->pixel, pb = b->pixel, only;
+  std::sort(pa.begin(), pa.end());
+  std::sort(pb.begin(), pb.end());
+  std::set_symmetric_difference(pa.begin(), pa.end(), pb.begin(), pb.end(),
+                                std::back_inserter(only));
+  // 3 of 7,661 kept points when this test was written.
+  EXPECT_GE(only.size(), 1u) << "the option changed nothing: is it passed on?";
+  EXPECT_LT(only.size(), pa.size() / 200);
+  EXPECT_GT(pa.size(), 5000u);
 }
 
 // A wall 2 m away on the left half of the image and 3 m away on the right,

@@ -5,6 +5,8 @@
 #include <iostream>
 #include <string>
 
+#include <unistd.h>
+
 #include "absl/strings/str_join.h"
 #include "client/commands.h"
 #include "core/common/options_io.h"
@@ -75,7 +77,7 @@ void RegisterSimCommand(CLI::App& app, int* exit_code) {
       *exit_code = 2;
       return;
     }
-    const absl::Status s = floorwatch::sim::RunPreset(req, &std::cerr);
+    const absl::Status s = floorwatch::sim::RunPreset(req, &std::cerr, ::isatty(STDERR_FILENO) != 0);
     if (!s.ok()) {
       std::cerr << "\nfloorwatch sim: " << s.message() << "\n";
       *exit_code = s.code() == absl::StatusCode::kInvalidArgument ? 2 : 1;

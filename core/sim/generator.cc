@@ -169,10 +169,19 @@ absl::StatusOr<std::string> FindMeshDir(const v1::SimOptions& options) {
                                           " (set body.mesh_dir)"));
 }
 
-Progress::Progress(std::ostream* out, int total) : out_(out), total_(std::max(1, total)), start_s_(NowS()) {}
+Progress::Progress(std::ostream* out, int total, bool tty)
+    : out_(out), total_(std::max(1, total)), tty_(tty), start_s_(NowS()) {}
 
 void Progress::Step(int n) {
   done_ += n;
+  if (!tty_) {
+    const int tenth = static_cast<int>(10LL * std::min(done_, total_) / total_);
+    if (tenth != last_tenth_) {
+      last_tenth_ = tenth;
+      Print();
+    }
+    return;
+  }
   const double now = NowS();
   if (now - last_print_s_ >= 0.5 || done_ >= total_) {
     last_print_s_ = now;
@@ -187,15 +196,16 @@ void Progress::Print() {
   const int width = 30;
   const int fill = static_cast<int>(static_cast<double>(done_) / total_ * width);
   const double eta = fps > 0 ? (total_ - done_) / fps : 0;
-  *out_ << absl::StrFormat("\r[%s%s] %d/%d frames  %.1f fps  ETA %.0f s   ", std::string(fill, '#'),
-                           std::string(width - fill, '.'), done_, total_, fps, eta)
+  *out_ << absl::StrFormat("%s[%s%s] %d/%d frames  %.1f fps  ETA %.0f s%s", tty_ ? "\r" : "",
+                           std::string(fill, '#'), std::string(width - fill, '.'), done_, total_, fps, eta,
+                           tty_ ? "   " : "\n")
         << std::flush;
 }
 
 void Progress::Done() {
   if (!out_) return;
-  Print();
-  *out_ << absl::StrFormat("\ndone: %d frames in %.1f s\n", done_, NowS() - start_s_);
+  if (tty_) Print();
+  *out_ << absl::StrFormat("%sdone: %d frames in %.1f s\n", tty_ ? "\n" : "", done_, NowS() - start_s_);
 }
 
 absl::Status GeneratePatrol(EnvironmentKind kind, uint64_t seed, int frames, const std::string& dir,
@@ -394,7 +404,7 @@ absl::Status GenerateStatic(uint64_t seed, int frames, const std::string& dir, c
   return WriteStringToFile(dir + "/scene.txt", description.str());
 }
 
-absl::Status RunPreset(const SimRequest& req, std::ostream* out) {
+absl::Status RunPreset(const SimRequest& req, std::ostream* out, bool progress_tty) {
   const std::vector<std::string> names = PresetNames();
   if (std::find(names.begin(), names.end(), req.preset) == names.end()) {
     return absl::InvalidArgumentError(absl::StrCat("unknown preset '", req.preset, "' (one of ",
@@ -407,7 +417,7 @@ absl::Status RunPreset(const SimRequest& req, std::ostream* out) {
   const v1::SimOptions& o = req.options;
   if (req.preset == "demo") {
     const int frames = req.frames > 0 ? req.frames : 150;
-    Progress p(out, frames);
+    Progress p(out, frames, progress_tty);
     // The demo tilts the sensor down a little (unless the configuration
     // sets a pitch) so that the floor is in view in the small room.
     v1::SimOptions demo = o;
@@ -422,7 +432,7 @@ absl::Status RunPreset(const SimRequest& req, std::ostream* out) {
     const int base = o.static_frames().subjects() * per * o.static_frames().views();
     const int frames = req.frames > 0 ? req.frames
                                       : base + static_cast<int>(std::lround(base * o.static_frames().negative_fraction()));
-    Progress p(out, frames);
+    Progress p(out, frames, progress_tty);
     FW_RETURN_IF_ERROR(GenerateStatic(DeriveSeed(req.seed, "part1"), req.frames, req.out, "part1_static", o, body,
                                       req.preview, &p));
     p.Done();
@@ -443,7 +453,7 @@ absl::Status RunPreset(const SimRequest& req, std::ostream* out) {
   }
   if (req.sequences > 0) sequences = req.sequences;
   if (req.frames > 0) frames = req.frames;
-  Progress p(out, sequences * frames);
+  Progress p(out, sequences * frames, progress_tty);
   for (int i = 0; i < sequences; ++i) {
     const std::string name = absl::StrCat(stem, "_", i + 1);
     FW_RETURN_IF_ERROR(GeneratePatrol(kind, DeriveSeed(req.seed, req.preset, i), frames, req.out + "/" + name, name, o,

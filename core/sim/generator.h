@@ -49,7 +49,9 @@ std::vector<std::string> PresetNames();
 // Writes the preset's sequence(s). A progress bar goes to `progress` when
 // not null. INVALID_ARGUMENT for an unknown preset or bad options,
 // NOT_FOUND when the body mesh cannot be found, INTERNAL on write errors.
-absl::Status RunPreset(const SimRequest& request, std::ostream* progress);
+// `progress_tty`: redraw one progress line in place (a terminal); otherwise
+// write a line at each tenth, so that logs stay short.
+absl::Status RunPreset(const SimRequest& request, std::ostream* progress, bool progress_tty = true);
 
 // Where the MakeHuman files are: options.body().mesh_dir() when set, else
 // ../shared/data/meshes/makehuman relative to the working directory or the
@@ -59,7 +61,8 @@ absl::StatusOr<std::string> FindMeshDir(const v1::SimOptions& options);
 // Progress over a whole run, printed as a bar with frames/s.
 class Progress {
  public:
-  Progress(std::ostream* out, int total);
+  // `tty`: redraw one line in place; otherwise one line at each tenth.
+  Progress(std::ostream* out, int total, bool tty = true);
   void Step(int n = 1);
   void Done();
 
@@ -67,7 +70,9 @@ class Progress {
   void Print();
   std::ostream* out_;
   int total_;
+  bool tty_;
   int done_ = 0;
+  int last_tenth_ = -1;
   double start_s_;
   double last_print_s_ = -1;
 };

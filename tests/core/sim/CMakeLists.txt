@@ -8,3 +8,8 @@ floorwatch_cc_test(
   SRCS scene_test.cc
   DEPS floorwatch::sim floorwatch::io
 )
+floorwatch_cc_test(
+  NAME sim_progress_test
+  SRCS progress_test.cc
+  DEPS floorwatch::sim
+)

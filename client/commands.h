@@ -14,7 +14,7 @@ void RegisterDetectCommand(CLI::App& app, int* exit_code);  // detect_command.cc
 void RegisterBenchCommand(CLI::App& app, int* exit_code);   // bench_command.cc
 void RegisterTrainCommand(CLI::App& app, int* exit_code);   // train_command.cc
 void RegisterEvalCommand(CLI::App& app, int* exit_code);    // eval_command.cc
-void RegisterServiceCommands(CLI::App& app, int* exit_code);  // stream/watch/status
+void RegisterServiceCommands(CLI::App& app, int* exit_code);  // stream/watch/status/resolve/loadtest
 void RegisterFuseCommand(CLI::App& app, int* exit_code);    // fuse_command.cc
 
 }  // namespace floorwatch::cli

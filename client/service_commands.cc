@@ -122,9 +122,12 @@ const char* TypeName(v1::AlertEvent::Type t) {
   }
 }
 
-// " merged into <alert>" for an alert cleared by a merge, else "".
-std::string MergedNote(const std::string& merged_into) {
-  return merged_into.empty() ? "" : " merged into " + merged_into;
+// " merged into <alert>" for an alert cleared by a merge, " resolved by
+// <who>" for one an operator resolved, else "".
+std::string ClearedNote(const std::string& merged_into, const std::string& resolved_by) {
+  if (!merged_into.empty()) return " merged into " + merged_into;
+  if (!resolved_by.empty()) return " resolved by " + resolved_by;
+  return "";
 }
 
 // ---------------------------------------------------------------- frames
@@ -241,7 +244,7 @@ int RunStream(const StreamArgs& a) {
         ++alerts;
         std::cout << absl::StrFormat(" ALERT %s %s at (%.2f, %.2f) #%d%s;", TypeName(e.type()),
                                      e.alert_id(), e.position().x(), e.position().y(),
-                                     e.sequence(), MergedNote(e.merged_into()));
+                                     e.sequence(), ClearedNote(e.merged_into(), e.resolved_by()));
       }
       std::cout << "\n";
     }
@@ -359,7 +362,8 @@ int RunWatch(const WatchArgs& a) {
                                    e.sequence(), TypeName(e.type()), e.alert_id(), e.site_id(),
                                    e.robot_id(), e.position().x(), e.position().y(),
                                    e.num_detections(), e.sensor_time_s(), e.event_id(),
-                                   e.merged_into().empty() ? "" : " merged_into=" + e.merged_into())
+                                   (e.merged_into().empty() ? "" : " merged_into=" + e.merged_into()) +
+                                       (e.resolved_by().empty() ? "" : " resolved_by=" + e.resolved_by()))
                 << std::flush;
       if (!a.state_file.empty()) {
         absl::Status w = WriteStringToFile(a.state_file, std::to_string(last));
@@ -482,8 +486,38 @@ int RunStatus(const Connection& conn) {
     std::cout << absl::StrFormat("  %s %s at (%.2f, %.2f) m, %d detections%s\n", a.alert_id(),
                                  a.active() ? "ACTIVE" : "cleared", a.position().x(),
                                  a.position().y(), a.num_detections(),
-                                 MergedNote(a.merged_into()));
+                                 ClearedNote(a.merged_into(), a.resolved_by()));
   }
+  return 0;
+}
+
+// ---------------------------------------------------------------- resolve
+
+int RunResolve(const Connection& conn, const std::string& alert_id, const std::string& by) {
+  std::string error;
+  auto channel = conn.Channel(&error);
+  if (!channel) {
+    std::cerr << "floorwatch resolve: " << error << "\n";
+    return 1;
+  }
+  auto stub = v1::FallDetector::NewStub(channel);
+  grpc::ClientContext ctx;
+  conn.Prepare(&ctx);
+  ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
+  v1::ResolveAlertRequest req;
+  req.set_alert_id(alert_id);
+  req.set_resolved_by(by);
+  v1::ResolveAlertResponse resp;
+  grpc::Status s = stub->ResolveAlert(&ctx, req, &resp);
+  if (!s.ok()) {
+    std::cerr << "floorwatch resolve: " << StatusText(s) << "\n";
+    // Bad arguments exit 2 like the other commands' usage errors.
+    return s.error_code() == grpc::StatusCode::INVALID_ARGUMENT ? 2 : 1;
+  }
+  std::cout << absl::StrFormat("%s resolved by %s (event #%d) at (%.2f, %.2f) m\n",
+                               resp.alert().alert_id(), resp.alert().resolved_by(),
+                               resp.event().sequence(), resp.alert().position().x(),
+                               resp.alert().position().y());
   return 0;
 }
 
@@ -719,6 +753,17 @@ void RegisterServiceCommands(CLI::App& app, int* exit_code) {
     sub->callback([conn, health, timeout, exit_code] {
       *exit_code = *health ? RunHealth(*conn, *timeout) : RunStatus(*conn);
     });
+  }
+  {
+    auto conn = std::make_shared<Connection>();
+    auto alert_id = std::make_shared<std::string>();
+    auto by = std::make_shared<std::string>();
+    CLI::App* sub = app.add_subcommand(
+        "resolve", "mark an alert as handled (the person was helped, or it was not a person)");
+    sub->add_option("alert_id", *alert_id, "alert id, as `status` and `watch` print it")->required();
+    conn->AddOptions(sub);
+    sub->add_option("--by", *by, "who resolves it (1..128 bytes), kept in the alert log")->required();
+    sub->callback([conn, alert_id, by, exit_code] { *exit_code = RunResolve(*conn, *alert_id, *by); });
   }
   {
     auto args = std::make_shared<LoadArgs>();

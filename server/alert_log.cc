@@ -32,7 +32,8 @@ CREATE TABLE IF NOT EXISTS events (
   num_detections INTEGER NOT NULL,
   sensor_time_s REAL NOT NULL,
   created_unix_ms INTEGER NOT NULL,
-  merged_into TEXT NOT NULL DEFAULT '');
+  merged_into TEXT NOT NULL DEFAULT '',
+  resolved_by TEXT NOT NULL DEFAULT '');
 CREATE INDEX IF NOT EXISTS events_site ON events(site_id, sequence);
 CREATE TABLE IF NOT EXISTS alerts (
   alert_id TEXT PRIMARY KEY,
@@ -44,7 +45,8 @@ CREATE TABLE IF NOT EXISTS alerts (
   updated_unix_ms INTEGER NOT NULL,
   cleared_unix_ms INTEGER NOT NULL,
   last_sequence INTEGER NOT NULL,
-  merged_into TEXT NOT NULL DEFAULT '');
+  merged_into TEXT NOT NULL DEFAULT '',
+  resolved_by TEXT NOT NULL DEFAULT '');
 )sql";
 
 // Columns added after the first schema: (table, column, definition). A log
@@ -52,11 +54,17 @@ CREATE TABLE IF NOT EXISTS alerts (
 constexpr const char* kAddedColumns[][3] = {
     {"events", "merged_into", "TEXT NOT NULL DEFAULT ''"},
     {"alerts", "merged_into", "TEXT NOT NULL DEFAULT ''"},
+    {"events", "resolved_by", "TEXT NOT NULL DEFAULT ''"},
+    {"alerts", "resolved_by", "TEXT NOT NULL DEFAULT ''"},
 };
 
 constexpr char kEventColumns[] =
     "sequence, event_id, type, alert_id, site_id, robot_id, x, y, z, num_detections, "
-    "sensor_time_s, created_unix_ms, merged_into";
+    "sensor_time_s, created_unix_ms, merged_into, resolved_by";
+
+constexpr char kAlertColumns[] =
+    "alert_id, site_id, active, x, y, z, num_detections, confirmed_unix_ms, updated_unix_ms, "
+    "cleared_unix_ms, last_sequence, merged_into, resolved_by";
 
 // A prepared statement, finalised on scope exit.
 class Stmt {
@@ -95,7 +103,26 @@ v1::AlertEvent EventFromRow(sqlite3_stmt* s) {
   e.set_sensor_time_s(sqlite3_column_double(s, 10));
   e.set_created_unix_ms(sqlite3_column_int64(s, 11));
   e.set_merged_into(Text(s, 12));
+  e.set_resolved_by(Text(s, 13));
   return e;
+}
+
+v1::Alert AlertFromRow(sqlite3_stmt* s) {
+  v1::Alert a;
+  a.set_alert_id(Text(s, 0));
+  a.set_site_id(Text(s, 1));
+  a.set_active(sqlite3_column_int(s, 2) != 0);
+  a.mutable_position()->set_x(sqlite3_column_double(s, 3));
+  a.mutable_position()->set_y(sqlite3_column_double(s, 4));
+  a.mutable_position()->set_z(sqlite3_column_double(s, 5));
+  a.set_num_detections(sqlite3_column_int(s, 6));
+  a.set_confirmed_unix_ms(sqlite3_column_int64(s, 7));
+  a.set_updated_unix_ms(sqlite3_column_int64(s, 8));
+  a.set_cleared_unix_ms(sqlite3_column_int64(s, 9));
+  a.set_last_sequence(static_cast<uint64_t>(sqlite3_column_int64(s, 10)));
+  a.set_merged_into(Text(s, 11));
+  a.set_resolved_by(Text(s, 12));
+  return a;
 }
 
 #define FW_TRY(expr, ctx)                                                    \
@@ -130,6 +157,15 @@ class SqliteAlertLog final : public AlertLogInterface {
       return absl::InvalidArgumentError(
           absl::StrCat("alert event ", event.event_id(), ": merged_into is set on a ",
                        v1::AlertEvent::Type_Name(event.type()), " event (CLEARED only)"));
+    }
+    if (!event.resolved_by().empty() && event.type() != v1::AlertEvent::CLEARED) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("alert event ", event.event_id(), ": resolved_by is set on a ",
+                       v1::AlertEvent::Type_Name(event.type()), " event (CLEARED only)"));
+    }
+    if (!event.resolved_by().empty() && !event.merged_into().empty()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "alert event ", event.event_id(), ": both merged_into and resolved_by are set"));
     }
     std::lock_guard<std::mutex> lock(mu_);
     {
@@ -178,11 +214,8 @@ class SqliteAlertLog final : public AlertLogInterface {
   absl::StatusOr<std::vector<v1::Alert>> ListAlerts(const std::string& site_id,
                                                     int64_t cleared_since) const override {
     std::lock_guard<std::mutex> lock(mu_);
-    std::string sql =
-        "SELECT alert_id, site_id, active, x, y, z, num_detections, confirmed_unix_ms, "
-        "updated_unix_ms, cleared_unix_ms, last_sequence, merged_into FROM alerts WHERE "
-        "(active = 1 OR "
-        "cleared_unix_ms >= ?1)";
+    std::string sql = absl::StrCat("SELECT ", kAlertColumns,
+                                   " FROM alerts WHERE (active = 1 OR cleared_unix_ms >= ?1)");
     if (!site_id.empty()) sql += " AND site_id = ?2";
     sql += " ORDER BY last_sequence;";
     Stmt st(db_, sql);
@@ -191,25 +224,25 @@ class SqliteAlertLog final : public AlertLogInterface {
     if (!site_id.empty()) st.Bind(2, site_id);
     std::vector<v1::Alert> out;
     int rc;
-    while ((rc = st.Step()) == SQLITE_ROW) {
-      sqlite3_stmt* s = st.get();
-      v1::Alert a;
-      a.set_alert_id(Text(s, 0));
-      a.set_site_id(Text(s, 1));
-      a.set_active(sqlite3_column_int(s, 2) != 0);
-      a.mutable_position()->set_x(sqlite3_column_double(s, 3));
-      a.mutable_position()->set_y(sqlite3_column_double(s, 4));
-      a.mutable_position()->set_z(sqlite3_column_double(s, 5));
-      a.set_num_detections(sqlite3_column_int(s, 6));
-      a.set_confirmed_unix_ms(sqlite3_column_int64(s, 7));
-      a.set_updated_unix_ms(sqlite3_column_int64(s, 8));
-      a.set_cleared_unix_ms(sqlite3_column_int64(s, 9));
-      a.set_last_sequence(static_cast<uint64_t>(sqlite3_column_int64(s, 10)));
-      a.set_merged_into(Text(s, 11));
-      out.push_back(std::move(a));
-    }
+    while ((rc = st.Step()) == SQLITE_ROW) out.push_back(AlertFromRow(st.get()));
     if (rc != SQLITE_DONE) return Error("list alerts");
     return out;
+  }
+
+  absl::StatusOr<std::optional<v1::Alert>> GetAlert(const std::string& alert_id) const override {
+    std::lock_guard<std::mutex> lock(mu_);
+    Stmt st(db_, absl::StrCat("SELECT ", kAlertColumns, " FROM alerts WHERE alert_id = ?1;"));
+    if (!st.ok()) return Error("find alert");
+    st.Bind(1, alert_id);
+    const int rc = st.Step();
+    if (rc == SQLITE_ROW) return std::optional<v1::Alert>(AlertFromRow(st.get()));
+    if (rc != SQLITE_DONE) return Error("find alert");
+    return std::optional<v1::Alert>();
+  }
+
+  absl::StatusOr<std::optional<v1::AlertEvent>> FindEvent(const std::string& event_id) const override {
+    std::lock_guard<std::mutex> lock(mu_);
+    return FindLocked(event_id);
   }
 
   uint64_t LastSequence() const override {
@@ -264,8 +297,8 @@ class SqliteAlertLog final : public AlertLogInterface {
   absl::Status InsertLocked(v1::AlertEvent* e) {
     Stmt st(db_,
             "INSERT INTO events (event_id, type, alert_id, site_id, robot_id, x, y, z, "
-            "num_detections, sensor_time_s, created_unix_ms, merged_into) VALUES (?1, ?2, ?3, "
-            "?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12);");
+            "num_detections, sensor_time_s, created_unix_ms, merged_into, resolved_by) VALUES "
+            "(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13);");
     if (!st.ok()) return Error("insert event");
     st.Bind(1, e->event_id());
     st.Bind(2, static_cast<int64_t>(e->type()));
@@ -279,6 +312,7 @@ class SqliteAlertLog final : public AlertLogInterface {
     st.Bind(10, e->sensor_time_s());
     st.Bind(11, e->created_unix_ms());
     st.Bind(12, e->merged_into());
+    st.Bind(13, e->resolved_by());
     if (st.Step() != SQLITE_DONE) return Error("insert event");
     e->set_sequence(static_cast<uint64_t>(sqlite3_last_insert_rowid(db_)));
     return absl::OkStatus();
@@ -288,10 +322,11 @@ class SqliteAlertLog final : public AlertLogInterface {
     const bool cleared = e.type() == v1::AlertEvent::CLEARED;
     Stmt st(db_,
             "INSERT INTO alerts (alert_id, site_id, active, x, y, z, num_detections, "
-            "confirmed_unix_ms, updated_unix_ms, cleared_unix_ms, last_sequence, merged_into) "
-            "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?8, ?9, ?10, ?11) ON CONFLICT(alert_id) DO "
-            "UPDATE SET active = ?3, x = ?4, y = ?5, z = ?6, num_detections = ?7, "
-            "updated_unix_ms = ?8, cleared_unix_ms = ?9, last_sequence = ?10, merged_into = ?11;");
+            "confirmed_unix_ms, updated_unix_ms, cleared_unix_ms, last_sequence, merged_into, "
+            "resolved_by) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?8, ?9, ?10, ?11, ?12) ON "
+            "CONFLICT(alert_id) DO UPDATE SET active = ?3, x = ?4, y = ?5, z = ?6, "
+            "num_detections = ?7, updated_unix_ms = ?8, cleared_unix_ms = ?9, last_sequence = ?10, "
+            "merged_into = ?11, resolved_by = ?12;");
     if (!st.ok()) return Error("update alert");
     st.Bind(1, e.alert_id());
     st.Bind(2, e.site_id());
@@ -304,6 +339,7 @@ class SqliteAlertLog final : public AlertLogInterface {
     st.Bind(9, static_cast<int64_t>(cleared ? e.created_unix_ms() : 0));
     st.Bind(10, static_cast<int64_t>(e.sequence()));
     st.Bind(11, e.merged_into());
+    st.Bind(12, e.resolved_by());
     if (st.Step() != SQLITE_DONE) return Error("update alert");
     return absl::OkStatus();
   }

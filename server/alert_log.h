@@ -11,13 +11,15 @@
 // Sequences start at 1 and strictly increase across restarts. Append is
 // idempotent on event_id: appending an id already in the log returns the
 // stored event (same sequence) and changes nothing. Every AlertEvent field
-// is stored and read back, `merged_into` included (a log written before that
-// column existed gets it, empty for the old rows, when it is opened).
+// is stored and read back, `merged_into` and `resolved_by` included (a log
+// written before those columns existed gets them, empty for the old rows,
+// when it is opened).
 #ifndef FLOORWATCH_SERVER_ALERT_LOG_H_
 #define FLOORWATCH_SERVER_ALERT_LOG_H_
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,10 +33,11 @@ class AlertLogInterface {
   virtual ~AlertLogInterface() = default;
   // Stores the event (sequence and created_unix_ms are assigned here, other
   // fields kept) and updates the alert's state; returns the stored event.
-  // INVALID_ARGUMENT for an empty event_id/alert_id, TYPE_UNSPECIFIED, or
-  // merged_into on an event that is not CLEARED; INTERNAL for a database
-  // error. A CLEARED event sets the alert inactive and stores its
-  // merged_into on the alert (v1::Alert.merged_into).
+  // INVALID_ARGUMENT for an empty event_id/alert_id, TYPE_UNSPECIFIED,
+  // merged_into or resolved_by on an event that is not CLEARED, or both on
+  // one event; INTERNAL for a database error. A CLEARED event sets the
+  // alert inactive and stores its merged_into and resolved_by on the alert
+  // (v1::Alert).
   virtual absl::StatusOr<v1::AlertEvent> Append(const v1::AlertEvent& event) = 0;
   // Events with sequence > after, oldest first, at most `limit`; site_id
   // empty = every site.
@@ -44,6 +47,11 @@ class AlertLogInterface {
   // Active alerts, plus those cleared at or after `cleared_since_unix_ms`.
   virtual absl::StatusOr<std::vector<v1::Alert>> ListAlerts(
       const std::string& site_id, int64_t cleared_since_unix_ms) const = 0;
+  // The alert's current state; nullopt when no event of it is in the log.
+  virtual absl::StatusOr<std::optional<v1::Alert>> GetAlert(const std::string& alert_id) const = 0;
+  // The event with this event_id; nullopt when there is none.
+  virtual absl::StatusOr<std::optional<v1::AlertEvent>> FindEvent(
+      const std::string& event_id) const = 0;
   virtual uint64_t LastSequence() const = 0;
 };
 

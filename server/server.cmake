@@ -50,7 +50,7 @@ floorwatch_cc_library(
        handlers/handlers.h
   SRCS config.cc alert_log.cc detector_factory.cc worker_pool.cc site.cc service.cc server.cc auth.cc
        handlers/patrol_handler.cc handlers/detect_frame_handler.cc
-       handlers/watch_alerts_handler.cc handlers/list_alerts_handler.cc
+       handlers/watch_alerts_handler.cc handlers/list_alerts_handler.cc handlers/resolve_alert_handler.cc
        handlers/server_info_handler.cc
   DEPS ${_fw_server_deps}
 )

@@ -245,6 +245,13 @@ grpc::ServerUnaryReactor* FallDetectorService::ListAlerts(grpc::CallbackServerCo
   return HandleListAlerts(state_.get(), ctx, request, response);
 }
 
+grpc::ServerUnaryReactor* FallDetectorService::ResolveAlert(grpc::CallbackServerContext* ctx,
+                                                            const v1::ResolveAlertRequest* request,
+                                                            v1::ResolveAlertResponse* response) {
+  if (!state_->loaded.load()) return Refuse(ctx, state_->CheckServing());
+  return HandleResolveAlert(state_.get(), ctx, request, response);
+}
+
 grpc::ServerUnaryReactor* FallDetectorService::GetServerInfo(
     grpc::CallbackServerContext* ctx, const v1::GetServerInfoRequest* request,
     v1::ServerInfo* response) {

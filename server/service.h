@@ -166,6 +166,9 @@ class FallDetectorService final : public v1::FallDetector::CallbackService {
   grpc::ServerUnaryReactor* ListAlerts(grpc::CallbackServerContext* ctx,
                                        const v1::ListAlertsRequest* request,
                                        v1::ListAlertsResponse* response) override;
+  grpc::ServerUnaryReactor* ResolveAlert(grpc::CallbackServerContext* ctx,
+                                         const v1::ResolveAlertRequest* request,
+                                         v1::ResolveAlertResponse* response) override;
   grpc::ServerUnaryReactor* GetServerInfo(grpc::CallbackServerContext* ctx,
                                           const v1::GetServerInfoRequest* request,
                                           v1::ServerInfo* response) override;

@@ -97,6 +97,16 @@ void Site::EndSession(const std::string& robot_id) {
   patrolling_.erase(robot_id);
 }
 
+absl::StatusOr<bool> Site::Resolve(uint64_t person_id, const std::function<absl::Status()>& log) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (log) {
+    absl::Status s = log();
+    if (!s.ok()) return s;
+  }
+  if (person_id == 0) return false;
+  return fusion_->Resolve(person_id).has_value();
+}
+
 void Site::Verify(std::vector<Detection>* detections) const {
   std::lock_guard<std::mutex> lock(mu_);
   if (const MapVerifier* v = fusion_->map_verifier()) v->VerifyAll(detections);

@@ -81,6 +81,15 @@ class Site {
   // matched by EndSession.
   absl::Status BeginSession(const std::string& robot_id);
   void EndSession(const std::string& robot_id);
+  // An operator resolves one of this site's alerts (the service's
+  // ResolveAlert). Under the site's lock, so that it is ordered with the
+  // fusion's own events: `log` runs first (it checks the alert's state in
+  // the alert log and appends the CLEARED event); when it fails, its error
+  // is returned and nothing else changes. Then, when `person_id` is not 0
+  // (an alert of this server run), the fusion forgets that person and the
+  // detections pending at its place (SiteFusion::Resolve). Returns whether
+  // the fusion held the person.
+  absl::StatusOr<bool> Resolve(uint64_t person_id, const std::function<absl::Status()>& log);
   // Map check only (for DetectFrame): sets map_ok / map_reason.
   void Verify(std::vector<Detection>* detections) const;
   std::vector<Person> People() const;

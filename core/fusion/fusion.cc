@@ -465,6 +465,15 @@ absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AdvanceTo(double timestamp,
   return events;
 }
 
+std::optional<Person> SiteFusion::Resolve(uint64_t id) {
+  auto it = people_.find(id);
+  if (it == people_.end()) return std::nullopt;
+  Person p = it->second.person;
+  people_.erase(it);
+  analyser_.RemoveClustersNear(p.location, options_.same_person_distance_m());
+  return p;
+}
+
 std::vector<Person> SiteFusion::People() const {
   std::vector<Person> people;
   people.reserve(people_.size());

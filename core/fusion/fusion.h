@@ -200,6 +200,16 @@ class SiteFusion {
   absl::StatusOr<std::vector<AlertEvent>> AdvanceTo(double timestamp,
                                                     const std::string& robot_id = "");
 
+  // An operator resolved person `id`'s alert (the service's ResolveAlert):
+  // the person is removed without an event (the caller records the
+  // resolution), and so are the pending clusters within
+  // same_person_distance_m of it, so that the detections already received
+  // there do not confirm it again at the next validation. A person still
+  // lying there is confirmed again, as a new person with a new id, once
+  // enough new detections pass Algorithm 1 (as the first time). Returns the
+  // person as it was, or nullopt when `id` is not an active person.
+  std::optional<Person> Resolve(uint64_t id);
+
   // Active people, by id.
   std::vector<Person> People() const;
   FusionSnapshot Snapshot() const;

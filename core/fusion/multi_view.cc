@@ -120,6 +120,19 @@ void MultiViewAnalyser::EvictOldest() {
   ++num_evicted_;
 }
 
+size_t MultiViewAnalyser::RemoveClustersNear(const Eigen::Vector3d& location, double radius) {
+  size_t removed = 0;
+  clusters_.erase(std::remove_if(clusters_.begin(), clusters_.end(),
+                                 [&](const DetectionCluster& c) {
+                                   if ((c.Mean() - location).norm() > radius) return false;
+                                   num_detections_ -= c.detections.size();
+                                   ++removed;
+                                   return true;
+                                 }),
+                  clusters_.end());
+  return removed;
+}
+
 std::vector<ValidatedCluster> MultiViewAnalyser::Validate(double now) {
   const double max_age = options_.max_age_s();
   std::vector<ValidatedCluster> validated;

@@ -118,6 +118,11 @@ class MultiViewAnalyser {
   // validated clusters from the set and returns them in cluster-creation order.
   std::vector<ValidatedCluster> Validate(double now);
 
+  // Drops every pending cluster whose mean lies within `radius` (metres, 3-D)
+  // of `location`, with its detections and looks; returns how many were
+  // dropped. Used when an operator resolves an alert (SiteFusion::Resolve).
+  size_t RemoveClustersNear(const Eigen::Vector3d& location, double radius);
+
   const std::vector<DetectionCluster>& clusters() const { return clusters_; }
   size_t num_detections() const { return num_detections_; }
   // Detections dropped so far by the max_detections bound.

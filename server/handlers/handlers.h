@@ -24,6 +24,10 @@ grpc::ServerWriteReactor<v1::AlertEvent>* NewWatchAlertsHandler(
 grpc::ServerUnaryReactor* HandleListAlerts(ServiceState* state, grpc::CallbackServerContext* ctx,
                                            const v1::ListAlertsRequest* request,
                                            v1::ListAlertsResponse* response);
+// ResolveAlert: an operator's resolution, logged and applied to the fusion.
+grpc::ServerUnaryReactor* HandleResolveAlert(ServiceState* state, grpc::CallbackServerContext* ctx,
+                                             const v1::ResolveAlertRequest* request,
+                                             v1::ResolveAlertResponse* response);
 grpc::ServerUnaryReactor* HandleGetServerInfo(ServiceState* state,
                                               grpc::CallbackServerContext* ctx,
                                               const v1::GetServerInfoRequest* request,

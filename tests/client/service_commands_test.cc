@@ -170,6 +170,63 @@ TEST(ServiceCommandsTest, StreamWatchAndStatusShowAMergeOfTwoAlerts) {
   EXPECT_NE(status.find(kept + " ACTIVE"), std::string::npos) << status;
 }
 
+TEST(ServiceCommandsTest, ResolveEndsAnAlertAsWatchAndStatusShow) {
+  TempDir dir;
+  ServerProcess server(dir.path(), 0);
+  const int port = server.WaitPort();
+  ASSERT_GT(port, 0);
+  const std::string addr = "127.0.0.1:" + std::to_string(port);
+  const std::string seq = WriteSequence(dir.file("seq"), 25, 10.0, 2000);
+  ASSERT_FALSE(seq.empty());
+  std::string out;
+  ASSERT_EQ(RunCommand(Floorwatch() + " stream " + seq + " --server " + addr +
+                           " --rate max --quiet 2>/dev/null",
+                       &out),
+            0)
+      << out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(ALERT CONFIRMED (home/[0-9]+/1) )"))) << out;
+  const std::string alert = m[1];
+
+  std::string resolved;
+  ASSERT_EQ(RunCommand(Floorwatch() + " resolve " + alert + " --by carer:anna --server " + addr,
+                       &resolved),
+            0)
+      << resolved;
+  ASSERT_TRUE(std::regex_search(resolved, m,
+                                std::regex(alert + R"( resolved by carer:anna \(event #([0-9]+)\))")))
+      << resolved;
+  const std::string sequence = m[1];
+  std::string status;
+  ASSERT_EQ(RunCommand(Floorwatch() + " status --server " + addr, &status), 0) << status;
+  EXPECT_NE(status.find(alert + " cleared at"), std::string::npos) << status;
+  EXPECT_NE(status.find("resolved by carer:anna"), std::string::npos) << status;
+  std::string watched;
+  ASSERT_EQ(RunCommand(Floorwatch() + " watch --server " + addr + " --count " + sequence +
+                           " --give-up 10",
+                       &watched),
+            0)
+      << watched;
+  EXPECT_NE(watched.find("#" + sequence + " CLEARED " + alert + " site=home robot= "),
+            std::string::npos)
+      << watched;
+  EXPECT_NE(watched.find("resolved_by=carer:anna\n"), std::string::npos) << watched;
+
+  // Exit codes: 2 for a bad argument (INVALID_ARGUMENT), 1 for an unknown
+  // alert (NOT_FOUND), with the status on stderr.
+  std::string err;
+  EXPECT_EQ(RunCommand(Floorwatch() + " resolve " + alert + " --by '' --server " + addr + " 2>&1",
+                       &err),
+            2)
+      << err;
+  EXPECT_NE(err.find("INVALID_ARGUMENT"), std::string::npos) << err;
+  err.clear();
+  EXPECT_EQ(RunCommand(Floorwatch() + " resolve home/1/99 --by carer --server " + addr + " 2>&1", &err),
+            1)
+      << err;
+  EXPECT_NE(err.find("NOT_FOUND"), std::string::npos) << err;
+}
+
 TEST(ServiceCommandsTest, StatusHealthIsZeroOnlyWhenServing) {
   TempDir dir;
   int port = 0;

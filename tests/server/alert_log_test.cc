@@ -128,6 +128,65 @@ TEST(SqliteAlertLogTest, MergedIntoOnlyOnClearedEvents) {
   EXPECT_EQ((*log)->LastSequence(), 0u);
 }
 
+TEST(SqliteAlertLogTest, ResolvedByIsStoredAndTheAlertAndEventCanBeLookedUp) {
+  testing::TempDir dir;
+  const std::string path = dir.file("alerts.db");
+  {
+    auto log = OpenSqliteAlertLog(path);
+    ASSERT_TRUE(log.ok());
+    ASSERT_TRUE((*log)->Append(Event("c", v1::AlertEvent::CONFIRMED, 2.5)).ok());
+    auto active = (*log)->GetAlert("home/run/1");
+    ASSERT_TRUE(active.ok()) << active.status();
+    ASSERT_TRUE(active->has_value());
+    EXPECT_TRUE((*active)->active());
+    EXPECT_NEAR((*active)->position().x(), 2.5, 1e-12);
+    EXPECT_EQ((*active)->resolved_by(), "");
+    v1::AlertEvent r = Event("home/run/1/RESOLVED", v1::AlertEvent::CLEARED, 2.5);
+    r.set_robot_id("");
+    r.set_resolved_by("carer:anna");
+    ASSERT_TRUE((*log)->Append(r).ok());
+  }
+  auto log = OpenSqliteAlertLog(path);  // read back by a new connection
+  ASSERT_TRUE(log.ok());
+  auto alert = (*log)->GetAlert("home/run/1");
+  ASSERT_TRUE(alert.ok() && alert->has_value());
+  EXPECT_FALSE((*alert)->active());
+  EXPECT_EQ((*alert)->resolved_by(), "carer:anna");
+  EXPECT_GT((*alert)->cleared_unix_ms(), 0);
+  auto event = (*log)->FindEvent("home/run/1/RESOLVED");
+  ASSERT_TRUE(event.ok() && event->has_value());
+  EXPECT_EQ((*event)->sequence(), 2u);
+  EXPECT_EQ((*event)->resolved_by(), "carer:anna");
+  auto listed = (*log)->ListAlerts("", 0);
+  ASSERT_TRUE(listed.ok());
+  ASSERT_EQ(listed->size(), 1u);
+  EXPECT_EQ((*listed)[0].resolved_by(), "carer:anna");
+  // Unknown ids: no value, not an error.
+  auto none = (*log)->GetAlert("home/run/2");
+  ASSERT_TRUE(none.ok());
+  EXPECT_FALSE(none->has_value());
+  auto no_event = (*log)->FindEvent("nope");
+  ASSERT_TRUE(no_event.ok());
+  EXPECT_FALSE(no_event->has_value());
+}
+
+TEST(SqliteAlertLogTest, ResolvedByOnlyOnClearedEventsAndNotWithMergedInto) {
+  testing::TempDir dir;
+  auto log = OpenSqliteAlertLog(dir.file("alerts.db"));
+  ASSERT_TRUE(log.ok());
+  v1::AlertEvent u = Event("u", v1::AlertEvent::UPDATED);
+  u.set_resolved_by("carer");
+  auto s = (*log)->Append(u);
+  EXPECT_EQ(s.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(s.status().message().find("resolved_by"), std::string::npos);
+  v1::AlertEvent both = Event("b", v1::AlertEvent::CLEARED);
+  both.set_resolved_by("carer");
+  both.set_merged_into("home/run/0");
+  s = (*log)->Append(both);
+  EXPECT_EQ(s.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ((*log)->LastSequence(), 0u);
+}
+
 TEST(SqliteAlertLogTest, LogWrittenBeforeMergedIntoGetsTheColumnOnOpen) {
   testing::TempDir dir;
   const std::string path = dir.file("old.db");
@@ -172,6 +231,18 @@ TEST(SqliteAlertLogTest, LogWrittenBeforeMergedIntoGetsTheColumnOnOpen) {
   ASSERT_EQ(alerts->size(), 1u);
   EXPECT_EQ((*alerts)[0].merged_into(), "home/run/0");
   EXPECT_FALSE((*alerts)[0].active());
+  // The later column too (resolved_by): empty for the old rows, stored for new ones.
+  EXPECT_EQ((*alerts)[0].resolved_by(), "");
+  v1::AlertEvent c = Event("new/1/CONFIRMED", v1::AlertEvent::CONFIRMED);
+  c.set_alert_id("new");
+  ASSERT_TRUE((*log)->Append(c).ok());
+  v1::AlertEvent r = Event("new/RESOLVED", v1::AlertEvent::CLEARED);
+  r.set_alert_id("new");
+  r.set_resolved_by("carer");
+  ASSERT_TRUE((*log)->Append(r).ok());
+  auto resolved = (*log)->GetAlert("new");
+  ASSERT_TRUE(resolved.ok() && resolved->has_value());
+  EXPECT_EQ((*resolved)->resolved_by(), "carer");
 }
 
 TEST(SqliteAlertLogTest, UnopenablePathIsInternal) {

@@ -315,6 +315,178 @@ TEST_F(ServiceTest, WatchAlertsDeliversLiveEventsThenClearedWithIncreasingSequen
   }
 }
 
+// ------------------------------------------------------------ ResolveAlert
+
+class ResolveAlertTest : public ServiceTest {
+ protected:
+  grpc::Status Resolve(const std::string& alert_id, const std::string& by,
+                       v1::ResolveAlertResponse* out = nullptr) {
+    grpc::ClientContext ctx;
+    v1::ResolveAlertRequest req;
+    req.set_alert_id(alert_id);
+    req.set_resolved_by(by);
+    v1::ResolveAlertResponse resp;
+    grpc::Status s = stub_->ResolveAlert(&ctx, req, &resp);
+    if (out) *out = resp;
+    return s;
+  }
+  // A patrol of `n` frames from t0 with the fake person in view; returns
+  // the responses.
+  std::vector<v1::PatrolResponse> PatrolPerson(double t0, int n, uint16_t centre_mm = 2000) {
+    const v1::SessionStart start = TestStart();
+    std::vector<v1::PatrolRequest> frames;
+    for (int i = 0; i < n; ++i) frames.push_back(TestFrame(t0 + 0.1 * i, centre_mm));
+    std::vector<v1::PatrolResponse> responses;
+    grpc::Status s = RunPatrol(&start, frames, &responses);
+    EXPECT_TRUE(s.ok()) << s.error_message();
+    return responses;
+  }
+  std::vector<v1::Alert> List(bool only_active) {
+    grpc::ClientContext ctx;
+    v1::ListAlertsRequest req;
+    req.set_only_active(only_active);
+    v1::ListAlertsResponse resp;
+    EXPECT_TRUE(stub_->ListAlerts(&ctx, req, &resp).ok());
+    return {resp.alerts().begin(), resp.alerts().end()};
+  }
+  uint64_t LastSequence() {
+    grpc::ClientContext ctx;
+    v1::ListAlertsResponse resp;
+    EXPECT_TRUE(stub_->ListAlerts(&ctx, v1::ListAlertsRequest(), &resp).ok());
+    return resp.last_sequence();
+  }
+  // Every event in the log, oldest first.
+  std::vector<v1::AlertEvent> LoggedEvents() {
+    const uint64_t last = LastSequence();
+    grpc::ClientContext ctx;
+    auto reader = stub_->WatchAlerts(&ctx, v1::WatchAlertsRequest());
+    std::vector<v1::AlertEvent> events;
+    v1::AlertEvent e;
+    while (events.size() < last && reader->Read(&e)) events.push_back(e);
+    ctx.TryCancel();
+    reader->Finish();
+    return events;
+  }
+};
+
+TEST_F(ResolveAlertTest, AResolvedAlertIsClearedForEveryoneAndTheFusionForgetsIt) {
+  StartServer(config_);
+  PatrolPerson(100.0, 25);
+  std::vector<v1::Alert> active = List(true);
+  ASSERT_EQ(active.size(), 1u);
+  const std::string alert_id = active[0].alert_id();
+  const uint64_t before = active[0].last_sequence();
+
+  v1::ResolveAlertResponse resolved;
+  grpc::Status s = Resolve(alert_id, "carer:anna", &resolved);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  EXPECT_EQ(resolved.alert().alert_id(), alert_id);
+  EXPECT_FALSE(resolved.alert().active());
+  EXPECT_EQ(resolved.alert().resolved_by(), "carer:anna");
+  EXPECT_GT(resolved.alert().cleared_unix_ms(), 0);
+  EXPECT_TRUE(resolved.alert().merged_into().empty());
+  const v1::AlertEvent& e = resolved.event();
+  EXPECT_EQ(e.type(), v1::AlertEvent::CLEARED);
+  EXPECT_EQ(e.alert_id(), alert_id);
+  EXPECT_EQ(e.site_id(), "home");
+  EXPECT_EQ(e.resolved_by(), "carer:anna");
+  EXPECT_TRUE(e.robot_id().empty());
+  EXPECT_GT(e.sequence(), before);
+  EXPECT_NEAR(e.position().x(), active[0].position().x(), 1e-9);
+  EXPECT_EQ(e.num_detections(), active[0].num_detections());
+  EXPECT_TRUE(List(true).empty());
+  // Subscribers get it from the log like every event.
+  std::vector<v1::AlertEvent> log = LoggedEvents();
+  ASSERT_FALSE(log.empty());
+  EXPECT_EQ(log.back().event_id(), e.event_id());
+  EXPECT_EQ(log.back().resolved_by(), "carer:anna");
+
+  // A retry, or a second operator: the first resolution stands, nothing
+  // more is logged.
+  v1::ResolveAlertResponse again;
+  ASSERT_TRUE(Resolve(alert_id, "backend", &again).ok());
+  EXPECT_EQ(again.event().sequence(), e.sequence());
+  EXPECT_EQ(again.alert().resolved_by(), "carer:anna");
+  EXPECT_EQ(LastSequence(), e.sequence());
+
+  // The person is no longer in the fusion: the next patrol's people do not
+  // hold it and none of its events is about it; the same place, still
+  // detected, becomes a new alert from new detections.
+  std::vector<v1::PatrolResponse> next = PatrolPerson(103.0, 25);
+  int confirmed = 0;
+  for (const v1::PatrolResponse& r : next) {
+    if (!r.has_frame()) continue;
+    for (const v1::ValidatedPerson& p : r.frame().people()) EXPECT_NE(p.alert_id(), alert_id);
+    for (const v1::AlertEvent& a : r.frame().alerts()) {
+      EXPECT_NE(a.alert_id(), alert_id) << v1::AlertEvent::Type_Name(a.type());
+      if (a.type() == v1::AlertEvent::CONFIRMED) ++confirmed;
+    }
+  }
+  EXPECT_EQ(confirmed, 1);
+  active = List(true);
+  ASSERT_EQ(active.size(), 1u);
+  EXPECT_NE(active[0].alert_id(), alert_id);
+}
+
+TEST_F(ResolveAlertTest, BadRequestsGetTheirStatusAndChangeNothing) {
+  StartServer(config_);
+  PatrolPerson(100.0, 25);
+  const std::string alert_id = List(true).at(0).alert_id();
+  const uint64_t last = LastSequence();
+  struct Case {
+    std::string alert_id, by;
+    grpc::StatusCode code;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"", "carer", grpc::StatusCode::INVALID_ARGUMENT},
+           {alert_id, "", grpc::StatusCode::INVALID_ARGUMENT},
+           {alert_id, std::string(129, 'x'), grpc::StatusCode::INVALID_ARGUMENT},
+           {"home/0/1", "carer", grpc::StatusCode::NOT_FOUND},
+           {alert_id + "0", "carer", grpc::StatusCode::NOT_FOUND},
+       }) {
+    grpc::Status s = Resolve(c.alert_id, c.by);
+    EXPECT_EQ(s.error_code(), c.code) << "'" << c.alert_id << "' by '" << c.by << "': " << s.error_message();
+    EXPECT_FALSE(s.error_message().empty());
+  }
+  EXPECT_EQ(LastSequence(), last);
+  EXPECT_EQ(List(true).size(), 1u);
+  EXPECT_TRUE(Resolve(alert_id, std::string(128, 'x')).ok());  // 128 bytes is the limit
+}
+
+TEST_F(ResolveAlertTest, AnAlertTheFusionClearedIsFailedPrecondition) {
+  StartServer(config_);
+  const v1::SessionStart start = TestStart();
+  std::vector<v1::PatrolRequest> frames;
+  double t = 10.0;
+  for (int i = 0; i < 25; ++i, t += 0.1) frames.push_back(TestFrame(t, 2000));
+  for (int i = 0; i < 40; ++i, t += 0.1) frames.push_back(TestFrame(t, 0));  // seen empty
+  ASSERT_TRUE(RunPatrol(&start, frames).ok());
+  grpc::ClientContext ctx;
+  v1::ListAlertsResponse list;
+  ASSERT_TRUE(stub_->ListAlerts(&ctx, v1::ListAlertsRequest(), &list).ok());
+  ASSERT_EQ(list.alerts_size(), 1);
+  ASSERT_FALSE(list.alerts(0).active());
+  grpc::Status s = Resolve(list.alerts(0).alert_id(), "carer");
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::FAILED_PRECONDITION) << s.error_message();
+  EXPECT_NE(s.error_message().find("seen empty"), std::string::npos) << s.error_message();
+  EXPECT_EQ(LastSequence(), list.last_sequence());
+}
+
+TEST_F(ResolveAlertTest, AnAlertOfAnEarlierServerRunCanBeResolved) {
+  StartServer(config_);
+  PatrolPerson(100.0, 25);
+  const std::string alert_id = List(true).at(0).alert_id();
+  server_.reset();
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));  // another run id (ms clock)
+  StartServer(config_);  // the same alert log: the alert is still active
+  ASSERT_EQ(List(true).size(), 1u);
+  v1::ResolveAlertResponse resolved;
+  grpc::Status s = Resolve(alert_id, "carer", &resolved);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  EXPECT_FALSE(resolved.alert().active());
+  EXPECT_TRUE(List(true).empty());
+}
+
 // ---------------------------------------------------------------- bad input
 // Each stream below gets one status; the server keeps serving the others.
 
@@ -750,6 +922,15 @@ TEST_F(ServiceTest, BearerTokenIsRequiredWhenConfigured) {
     ctx.AddMetadata("authorization", "Bearer secret-2");
     v1::ServerInfo info;
     EXPECT_TRUE(stub_->GetServerInfo(&ctx, {}, &info).ok());
+  }
+  {
+    grpc::ClientContext ctx;
+    v1::ResolveAlertRequest req;
+    req.set_alert_id("home/1/1");
+    req.set_resolved_by("carer");
+    v1::ResolveAlertResponse resp;
+    EXPECT_EQ(stub_->ResolveAlert(&ctx, req, &resp).error_code(),
+              grpc::StatusCode::UNAUTHENTICATED);
   }
   grpc::ClientContext ctx;
   auto stream = stub_->Patrol(&ctx);

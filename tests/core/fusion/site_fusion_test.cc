@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -407,6 +408,53 @@ TEST_F(ClearingTest, AClearedPersonFoundAgainIsANewAlert) {
   ASSERT_FALSE(again.empty());
   EXPECT_EQ(again[0].type, AlertEventType::kConfirmed);
   EXPECT_NE(again[0].person.id, id_);
+}
+
+// --- Resolved by an operator ------------------------------------------------
+
+TEST(SiteFusionTest, AResolvedPersonIsRemovedWithTheDetectionsPendingThere) {
+  auto site = MakeSite();
+  std::vector<AlertEvent> first = FeedPerson(*site, 0, 11, 2.0, 0.0);  // confirmed at 10
+  ASSERT_EQ(first.size(), 1u);
+  const uint64_t id = first[0].person.id;
+  // Detections after the confirmation, at the person's place and elsewhere:
+  // pending clusters until the validation at 20.
+  for (double t = 11; t < 17; t += 1.0) {
+    EXPECT_TRUE(Add(*site, "r1", Obs(t, {At(2.0, 0.3), At(6.0, 0.0)})).empty());
+  }
+  std::optional<Person> resolved = site->Resolve(id);
+  ASSERT_TRUE(resolved.has_value());
+  EXPECT_EQ(resolved->id, id);
+  EXPECT_NEAR(resolved->location.x(), 2.0, 1e-9);
+  EXPECT_TRUE(site->People().empty());
+  ASSERT_EQ(site->Snapshot().clusters.size(), 1u);  // only the one at x = 6 is left
+  EXPECT_NEAR(site->Snapshot().clusters[0].location.x(), 6.0, 1e-9);
+  // The validation at 20: the cluster at x = 6 is a new person; nothing is
+  // confirmed again at x = 2 (its detections were dropped), no UPDATED for
+  // the resolved person.
+  std::vector<AlertEvent> at20 = Add(*site, "r1", Obs(20.0));
+  ASSERT_EQ(at20.size(), 1u);
+  EXPECT_EQ(at20[0].type, AlertEventType::kConfirmed);
+  EXPECT_NEAR(at20[0].person.location.x(), 6.0, 1e-9);
+  EXPECT_NE(at20[0].person.id, id);
+  // Still lying there: new detections confirm a new person, never the old id.
+  std::vector<AlertEvent> again = FeedPerson(*site, 21, 31, 2.0, 0.0);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].type, AlertEventType::kConfirmed);
+  EXPECT_NEAR(again[0].person.location.x(), 2.0, 1e-9);
+  EXPECT_NE(again[0].person.id, id);
+  EXPECT_NE(again[0].person.id, at20[0].person.id);
+}
+
+TEST(SiteFusionTest, ResolvingAnUnknownOrResolvedPersonChangesNothing) {
+  auto site = MakeSite();
+  ASSERT_EQ(FeedPerson(*site, 0, 11, 2.0, 0.0).size(), 1u);
+  const uint64_t id = site->People().at(0).id;
+  EXPECT_FALSE(site->Resolve(id + 7).has_value());
+  EXPECT_EQ(site->People().size(), 1u);
+  EXPECT_TRUE(site->Resolve(id).has_value());
+  EXPECT_FALSE(site->Resolve(id).has_value());
+  EXPECT_TRUE(site->People().empty());
 }
 
 // --- Several robots ---------------------------------------------------------

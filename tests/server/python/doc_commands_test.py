@@ -342,6 +342,14 @@ class GrpcurlCommandsTest(DocCommandsTest):
                 for _ in stream:
                     pass
             self.assertEqual(err.exception.code(), grpc.StatusCode.DEADLINE_EXCEEDED)
+        elif method_name == "ResolveAlert":
+            # The doc's example id is in no log of the test server: the
+            # request reaches the handler, which names the id it did not find.
+            call = self.channel.unary_unary(path, **kwargs)
+            with self.assertRaises(grpc.RpcError) as err:
+                call(requests[0], timeout=10)
+            self.assertEqual(err.exception.code(), grpc.StatusCode.NOT_FOUND)
+            self.assertIn(requests[0].alert_id, err.exception.details())
         else:
             call = self.channel.unary_unary(path, **kwargs)
             response = call(requests[0], timeout=10)

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <iostream>
+#include <iterator>
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
@@ -112,11 +114,40 @@ absl::StatusOr<std::vector<v1::AlertEvent>> ServiceState::PublishEvents(
     a.set_sensor_time_s(e.timestamp);
     out.push_back(std::move(a));
   }
-  if (out.empty()) return out;
+  std::vector<v1::AlertEvent> batch;
+  {
+    std::lock_guard<std::mutex> lock(unlogged_mu);
+    auto it = unlogged.find(site_id);
+    if (it != unlogged.end()) batch = std::move(it->second);
+  }
+  const size_t earlier = batch.size();
+  if (earlier == 0 && out.empty()) return out;
+  batch.insert(batch.end(), std::make_move_iterator(out.begin()), std::make_move_iterator(out.end()));
   size_t appended = 0;
-  auto stored = hub->Publish(out, &appended);
+  auto stored = hub->Publish(batch, &appended);
   counters.alerts_logged.fetch_add(appended);
-  return stored;
+  if (!stored.ok()) {
+    std::lock_guard<std::mutex> lock(unlogged_mu);
+    unlogged[site_id].assign(std::make_move_iterator(batch.begin() + appended),
+                             std::make_move_iterator(batch.end()));
+    return absl::Status(stored.status().code(),
+                        absl::StrCat(stored.status().message(), " (", batch.size() - appended,
+                                     " alert event(s) of site '", site_id,
+                                     "' kept, logged before its next ones)"));
+  }
+  {
+    std::lock_guard<std::mutex> lock(unlogged_mu);
+    unlogged.erase(site_id);
+  }
+  return std::vector<v1::AlertEvent>(std::make_move_iterator(stored->begin() + earlier),
+                                     std::make_move_iterator(stored->end()));
+}
+
+size_t ServiceState::UnloggedCount() {
+  std::lock_guard<std::mutex> lock(unlogged_mu);
+  size_t n = 0;
+  for (const auto& [site, events] : unlogged) n += events.size();
+  return n;
 }
 
 void ServiceState::FrameDone() {
@@ -181,6 +212,11 @@ absl::Status FallDetectorService::Load(ServiceDeps deps) {
 FallDetectorService::~FallDetectorService() {
   StopIdleWatchdog();
   StopWorkers();
+  // Events the log refused until the end are lost with the process: say so.
+  if (const size_t n = state_->UnloggedCount(); n > 0) {
+    std::cerr << "floorwatch-server: " << n
+              << " alert event(s) could not be written to the alert log and are lost\n";
+  }
 }
 
 // Every tick (a quarter of the timeout, at most 1 s) each open Patrol

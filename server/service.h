@@ -115,6 +115,11 @@ struct ServiceState {
   std::atomic<int> in_flight{0};  // frames being processed (Patrol and DetectFrame)
   std::mutex event_counts_mu;
   std::map<std::string, int> event_counts;  // alert id -> events published this run
+  // Per site: events the fusion made that the alert log refused (a disk
+  // error), oldest first, appended before the site's next events.
+  std::mutex unlogged_mu;
+  std::map<std::string, std::vector<v1::AlertEvent>> unlogged;
+  size_t UnloggedCount();
   std::mutex idle_mu;
   std::condition_variable idle_cv;
   // Open Patrol streams, for the idle watchdog (session_idle_timeout_s).
@@ -137,7 +142,11 @@ struct ServiceState {
   // Converts the fusion's events to API events (a merge's CLEARED gets
   // merged_into = the surviving person's alert id) and publishes them
   // durably. Called under the site's lock (Site::AddFrame's sink), so the
-  // log has each site's events in the fusion's order.
+  // log has each site's events in the fusion's order. The fusion's state has
+  // advanced when this runs, so events the log refuses are not dropped: they
+  // are kept (`unlogged`) and appended first by the site's next call (empty
+  // `events` only retries them); the error is returned. Returns the stored
+  // events of `events` only (earlier ones reach the subscribers).
   absl::StatusOr<std::vector<v1::AlertEvent>> PublishEvents(const std::string& site_id,
                                                             const std::vector<AlertEvent>& events);
   // UNAVAILABLE while loading or draining, else OK.

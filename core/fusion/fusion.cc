@@ -469,8 +469,24 @@ std::optional<Person> SiteFusion::Resolve(uint64_t id) {
   auto it = people_.find(id);
   if (it == people_.end()) return std::nullopt;
   Person p = it->second.person;
+  // The pending clusters the next validation would give to this person (the
+  // nearest active person within same_person_distance_m on the floor, ties
+  // to the lower id, as RunValidation matches): a cluster nearer to another
+  // person stays that person's support.
+  analyser_.RemoveClustersIf([&](const DetectionCluster& c) {
+    const Eigen::Vector3d mean = c.Mean();
+    uint64_t match = 0;
+    double best = options_.same_person_distance_m();
+    for (const auto& [pid, state] : people_) {
+      const double d = PlanarDistance(state.person.location, mean);
+      if (d < best) {
+        best = d;
+        match = pid;
+      }
+    }
+    return match == id;
+  });
   people_.erase(it);
-  analyser_.RemoveClustersNear(p.location, options_.same_person_distance_m());
   return p;
 }
 

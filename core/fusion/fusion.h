@@ -202,9 +202,10 @@ class SiteFusion {
 
   // An operator resolved person `id`'s alert (the service's ResolveAlert):
   // the person is removed without an event (the caller records the
-  // resolution), and so are the pending clusters within
-  // same_person_distance_m of it, so that the detections already received
-  // there do not confirm it again at the next validation. A person still
+  // resolution), and so are the pending clusters the next validation would
+  // have matched to it (within same_person_distance_m on the floor and
+  // nearer to it than to any other active person), so that the detections
+  // already received there do not confirm it again at once. A person still
   // lying there is confirmed again, as a new person with a new id, once
   // enough new detections pass Algorithm 1 (as the first time). Returns the
   // person as it was, or nullopt when `id` is not an active person.

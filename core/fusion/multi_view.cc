@@ -120,11 +120,11 @@ void MultiViewAnalyser::EvictOldest() {
   ++num_evicted_;
 }
 
-size_t MultiViewAnalyser::RemoveClustersNear(const Eigen::Vector3d& location, double radius) {
+size_t MultiViewAnalyser::RemoveClustersIf(const std::function<bool(const DetectionCluster&)>& drop) {
   size_t removed = 0;
   clusters_.erase(std::remove_if(clusters_.begin(), clusters_.end(),
                                  [&](const DetectionCluster& c) {
-                                   if ((c.Mean() - location).norm() > radius) return false;
+                                   if (!drop(c)) return false;
                                    num_detections_ -= c.detections.size();
                                    ++removed;
                                    return true;

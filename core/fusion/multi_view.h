@@ -118,10 +118,10 @@ class MultiViewAnalyser {
   // validated clusters from the set and returns them in cluster-creation order.
   std::vector<ValidatedCluster> Validate(double now);
 
-  // Drops every pending cluster whose mean lies within `radius` (metres, 3-D)
-  // of `location`, with its detections and looks; returns how many were
-  // dropped. Used when an operator resolves an alert (SiteFusion::Resolve).
-  size_t RemoveClustersNear(const Eigen::Vector3d& location, double radius);
+  // Drops every pending cluster for which `drop` is true, with its
+  // detections and looks; returns how many were dropped. Used when an
+  // operator resolves an alert (SiteFusion::Resolve).
+  size_t RemoveClustersIf(const std::function<bool(const DetectionCluster&)>& drop);
 
   const std::vector<DetectionCluster>& clusters() const { return clusters_; }
   size_t num_detections() const { return num_detections_; }

@@ -4,6 +4,7 @@
 // of that alert; then the site's fusion forgets the person. It runs on the
 // gRPC callback thread: one SQLite read and one durable append, as rare as
 // an operator's click.
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -30,6 +31,15 @@ uint64_t PersonOfThisRun(const ServiceState& state, const v1::Alert& alert) {
   return state.AlertId(alert.site_id(), person) == id ? person : 0;
 }
 
+// A byte below 0x20 or 0x7f (a NUL would cut an id short in tools that
+// read C strings; a newline would forge a line in logs that print it).
+bool HasControlByte(const std::string& s) {
+  return std::any_of(s.begin(), s.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u < 0x20 || u == 0x7f;
+  });
+}
+
 std::string HowCleared(const v1::Alert& a) {
   if (!a.merged_into().empty()) return absl::StrCat("merged into ", a.merged_into());
   return "its place was seen empty";
@@ -53,6 +63,10 @@ grpc::ServerUnaryReactor* HandleResolveAlert(ServiceState* state, grpc::Callback
   if (request->alert_id().empty()) {
     return finish(grpc::StatusCode::INVALID_ARGUMENT, "alert_id is required");
   }
+  if (HasControlByte(request->alert_id()) || HasControlByte(request->resolved_by())) {
+    return finish(grpc::StatusCode::INVALID_ARGUMENT,
+                  "alert_id and resolved_by must not hold control characters");
+  }
   if (request->resolved_by().empty() || request->resolved_by().size() > kMaxResolvedByBytes) {
     return finish(grpc::StatusCode::INVALID_ARGUMENT,
                   absl::StrCat("resolved_by must name who resolves the alert (1..", kMaxResolvedByBytes,
@@ -74,6 +88,12 @@ grpc::ServerUnaryReactor* HandleResolveAlert(ServiceState* state, grpc::Callback
   // Checks the alert again and appends the resolution (under the site's
   // lock when the site is configured in this run).
   auto log = [&]() -> absl::Status {
+    // Events of the site the log refused earlier go first: one of them may
+    // be this alert's UPDATED or CLEARED.
+    if (state->sites.count(site_id) != 0) {
+      auto flushed = state->PublishEvents(site_id, {});
+      if (!flushed.ok()) return flushed.status();
+    }
     auto now = state->alert_log->GetAlert(alert_id);
     if (!now.ok()) return now.status();
     if (!now->has_value()) return absl::NotFoundError(absl::StrCat("no alert '", alert_id, "'"));

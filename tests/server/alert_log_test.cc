@@ -170,6 +170,26 @@ TEST(SqliteAlertLogTest, ResolvedByIsStoredAndTheAlertAndEventCanBeLookedUp) {
   EXPECT_FALSE(no_event->has_value());
 }
 
+TEST(SqliteAlertLogTest, TextWithANulByteIsStoredWhole) {
+  testing::TempDir dir;
+  auto log = OpenSqliteAlertLog(dir.file("alerts.db"));
+  ASSERT_TRUE(log.ok());
+  const std::string id("home/run/1\0tail", 15);
+  v1::AlertEvent e = Event(id + "/1/CONFIRMED", v1::AlertEvent::CONFIRMED);
+  e.set_alert_id(id);
+  ASSERT_TRUE((*log)->Append(e).ok());
+  auto alert = (*log)->GetAlert(id);
+  ASSERT_TRUE(alert.ok() && alert->has_value());
+  EXPECT_EQ((*alert)->alert_id(), id);
+  auto cut = (*log)->GetAlert("home/run/1");  // not the same alert
+  ASSERT_TRUE(cut.ok());
+  EXPECT_FALSE(cut->has_value());
+  auto events = (*log)->ReadAfter(0, "", 10);
+  ASSERT_TRUE(events.ok());
+  ASSERT_EQ(events->size(), 1u);
+  EXPECT_EQ((*events)[0].event_id(), id + "/1/CONFIRMED");
+}
+
 TEST(SqliteAlertLogTest, ResolvedByOnlyOnClearedEventsAndNotWithMergedInto) {
   testing::TempDir dir;
   auto log = OpenSqliteAlertLog(dir.file("alerts.db"));

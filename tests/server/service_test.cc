@@ -3,9 +3,14 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <set>
 #include <thread>
 
 #include <gtest/gtest.h>
+
+#include "absl/strings/match.h"
+#include "absl/strings/str_cat.h"
 
 #include "server/config.h"
 #include "server/convert.h"
@@ -369,6 +374,86 @@ class ResolveAlertTest : public ServiceTest {
   }
 };
 
+// The alert log refuses appends while `fail` is set (a full disk, an I/O
+// error); otherwise the real SQLite log.
+class FlakyAlertLog final : public server::AlertLogInterface {
+ public:
+  FlakyAlertLog(std::unique_ptr<server::AlertLogInterface> real, std::atomic<bool>* fail)
+      : real_(std::move(real)), fail_(fail) {}
+  absl::StatusOr<v1::AlertEvent> Append(const v1::AlertEvent& e) override {
+    if (fail_->load()) return absl::InternalError("alert log: disk I/O error (test)");
+    return real_->Append(e);
+  }
+  absl::StatusOr<std::vector<v1::AlertEvent>> ReadAfter(uint64_t after, const std::string& site,
+                                                        int limit) const override {
+    return real_->ReadAfter(after, site, limit);
+  }
+  absl::StatusOr<std::vector<v1::Alert>> ListAlerts(const std::string& site,
+                                                    int64_t since) const override {
+    return real_->ListAlerts(site, since);
+  }
+  absl::StatusOr<std::optional<v1::Alert>> GetAlert(const std::string& id) const override {
+    return real_->GetAlert(id);
+  }
+  absl::StatusOr<std::optional<v1::AlertEvent>> FindEvent(const std::string& id) const override {
+    return real_->FindEvent(id);
+  }
+  uint64_t LastSequence() const override { return real_->LastSequence(); }
+
+ private:
+  std::unique_ptr<server::AlertLogInterface> real_;
+  std::atomic<bool>* fail_;
+};
+
+TEST_F(ResolveAlertTest, EventsTheLogRefusedAreLoggedBeforeTheSitesNextOnes) {
+  std::atomic<bool> fail{true};
+  auto real = server::OpenSqliteAlertLog(dir_.file("flaky.db"));
+  ASSERT_TRUE(real.ok()) << real.status();
+  server::ServiceDeps deps = FakeDeps(0);
+  deps.alert_log = std::make_unique<FlakyAlertLog>(std::move(*real), &fail);
+  auto started = FloorwatchServer::Start(config_, std::move(deps));
+  ASSERT_TRUE(started.ok()) << started.status();
+  server_ = std::move(*started);
+  stub_ = Connect(server_->port());
+
+  // The validation that confirms the person cannot be logged: the stream
+  // ends with INTERNAL, the CONFIRMED is kept.
+  const v1::SessionStart start = TestStart();
+  std::vector<v1::PatrolRequest> frames;
+  for (int i = 0; i < 25; ++i) frames.push_back(TestFrame(100.0 + 0.1 * i, 2000));
+  grpc::Status s = RunPatrol(&start, frames);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INTERNAL) << s.error_message();
+  EXPECT_NE(s.error_message().find("kept, logged before its next ones"), std::string::npos)
+      << s.error_message();
+  EXPECT_EQ(LastSequence(), 0u);
+  EXPECT_GE(Info().counters().alerts_unlogged(), 1u);
+  // Nothing is in the log yet, so there is no alert to resolve.
+  EXPECT_EQ(Resolve("home/x/1", "carer").error_code(), grpc::StatusCode::NOT_FOUND);
+
+  // The log is back: the site's next frame logs the kept events first.
+  fail = false;
+  std::vector<v1::PatrolResponse> next = PatrolPerson(103.0, 5);
+  EXPECT_EQ(Info().counters().alerts_unlogged(), 0u);
+  std::vector<v1::AlertEvent> log = LoggedEvents();
+  ASSERT_FALSE(log.empty());
+  EXPECT_EQ(log[0].type(), v1::AlertEvent::CONFIRMED);
+  EXPECT_EQ(log[0].sequence(), 1u);
+  EXPECT_NEAR(log[0].sensor_time_s(), 101.0, 0.051);  // the refused validation
+  const std::string alert_id = log[0].alert_id();
+  EXPECT_EQ(log[0].event_id(), alert_id + "/1/CONFIRMED");
+  std::set<std::string> ids;
+  int n = 0;
+  for (const v1::AlertEvent& e : log) {
+    EXPECT_TRUE(ids.insert(e.event_id()).second) << "logged twice: " << e.event_id();
+    if (e.alert_id() == alert_id) {
+      EXPECT_TRUE(absl::StartsWith(e.event_id(), absl::StrCat(alert_id, "/", ++n, "/")))
+          << e.event_id();
+    }
+  }
+  // And the alert can be resolved as usual.
+  EXPECT_TRUE(Resolve(alert_id, "carer").ok());
+}
+
 TEST_F(ResolveAlertTest, AResolvedAlertIsClearedForEveryoneAndTheFusionForgetsIt) {
   StartServer(config_);
   PatrolPerson(100.0, 25);
@@ -441,6 +526,9 @@ TEST_F(ResolveAlertTest, BadRequestsGetTheirStatusAndChangeNothing) {
            {"", "carer", grpc::StatusCode::INVALID_ARGUMENT},
            {alert_id, "", grpc::StatusCode::INVALID_ARGUMENT},
            {alert_id, std::string(129, 'x'), grpc::StatusCode::INVALID_ARGUMENT},
+           {alert_id, "carer\nCLEARED home/1/1", grpc::StatusCode::INVALID_ARGUMENT},
+           {alert_id + std::string(1, '\0') + "junk", "carer", grpc::StatusCode::INVALID_ARGUMENT},
+           {alert_id, std::string("ca\0rer", 6), grpc::StatusCode::INVALID_ARGUMENT},
            {"home/0/1", "carer", grpc::StatusCode::NOT_FOUND},
            {alert_id + "0", "carer", grpc::StatusCode::NOT_FOUND},
        }) {

@@ -446,6 +446,37 @@ TEST(SiteFusionTest, AResolvedPersonIsRemovedWithTheDetectionsPendingThere) {
   EXPECT_NE(again[0].person.id, at20[0].person.id);
 }
 
+TEST(SiteFusionTest, ResolvingMeasuresOnTheFloorAndLeavesANeighboursSupport) {
+  auto site = MakeSite();
+  // Two people 1.6 m apart (same_person_distance_m = linkage = 1.0 m).
+  for (double t = 0; t < 10; t += 1.0) {
+    EXPECT_TRUE(Add(*site, "r1", Obs(t, {At(2.0, 0.0), At(3.6, 0.0)})).empty());
+  }
+  // Pending after the validation at 10: a cluster 0.8 m from A on the floor
+  // but 0.7 m higher (1.06 m in 3-D: still A's for the fusion, which
+  // matches on the floor), and one within 1 m of both people, 0.85 m from A
+  // and 0.75 m from B: B's.
+  std::vector<AlertEvent> confirmed;
+  for (double t = 10; t < 16; t += 1.0) {
+    Detection high = At(2.0, 0.8);
+    high.centroid.z() = 0.85;
+    high.obb.center = high.centroid;
+    for (AlertEvent& e : Add(*site, "r1", Obs(t, {high, At(2.85, 0.0)}))) confirmed.push_back(e);
+  }
+  ASSERT_EQ(confirmed.size(), 2u);
+  const uint64_t a = confirmed[0].person.location.x() < 3 ? confirmed[0].person.id
+                                                           : confirmed[1].person.id;
+  ASSERT_EQ(site->Snapshot().clusters.size(), 2u);
+  ASSERT_TRUE(site->Resolve(a).has_value());
+  // The high cluster went with A; the one nearer to B stays B's support.
+  ASSERT_EQ(site->Snapshot().clusters.size(), 1u);
+  EXPECT_NEAR(site->Snapshot().clusters[0].location.x(), 2.85, 1e-9);
+  std::vector<AlertEvent> at20 = Add(*site, "r1", Obs(20.0));
+  ASSERT_EQ(at20.size(), 1u);
+  EXPECT_EQ(at20[0].type, AlertEventType::kUpdated);  // B, not a new person
+  EXPECT_NE(at20[0].person.id, a);
+}
+
 TEST(SiteFusionTest, ResolvingAnUnknownOrResolvedPersonChangesNothing) {
   auto site = MakeSite();
   ASSERT_EQ(FeedPerson(*site, 0, 11, 2.0, 0.0).size(), 1u);

@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <pcl/ModelCoefficients.h>
+#include <pcl/console/print.h>
 #include <pcl/filters/extract_indices.h>
 #include <pcl/filters/passthrough.h>
 #include <pcl/filters/statistical_outlier_removal.h>
@@ -792,6 +793,10 @@ absl::StatusOr<Roi> PreprocessReference(const PointCloud& cloud,
       const float rh = std::hypot(p.x - cam.x(), p.y - cam.y());
       (rh < o.floor_split_m() ? near_idx : far_idx)->push_back(i);
     }
+    // A half without a plane is reported in the diagnostics; PCL's own
+    // "RANSAC found no model" lines on stderr would only be noise (a
+    // process-wide setting, as in core/io/pcd_io.cc).
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
     pcl::SACSegmentation<pcl::PointXYZ> seg;
     seg.setOptimizeCoefficients(true);
     seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);

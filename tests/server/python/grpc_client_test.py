@@ -6,7 +6,7 @@ Usage (ctest runs it): grpc_client_test.py TEST_SERVER PROTO_DIR OUT_DIR
 Generates the Python stubs from proto/ (and the reflection proto beside
 this file) into OUT_DIR with grpc_tools.protoc, starts the server on a free
 loopback port, and checks DetectFrame, Patrol, WatchAlerts, ListAlerts,
-GetServerInfo and server reflection.
+ResolveAlert, GetServerInfo and server reflection.
 """
 import os
 import struct
@@ -105,6 +105,19 @@ class GrpcClientTest(unittest.TestCase):
         self.assertIn(alerts[0].alert_id, [a.alert_id for a in listed.alerts])
         info = self.stub.GetServerInfo(pb.GetServerInfoRequest(), timeout=10)
         self.assertGreaterEqual(info.counters.sessions_created, 1)
+
+        # A backend resolves the alert; it leaves the active list.
+        resolved = self.stub.ResolveAlert(pb.ResolveAlertRequest(
+            alert_id=alerts[0].alert_id, resolved_by="py-backend"), timeout=10)
+        self.assertFalse(resolved.alert.active)
+        self.assertEqual(resolved.alert.resolved_by, "py-backend")
+        self.assertEqual(resolved.event.type, pb.AlertEvent.CLEARED)
+        active = self.stub.ListAlerts(pb.ListAlertsRequest(only_active=True), timeout=10)
+        self.assertNotIn(alerts[0].alert_id, [a.alert_id for a in active.alerts])
+        with self.assertRaises(grpc.RpcError) as err:
+            self.stub.ResolveAlert(pb.ResolveAlertRequest(alert_id="home/0/1", resolved_by="py"),
+                                   timeout=10)
+        self.assertEqual(err.exception.code(), grpc.StatusCode.NOT_FOUND)
 
     def test_reflection_lists_the_service(self):
         stub = reflection_pb2_grpc.ServerReflectionStub(self.channel)

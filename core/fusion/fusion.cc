@@ -64,6 +64,10 @@ absl::Status ValidateFusionOptions(const v1::FusionOptions& o) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "FusionOptions.min_detection_ratio = %g, must be in 0..1", o.min_detection_ratio()));
   }
+  if (!std::isfinite(o.min_mean_score())) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "FusionOptions.min_mean_score = %g, must be finite", o.min_mean_score()));
+  }
   if (o.min_detections() < 1) {
     return absl::InvalidArgumentError(
         absl::StrFormat("FusionOptions.min_detections = %d, must be >= 1", o.min_detections()));

@@ -163,8 +163,15 @@ std::vector<ValidatedCluster> MultiViewAnalyser::Validate(double now) {
     // Gate 4 (beyond the paper): detections per frame that looked at the place.
     const bool ratio_ok = options_.min_detection_ratio() <= 0 || c.looks.empty() ||
                           count >= options_.min_detection_ratio() * static_cast<double>(c.looks.size());
+    // Gate 5 (beyond the paper): the mean decision value of its detections.
+    bool score_ok = true;
+    if (options_.min_mean_score() > 0) {
+      double sum = 0.0;
+      for (const TimedDetection& d : c.detections) sum += d.score;
+      score_ok = count > 0 && sum / count >= options_.min_mean_score();
+    }
     if (frequency >= options_.min_frequency_hz() &&
-        static_cast<int>(c.detections.size()) >= options_.min_detections() && ratio_ok) {
+        static_cast<int>(c.detections.size()) >= options_.min_detections() && ratio_ok && score_ok) {
       ValidatedCluster v;
       v.cluster_id = c.id;
       v.location = c.Mean();

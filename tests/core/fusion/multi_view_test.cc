@@ -69,6 +69,26 @@ TEST(MultiViewAnalyserTest, CountGateNeedsFiveDetections) {
   EXPECT_DOUBLE_EQ(v[0].frequency_hz, 1.25);
 }
 
+TEST(MultiViewAnalyserTest, ScoreGateHoldsClustersOfLowMeanScoreAndIsOffByDefault) {
+  auto run = [](double min_mean_score, double score) {
+    v1::FusionOptions o;
+    if (min_mean_score != 0) o.set_min_mean_score(min_mean_score);
+    MultiViewAnalyser a{o};
+    for (int i = 0; i < 5; ++i) {
+      TimedDetection d = D(0.0, 0.0, i);
+      d.score = i == 0 ? score + 0.4 : score - 0.1;  // mean: score
+      a.Add(d);
+    }
+    return a.Validate(10);
+  };
+  EXPECT_EQ(run(0.0, 0.05).size(), 1u);   // off: any score
+  EXPECT_EQ(run(0.5, 0.49).size(), 0u);   // mean below the gate
+  std::vector<ValidatedCluster> v = run(0.5, 0.5);  // inclusive
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_NEAR(v[0].mean_score, 0.5, 1e-12);
+  EXPECT_EQ(run(-1.0, 0.05).size(), 1u);  // 0 or below: off
+}
+
 TEST(MultiViewAnalyserTest, FrequencyGateIsInclusiveAtOneHertz) {
   MultiViewAnalyser a{v1::FusionOptions()};
   for (int i = 0; i < 5; ++i) a.Add(D(0.0, 0.0, 1.25 * i));  // 5 over 5 s = 1 Hz

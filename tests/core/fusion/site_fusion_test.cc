@@ -1,6 +1,7 @@
 #include "core/fusion/fusion.h"
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <random>
@@ -653,6 +654,16 @@ TEST(SiteFusionTest, InvalidOptionsNameTheField) {
   period.set_validation_period_s(0);
   EXPECT_NE(SiteFusion::Create(period).status().message().find("validation_period_s"),
             std::string::npos);
+}
+
+TEST(SiteFusionTest, MinMeanScoreMustBeFinite) {
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    v1::FusionOptions options;
+    options.set_min_mean_score(bad);
+    absl::StatusOr<std::unique_ptr<SiteFusion>> site = SiteFusion::Create(options);
+    EXPECT_EQ(site.status().code(), absl::StatusCode::kInvalidArgument) << bad;
+    EXPECT_NE(site.status().message().find("min_mean_score"), std::string::npos);
+  }
 }
 
 TEST(SiteFusionTest, MinDetectionRatioMustBeAFraction) {

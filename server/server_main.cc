@@ -1,8 +1,9 @@
 // floorwatch-server: the gRPC fallen-person detection service.
 //
 //   floorwatch-server --config deploy/floorwatch-server.yaml
-//   floorwatch-server --listen 127.0.0.1:0 --port-file /tmp/port \
+//   floorwatch-server --listen 127.0.0.1:0 --port-file /tmp/port
 //       --models models/default --site home=maps/home.yaml --alert-db /tmp/alerts.db
+//   (one command line)
 //
 // SIGTERM / SIGINT: drain (refuse new work, finish in-flight frames), stop.
 #include <signal.h>

@@ -203,7 +203,9 @@ TEST_F(ServiceTest, TheEndOfAPatrolValidatesWhatWasSeenSinceTheLastValidation) {
   std::vector<v1::PatrolResponse> responses;
   ASSERT_TRUE(RunPatrol(&start, frames, &responses).ok());
   for (const auto& r : responses) {
-    if (r.has_frame()) EXPECT_EQ(r.frame().alerts_size(), 0);  // no validation was due
+    if (r.has_frame()) {
+      EXPECT_EQ(r.frame().alerts_size(), 0);  // no validation was due
+    }
   }
   grpc::ClientContext ctx;
   v1::ListAlertsResponse list;

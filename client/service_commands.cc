@@ -470,6 +470,12 @@ int RunStatus(const Connection& conn) {
       info.active_sessions(), c.sessions_created(), c.sessions_destroyed(), c.frames_processed(),
       c.frames_rejected(), c.detect_frame_calls(), c.alerts_logged(), c.watchers(),
       info.resident_bytes() / 1048576.0);
+  if (c.alerts_unlogged() > 0) {
+    std::cout << absl::StrFormat(
+        "WARNING: %d alert event(s) the alert log refused are held in memory (check the "
+        "alert database's disk); they are logged before their site's next events\n",
+        c.alerts_unlogged());
+  }
   grpc::ClientContext ctx;
   conn.Prepare(&ctx);
   v1::ListAlertsRequest req;

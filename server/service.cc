@@ -133,7 +133,7 @@ absl::StatusOr<std::vector<v1::AlertEvent>> ServiceState::PublishEvents(
     return absl::Status(stored.status().code(),
                         absl::StrCat(stored.status().message(), " (", batch.size() - appended,
                                      " alert event(s) of site '", site_id,
-                                     "' kept, logged before its next ones)"));
+                                     "' kept in memory, logged before its next ones)"));
   }
   {
     std::lock_guard<std::mutex> lock(unlogged_mu);

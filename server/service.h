@@ -145,8 +145,9 @@ struct ServiceState {
   // log has each site's events in the fusion's order. The fusion's state has
   // advanced when this runs, so events the log refuses are not dropped: they
   // are kept (`unlogged`) and appended first by the site's next call (empty
-  // `events` only retries them); the error is returned. Returns the stored
-  // events of `events` only (earlier ones reach the subscribers).
+  // `events` only retries them); the error is returned, and the Patrol
+  // handler answers the frame anyway, with it as a diagnostic. Returns the
+  // stored events of `events` only (earlier ones reach the subscribers).
   absl::StatusOr<std::vector<v1::AlertEvent>> PublishEvents(const std::string& site_id,
                                                             const std::vector<AlertEvent>& events);
   // UNAVAILABLE while loading or draining, else OK.

@@ -37,6 +37,9 @@
 //      that fires on a few frames in ten fails it at any frame rate while a
 //      person glimpsed briefly but detected in most of those frames passes.
 //      A cluster no frame with a view looked at is not held by it.
+//   5. beyond the paper, off by default (min_mean_score <= 0): the mean
+//      cluster-SVM score of the cluster's detections (after the age pruning)
+//      must reach min_mean_score.
 // Clusters are visited in creation order, so the output is deterministic.
 //
 // Beyond the paper, for bounded memory: at validation, clusters whose newest

@@ -55,7 +55,10 @@ class PatrolReactor final
         auto ended = site_->EndPatrol(
             robot_id_, site_->active_sessions().load() - 1,
             [&](const std::vector<AlertEvent>& events) -> absl::Status {
-              return state_->PublishEvents(site_->id(), events).status();
+              // A log failure keeps the events for the site's next append
+              // (PublishEvents); the patrol still ends cleanly.
+              state_->PublishEvents(site_->id(), events).status().IgnoreError();
+              return absl::OkStatus();
             });
         if (!ended.ok()) {
           FinishLocked(ToGrpcStatus(ended.status()));
@@ -324,11 +327,19 @@ class PatrolReactor final
     // The events are logged under the site's lock: with several robots on
     // one site, the log keeps the fusion's order (a person's CONFIRMED is
     // never logged after its CLEARED).
+    // When the log refuses them, the events are kept and logged before the
+    // site's next ones (PublishEvents), and the frame is still answered,
+    // without them and with a diagnostic: detection goes on while the alert
+    // log's disk is full.
     std::vector<v1::AlertEvent> logged;
+    absl::Status log_error;
     auto fused = site_->AddFrame(robot_id_, *frame, intrinsics_, result->detections,
                                  [&](const std::vector<AlertEvent>& events) -> absl::Status {
                                    auto stored = state_->PublishEvents(site_->id(), events);
-                                   if (!stored.ok()) return stored.status();
+                                   if (!stored.ok()) {
+                                     log_error = stored.status();
+                                     return absl::OkStatus();
+                                   }
                                    logged = std::move(*stored);
                                    return absl::OkStatus();
                                  });
@@ -339,6 +350,7 @@ class PatrolReactor final
     out->set_frame_index(frame_index_++);
     for (v1::AlertEvent& e : logged) *out->add_alerts() = std::move(e);
     for (std::string& d : fused->diagnostics) out->add_diagnostics(std::move(d));
+    if (!log_error.ok()) out->add_diagnostics(std::string(log_error.message()));
     for (const Person& p : fused->people) {
       PersonToProto(p, state_->AlertId(site_->id(), p.id), out->add_people());
     }

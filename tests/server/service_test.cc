@@ -407,37 +407,50 @@ class FlakyAlertLog final : public server::AlertLogInterface {
   std::atomic<bool>* fail_;
 };
 
-TEST_F(ResolveAlertTest, EventsTheLogRefusedAreLoggedBeforeTheSitesNextOnes) {
-  std::atomic<bool> fail{true};
-  auto real = server::OpenSqliteAlertLog(dir_.file("flaky.db"));
-  ASSERT_TRUE(real.ok()) << real.status();
-  server::ServiceDeps deps = FakeDeps(0);
-  deps.alert_log = std::make_unique<FlakyAlertLog>(std::move(*real), &fail);
-  auto started = FloorwatchServer::Start(config_, std::move(deps));
-  ASSERT_TRUE(started.ok()) << started.status();
-  server_ = std::move(*started);
-  stub_ = Connect(server_->port());
+class FlakyLogTest : public ResolveAlertTest {
+ protected:
+  void StartWithFlakyLog() {
+    auto real = server::OpenSqliteAlertLog(dir_.file("flaky.db"));
+    ASSERT_TRUE(real.ok()) << real.status();
+    server::ServiceDeps deps = FakeDeps(0);
+    deps.alert_log = std::make_unique<FlakyAlertLog>(std::move(*real), &fail_);
+    auto started = FloorwatchServer::Start(config_, std::move(deps));
+    ASSERT_TRUE(started.ok()) << started.status();
+    server_ = std::move(*started);
+    stub_ = Connect(server_->port());
+  }
+  std::atomic<bool> fail_{false};
+};
 
-  // The validation that confirms the person cannot be logged: the stream
-  // ends with INTERNAL, the CONFIRMED is kept.
-  const v1::SessionStart start = TestStart();
-  std::vector<v1::PatrolRequest> frames;
-  for (int i = 0; i < 25; ++i) frames.push_back(TestFrame(100.0 + 0.1 * i, 2000));
-  grpc::Status s = RunPatrol(&start, frames);
-  EXPECT_EQ(s.error_code(), grpc::StatusCode::INTERNAL) << s.error_message();
-  EXPECT_NE(s.error_message().find("kept, logged before its next ones"), std::string::npos)
-      << s.error_message();
+TEST_F(FlakyLogTest, FramesAreAnsweredAndRefusedEventsAreLoggedBeforeTheSitesNextOnes) {
+  StartWithFlakyLog();
+  fail_ = true;
+  // The validations that confirm and update the person cannot be logged:
+  // every frame is still answered, without alert events, with the log's
+  // error as a diagnostic; the events are kept.
+  std::vector<v1::PatrolResponse> during = PatrolPerson(100.0, 25);
+  ASSERT_EQ(during.size(), 26u);
+  int with_diagnostic = 0;
+  for (const v1::PatrolResponse& r : during) {
+    if (!r.has_frame()) continue;
+    EXPECT_EQ(r.frame().kept_size(), 1);
+    EXPECT_EQ(r.frame().alerts_size(), 0);
+    for (const std::string& d : r.frame().diagnostics()) {
+      if (absl::StrContains(d, "kept in memory, logged before its next ones")) ++with_diagnostic;
+    }
+  }
+  EXPECT_GT(with_diagnostic, 0);
   EXPECT_EQ(LastSequence(), 0u);
-  EXPECT_GE(Info().counters().alerts_unlogged(), 1u);
-  // Nothing is in the log yet, so there is no alert to resolve.
-  EXPECT_EQ(Resolve("home/x/1", "carer").error_code(), grpc::StatusCode::NOT_FOUND);
+  const uint64_t held = Info().counters().alerts_unlogged();
+  EXPECT_GE(held, 2u);  // the CONFIRMED and at least one UPDATED
 
   // The log is back: the site's next frame logs the kept events first.
-  fail = false;
+  fail_ = false;
   std::vector<v1::PatrolResponse> next = PatrolPerson(103.0, 5);
   EXPECT_EQ(Info().counters().alerts_unlogged(), 0u);
+  EXPECT_EQ(Info().counters().alerts_logged(), LastSequence());
   std::vector<v1::AlertEvent> log = LoggedEvents();
-  ASSERT_FALSE(log.empty());
+  ASSERT_GE(log.size(), held);
   EXPECT_EQ(log[0].type(), v1::AlertEvent::CONFIRMED);
   EXPECT_EQ(log[0].sequence(), 1u);
   EXPECT_NEAR(log[0].sensor_time_s(), 101.0, 0.051);  // the refused validation
@@ -452,8 +465,41 @@ TEST_F(ResolveAlertTest, EventsTheLogRefusedAreLoggedBeforeTheSitesNextOnes) {
           << e.event_id();
     }
   }
-  // And the alert can be resolved as usual.
-  EXPECT_TRUE(Resolve(alert_id, "carer").ok());
+  // The held events reach subscribers, not a later FrameResult.
+  for (const v1::PatrolResponse& r : next) {
+    for (const v1::AlertEvent& a : r.frame().alerts()) {
+      EXPECT_GT(a.sequence(), held) << a.event_id();
+    }
+  }
+}
+
+TEST_F(FlakyLogTest, AResolutionWaitsForTheHeldEventsOfItsAlert) {
+  StartWithFlakyLog();
+  PatrolPerson(100.0, 25);  // logged: CONFIRMED, UPDATED...
+  const std::string alert_id = List(true).at(0).alert_id();
+  fail_ = true;
+  PatrolPerson(103.0, 25);  // more UPDATEDs of the same alert, held
+  ASSERT_GE(Info().counters().alerts_unlogged(), 1u);
+  // While they cannot be logged, neither can the resolution.
+  grpc::Status s = Resolve(alert_id, "carer");
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INTERNAL) << s.error_message();
+  fail_ = false;
+  v1::ResolveAlertResponse resolved;
+  s = Resolve(alert_id, "carer", &resolved);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  EXPECT_EQ(Info().counters().alerts_unlogged(), 0u);
+  // In the log, the alert's RESOLVED is its last event: the held UPDATEDs
+  // came first.
+  std::vector<v1::AlertEvent> mine;
+  for (const v1::AlertEvent& e : LoggedEvents()) {
+    if (e.alert_id() == alert_id) mine.push_back(e);
+  }
+  ASSERT_GE(mine.size(), 3u);
+  EXPECT_EQ(mine.back().event_id(), alert_id + "/RESOLVED");
+  EXPECT_EQ(mine.back().sequence(), resolved.event().sequence());
+  for (size_t k = 0; k + 1 < mine.size(); ++k) {
+    EXPECT_NE(mine[k].type(), v1::AlertEvent::CLEARED) << mine[k].event_id();
+  }
 }
 
 TEST_F(ResolveAlertTest, AResolvedAlertIsClearedForEveryoneAndTheFusionForgetsIt) {

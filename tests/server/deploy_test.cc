@@ -82,7 +82,9 @@ TEST(DeployTest, DockerfilePathsAgreeWithTheRepoTheBuildAndTheConfig) {
   for (std::sregex_iterator it(docker.begin(), docker.end(), copy_from_context), end; it != end;
        ++it) {
     const std::string source = (*it)[1];
-    if (source != ".") EXPECT_TRUE(Exists(source)) << source;
+    if (source != ".") {
+      EXPECT_TRUE(Exists(source)) << source;
+    }
     destinations.insert((*it)[2]);
   }
   EXPECT_TRUE(destinations.count("/etc/floorwatch/floorwatch-server.yaml"));

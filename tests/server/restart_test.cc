@@ -145,7 +145,9 @@ TEST(RestartTest, AlertsSurviveKillAndSubscriberResumesWithoutLoss) {
   for (size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(resumed[i].event_id(), expected[i].event_id()) << i;
     EXPECT_EQ(resumed[i].sequence(), expected[i].sequence()) << i;
-    if (i > 0) EXPECT_GT(resumed[i].sequence(), resumed[i - 1].sequence());
+    if (i > 0) {
+      EXPECT_GT(resumed[i].sequence(), resumed[i - 1].sequence());
+    }
   }
   server.Kill(SIGTERM);
 }

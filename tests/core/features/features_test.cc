@@ -284,7 +284,9 @@ TEST(ClusterFeaturesTest, ShareByPointsWeighsEachPatchByItsPoints) {
   EXPECT_NEAR(by_points.features[4], 20.0f / 22.0f, 1e-6);  // 20 of 22 points
   // The other features are the same.
   for (int k = 0; k < kClusterFeatureCount; ++k) {
-    if (k != 4) EXPECT_EQ(by_points.features[k], by_patch.features[k]) << k;
+    if (k != 4) {
+      EXPECT_EQ(by_points.features[k], by_patch.features[k]) << k;
+    }
   }
 }
 

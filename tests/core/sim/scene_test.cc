@@ -243,7 +243,9 @@ TEST(SceneTest, TableTopsAreInTheMapOnlyWhenAskedAndTheSceneDoesNotDependOnIt) {
   EXPECT_EQ(free_in_laser, top_cells);
   // Everything the laser map holds, the map with the tops holds too.
   for (size_t i = 0; i < map_laser.data.size(); ++i) {
-    if (map_laser.data[i] == OccupancyMap::kOccupied) ASSERT_EQ(map_tops.data[i], OccupancyMap::kOccupied);
+    if (map_laser.data[i] == OccupancyMap::kOccupied) {
+      ASSERT_EQ(map_tops.data[i], OccupancyMap::kOccupied);
+    }
   }
 }
 
@@ -262,8 +264,11 @@ TEST(SceneTest, FallenPeopleAreNotInTheMapButHaveIds) {
     EXPECT_NE(map.ValueAt(p.x, p.y), OccupancyMap::kUnknown);
   }
   for (const auto& obj : scene->objects) {
-    if (obj.kind == ObjectKind::kFallenPerson) EXPECT_GE(obj.label, 1);
-    else EXPECT_EQ(obj.label, 0) << obj.name;
+    if (obj.kind == ObjectKind::kFallenPerson) {
+      EXPECT_GE(obj.label, 1);
+    } else {
+      EXPECT_EQ(obj.label, 0) << obj.name;
+    }
   }
 }
 

@@ -470,6 +470,11 @@ int RunStatus(const Connection& conn) {
       info.active_sessions(), c.sessions_created(), c.sessions_destroyed(), c.frames_processed(),
       c.frames_rejected(), c.detect_frame_calls(), c.alerts_logged(), c.watchers(),
       info.resident_bytes() / 1048576.0);
+  if (c.alerts_adopted() > 0) {
+    std::cout << absl::StrFormat(
+        "alerts taken over from an earlier server run (still active in the log at start): %d\n",
+        c.alerts_adopted());
+  }
   if (c.alerts_unlogged() > 0) {
     std::cout << absl::StrFormat(
         "WARNING: %d alert event(s) the alert log refused are held in memory (check the "

@@ -4,10 +4,13 @@
 
 #include <fstream>
 #include <iostream>
+#include <algorithm>
 #include <iterator>
+#include <limits>
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "server/auth.h"
 #include "server/handlers/handlers.h"
@@ -73,7 +76,84 @@ grpc::Status ServiceState::CheckAuth(const grpc::CallbackServerContext* ctx) con
 }
 
 std::string ServiceState::AlertId(const std::string& site_id, uint64_t person_id) const {
+  auto adopted = adopted_alert_ids.find({site_id, person_id});
+  if (adopted != adopted_alert_ids.end()) return adopted->second;
   return absl::StrCat(site_id, "/", run_id, "/", person_id);
+}
+
+uint64_t ServiceState::PersonOf(const std::string& site_id, const std::string& alert_id) const {
+  auto adopted = adopted_person_ids.find(alert_id);
+  if (adopted != adopted_person_ids.end()) return adopted->second;
+  const size_t slash = alert_id.rfind('/');
+  if (slash == std::string::npos) return 0;
+  uint64_t person = 0;
+  if (!absl::SimpleAtoi(alert_id.substr(slash + 1), &person) || person == 0) return 0;
+  // An id of this run whose number an adopted alert took is not this run's.
+  if (adopted_alert_ids.count({site_id, person}) != 0) return 0;
+  return AlertId(site_id, person) == alert_id ? person : 0;
+}
+
+namespace {
+
+// n of an event id `<alert_id>/<n>/<TYPE>` of `alert_id`, 0 when it is not one.
+int EventNumber(const std::string& alert_id, const std::string& event_id) {
+  const std::string prefix = absl::StrCat(alert_id, "/");
+  if (!absl::StartsWith(event_id, prefix)) return 0;
+  const std::string rest = event_id.substr(prefix.size());
+  const size_t slash = rest.find('/');
+  int n = 0;
+  if (slash == std::string::npos || !absl::SimpleAtoi(rest.substr(0, slash), &n) || n <= 0) return 0;
+  return n;
+}
+
+}  // namespace
+
+absl::StatusOr<uint64_t> ServiceState::AdoptActiveAlerts() {
+  uint64_t adopted = 0;
+  for (auto& [site_id, site] : sites) {
+    // Active only: nothing was cleared at or after the end of time.
+    auto alerts = alert_log->ListAlerts(site_id, std::numeric_limits<int64_t>::max());
+    if (!alerts.ok()) return alerts.status();
+    std::vector<v1::Alert> active;
+    for (v1::Alert& a : *alerts) {
+      if (a.active()) active.push_back(std::move(a));
+    }
+    // Oldest first: the fusion merges a newer person into an older one.
+    std::sort(active.begin(), active.end(), [](const v1::Alert& a, const v1::Alert& b) {
+      if (a.confirmed_unix_ms() != b.confirmed_unix_ms()) return a.confirmed_unix_ms() < b.confirmed_unix_ms();
+      return a.last_sequence() < b.last_sequence();
+    });
+    for (const v1::Alert& a : active) {
+      // This run continues the numbering of the alert's event ids.
+      int n = 0;
+      if (a.last_sequence() > 0) {
+        auto last = alert_log->ReadAfter(a.last_sequence() - 1, site_id, 1);
+        if (!last.ok()) return last.status();
+        if (!last->empty() && last->front().alert_id() == a.alert_id()) {
+          n = EventNumber(a.alert_id(), last->front().event_id());
+        }
+      }
+      if (n == 0) {
+        std::cerr << "floorwatch-server: active alert '" << a.alert_id()
+                  << "' not adopted: its latest event id cannot be read; it stays active until "
+                     "resolved (ResolveAlert)\n";
+        continue;
+      }
+      const Eigen::Vector3d at(a.position().x(), a.position().y(), a.position().z());
+      auto person = site->Adopt(at, a.num_detections());
+      if (!person.ok()) {
+        std::cerr << "floorwatch-server: active alert '" << a.alert_id()
+                  << "' not adopted: " << person.status().message() << "\n";
+        continue;
+      }
+      adopted_alert_ids[{site_id, *person}] = a.alert_id();
+      adopted_person_ids[a.alert_id()] = *person;
+      event_counts[a.alert_id()] = n;
+      ++adopted;
+    }
+  }
+  adopted_alerts = adopted;
+  return adopted;
 }
 
 absl::StatusOr<std::vector<v1::AlertEvent>> ServiceState::PublishEvents(
@@ -198,6 +278,12 @@ absl::Status FallDetectorService::Load(ServiceDeps deps) {
     state->alert_log = std::move(*log);
   }
   state->hub = std::make_unique<AlertHub>(state->alert_log.get());
+  auto adopted = state->AdoptActiveAlerts();
+  if (!adopted.ok()) return adopted.status();
+  if (*adopted > 0) {
+    std::cerr << "floorwatch-server: " << *adopted
+              << " alert(s) still active from an earlier run taken over by the fusion\n";
+  }
   if (!config.tokens_file().empty()) {
     auto tokens = LoadTokensFile(config.tokens_file());
     if (!tokens.ok()) return tokens.status();

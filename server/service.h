@@ -22,6 +22,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <grpcpp/grpcpp.h>
@@ -114,7 +115,14 @@ struct ServiceState {
   std::atomic<bool> draining{false};
   std::atomic<int> in_flight{0};  // frames being processed (Patrol and DetectFrame)
   std::mutex event_counts_mu;
-  std::map<std::string, int> event_counts;  // alert id -> events published this run
+  // alert id -> n of its latest event id (`<alert_id>/<n>/<TYPE>`): events
+  // published this run, after those of an earlier run for an adopted alert.
+  std::map<std::string, int> event_counts;
+  // Alerts of earlier runs still ACTIVE in the log at start, taken over by
+  // the sites' fusion (AdoptActiveAlerts); written by Load only, then read.
+  std::map<std::pair<std::string, uint64_t>, std::string> adopted_alert_ids;  // (site, person) -> alert
+  std::map<std::string, uint64_t> adopted_person_ids;  // alert id -> the fusion's person id
+  uint64_t adopted_alerts = 0;
   // Per site: events the fusion made that the alert log refused (a disk
   // error), oldest first, appended before the site's next events.
   std::mutex unlogged_mu;
@@ -137,8 +145,20 @@ struct ServiceState {
   // UNAUTHENTICATED unless tokens is empty or the call carries
   // `authorization: Bearer <token>` with a known token.
   grpc::Status CheckAuth(const grpc::CallbackServerContext* ctx) const;
-  // `<site>/<run>/<person>`: the alert id of a site's person in this run.
+  // The alert id of a site's person: `<site>/<run>/<person>` for a person
+  // this run validated, the alert's own id for an adopted one.
   std::string AlertId(const std::string& site_id, uint64_t person_id) const;
+  // The fusion's person id of an alert of this run or an adopted one, 0 for
+  // any other (an alert of an earlier run already cleared, or of a site no
+  // longer configured).
+  uint64_t PersonOf(const std::string& site_id, const std::string& alert_id) const;
+  // At start: every alert of every configured site the log still holds
+  // ACTIVE becomes a person of that site's fusion, oldest first, so that a
+  // person still lying there is UPDATED under the same alert and a place
+  // seen empty CLEARs it (instead of a second alert, and one left active
+  // for ever). An alert whose latest event id cannot be read is left as it
+  // is, with a warning. Returns how many were adopted.
+  absl::StatusOr<uint64_t> AdoptActiveAlerts();
   // Converts the fusion's events to API events (a merge's CLEARED gets
   // merged_into = the surviving person's alert id) and publishes them
   // durably. Called under the site's lock (Site::AddFrame's sink), so the

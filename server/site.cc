@@ -97,6 +97,11 @@ void Site::EndSession(const std::string& robot_id) {
   patrolling_.erase(robot_id);
 }
 
+absl::StatusOr<uint64_t> Site::Adopt(const Eigen::Vector3d& location, int detection_count) {
+  std::lock_guard<std::mutex> lock(mu_);
+  return fusion_->Adopt(location, detection_count);
+}
+
 absl::StatusOr<bool> Site::Resolve(uint64_t person_id, const std::function<absl::Status()>& log) {
   std::lock_guard<std::mutex> lock(mu_);
   if (log) {

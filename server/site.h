@@ -90,6 +90,9 @@ class Site {
   // detections pending at its place (SiteFusion::Resolve). Returns whether
   // the fusion held the person.
   absl::StatusOr<bool> Resolve(uint64_t person_id, const std::function<absl::Status()>& log);
+  // An alert of an earlier server run, still ACTIVE in the log, taken over
+  // by this run's fusion (SiteFusion::Adopt); returns the fusion's person id.
+  absl::StatusOr<uint64_t> Adopt(const Eigen::Vector3d& location, int detection_count);
   // Map check only (for DetectFrame): sets map_ok / map_reason.
   void Verify(std::vector<Detection>* detections) const;
   std::vector<Person> People() const;

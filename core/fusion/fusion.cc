@@ -227,6 +227,7 @@ void SiteFusion::MergeClosePeople(double t, const std::string& robot_id, size_t 
                          gone.location * gone.detection_count) /
                         std::max(1, total);
         keep.detection_count = total;
+        keep.carried_detections += gone.carried_detections;
         keep.validations += gone.validations;
         keep.first_seen = std::min(keep.first_seen, gone.first_seen);
         keep.last_seen = std::max(keep.last_seen, gone.last_seen);
@@ -380,6 +381,12 @@ absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AddFrame(const std::string& 
     validation_index_ = 1;
     next_validation_ = t0_ + options_.validation_period_s();
     now_ = t;
+    for (auto& [id, state] : people_) {
+      if (!state.untimed) continue;
+      Person& p = state.person;
+      p.first_seen = p.last_seen = p.confirmed_at = p.updated_at = t;
+      state.untimed = false;
+    }
   }
   RunDueValidations(t, robot_id, &events);
   now_ = std::max(now_, t);
@@ -492,6 +499,31 @@ std::optional<Person> SiteFusion::Resolve(uint64_t id) {
   });
   people_.erase(it);
   return p;
+}
+
+absl::StatusOr<uint64_t> SiteFusion::Adopt(const Eigen::Vector3d& location, int detection_count) {
+  if (!location.allFinite() || location.cwiseAbs().maxCoeff() > kMaxPoseTranslationM) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "fusion: adopted person at (%g, %g, %g): not finite or beyond +-%g m", location.x(),
+        location.y(), location.z(), kMaxPoseTranslationM));
+  }
+  if (detection_count < 0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("fusion: adopted person with ", detection_count, " detections"));
+  }
+  PersonState state;
+  Person& p = state.person;
+  p.id = next_person_id_++;
+  p.location = location;
+  p.first_seen = p.last_seen = p.confirmed_at = p.updated_at = now_;
+  state.untimed = !started_;
+  p.detection_count = detection_count;
+  p.carried_detections = detection_count;
+  p.validations = 1;
+  p.confidence = Confidence(p.detection_count, options_.min_detections());
+  const uint64_t id = p.id;
+  people_.emplace(id, std::move(state));
+  return id;
 }
 
 std::vector<Person> SiteFusion::People() const {

@@ -114,6 +114,9 @@ struct Person {
   double confidence = 0.0;
   double looked_empty_s = 0.0;          // clearing progress, seconds of sensor time
   std::vector<std::string> robot_ids;   // robots that contributed, sorted
+  // Of detection_count, the detections of an earlier server run (Adopt):
+  // their times are not in this run's clock, so rates leave them out.
+  int carried_detections = 0;
 };
 
 enum class AlertEventType { kConfirmed, kUpdated, kCleared };
@@ -211,6 +214,21 @@ class SiteFusion {
   // person as it was, or nullopt when `id` is not an active person.
   std::optional<Person> Resolve(uint64_t id);
 
+  // Takes over a validated person from an earlier run of the service (an
+  // alert its log still holds ACTIVE when it starts): an active person with
+  // the next id, at `location` (map frame) with `detection_count`
+  // detections (carried_detections), handled from then on as any other: a
+  // cluster validated within same_person_distance_m of it UPDATEs it (the
+  // same alert, not a second one), views that see its place empty for
+  // clear_after_s CLEAR it, a newer person coming within that distance is
+  // merged into it. Its times in this run's sensor clock are unknown:
+  // first_seen, last_seen, confirmed_at and updated_at are the site's clock
+  // when adopted, or the first frame's timestamp when adopted before any
+  // frame. No event is made (the alert is already in the log). Returns the
+  // id. INVALID_ARGUMENT for a location that is not finite or beyond
+  // +-kMaxPoseTranslationM, or a negative count.
+  absl::StatusOr<uint64_t> Adopt(const Eigen::Vector3d& location, int detection_count);
+
   // Active people, by id.
   std::vector<Person> People() const;
   FusionSnapshot Snapshot() const;
@@ -231,6 +249,7 @@ class SiteFusion {
   struct PersonState {
     Person person;
     std::optional<double> last_empty_look;  // time of the last looked-at-empty view
+    bool untimed = false;  // adopted before any frame: times set by the first frame
   };
 
   v1::FusionOptions options_;

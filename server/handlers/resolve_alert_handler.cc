@@ -20,17 +20,6 @@ namespace {
 
 constexpr size_t kMaxResolvedByBytes = 128;
 
-// The fusion's person id of `alert` when it is an alert of this server run
-// (`<site>/<run>/<person>`), else 0.
-uint64_t PersonOfThisRun(const ServiceState& state, const v1::Alert& alert) {
-  const std::string& id = alert.alert_id();
-  const size_t slash = id.rfind('/');
-  if (slash == std::string::npos) return 0;
-  uint64_t person = 0;
-  if (!absl::SimpleAtoi(id.substr(slash + 1), &person) || person == 0) return 0;
-  return state.AlertId(alert.site_id(), person) == id ? person : 0;
-}
-
 // A byte below 0x20 or 0x7f (a NUL would cut an id short in tools that
 // read C strings; a newline would forge a line in logs that print it).
 bool HasControlByte(const std::string& s) {
@@ -135,7 +124,7 @@ grpc::ServerUnaryReactor* HandleResolveAlert(ServiceState* state, grpc::Callback
   if (site == state->sites.end()) {
     s = log();  // a site no longer configured: the log only
   } else {
-    s = site->second->Resolve(PersonOfThisRun(*state, **found), log).status();
+    s = site->second->Resolve(state->PersonOf(site_id, alert_id), log).status();
   }
   reactor->Finish(ToGrpcStatus(s));
   return reactor;

@@ -39,6 +39,7 @@ grpc::ServerUnaryReactor* HandleGetServerInfo(ServiceState* state,
   c->set_detect_frame_calls(state->counters.detect_frame_calls.load());
   c->set_alerts_logged(state->counters.alerts_logged.load());
   c->set_alerts_unlogged(state->UnloggedCount());
+  c->set_alerts_adopted(state->adopted_alerts);
   c->set_watchers(state->hub->subscribers());
   response->set_serving(state->loaded.load() && !state->draining.load());
   response->set_workers(state->pool->size());

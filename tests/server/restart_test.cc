@@ -1,16 +1,21 @@
 // Alerts survive a server crash: a server process is killed with SIGKILL
-// after logging alerts, a new one is started on the same alert log, and a
-// subscriber that saw some events resumes after its last sequence and gets
-// every later event exactly in order, old and new.
+// after logging alerts, a new one is started on the same alert log, takes
+// the active alert over (the person still lying there is UPDATED under the
+// same alert), and a subscriber that saw some events resumes after its last
+// sequence and gets every later event exactly in order, old and new.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <fstream>
+#include <set>
+#include <string>
 #include <thread>
 
 #include <gtest/gtest.h>
+
+#include "absl/strings/str_cat.h"
 
 #include "tests/server/server_test_util.h"
 #include "tests/testing/temp_dir.h"
@@ -125,10 +130,55 @@ TEST(RestartTest, AlertsSurviveKillAndSubscriberResumesWithoutLoss) {
     ASSERT_EQ(list.alerts_size(), 1);
     EXPECT_TRUE(list.alerts(0).active());
   }
-  // New events after the restart (a second person, at x = 3 m).
-  const std::vector<v1::AlertEvent> logged_after = PatrolUntilAlert(stub.get(), 3000, 50.0);
+  // The new run took the active alert over.
+  {
+    grpc::ClientContext ctx;
+    v1::ServerInfo info;
+    ASSERT_TRUE(stub->GetServerInfo(&ctx, v1::GetServerInfoRequest(), &info).ok());
+    EXPECT_EQ(info.counters().alerts_adopted(), 1u);
+  }
+  // The person still lying there: UPDATED under the same alert, its event
+  // ids counting on from the earlier run's, no second alert.
+  const std::string alert_id = logged_before[0].alert_id();
+  std::vector<v1::AlertEvent> logged_after = PatrolUntilAlert(stub.get(), 2000, 50.0);
   ASSERT_FALSE(logged_after.empty());
-  EXPECT_NE(logged_after[0].alert_id(), logged_before[0].alert_id());
+  std::set<std::string> ids_before;
+  for (const v1::AlertEvent& e : logged_before) ids_before.insert(e.event_id());
+  for (const v1::AlertEvent& e : logged_after) {
+    EXPECT_EQ(e.alert_id(), alert_id);
+    EXPECT_EQ(e.type(), v1::AlertEvent::UPDATED) << e.event_id();
+    EXPECT_EQ(ids_before.count(e.event_id()), 0u) << e.event_id();
+  }
+  EXPECT_EQ(logged_after[0].event_id(),
+            absl::StrCat(alert_id, "/", logged_before.size() + 1, "/UPDATED"));
+  // Then the first place is seen empty (the test camera looks past it at
+  // a person 1.5 m farther): the adopted alert is CLEARED by this run's
+  // fusion, and the second person is a new alert of the new run.
+  const std::vector<v1::AlertEvent> second = PatrolUntilAlert(stub.get(), 3500, 60.0);
+  int cleared = 0, confirmed = 0;
+  std::string new_alert;
+  for (const v1::AlertEvent& e : second) {
+    if (e.alert_id() == alert_id) {
+      EXPECT_EQ(e.type(), v1::AlertEvent::CLEARED) << e.event_id();
+      EXPECT_TRUE(e.merged_into().empty());
+      ++cleared;
+    } else if (e.type() == v1::AlertEvent::CONFIRMED) {
+      new_alert = e.alert_id();
+      ++confirmed;
+    }
+  }
+  EXPECT_EQ(cleared, 1);
+  EXPECT_EQ(confirmed, 1);
+  logged_after.insert(logged_after.end(), second.begin(), second.end());
+  {
+    grpc::ClientContext ctx;
+    v1::ListAlertsResponse list;
+    ASSERT_TRUE(stub->ListAlerts(&ctx, v1::ListAlertsRequest(), &list).ok());
+    ASSERT_EQ(list.alerts_size(), 2);  // the cleared one is recent
+    for (const v1::Alert& a : list.alerts()) {
+      EXPECT_EQ(a.active(), a.alert_id() == new_alert) << a.alert_id();
+    }
+  }
   // The subscriber resumes after what it saw and gets the rest, in order.
   std::vector<v1::AlertEvent> expected(logged_before.begin() + 1, logged_before.end());
   expected.insert(expected.end(), logged_after.begin(), logged_after.end());

@@ -616,11 +616,82 @@ TEST_F(ResolveAlertTest, AnAlertOfAnEarlierServerRunCanBeResolved) {
   std::this_thread::sleep_for(std::chrono::milliseconds(5));  // another run id (ms clock)
   StartServer(config_);  // the same alert log: the alert is still active
   ASSERT_EQ(List(true).size(), 1u);
+  EXPECT_EQ(Info().counters().alerts_adopted(), 1u);
   v1::ResolveAlertResponse resolved;
   grpc::Status s = Resolve(alert_id, "carer", &resolved);
   ASSERT_TRUE(s.ok()) << s.error_message();
   EXPECT_FALSE(resolved.alert().active());
   EXPECT_TRUE(List(true).empty());
+  // The new run had taken the alert over; resolving it made its fusion
+  // forget the person: the same place, still detected, is a new alert.
+  std::vector<v1::PatrolResponse> next = PatrolPerson(103.0, 25);
+  int confirmed = 0;
+  for (const v1::PatrolResponse& r : next) {
+    for (const v1::AlertEvent& a : r.frame().alerts()) {
+      EXPECT_NE(a.alert_id(), alert_id) << a.event_id();
+      if (a.type() == v1::AlertEvent::CONFIRMED) ++confirmed;
+    }
+  }
+  EXPECT_EQ(confirmed, 1);
+}
+
+TEST_F(ResolveAlertTest, AnAlertTakenOverFromAnEarlierRunIsUpdatedUnderItsId) {
+  StartServer(config_);
+  PatrolPerson(100.0, 25);
+  const v1::Alert before = List(true).at(0);
+  server_.reset();
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));  // another run id (ms clock)
+  StartServer(config_);
+  // Before any frame of the new run the person is there, its times unknown.
+  std::vector<v1::PatrolResponse> next = PatrolPerson(500.0, 25);
+  ASSERT_GE(next.size(), 2u);
+  ASSERT_EQ(next[1].frame().people_size(), 1);
+  const v1::ValidatedPerson& first = next[1].frame().people(0);
+  EXPECT_EQ(first.alert_id(), before.alert_id());
+  EXPECT_EQ(first.num_detections(), before.num_detections());
+  EXPECT_DOUBLE_EQ(first.first_seen_s(), 500.0);  // this run's first frame
+  EXPECT_DOUBLE_EQ(first.frequency_hz(), 0.0);  // no detection of this run yet
+  int updated = 0;
+  for (const v1::PatrolResponse& r : next) {
+    for (const v1::AlertEvent& a : r.frame().alerts()) {
+      EXPECT_EQ(a.alert_id(), before.alert_id()) << a.event_id();
+      EXPECT_EQ(a.type(), v1::AlertEvent::UPDATED) << a.event_id();
+      ++updated;
+    }
+    for (const v1::ValidatedPerson& p : r.frame().people()) EXPECT_EQ(p.alert_id(), before.alert_id());
+  }
+  EXPECT_GE(updated, 1);
+  const std::vector<v1::Alert> after = List(true);
+  ASSERT_EQ(after.size(), 1u);
+  EXPECT_EQ(after[0].alert_id(), before.alert_id());
+  EXPECT_GT(after[0].num_detections(), before.num_detections());
+  EXPECT_EQ(after[0].confirmed_unix_ms(), before.confirmed_unix_ms());
+}
+
+TEST_F(ResolveAlertTest, AnActiveAlertWhoseEventIdsCannotBeContinuedIsNotTakenOver) {
+  // An alert written by another tool, its event id not `<alert_id>/<n>/<TYPE>`:
+  // this run could not number its events without colliding with the log's
+  // (an append of an id already there is a no-op), so it is left active as
+  // it is, for an operator to resolve.
+  {
+    auto log = server::OpenSqliteAlertLog(config_.alert_db());
+    ASSERT_TRUE(log.ok()) << log.status();
+    v1::AlertEvent e;
+    e.set_event_id("imported-42");
+    e.set_type(v1::AlertEvent::CONFIRMED);
+    e.set_alert_id("home/imported/42");
+    e.set_site_id("home");
+    e.mutable_position()->set_x(2.0);
+    e.mutable_position()->set_y(1.0);
+    e.set_num_detections(9);
+    ASSERT_TRUE((*log)->Append(e).ok());
+  }
+  StartServer(config_);
+  EXPECT_EQ(Info().counters().alerts_adopted(), 0u);
+  PatrolPerson(100.0, 25);
+  std::vector<v1::Alert> active = List(true);
+  ASSERT_EQ(active.size(), 2u);  // the imported one and this run's own
+  EXPECT_TRUE(Resolve("home/imported/42", "carer").ok());
 }
 
 // ---------------------------------------------------------------- bad input

@@ -489,6 +489,88 @@ TEST(SiteFusionTest, ResolvingAnUnknownOrResolvedPersonChangesNothing) {
   EXPECT_TRUE(site->People().empty());
 }
 
+// --- Adopted from an earlier server run -----------------------------------
+
+TEST(SiteFusionTest, AnAdoptedPersonSeenAgainIsUpdatedNotConfirmedAgain) {
+  auto site = MakeSite();
+  absl::StatusOr<uint64_t> adopted = site->Adopt({2.0, 0.0, 0.15}, 12);
+  ASSERT_TRUE(adopted.ok()) << adopted.status();
+  EXPECT_EQ(*adopted, 1u);
+  ASSERT_EQ(site->People().size(), 1u);
+  EXPECT_EQ(site->People()[0].carried_detections, 12);
+  EXPECT_NEAR(site->People()[0].confidence, 1.0 - std::exp2(-12.0 / 5), 1e-12);
+  // Its times are unknown until the first frame of this run gives a clock.
+  std::vector<AlertEvent> events = FeedPerson(*site, 100, 111, 2.3, 0.0);  // validation at 110
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].type, AlertEventType::kUpdated);
+  EXPECT_EQ(events[0].person.id, *adopted);
+  EXPECT_EQ(events[0].person.detection_count, 12 + 10);
+  EXPECT_EQ(events[0].person.carried_detections, 12);
+  EXPECT_DOUBLE_EQ(events[0].person.first_seen, 100.0);
+  EXPECT_DOUBLE_EQ(events[0].person.last_seen, 109.0);
+  EXPECT_DOUBLE_EQ(events[0].person.confirmed_at, 100.0);
+  EXPECT_NEAR(events[0].person.location.x(), 2.3, 1e-9);  // the new cluster's mean
+  // A new person elsewhere takes the next id.
+  std::vector<AlertEvent> other = FeedPerson(*site, 111, 121, 6.0, 0.0);
+  ASSERT_EQ(other.size(), 1u);
+  EXPECT_EQ(other[0].type, AlertEventType::kConfirmed);
+  EXPECT_EQ(other[0].person.id, 2u);
+}
+
+TEST(SiteFusionTest, AnAdoptedPersonWhosePlaceIsSeenEmptyIsCleared) {
+  auto site = MakeSite();
+  auto floor_behind = ConstantDepth(5.0);
+  ASSERT_TRUE(site->Adopt({2.0, 0.0, 0.15}, 8).ok());
+  std::vector<AlertEvent> cleared;
+  for (double t = 50; t < 70 && cleared.empty(); t += 0.5) {
+    FrameObservation o = Obs(t);
+    o.view = MakeView(t, LookingAlong({0, 0, 0.5}, 0.0), floor_behind.get());
+    for (AlertEvent& e : Add(*site, "r1", o)) {
+      if (e.type == AlertEventType::kCleared) cleared.push_back(e);
+    }
+  }
+  ASSERT_EQ(cleared.size(), 1u);
+  EXPECT_EQ(cleared[0].person.id, 1u);
+  EXPECT_EQ(cleared[0].merged_into, 0u);
+  EXPECT_TRUE(site->People().empty());
+}
+
+TEST(SiteFusionTest, ANewPersonNearAnAdoptedOneIsMergedIntoIt) {
+  auto site = MakeSite();
+  // Adopted while the site already runs: its times are the site's clock.
+  EXPECT_TRUE(Add(*site, "r1", Obs(5.0)).empty());
+  ASSERT_TRUE(site->Adopt({2.0, 0.0, 0.15}, 6).ok());
+  EXPECT_DOUBLE_EQ(site->People().at(0).first_seen, 5.0);
+  // A cluster 1.2 m away (farther than same_person_distance_m) is a new
+  // person; a later one between them brings the two within 1 m of each
+  // other, and the newer is merged into the adopted one.
+  std::vector<AlertEvent> second = FeedPerson(*site, 6, 16, 3.2, 0.0);  // validation at 15
+  ASSERT_EQ(second.size(), 1u);
+  ASSERT_EQ(second[0].type, AlertEventType::kConfirmed);
+  const uint64_t newer = second[0].person.id;
+  std::vector<AlertEvent> merge = FeedPerson(*site, 16, 26, 2.6, 0.0);
+  bool cleared_into_adopted = false;
+  for (const AlertEvent& e : merge) {
+    if (e.type == AlertEventType::kCleared && e.person.id == newer) {
+      cleared_into_adopted = e.merged_into == 1u;
+    }
+  }
+  EXPECT_TRUE(cleared_into_adopted);
+  ASSERT_EQ(site->People().size(), 1u);
+  EXPECT_EQ(site->People()[0].id, 1u);
+  EXPECT_EQ(site->People()[0].carried_detections, 6);
+}
+
+TEST(SiteFusionTest, AdoptRefusesABadLocationOrCount) {
+  auto site = MakeSite();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(site->Adopt({nan, 0, 0}, 1).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(site->Adopt({2e6, 0, 0}, 1).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(site->Adopt({2, 0, 0}, -1).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_TRUE(site->People().empty());
+  EXPECT_EQ(*site->Adopt({2, 0, 0}, 0), 1u);  // refused calls took no id
+}
+
 // --- Several robots ---------------------------------------------------------
 
 TEST(SiteFusionTest, TwoRobotsMergeIntoOnePerson) {

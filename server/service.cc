@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <iterator>
 #include <limits>
+#include <set>
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
@@ -108,12 +109,40 @@ int EventNumber(const std::string& alert_id, const std::string& event_id) {
 
 }  // namespace
 
-absl::StatusOr<uint64_t> ServiceState::AdoptActiveAlerts() {
+void ServiceState::ChooseRunId() {
+  // Every alert of the log (active, or cleared at or after the epoch).
+  auto all = alert_log->ListAlerts("", 0);
+  if (!all.ok()) {
+    std::cerr << "floorwatch-server: alert log unreadable at start (" << all.status().message()
+              << "): run id " << run_id << " not checked against earlier runs\n";
+    return;
+  }
+  std::set<std::string> used;
+  for (const v1::Alert& a : *all) {
+    if (sites.count(a.site_id()) == 0) continue;
+    const std::string prefix = absl::StrCat(a.site_id(), "/");
+    if (!absl::StartsWith(a.alert_id(), prefix)) continue;
+    const std::string rest = a.alert_id().substr(prefix.size());
+    used.insert(rest.substr(0, rest.find('/')));
+  }
+  // A clock stepped back could give an earlier run's id, and with it alert
+  // and event ids already logged (whose appends would be no-ops).
+  int64_t run = started_unix_ms;
+  while (used.count(absl::StrCat(run)) != 0) ++run;
+  run_id = absl::StrCat(run);
+}
+
+uint64_t ServiceState::AdoptActiveAlerts() {
   uint64_t adopted = 0;
   for (auto& [site_id, site] : sites) {
     // Active only: nothing was cleared at or after the end of time.
     auto alerts = alert_log->ListAlerts(site_id, std::numeric_limits<int64_t>::max());
-    if (!alerts.ok()) return alerts.status();
+    if (!alerts.ok()) {
+      std::cerr << "floorwatch-server: site '" << site_id << "': active alerts not taken over, the alert log "
+                << "cannot list them (" << alerts.status().message()
+                << "); they stay active until resolved (ResolveAlert)\n";
+      continue;
+    }
     std::vector<v1::Alert> active;
     for (v1::Alert& a : *alerts) {
       if (a.active()) active.push_back(std::move(a));
@@ -124,31 +153,40 @@ absl::StatusOr<uint64_t> ServiceState::AdoptActiveAlerts() {
       return a.last_sequence() < b.last_sequence();
     });
     for (const v1::Alert& a : active) {
-      // This run continues the numbering of the alert's event ids.
+      auto skip = [&](const std::string& why) {
+        std::cerr << "floorwatch-server: active alert '" << a.alert_id() << "' not taken over: " << why
+                  << "; it stays active until resolved (ResolveAlert)\n";
+      };
+      // This run continues the numbering of the alert's event ids from its
+      // latest event (the server numbers an alert's events 1, 2, ... in log
+      // order, so the latest has the highest n).
       int n = 0;
       if (a.last_sequence() > 0) {
         auto last = alert_log->ReadAfter(a.last_sequence() - 1, site_id, 1);
-        if (!last.ok()) return last.status();
+        if (!last.ok()) {
+          skip(absl::StrCat("its latest event cannot be read (", last.status().message(), ")"));
+          continue;
+        }
         if (!last->empty() && last->front().alert_id() == a.alert_id()) {
           n = EventNumber(a.alert_id(), last->front().event_id());
         }
       }
       if (n == 0) {
-        std::cerr << "floorwatch-server: active alert '" << a.alert_id()
-                  << "' not adopted: its latest event id cannot be read; it stays active until "
-                     "resolved (ResolveAlert)\n";
+        skip("its latest event id is not <alert_id>/<n>/<TYPE>");
         continue;
       }
       const Eigen::Vector3d at(a.position().x(), a.position().y(), a.position().z());
       auto person = site->Adopt(at, a.num_detections());
       if (!person.ok()) {
-        std::cerr << "floorwatch-server: active alert '" << a.alert_id()
-                  << "' not adopted: " << person.status().message() << "\n";
+        skip(std::string(person.status().message()));
         continue;
       }
       adopted_alert_ids[{site_id, *person}] = a.alert_id();
       adopted_person_ids[a.alert_id()] = *person;
-      event_counts[a.alert_id()] = n;
+      {
+        std::lock_guard<std::mutex> lock(event_counts_mu);
+        event_counts[a.alert_id()] = n;
+      }
       ++adopted;
     }
   }
@@ -278,10 +316,9 @@ absl::Status FallDetectorService::Load(ServiceDeps deps) {
     state->alert_log = std::move(*log);
   }
   state->hub = std::make_unique<AlertHub>(state->alert_log.get());
-  auto adopted = state->AdoptActiveAlerts();
-  if (!adopted.ok()) return adopted.status();
-  if (*adopted > 0) {
-    std::cerr << "floorwatch-server: " << *adopted
+  state->ChooseRunId();
+  if (const uint64_t adopted = state->AdoptActiveAlerts(); adopted > 0) {
+    std::cerr << "floorwatch-server: " << adopted
               << " alert(s) still active from an earlier run taken over by the fusion\n";
   }
   if (!config.tokens_file().empty()) {

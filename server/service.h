@@ -157,8 +157,15 @@ struct ServiceState {
   // person still lying there is UPDATED under the same alert and a place
   // seen empty CLEARs it (instead of a second alert, and one left active
   // for ever). An alert whose latest event id cannot be read is left as it
-  // is, with a warning. Returns how many were adopted.
-  absl::StatusOr<uint64_t> AdoptActiveAlerts();
+  // is, with a warning, and so is every alert of a site when the log cannot
+  // list them (the server still starts: a fall detector that refuses to run
+  // over an unreadable old alert helps no one). Returns how many were
+  // adopted.
+  uint64_t AdoptActiveAlerts();
+  // At start, before any alert id is made: moves run_id past any run id of
+  // the configured sites' alerts in the log (a wall clock stepped back
+  // could repeat one, and with it alert and event ids already logged).
+  void ChooseRunId();
   // Converts the fusion's events to API events (a merge's CLEARED gets
   // merged_into = the surviving person's alert id) and publishes them
   // durably. Called under the site's lock (Site::AddFrame's sink), so the

@@ -86,7 +86,7 @@ class Site {
   // fusion's own events: `log` runs first (it checks the alert's state in
   // the alert log and appends the CLEARED event); when it fails, its error
   // is returned and nothing else changes. Then, when `person_id` is not 0
-  // (an alert of this server run), the fusion forgets that person and the
+  // (a person of this run's fusion, its own or adopted), the fusion forgets that person and the
   // detections pending at its place (SiteFusion::Resolve). Returns whether
   // the fusion held the person.
   absl::StatusOr<bool> Resolve(uint64_t person_id, const std::function<absl::Status()>& log);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
@@ -381,12 +382,6 @@ absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AddFrame(const std::string& 
     validation_index_ = 1;
     next_validation_ = t0_ + options_.validation_period_s();
     now_ = t;
-    for (auto& [id, state] : people_) {
-      if (!state.untimed) continue;
-      Person& p = state.person;
-      p.first_seen = p.last_seen = p.confirmed_at = p.updated_at = t;
-      state.untimed = false;
-    }
   }
   RunDueValidations(t, robot_id, &events);
   now_ = std::max(now_, t);
@@ -411,7 +406,10 @@ absl::StatusOr<std::vector<AlertEvent>> SiteFusion::AddFrame(const std::string& 
     for (auto& [id, state] : people_) {
       if (PlanarDistance(state.person.location, d.centroid) < options_.same_person_distance_m()) {
         detected_near[i] = true;
-        if (d.map_ok) state.person.last_seen = std::max(state.person.last_seen, t);
+        if (d.map_ok) {
+          state.person.first_seen = std::min(state.person.first_seen, t);  // +inf: adopted, unseen
+          state.person.last_seen = std::max(state.person.last_seen, t);
+        }
         state.person.looked_empty_s = 0.0;
         state.last_empty_look.reset();
       }
@@ -515,8 +513,10 @@ absl::StatusOr<uint64_t> SiteFusion::Adopt(const Eigen::Vector3d& location, int 
   Person& p = state.person;
   p.id = next_person_id_++;
   p.location = location;
-  p.first_seen = p.last_seen = p.confirmed_at = p.updated_at = now_;
-  state.untimed = !started_;
+  // Unseen in this run's clock: the first detection attributed sets both.
+  p.first_seen = std::numeric_limits<double>::infinity();
+  p.last_seen = -std::numeric_limits<double>::infinity();
+  p.confirmed_at = p.updated_at = now_;
   p.detection_count = detection_count;
   p.carried_detections = detection_count;
   p.validations = 1;

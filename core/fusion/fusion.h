@@ -104,8 +104,11 @@ struct FrameObservation {
 struct Person {
   uint64_t id = 0;                                     // stable, 1, 2, ... per site
   Eigen::Vector3d location = Eigen::Vector3d::Zero();  // map frame, metres (last validated mean)
-  double first_seen = 0.0;    // timestamp of the earliest detection attributed
-  double last_seen = 0.0;     // timestamp of the latest accepted detection near it
+  // Timestamps of the earliest detection attributed and of the latest
+  // accepted detection near it (+inf / -inf for an adopted person this run
+  // has not detected yet, Adopt).
+  double first_seen = 0.0;
+  double last_seen = 0.0;
   double confirmed_at = 0.0;  // time of the validation that confirmed it
   double updated_at = 0.0;    // time of the last validation (== confirmed_at at first)
   int detection_count = 0;    // detections of all its validated clusters
@@ -221,10 +224,11 @@ class SiteFusion {
   // cluster validated within same_person_distance_m of it UPDATEs it (the
   // same alert, not a second one), views that see its place empty for
   // clear_after_s CLEAR it, a newer person coming within that distance is
-  // merged into it. Its times in this run's sensor clock are unknown:
-  // first_seen, last_seen, confirmed_at and updated_at are the site's clock
-  // when adopted, or the first frame's timestamp when adopted before any
-  // frame. No event is made (the alert is already in the log). Returns the
+  // merged into it. Its times in this run's sensor clock are unknown until
+  // this run detects it: first_seen is +inf and last_seen -inf until then
+  // (so the first detection attributed to it sets both); confirmed_at and
+  // updated_at are the site's clock when adopted (0 before any frame). No
+  // event is made (the alert is already in the log). Returns the
   // id. INVALID_ARGUMENT for a location that is not finite or beyond
   // +-kMaxPoseTranslationM, or a negative count.
   absl::StatusOr<uint64_t> Adopt(const Eigen::Vector3d& location, int detection_count);
@@ -249,7 +253,6 @@ class SiteFusion {
   struct PersonState {
     Person person;
     std::optional<double> last_empty_look;  // time of the last looked-at-empty view
-    bool untimed = false;  // adopted before any frame: times set by the first frame
   };
 
   v1::FusionOptions options_;

@@ -22,12 +22,14 @@ void PersonToProto(const Person& p, const std::string& alert_id, v1::ValidatedPe
   out->mutable_position()->set_z(p.location.z());
   out->set_num_detections(p.detection_count);
   // Detections per second of this run's sensor time (an adopted alert's
-  // earlier detections have no time in this clock).
-  const double span = p.last_seen - p.first_seen;
+  // earlier detections have no time in this clock; before this run detects
+  // it, its times are unknown: 0).
+  const bool seen = std::isfinite(p.first_seen) && std::isfinite(p.last_seen);
+  const double span = seen ? p.last_seen - p.first_seen : 0.0;
   const int counted = p.detection_count - p.carried_detections;
   out->set_frequency_hz(span > 0 ? counted / span : 0.0);
-  out->set_first_seen_s(p.first_seen);
-  out->set_last_seen_s(p.last_seen);
+  out->set_first_seen_s(seen ? p.first_seen : 0.0);
+  out->set_last_seen_s(seen ? p.last_seen : 0.0);
   for (const std::string& r : p.robot_ids) out->add_robot_ids(r);
 }
 

@@ -649,7 +649,7 @@ TEST_F(ResolveAlertTest, AnAlertTakenOverFromAnEarlierRunIsUpdatedUnderItsId) {
   const v1::ValidatedPerson& first = next[1].frame().people(0);
   EXPECT_EQ(first.alert_id(), before.alert_id());
   EXPECT_EQ(first.num_detections(), before.num_detections());
-  EXPECT_DOUBLE_EQ(first.first_seen_s(), 500.0);  // this run's first frame
+  EXPECT_DOUBLE_EQ(first.first_seen_s(), 500.0);  // its first detection in this run
   EXPECT_DOUBLE_EQ(first.frequency_hz(), 0.0);  // no detection of this run yet
   int updated = 0;
   for (const v1::PatrolResponse& r : next) {
@@ -661,6 +661,13 @@ TEST_F(ResolveAlertTest, AnAlertTakenOverFromAnEarlierRunIsUpdatedUnderItsId) {
     for (const v1::ValidatedPerson& p : r.frame().people()) EXPECT_EQ(p.alert_id(), before.alert_id());
   }
   EXPECT_GE(updated, 1);
+  // After this run's validations the rate counts only this run's
+  // detections (not the carried ones) over this run's sensor time.
+  const v1::ValidatedPerson& last = next.back().frame().people(0);
+  const int this_run = last.num_detections() - before.num_detections();
+  ASSERT_GT(this_run, 0);
+  ASSERT_GT(last.last_seen_s(), last.first_seen_s());
+  EXPECT_NEAR(last.frequency_hz(), this_run / (last.last_seen_s() - last.first_seen_s()), 1e-9);
   const std::vector<v1::Alert> after = List(true);
   ASSERT_EQ(after.size(), 1u);
   EXPECT_EQ(after[0].alert_id(), before.alert_id());
@@ -692,6 +699,36 @@ TEST_F(ResolveAlertTest, AnActiveAlertWhoseEventIdsCannotBeContinuedIsNotTakenOv
   std::vector<v1::Alert> active = List(true);
   ASSERT_EQ(active.size(), 2u);  // the imported one and this run's own
   EXPECT_TRUE(Resolve("home/imported/42", "carer").ok());
+}
+
+TEST(ServiceStateTest, ARunIdAnEarlierRunOfTheLogUsedIsMovedOn) {
+  // A wall clock stepped back can start a run at an earlier run's
+  // millisecond; its alert and event ids would then be ids already logged.
+  TempDir dir;
+  server::ServiceState state;
+  auto site = server::Site::Create("home", WriteTestMap(dir.path()), v1::FusionOptions(),
+                                   v1::MapVerificationOptions());
+  ASSERT_TRUE(site.ok()) << site.status();
+  state.sites["home"] = std::move(*site);
+  auto log = server::OpenSqliteAlertLog(dir.path() + "/alerts.db");
+  ASSERT_TRUE(log.ok()) << log.status();
+  state.alert_log = std::move(*log);
+  for (const char* id : {"home/1000/1", "home/1001/4", "other/1002/1"}) {
+    v1::AlertEvent e;
+    e.set_event_id(absl::StrCat(id, "/1/CONFIRMED"));
+    e.set_type(v1::AlertEvent::CONFIRMED);
+    e.set_alert_id(id);
+    e.set_site_id(absl::StartsWith(id, "home") ? "home" : "other");
+    ASSERT_TRUE(state.alert_log->Append(e).ok());
+  }
+  state.started_unix_ms = 1000;
+  state.run_id = "1000";
+  state.ChooseRunId();
+  EXPECT_EQ(state.run_id, "1002");  // past 1000 and 1001; "other" is not a site of this server
+  state.started_unix_ms = 5000;
+  state.run_id = "5000";
+  state.ChooseRunId();
+  EXPECT_EQ(state.run_id, "5000");  // unused: kept
 }
 
 // ---------------------------------------------------------------- bad input

@@ -499,7 +499,9 @@ TEST(SiteFusionTest, AnAdoptedPersonSeenAgainIsUpdatedNotConfirmedAgain) {
   ASSERT_EQ(site->People().size(), 1u);
   EXPECT_EQ(site->People()[0].carried_detections, 12);
   EXPECT_NEAR(site->People()[0].confidence, 1.0 - std::exp2(-12.0 / 5), 1e-12);
-  // Its times are unknown until the first frame of this run gives a clock.
+  // Its times are unknown until this run detects it.
+  EXPECT_TRUE(std::isinf(site->People()[0].first_seen) && site->People()[0].first_seen > 0);
+  EXPECT_TRUE(std::isinf(site->People()[0].last_seen) && site->People()[0].last_seen < 0);
   std::vector<AlertEvent> events = FeedPerson(*site, 100, 111, 2.3, 0.0);  // validation at 110
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].type, AlertEventType::kUpdated);
@@ -508,7 +510,7 @@ TEST(SiteFusionTest, AnAdoptedPersonSeenAgainIsUpdatedNotConfirmedAgain) {
   EXPECT_EQ(events[0].person.carried_detections, 12);
   EXPECT_DOUBLE_EQ(events[0].person.first_seen, 100.0);
   EXPECT_DOUBLE_EQ(events[0].person.last_seen, 109.0);
-  EXPECT_DOUBLE_EQ(events[0].person.confirmed_at, 100.0);
+  EXPECT_DOUBLE_EQ(events[0].person.confirmed_at, 0.0);  // the site's clock when adopted
   EXPECT_NEAR(events[0].person.location.x(), 2.3, 1e-9);  // the new cluster's mean
   // A new person elsewhere takes the next id.
   std::vector<AlertEvent> other = FeedPerson(*site, 111, 121, 6.0, 0.0);
@@ -537,10 +539,10 @@ TEST(SiteFusionTest, AnAdoptedPersonWhosePlaceIsSeenEmptyIsCleared) {
 
 TEST(SiteFusionTest, ANewPersonNearAnAdoptedOneIsMergedIntoIt) {
   auto site = MakeSite();
-  // Adopted while the site already runs: its times are the site's clock.
+  // Adopted while the site already runs.
   EXPECT_TRUE(Add(*site, "r1", Obs(5.0)).empty());
   ASSERT_TRUE(site->Adopt({2.0, 0.0, 0.15}, 6).ok());
-  EXPECT_DOUBLE_EQ(site->People().at(0).first_seen, 5.0);
+  EXPECT_DOUBLE_EQ(site->People().at(0).confirmed_at, 5.0);
   // A cluster 1.2 m away (farther than same_person_distance_m) is a new
   // person; a later one between them brings the two within 1 m of each
   // other, and the newer is merged into the adopted one.
@@ -559,6 +561,30 @@ TEST(SiteFusionTest, ANewPersonNearAnAdoptedOneIsMergedIntoIt) {
   ASSERT_EQ(site->People().size(), 1u);
   EXPECT_EQ(site->People()[0].id, 1u);
   EXPECT_EQ(site->People()[0].carried_detections, 6);
+}
+
+TEST(SiteFusionTest, TwoAdoptedPeopleWithinReachAreMergedAtTheFirstValidation) {
+  // Two alerts an earlier run left active 0.6 m apart (it would have merged
+  // them had they come that close there): the first validation of this
+  // run merges the newer into the older, an UPDATED and a CLEARED with
+  // merged_into, without any detection.
+  auto site = MakeSite();
+  ASSERT_EQ(*site->Adopt({2.0, 0.0, 0.15}, 6), 1u);
+  ASSERT_EQ(*site->Adopt({2.6, 0.0, 0.15}, 4), 2u);
+  EXPECT_TRUE(Add(*site, "r1", Obs(0.0)).empty());
+  std::vector<AlertEvent> at10 = Add(*site, "r1", Obs(10.0));
+  ASSERT_EQ(at10.size(), 2u);
+  EXPECT_EQ(at10[0].type, AlertEventType::kUpdated);
+  EXPECT_EQ(at10[0].person.id, 1u);
+  EXPECT_EQ(at10[1].type, AlertEventType::kCleared);
+  EXPECT_EQ(at10[1].person.id, 2u);
+  EXPECT_EQ(at10[1].merged_into, 1u);
+  ASSERT_EQ(site->People().size(), 1u);
+  const Person kept = site->People()[0];
+  EXPECT_EQ(kept.detection_count, 10);
+  EXPECT_EQ(kept.carried_detections, 10);  // both counts carried, none of this run
+  EXPECT_NEAR(kept.location.x(), (2.0 * 6 + 2.6 * 4) / 10, 1e-9);
+  EXPECT_TRUE(std::isinf(kept.first_seen));  // still not detected in this run
 }
 
 TEST(SiteFusionTest, AdoptRefusesABadLocationOrCount) {

@@ -205,6 +205,24 @@ class SupervoxelDetector final : public DetectorInterface {
       r.diagnostics.push_back("no cluster SVM in the models: clusters are not classified");
     }
     std::vector<double> scores(clusters.size(), 0.0);
+    // The threshold of a cluster: lower by cut_cluster_threshold_offset when
+    // the image's bottom edge cuts it (options.proto).
+    const bool cut_rule = co.cut_cluster_threshold_offset() != 0 && cloud.organised() &&
+                          roi.pixel.size() == roi.points.size();
+    auto threshold_of = [&](const std::vector<int>& members) {
+      if (!cut_rule) return cluster_threshold_;
+      const int k = co.cut_cluster_edge_px();
+      for (int m : members) {
+        for (int p : patches[m].points) {
+          if (roi.pixel[p] / cloud.width >= cloud.height - k) {
+            return cluster_threshold_ - co.cut_cluster_threshold_offset();
+          }
+        }
+      }
+      return cluster_threshold_;
+    };
+    std::vector<double> thresholds(clusters.size(), cluster_threshold_);
+    for (size_t c = 0; c < clusters.size() && cut_rule; ++c) thresholds[c] = threshold_of(clusters[c]);
     if (classify) {
       for (size_t c = 0; c < clusters.size(); ++c) scores[c] = models_.cluster->DecisionValue(desc[c].features);
     }
@@ -228,28 +246,31 @@ class SupervoxelDetector final : public DetectorInterface {
     if (classify && co.rejected_split_tolerance_m() > 0) {
       const size_t n = clusters.size();
       for (size_t c = 0; c < n; ++c) {
-        if (scores[c] >= cluster_threshold_ ||
+        if (scores[c] >= thresholds[c] ||
             static_cast<int>(clusters[c].size()) < 2 * co.min_cluster_patches()) {
           continue;
         }
         std::vector<std::vector<int>> parts = split(clusters[c], co.rejected_split_tolerance_m());
         if (parts.size() < 2) continue;
         std::vector<ClusterDescription> part_desc;
-        std::vector<double> part_scores;
+        std::vector<double> part_scores, part_thresholds;
         bool any = false;
         for (const auto& p : parts) {
           part_desc.push_back(describe(p));
           part_scores.push_back(models_.cluster->DecisionValue(part_desc.back().features));
-          any = any || part_scores.back() >= cluster_threshold_;
+          part_thresholds.push_back(threshold_of(p));
+          any = any || part_scores.back() >= part_thresholds.back();
         }
         if (!any) continue;
         clusters[c] = std::move(parts[0]);
         desc[c] = std::move(part_desc[0]);
         scores[c] = part_scores[0];
+        thresholds[c] = part_thresholds[0];
         for (size_t k = 1; k < parts.size(); ++k) {
           clusters.push_back(std::move(parts[k]));
           desc.push_back(std::move(part_desc[k]));
           scores.push_back(part_scores[k]);
+          thresholds.push_back(part_thresholds[k]);
         }
       }
     }
@@ -266,6 +287,7 @@ class SupervoxelDetector final : public DetectorInterface {
           desc.push_back(describe(p));
           clusters.push_back(std::move(p));
           scores.push_back(0.0);
+          thresholds.push_back(cluster_threshold_);
           parent.push_back(static_cast<int>(c));
         }
       }
@@ -286,7 +308,7 @@ class SupervoxelDetector final : public DetectorInterface {
       d.num_positive = desc[c].num_positive;
       d.score = scores[c];
       r.clusters.push_back(d);
-      if (classify && d.score >= cluster_threshold_) {
+      if (classify && d.score >= thresholds[c]) {
         r.detections.push_back(d);
         positive_xy.push_back(centre.head<2>());
         positive_score.push_back(d.score);
@@ -546,6 +568,10 @@ absl::Status ValidateDetectorOptions(const v1::DetectorOptions& options) {
   FW_RETURN_IF_ERROR(Check(c.rejected_split_tolerance_m() >= 0 && c.rejected_split_tolerance_m() <= 10,
                            "classifier.rejected_split_tolerance_m", c.rejected_split_tolerance_m(),
                            "must be in [0, 10] m (0 = off)"));
+  FW_RETURN_IF_ERROR(Check(Finite(c.cut_cluster_threshold_offset()), "classifier.cut_cluster_threshold_offset",
+                           c.cut_cluster_threshold_offset(), "must be finite"));
+  FW_RETURN_IF_ERROR(Check(c.cut_cluster_edge_px() >= 1 && c.cut_cluster_edge_px() <= 100,
+                           "classifier.cut_cluster_edge_px", c.cut_cluster_edge_px(), "must be in [1, 100] px"));
   FW_RETURN_IF_ERROR(Check(c.detection_merge_radius_m() >= 0 && Finite(c.detection_merge_radius_m()),
                            "classifier.detection_merge_radius_m", c.detection_merge_radius_m(), "must be >= 0 (0 = off)"));
   const v1::BaselineOptions& b = options.baseline();

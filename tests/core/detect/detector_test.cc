@@ -69,6 +69,10 @@ TEST(DetectorRobustnessTest, OptionsOutOfRangeAreInvalidArgumentNamingTheOption)
       {"supervoxels.seed_resolution_m", [](auto* o) { o->mutable_supervoxels()->set_seed_resolution_m(0.01); }},
       {"baseline.cluster_tolerance_m", [](auto* o) { o->mutable_baseline()->set_cluster_tolerance_m(0); }},
       {"classifier.rejected_split_tolerance_m", [](auto* o) { o->mutable_classifier()->set_rejected_split_tolerance_m(-0.25); }},
+      {"classifier.cut_cluster_edge_px", [](auto* o) { o->mutable_classifier()->set_cut_cluster_edge_px(0); }},
+      {"classifier.cut_cluster_threshold_offset", [](auto* o) {
+         o->mutable_classifier()->set_cut_cluster_threshold_offset(std::numeric_limits<double>::infinity());
+       }},
   };
   Scene s;
   AddLyingPerson(&s, 2.5, 0.0, 1);
@@ -631,6 +635,81 @@ TEST(DetectorTest, ARejectedClusterSplitAgainFindsThePeopleInIt) {
   int members = 0;
   for (const PatchResult& p : on->patches) members += p.cluster >= 0;
   EXPECT_EQ(members, on->clusters[0].num_positive + on->clusters[1].num_positive);
+}
+
+// cut_cluster_threshold_offset (off by default): a body lying 1.85 m in
+// front of a level Kinect v2 at 1.16 m is cut by the image's bottom edge
+// (its lower ray meets the floor 2.0 m out); one at 3.0 m is seen whole.
+// With the threshold above both clusters' scores, only the cut one passes
+// at the lowered threshold.
+TEST(DetectorTest, AClusterTheBottomEdgeCutsPassesAtTheLoweredThreshold) {
+  const std::vector<Frame> frames = TrainingFrames();
+  auto bare = CreateSupervoxelDetector({}, {});
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
+  ModelSet models;
+  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
+  ASSERT_TRUE(patch.ok());
+  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+  // Any cluster SVM: the test sets the thresholds from its scores.
+  DetectRequest req;
+  req.keep_features = true;
+  std::vector<std::vector<float>> cx;
+  std::vector<int> cy;
+  for (const Frame& f : frames) {
+    auto r = CreateSupervoxelDetector({}, models)->Detect(f, req);
+    ASSERT_TRUE(r.ok()) << r.status();
+    for (const std::vector<float>& one : r->cluster_features) {
+      cx.push_back(one);
+      cy.push_back(1);
+      std::vector<float> other = one;
+      other[0] = 3 * one[0] + 0.5f;
+      cx.push_back(other);
+      cy.push_back(-1);
+    }
+  }
+  ASSERT_FALSE(cx.empty());
+  auto cluster = SvmClassifier::Train(cx, cy, 10, 0.5);
+  ASSERT_TRUE(cluster.ok());
+  models.cluster = std::make_shared<SvmClassifier>(*std::move(cluster));
+
+  Scene s;
+  AddLyingPerson(&s, 1.85, -0.6, 1);
+  AddLyingPerson(&s, 3.0, 0.9, 2);
+  const Frame frame = RenderFrame(s, LevelCamera(1.16));
+  v1::DetectorOptions o;
+  auto plain = CreateSupervoxelDetector(o, models)->Detect(frame, req);
+  ASSERT_TRUE(plain.ok()) << plain.status();
+  ASSERT_EQ(plain->clusters.size(), 2u);
+  double lo = 1e9, hi = -1e9;
+  for (const Detection& c : plain->clusters) {
+    lo = std::min(lo, c.score);
+    hi = std::max(hi, c.score);
+  }
+  // Above both: nothing passes, with or without the rule at 0.
+  o.mutable_classifier()->set_cluster_threshold(hi + 1);
+  auto none = CreateSupervoxelDetector(o, models)->Detect(frame, req);
+  ASSERT_TRUE(none.ok());
+  EXPECT_TRUE(none->detections.empty());
+  // Lowered for the cut cluster to below both scores: the near body only.
+  o.mutable_classifier()->set_cut_cluster_threshold_offset(hi - lo + 2);
+  auto cut = CreateSupervoxelDetector(o, models)->Detect(frame, req);
+  ASSERT_TRUE(cut.ok()) << cut.status();
+  ASSERT_EQ(cut->detections.size(), 1u);
+  EXPECT_NEAR(cut->detections[0].centroid.x(), 1.85, 0.4);
+  // The rule needs the image: the same points as an unorganised cloud are
+  // never cut.
+  Frame unorganised = frame;
+  PointCloud cloud = FrameCloud(frame);
+  cloud.width = static_cast<int>(cloud.points.size());
+  cloud.height = 1;
+  unorganised.depth.reset();
+  unorganised.labels.reset();
+  unorganised.cloud = cloud;
+  auto flat = CreateSupervoxelDetector(o, models)->Detect(unorganised, req);
+  ASSERT_TRUE(flat.ok()) << flat.status();
+  EXPECT_TRUE(flat->detections.empty());
 }
 
 TEST(BaselineTest, AcceptsAPersonSizedLowBoxAndRejectsATallOne) {

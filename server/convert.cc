@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
 
 namespace floorwatch::server {
@@ -226,6 +227,19 @@ void DetectionResultToProto(const DetectionResult& r, bool patches, v1::FrameRes
 grpc::Status ToGrpcStatus(const absl::Status& status) {
   if (status.ok()) return grpc::Status::OK;
   return grpc::Status(static_cast<grpc::StatusCode>(status.code()), std::string(status.message()));
+}
+
+std::string QuoteId(const std::string& id) {
+  constexpr size_t kShown = 64;
+  if (id.size() <= kShown) return absl::StrCat("'", absl::CHexEscape(id), "'");
+  return absl::StrCat("'", absl::CHexEscape(id.substr(0, kShown)), "...' (", id.size(), " bytes)");
+}
+
+bool HasControlByte(const std::string& s) {
+  return std::any_of(s.begin(), s.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u < 0x20 || u == 0x7f;
+  });
 }
 
 }  // namespace floorwatch::server

@@ -21,6 +21,8 @@
 #ifndef FLOORWATCH_SERVER_CONVERT_H_
 #define FLOORWATCH_SERVER_CONVERT_H_
 
+#include <string>
+
 #include <grpcpp/support/status.h>
 
 #include "absl/status/status.h"
@@ -65,6 +67,17 @@ void DetectionToProto(const Detection& d, v1::Detection* out);
 void DetectionResultToProto(const DetectionResult& r, bool patches, v1::FrameResult* out);
 
 grpc::Status ToGrpcStatus(const absl::Status& status);
+
+// A client's id for an error message: quoted, control and non-ASCII bytes
+// escaped, cut to its first 64 bytes with its length when longer (a status
+// message travels as a header, and a whole 10 kB id would push it past the
+// client's 8 kB metadata limit, turning NOT_FOUND into RESOURCE_EXHAUSTED).
+std::string QuoteId(const std::string& id);
+
+// A byte below 0x20 or 0x7f: refused in ids the log stores (a NUL would cut
+// an id short in tools that read C strings; a newline would forge a line in
+// logs that print it).
+bool HasControlByte(const std::string& s);
 
 }  // namespace floorwatch::server
 

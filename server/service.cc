@@ -369,10 +369,10 @@ void FallDetectorService::StopIdleWatchdog() {
   if (idle_thread_.joinable()) idle_thread_.join();
 }
 
-grpc::ServerBidiReactor<v1::PatrolRequest, v1::PatrolResponse>* FallDetectorService::Patrol(
+grpc::ServerBidiReactor<grpc::ByteBuffer, grpc::ByteBuffer>* FallDetectorService::Patrol(
     grpc::CallbackServerContext* ctx) {
   if (!state_->loaded.load()) {
-    return new RefusedBidiReactor<v1::PatrolRequest, v1::PatrolResponse>(state_->CheckServing());
+    return new RefusedBidiReactor<grpc::ByteBuffer, grpc::ByteBuffer>(state_->CheckServing());
   }
   return NewPatrolHandler(state_.get(), ctx);
 }

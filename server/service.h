@@ -183,7 +183,17 @@ struct ServiceState {
   void FrameDone();
 };
 
-class FallDetectorService final : public v1::FallDetector::CallbackService {
+// The callback service with Patrol as a raw method (serialised messages):
+// the Patrol reactor parses each request itself, so that a malformed one is
+// INVALID_ARGUMENT instead of looking like the end of the stream
+// (server/handlers/patrol_handler.cc). Reflection and clients see the same
+// service and types.
+using FallDetectorServiceBase = v1::FallDetector::WithRawCallbackMethod_Patrol<
+    v1::FallDetector::WithCallbackMethod_DetectFrame<v1::FallDetector::WithCallbackMethod_WatchAlerts<
+        v1::FallDetector::WithCallbackMethod_ListAlerts<v1::FallDetector::WithCallbackMethod_ResolveAlert<
+            v1::FallDetector::WithCallbackMethod_GetServerInfo<v1::FallDetector::Service>>>>>>;
+
+class FallDetectorService final : public FallDetectorServiceBase {
  public:
   // An empty service: every RPC answers UNAVAILABLE until Load() succeeds
   // (so the port and the health service can be up while models load).
@@ -193,7 +203,7 @@ class FallDetectorService final : public v1::FallDetector::CallbackService {
   absl::Status Load(ServiceDeps deps);
   ~FallDetectorService() override;
 
-  grpc::ServerBidiReactor<v1::PatrolRequest, v1::PatrolResponse>* Patrol(
+  grpc::ServerBidiReactor<grpc::ByteBuffer, grpc::ByteBuffer>* Patrol(
       grpc::CallbackServerContext* ctx) override;
   grpc::ServerUnaryReactor* DetectFrame(grpc::CallbackServerContext* ctx,
                                         const v1::DetectFrameRequest* request,

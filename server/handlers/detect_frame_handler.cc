@@ -33,7 +33,7 @@ grpc::ServerUnaryReactor* HandleDetectFrame(ServiceState* state, grpc::CallbackS
     auto it = state->sites.find(request->site_id());
     if (it == state->sites.end()) {
       return reject(grpc::StatusCode::NOT_FOUND,
-                    absl::StrCat("site_id: unknown site/map id '", request->site_id(), "'"));
+                    absl::StrCat("site_id: unknown site/map id ", QuoteId(request->site_id())));
     }
     site = it->second.get();
   }

@@ -12,7 +12,8 @@
 namespace floorwatch::server {
 
 // Patrol: session start, then frames processed one at a time on the pool.
-grpc::ServerBidiReactor<v1::PatrolRequest, v1::PatrolResponse>* NewPatrolHandler(
+// Patrol's messages are serialised (a raw method, server/service.h).
+grpc::ServerBidiReactor<grpc::ByteBuffer, grpc::ByteBuffer>* NewPatrolHandler(
     ServiceState* state, grpc::CallbackServerContext* ctx);
 // DetectFrame: one frame on the pool, no session.
 grpc::ServerUnaryReactor* HandleDetectFrame(ServiceState* state, grpc::CallbackServerContext* ctx,

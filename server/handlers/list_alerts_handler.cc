@@ -25,7 +25,7 @@ grpc::ServerUnaryReactor* HandleListAlerts(ServiceState* state, grpc::CallbackSe
   }
   if (!request->site_id().empty() && state->sites.find(request->site_id()) == state->sites.end()) {
     reactor->Finish(grpc::Status(grpc::StatusCode::NOT_FOUND,
-                                 absl::StrCat("unknown site/map id '", request->site_id(), "'")));
+                                 absl::StrCat("unknown site/map id ", QuoteId(request->site_id()))));
     return reactor;
   }
   // recent_s beyond the Unix epoch's age (or any huge value) lists everything.

@@ -33,8 +33,13 @@ void PersonToProto(const Person& p, const std::string& alert_id, v1::ValidatedPe
   for (const std::string& r : p.robot_ids) out->add_robot_ids(r);
 }
 
-class PatrolReactor final
-    : public grpc::ServerBidiReactor<v1::PatrolRequest, v1::PatrolResponse>, public IdleStream {
+// The stream carries serialised messages (the service registers Patrol as
+// a raw method, server/service.h): a message that does not parse as a
+// PatrolRequest (bad wire format, a string that is not UTF-8) is then
+// INVALID_ARGUMENT, where the typed API reports it to the reactor exactly as
+// the client's end of stream (ok = false) and the robot would get OK.
+class PatrolReactor final : public grpc::ServerBidiReactor<grpc::ByteBuffer, grpc::ByteBuffer>,
+                            public IdleStream {
  public:
   PatrolReactor(ServiceState* state, grpc::CallbackServerContext* ctx) : state_(state), ctx_(ctx) {
     state_->RegisterStream(this);  // before mu_: the watchdog takes streams_mu, then mu_
@@ -77,6 +82,13 @@ class PatrolReactor final
       FinishLocked(grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down"));
       return;
     }
+    request_.Clear();
+    if (!grpc::SerializationTraits<v1::PatrolRequest>::Deserialize(&read_buffer_, &request_).ok()) {
+      Reject(grpc::StatusCode::INVALID_ARGUMENT,
+             "a PatrolRequest could not be parsed (not the protobuf wire format of "
+             "floorwatch.v1.PatrolRequest, or a string field that is not UTF-8)");
+      return;
+    }
     switch (request_.message_case()) {
       case v1::PatrolRequest::kStart:
         HandleStartLocked(request_.start());
@@ -93,6 +105,7 @@ class PatrolReactor final
   void OnWriteDone(bool ok) override {
     std::lock_guard<std::mutex> lock(mu_);
     busy_ = false;
+    writing_ = false;
     if (finished_) return;
     if (!ok || cancelled_) {
       FinishLocked(grpc::Status(grpc::StatusCode::CANCELLED, "stream closed"));
@@ -121,10 +134,26 @@ class PatrolReactor final
 
   // The idle watchdog (session_idle_timeout_s): ends the stream when it has
   // waited longer than `timeout` for the client's next message.
+  // It also ends a stream whose client has not taken a response for longer
+  // than `timeout` (a client alive but no longer reading: HTTP/2 flow
+  // control holds the write, and the session would hold one of
+  // max_sessions for ever): the call is cancelled, so the client sees
+  // CANCELLED, and the session is released.
   void ExpireIfIdle(std::chrono::steady_clock::time_point now,
                     std::chrono::steady_clock::duration timeout) override {
-    std::lock_guard<std::mutex> lock(mu_);
-    if (finished_ || busy_ || !reading_ || now - read_started_ <= timeout) return;
+    std::unique_lock<std::mutex> lock(mu_);
+    if (finished_) return;
+    if (writing_ && !write_expired_ && now - write_started_ > timeout) {
+      write_expired_ = true;
+      state_->counters.sessions_idle_expired.fetch_add(1);
+      // Outside mu_: gRPC may run OnCancel on this thread. The reactor
+      // cannot be freed meanwhile: the watchdog holds streams_mu, which
+      // OnDone takes (UnregisterStream) before deleting it.
+      lock.unlock();
+      ctx_->TryCancel();  // OnCancel and OnWriteDone(false) end the stream
+      return;
+    }
+    if (busy_ || !reading_ || now - read_started_ <= timeout) return;
     state_->counters.sessions_idle_expired.fetch_add(1);
     FinishLocked(grpc::Status(
         grpc::StatusCode::DEADLINE_EXCEEDED,
@@ -139,10 +168,24 @@ class PatrolReactor final
   }
 
  private:
+  void StartWriteLocked() {
+    writing_ = true;
+    write_started_ = std::chrono::steady_clock::now();
+    bool own = false;
+    write_buffer_.Clear();
+    if (!grpc::SerializationTraits<v1::PatrolResponse>::Serialize(response_, &write_buffer_, &own).ok()) {
+      writing_ = false;
+      busy_ = false;
+      FinishLocked(grpc::Status(grpc::StatusCode::INTERNAL, "could not serialise a PatrolResponse"));
+      return;
+    }
+    StartWrite(&write_buffer_);
+  }
+
   void StartReadLocked() {
     reading_ = true;
     read_started_ = std::chrono::steady_clock::now();
-    StartRead(&request_);
+    StartRead(&read_buffer_);
   }
 
   // The session stops counting as active before its final status is sent:
@@ -177,13 +220,19 @@ class PatrolReactor final
       return;
     }
     if (start.robot_id().empty() || start.robot_id().size() > 128) {
-      Reject(grpc::StatusCode::INVALID_ARGUMENT, "start.robot_id must be 1..128 characters");
+      Reject(grpc::StatusCode::INVALID_ARGUMENT,
+             absl::StrCat("start.robot_id must be 1..128 bytes, got ", start.robot_id().size()));
+      return;
+    }
+    if (HasControlByte(start.robot_id())) {
+      Reject(grpc::StatusCode::INVALID_ARGUMENT,
+             "start.robot_id must not hold control characters (it is stored in the alert log)");
       return;
     }
     auto site = state_->sites.find(start.site_id());
     if (site == state_->sites.end()) {
       Reject(grpc::StatusCode::NOT_FOUND,
-             absl::StrCat("start.site_id: unknown site/map id '", start.site_id(), "'"));
+             absl::StrCat("start.site_id: unknown site/map id ", QuoteId(start.site_id())));
       return;
     }
     auto k = IntrinsicsFromProto(start.intrinsics());
@@ -239,7 +288,7 @@ class PatrolReactor final
     started->set_max_fps(fps);
     started->set_max_frame_bytes(state_->config.max_frame_bytes());
     busy_ = true;
-    StartWrite(&response_);
+    StartWriteLocked();
   }
 
   // Token bucket: max_fps frames per second sustained, bursts of max(2, max_fps).
@@ -316,7 +365,7 @@ class PatrolReactor final
     }
     state_->counters.frames_processed.fetch_add(1);
     response_ = std::move(response);
-    StartWrite(&response_);  // busy_ stays true until OnWriteDone
+    StartWriteLocked();  // busy_ stays true until OnWriteDone
   }
 
   grpc::Status Compute(int worker, const v1::Frame& in, v1::FrameResult* out) {
@@ -371,11 +420,16 @@ class PatrolReactor final
   std::mutex mu_;
   v1::PatrolRequest request_;
   v1::PatrolResponse response_;
+  grpc::ByteBuffer read_buffer_;   // the next PatrolRequest, serialised
+  grpc::ByteBuffer write_buffer_;  // response_, serialised
   bool finished_ = false;
   bool cancelled_ = false;
   bool busy_ = false;  // a frame is being processed or a response written
   bool reading_ = false;  // waiting for the client's next message, since read_started_
   std::chrono::steady_clock::time_point read_started_;
+  bool writing_ = false;  // a response is being written, since write_started_
+  bool write_expired_ = false;  // the watchdog cancelled the call for it
+  std::chrono::steady_clock::time_point write_started_;
   // Session.
   bool session_open_ = false;
   std::atomic<bool> released_{false};  // the active-session counts were decremented
@@ -392,7 +446,7 @@ class PatrolReactor final
 
 }  // namespace
 
-grpc::ServerBidiReactor<v1::PatrolRequest, v1::PatrolResponse>* NewPatrolHandler(
+grpc::ServerBidiReactor<grpc::ByteBuffer, grpc::ByteBuffer>* NewPatrolHandler(
     ServiceState* state, grpc::CallbackServerContext* ctx) {
   return new PatrolReactor(state, ctx);
 }

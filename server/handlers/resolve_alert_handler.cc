@@ -20,15 +20,6 @@ namespace {
 
 constexpr size_t kMaxResolvedByBytes = 128;
 
-// A byte below 0x20 or 0x7f (a NUL would cut an id short in tools that
-// read C strings; a newline would forge a line in logs that print it).
-bool HasControlByte(const std::string& s) {
-  return std::any_of(s.begin(), s.end(), [](char c) {
-    const auto u = static_cast<unsigned char>(c);
-    return u < 0x20 || u == 0x7f;
-  });
-}
-
 std::string HowCleared(const v1::Alert& a) {
   if (!a.merged_into().empty()) return absl::StrCat("merged into ", a.merged_into());
   return "its place was seen empty";
@@ -68,7 +59,7 @@ grpc::ServerUnaryReactor* HandleResolveAlert(ServiceState* state, grpc::Callback
   }
   if (!found->has_value()) {
     return finish(grpc::StatusCode::NOT_FOUND,
-                  absl::StrCat("no alert '", request->alert_id(), "' in the alert log"));
+                  absl::StrCat("no alert ", QuoteId(request->alert_id()), " in the alert log"));
   }
   const std::string alert_id = request->alert_id();
   const std::string site_id = (*found)->site_id();
@@ -85,7 +76,7 @@ grpc::ServerUnaryReactor* HandleResolveAlert(ServiceState* state, grpc::Callback
     }
     auto now = state->alert_log->GetAlert(alert_id);
     if (!now.ok()) return now.status();
-    if (!now->has_value()) return absl::NotFoundError(absl::StrCat("no alert '", alert_id, "'"));
+    if (!now->has_value()) return absl::NotFoundError(absl::StrCat("no alert ", QuoteId(alert_id)));
     const v1::Alert& a = **now;
     if (!a.active()) {
       if (a.resolved_by().empty()) {

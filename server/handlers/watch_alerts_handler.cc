@@ -22,7 +22,7 @@ class WatchAlertsReactor final : public grpc::ServerWriteReactor<v1::AlertEvent>
     grpc::Status auth = state_->CheckAuth(ctx);
     if (auth.ok() && !site_id_.empty() && state_->sites.count(site_id_) == 0) {
       auth = grpc::Status(grpc::StatusCode::NOT_FOUND,
-                          "site_id: unknown site/map id '" + site_id_ + "'");
+                          "site_id: unknown site/map id " + QuoteId(site_id_));
     }
     // A sequence this log never reached: the subscriber resumes from
     // another (or a reset) log, and would silently get nothing until this

@@ -20,6 +20,14 @@ Pose SomePose() {
       Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())));
 }
 
+TEST(ConvertTest, QuoteIdEscapesAndCutsLongIds) {
+  EXPECT_EQ(QuoteId("home-1"), "'home-1'");
+  EXPECT_EQ(QuoteId("a\nb"), "'a\\nb'");  // a newline cannot forge a log line
+  const std::string cut = QuoteId(std::string(65, 'z'));
+  EXPECT_EQ(cut, "'" + std::string(64, 'z') + "...' (65 bytes)");
+  EXPECT_EQ(QuoteId(std::string(64, 'z')), "'" + std::string(64, 'z') + "'");
+}
+
 TEST(ConvertTest, DepthFrameRoundTripsThroughTheWireFormat) {
   Frame f;
   f.timestamp = 12.25;

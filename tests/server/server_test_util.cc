@@ -9,7 +9,7 @@
 
 namespace floorwatch::testing {
 
-absl::StatusOr<DetectionResult> FakeDetector::Detect(const Frame& frame, const DetectRequest&) {
+absl::StatusOr<DetectionResult> FakeDetector::Detect(const Frame& frame, const DetectRequest& request) {
   if (delay_ms_ > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms_));
   DetectionResult r;
   r.timestamp = frame.timestamp;
@@ -29,6 +29,9 @@ absl::StatusOr<DetectionResult> FakeDetector::Detect(const Frame& frame, const D
     det.num_positive = 8;
     r.detections.push_back(det);
   }
+  // Frame.want_patches: a large answer (4,000 patches, about 100 kB), for
+  // tests of a client that stops reading.
+  if (request.keep_patches) r.patches.resize(4000);
   return r;
 }
 
@@ -113,6 +116,15 @@ server::ServiceDeps FakeDeps(int delay_ms) {
 std::unique_ptr<v1::FallDetector::Stub> Connect(int port) {
   auto channel = grpc::CreateChannel(absl::StrCat("127.0.0.1:", port),
                                      grpc::InsecureChannelCredentials());
+  return v1::FallDetector::NewStub(channel);
+}
+
+std::unique_ptr<v1::FallDetector::Stub> ConnectWithSmallWindows(int port) {
+  grpc::ChannelArguments args;
+  args.SetInt("grpc.http2.bdp_probe", 0);
+  args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);  // not the other tests' connection
+  auto channel = grpc::CreateCustomChannel(absl::StrCat("127.0.0.1:", port),
+                                           grpc::InsecureChannelCredentials(), args);
   return v1::FallDetector::NewStub(channel);
 }
 

@@ -3,6 +3,7 @@
 // loopback port.
 //
 // The fake detector reports one detection when the centre pixel of a depth
+// frame has a return (and 4,000 empty patches when the frame wants patches)
 // frame has a return: at map point (depth_m, 1.0, 0.15) (x = the centre
 // depth in metres), so a test chooses where the "person" is. The test map
 // (5 m x 5 m, 5 cm cells, origin 0,0) is free except a wall at x >= 4 m, so
@@ -56,6 +57,9 @@ server::ServerConfig TestConfig(const std::string& dir);
 server::ServiceDeps FakeDeps(int delay_ms = 0);
 
 std::unique_ptr<v1::FallDetector::Stub> Connect(int port);
+// A stub on its own channel with HTTP/2 window growth (BDP probing) off, so
+// that a client that stops reading fills the server's send window soon.
+std::unique_ptr<v1::FallDetector::Stub> ConnectWithSmallWindows(int port);
 
 }  // namespace floorwatch::testing
 

@@ -734,6 +734,22 @@ TEST(ServiceStateTest, ARunIdAnEarlierRunOfTheLogUsedIsMovedOn) {
 // ---------------------------------------------------------------- bad input
 // Each stream below gets one status; the server keeps serving the others.
 
+TEST_F(ServiceTest, ARobotIdEmptyTooLongOrWithControlCharactersIsInvalidArgument) {
+  StartServer(config_);
+  std::string smileys;
+  for (int i = 0; i < 50; ++i) smileys += "\xF0\x9F\x98\x80";  // 50 characters, 200 bytes
+  for (const std::string& id : {std::string(), std::string(129, 'r'), smileys, std::string("ro\nbot"),
+                                std::string("ro\0bot", 6)}) {
+    const v1::SessionStart start = TestStart(id);
+    grpc::Status s = RunPatrol(&start, {});
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << id.size() << ": " << s.error_message();
+  }
+  const v1::SessionStart longest = TestStart(std::string(128, 'r'));
+  std::vector<v1::PatrolResponse> responses;
+  EXPECT_TRUE(RunPatrol(&longest, {TestFrame(1.0, 2000)}, &responses).ok());
+  EXPECT_EQ(responses.size(), 2u);
+}
+
 TEST_F(ServiceTest, FrameBeforeSessionStartIsFailedPrecondition) {
   StartServer(config_);
   grpc::Status s = RunPatrol(nullptr, {TestFrame(1.0, 2000)});
@@ -917,6 +933,55 @@ TEST_F(ServiceTest, AStreamThatSendsNothingIsEndedAfterTheIdleTimeout) {
   EXPECT_EQ(info.counters().sessions_destroyed(), info.counters().sessions_created());
 }
 
+TEST_F(ServiceTest, AClientThatStopsReadingIsEndedAfterTheIdleTimeout) {
+  // Alive and sending, but never reading its answers: once flow control
+  // holds the server's write, the session would keep one of max_sessions
+  // for ever. The watchdog cancels the call after the idle timeout.
+  config_.set_session_idle_timeout_s(0.6);
+  config_.set_max_sessions(1);
+  StartServer(config_);
+  auto deaf_stub = ConnectWithSmallWindows(server_->port());
+  grpc::ClientContext ctx;
+  auto deaf = deaf_stub->Patrol(&ctx);
+  v1::PatrolRequest start;
+  *start.mutable_start() = TestStart("deaf");
+  ASSERT_TRUE(deaf->Write(start));
+  std::atomic<int> written{0};
+  std::thread writer([&] {
+    for (int i = 0; i < 100000; ++i) {
+      v1::PatrolRequest f = TestFrame(1.0 + 0.01 * i, 2000);
+      f.mutable_frame()->set_want_patches(true);
+      if (!deaf->Write(f)) break;  // blocks once the server stops reading; false once cancelled
+      ++written;
+    }
+  });
+  // Expired within a few timeouts (the watchdog ticks every 0.15 s here).
+  uint64_t expired = 0;
+  for (int i = 0; i < 100 && expired == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    expired = Info().counters().sessions_idle_expired();
+  }
+  EXPECT_EQ(expired, 1u);
+  if (expired == 0) ctx.TryCancel();  // so that a failing run ends rather than hangs
+  writer.join();
+  EXPECT_GT(written.load(), 0);
+  // What the server had sent is still there to read, then the call is over.
+  v1::PatrolResponse resp;
+  while (deaf->Read(&resp)) {
+  }
+  grpc::Status cancelled = deaf->Finish();
+  EXPECT_EQ(cancelled.error_code(), grpc::StatusCode::CANCELLED) << cancelled.error_message();
+  // The slot is free: another robot patrols.
+  const v1::SessionStart next = TestStart("next");
+  std::vector<v1::PatrolResponse> responses;
+  grpc::Status s = RunPatrol(&next, {TestFrame(1.0, 2000)}, &responses);
+  EXPECT_TRUE(s.ok()) << s.error_message();
+  EXPECT_EQ(responses.size(), 2u);
+  v1::ServerInfo info = Info();
+  EXPECT_EQ(info.active_sessions(), 0);
+  EXPECT_EQ(info.counters().sessions_destroyed(), info.counters().sessions_created());
+}
+
 TEST_F(ServiceTest, IdleTimeoutOutOfRangeIsAConfigError) {
   config_.set_session_idle_timeout_s(-1);
   EXPECT_EQ(server::ValidateServerConfig(config_).code(), absl::StatusCode::kInvalidArgument);
@@ -1002,6 +1067,40 @@ TEST_F(ServiceTest, ListAlertsOfAnUnknownSiteIsNotFound) {
   req.set_site_id("no-such-site");
   v1::ListAlertsResponse resp;
   EXPECT_EQ(stub_->ListAlerts(&ctx, req, &resp).error_code(), grpc::StatusCode::NOT_FOUND);
+  // An unknown id of 20 kB: still NOT_FOUND (the message quotes 64 bytes of
+  // it; the whole id would exceed the client's 8 kB metadata limit and
+  // arrive as RESOURCE_EXHAUSTED), on every RPC that names a site or alert.
+  const std::string huge(20000, 'x');
+  {
+    grpc::ClientContext c;
+    v1::ListAlertsRequest r;
+    r.set_site_id(huge);
+    grpc::Status s = stub_->ListAlerts(&c, r, &resp);
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::NOT_FOUND) << s.error_message().substr(0, 200);
+    EXPECT_LT(s.error_message().size(), 200u);
+    EXPECT_NE(s.error_message().find("(20000 bytes)"), std::string::npos) << s.error_message();
+  }
+  {
+    grpc::ClientContext c;
+    v1::ResolveAlertRequest r;
+    r.set_alert_id(huge);
+    r.set_resolved_by("carer");
+    v1::ResolveAlertResponse out;
+    EXPECT_EQ(stub_->ResolveAlert(&c, r, &out).error_code(), grpc::StatusCode::NOT_FOUND);
+  }
+  {
+    grpc::ClientContext c;
+    v1::DetectFrameRequest r;
+    server::IntrinsicsToProto(TestIntrinsics(), r.mutable_intrinsics());
+    *r.mutable_frame() = TestFrame(1.0, 2000).frame();
+    r.set_site_id(huge);
+    v1::DetectFrameResponse out;
+    EXPECT_EQ(stub_->DetectFrame(&c, r, &out).error_code(), grpc::StatusCode::NOT_FOUND);
+  }
+  {
+    const v1::SessionStart start = TestStart("robot-1", huge);
+    EXPECT_EQ(RunPatrol(&start, {}).error_code(), grpc::StatusCode::NOT_FOUND);
+  }
   grpc::ClientContext all;
   v1::ListAlertsRequest every;
   every.set_recent_s(1e300);  // everything ever cleared, no overflow

@@ -119,6 +119,33 @@ class GrpcClientTest(unittest.TestCase):
                                    timeout=10)
         self.assertEqual(err.exception.code(), grpc.StatusCode.NOT_FOUND)
 
+    def test_a_malformed_patrol_message_is_invalid_argument(self):
+        # Bytes that are not a PatrolRequest after a good start and frame,
+        # and a start whose robot_id is not UTF-8: each ends the stream with
+        # INVALID_ARGUMENT (once the end of the stream and OK), and the
+        # frames before it were answered.
+        patrol = self.channel.stream_stream(
+            "/floorwatch.v1.FallDetector/Patrol",
+            request_serializer=lambda b: b, response_deserializer=pb.PatrolResponse.FromString)
+        start = pb.PatrolRequest(start=pb.SessionStart(
+            robot_id="py-garbage", site_id="home", intrinsics=intrinsics())).SerializeToString()
+        # No return at the centre: no detection, and an early timestamp, so
+        # the site's clock stays behind the other tests' patrols.
+        good = pb.PatrolRequest(frame=frame(1.0, 0)).SerializeToString()
+        garbage = b"\x12\xff\xff\xff\xff\x0f\x01"
+        not_utf8 = bytearray(pb.PatrolRequest(start=pb.SessionStart(
+            robot_id="py-zz", site_id="home", intrinsics=intrinsics())).SerializeToString())
+        not_utf8[not_utf8.index(b"py-zz") + 3] = 0xff
+        for messages, answered in (([start, good, garbage, good], 2), ([bytes(not_utf8)], 0)):
+            call = patrol(iter(messages), timeout=10)
+            got = []
+            with self.assertRaises(grpc.RpcError) as err:
+                for r in call:
+                    got.append(r)
+            self.assertEqual(err.exception.code(), grpc.StatusCode.INVALID_ARGUMENT)
+            self.assertIn("could not be parsed", err.exception.details())
+            self.assertEqual(len(got), answered)
+
     def test_reflection_lists_the_service(self):
         stub = reflection_pb2_grpc.ServerReflectionStub(self.channel)
         replies = list(stub.ServerReflectionInfo(

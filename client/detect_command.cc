@@ -53,6 +53,20 @@ struct DetectArgs {
   std::string debug_png;   // folder for a top view of each frame's patches
 };
 
+// The sequence's name as a part of a file name in --debug-png DIR: every
+// byte but letters, digits, '-', '_' and '.' becomes '_', and a leading '.'
+// too, so that a name such as "../x" cannot write outside DIR.
+std::string FileNamePart(const std::string& name) {
+  std::string out = name.empty() ? "sequence" : name;
+  for (char& c : out) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '-' || c == '_' || c == '.';
+    if (!ok) c = '_';
+  }
+  if (out[0] == '.') out[0] = '_';
+  return out;
+}
+
 // A top view (x right, y up, 1 px = 2 cm) of one frame's patches and
 // clusters, for seeing what the patch SVM takes for a person: grey =
 // negative patch, orange = positive but dropped by the neighbour filter,
@@ -270,7 +284,7 @@ int RunDetect(const DetectArgs& a) {
       }
       if (!a.debug_png.empty()) {
         const std::string path =
-            absl::StrFormat("%s/%s_%06d.png", a.debug_png, seq->info().name, i);
+            absl::StrFormat("%s/%s_%06d.png", a.debug_png, FileNamePart(seq->info().name), i);
         if (auto s = WritePng(path, TopView(*r, seq->people())); !s.ok()) {
           std::cerr << "floorwatch detect: " << s.message() << "\n";
           ++failures;

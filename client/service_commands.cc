@@ -28,13 +28,16 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 #include <grpcpp/grpcpp.h>
 
+#include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_format.h"
 #include "client/commands.h"
 #include "client/patrol_png.h"
@@ -293,15 +296,18 @@ int RunStream(const StreamArgs& a) {
       validated.emplace_back(p.position().x(), p.position().y());
     }
   }
+  bool png_failed = false;  // the stream ran; the exit code still says the picture is missing
   if (!a.png.empty()) {
     if (!seq->map()) {
       std::cerr << "floorwatch stream: --png needs a sequence with a map\n";
+      png_failed = true;
     } else {
       picture.validated = validated;
       picture.truth = seq->people();
       const absl::Status written = WritePatrolPng(a.png, *seq->map(), picture);
       if (!written.ok()) {
         std::cerr << "floorwatch stream: " << written.message() << "\n";
+        png_failed = true;
       } else {
         std::cout << "picture written to " << a.png << "\n";
       }
@@ -311,7 +317,7 @@ int RunStream(const StreamArgs& a) {
     std::cerr << "floorwatch stream: " << StatusText(status) << "\n";
     return 1;
   }
-  return latencies.size() == seq->size() ? 0 : 1;
+  return latencies.size() == seq->size() && !png_failed ? 0 : 1;
 }
 
 // ---------------------------------------------------------------- watch
@@ -328,9 +334,21 @@ struct WatchArgs {
 int RunWatch(const WatchArgs& a) {
   uint64_t last = a.after;
   if (!a.state_file.empty()) {
+    // Missing: start from --after (the file is made). Present: one
+    // sequence number, else an error, never overwritten (it may be another
+    // file given by mistake).
     std::ifstream in(a.state_file);
-    uint64_t saved = 0;
-    if (in >> saved) last = std::max(last, saved);
+    if (in) {
+      std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      uint64_t saved = 0;
+      const std::string trimmed(absl::StripAsciiWhitespace(text));
+      if (!trimmed.empty() && !absl::SimpleAtoi(trimmed, &saved)) {
+        std::cerr << "floorwatch watch: --state-file " << a.state_file
+                  << " does not hold a sequence number (one integer); not overwriting it\n";
+        return 2;
+      }
+      last = std::max(last, saved);
+    }
   }
   std::string error;
   auto channel = a.conn.Channel(&error);

@@ -54,7 +54,7 @@ bool ParseRange(const std::string& text, double* lo, double* hi, double* step) {
   if (!(in >> *lo >> c1 >> *hi >> c2 >> *step) || c1 != ':' || c2 != ':') return false;
   std::string rest;
   if (in >> rest) return false;
-  return *step > 0 && *hi >= *lo;
+  return std::isfinite(*lo) && std::isfinite(*hi) && std::isfinite(*step) && *step > 0 && *hi >= *lo;
 }
 
 void PrintSummary(const char* name, const SvmTrainingSummary& s) {

@@ -1,5 +1,7 @@
 #include "core/classify/model_set.h"
 
+#include <cmath>
+
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -53,6 +55,12 @@ absl::StatusOr<ModelSet> LoadModelSet(const std::string& dir) {
       }
     } catch (const YAML::Exception& e) {
       return absl::DataLossError(absl::StrCat(meta_path, ": ", e.what()));
+    }
+    for (const auto& [name, value] : {std::pair{"patch_threshold", set.patch_threshold},
+                                      std::pair{"cluster_threshold", set.cluster_threshold}}) {
+      if (value.has_value() && !std::isfinite(*value)) {
+        return absl::DataLossError(absl::StrCat(meta_path, ": ", name, " is not a finite number"));
+      }
     }
     if (set.feature_version != 0 && set.feature_version != kFeatureVersion) {
       return absl::FailedPreconditionError(

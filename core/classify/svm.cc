@@ -566,7 +566,7 @@ absl::Status CheckLibsvmFile(const std::string& path) {
   std::istringstream lines(text);
   std::string line;
   long total_sv = -1, nr_sv_sum = -1;
-  bool sv = false;
+  bool sv = false, have_gamma = false, have_rho = false, have_labels = false;
   while (std::getline(lines, line)) {
     std::istringstream words(line);
     std::string key;
@@ -581,17 +581,45 @@ absl::Status CheckLibsvmFile(const std::string& path) {
       long a = 0, sum = 0;
       while (words >> a) sum += a;
       nr_sv_sum = sum;
+    } else if (key == "nr_class") {
+      // Before libsvm allocates for it: this detector's models have 2.
+      long n = 0;
+      if (!(words >> n) || n != 2) return bad("nr_class is not 2");
+    } else if (key == "gamma") {
+      double g = 0;
+      if (!(words >> g) || !(g > 0) || !std::isfinite(g)) return bad("gamma is not a positive number");
+      have_gamma = true;
+    } else if (key == "rho") {
+      // Read as text: a stream does not parse "nan".
+      std::string v;
+      words >> v;
+      char* end = nullptr;
+      const double rho = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !std::isfinite(rho)) return bad("rho is not one finite number");
+      if (words >> v) return bad("more than one rho (a 2-class model has one)");
+      have_rho = true;
+    } else if (key == "label") {
+      long a = 0, b = 0;
+      if (!(words >> a >> b) || !((a == 1 && b == -1) || (a == -1 && b == 1))) {
+        return bad("label is not 1 and -1");
+      }
+      have_labels = true;
     }
   }
   if (!sv) return bad("no SV section");
   if (total_sv < 1) return bad("no total_sv");
-  if (nr_sv_sum >= 0 && nr_sv_sum != total_sv) return bad("nr_sv does not add up to total_sv");
+  if (!have_gamma) return bad("no gamma line");
+  if (!have_rho) return bad("no rho line");
+  if (!have_labels) return bad("no label line");
+  if (nr_sv_sum < 0) return bad("no nr_sv line");
+  if (nr_sv_sum != total_sv) return bad("nr_sv does not add up to total_sv");
   long count = 0;
   while (std::getline(lines, line)) {
     if (line.empty()) continue;
     char* end = nullptr;
-    std::strtod(line.c_str(), &end);
+    const double coef = std::strtod(line.c_str(), &end);
     if (end == line.c_str()) return bad(absl::StrCat("support vector ", count + 1, " has no coefficient"));
+    if (!std::isfinite(coef)) return bad(absl::StrCat("support vector ", count + 1, " has a coefficient that is not finite"));
     int last_index = 0;
     for (const char* p = end; *p != '\0';) {
       while (*p == ' ' || *p == '\t' || *p == '\r') ++p;
@@ -603,8 +631,9 @@ absl::Status CheckLibsvmFile(const std::string& path) {
       }
       last_index = static_cast<int>(index);
       p = after + 1;
-      std::strtod(p, &after);
+      const double value = std::strtod(p, &after);
       if (after == p) return bad(absl::StrCat("support vector ", count + 1, " is malformed"));
+      if (!std::isfinite(value)) return bad(absl::StrCat("support vector ", count + 1, " has a value that is not finite"));
       p = after;
     }
     ++count;

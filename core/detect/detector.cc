@@ -549,8 +549,8 @@ absl::Status ValidateDetectorOptions(const v1::DetectorOptions& options) {
   const v1::ClassifierOptions& c = options.classifier();
   FW_RETURN_IF_ERROR(Check(Finite(c.patch_threshold()), "classifier.patch_threshold", c.patch_threshold(), "must be finite"));
   FW_RETURN_IF_ERROR(Check(Finite(c.cluster_threshold()), "classifier.cluster_threshold", c.cluster_threshold(), "must be finite"));
-  FW_RETURN_IF_ERROR(Check(Finite(c.patch_decision_offset()), "classifier.patch_decision_offset",
-                           c.patch_decision_offset(), "must be finite"));
+  FW_RETURN_IF_ERROR(Check(std::abs(c.patch_decision_offset()) <= 100, "classifier.patch_decision_offset",
+                           c.patch_decision_offset(), "must be in [-100, 100] (SVM decision values are a few units)"));
   FW_RETURN_IF_ERROR(Check(c.min_positive_neighbours() >= 0, "classifier.min_positive_neighbours",
                            c.min_positive_neighbours(), "must be >= 0"));
   FW_RETURN_IF_ERROR(Check(c.neighbour_radius_m() > 0 && c.neighbour_radius_m() <= 10, "classifier.neighbour_radius_m",
@@ -568,8 +568,9 @@ absl::Status ValidateDetectorOptions(const v1::DetectorOptions& options) {
   FW_RETURN_IF_ERROR(Check(c.rejected_split_tolerance_m() >= 0 && c.rejected_split_tolerance_m() <= 10,
                            "classifier.rejected_split_tolerance_m", c.rejected_split_tolerance_m(),
                            "must be in [0, 10] m (0 = off)"));
-  FW_RETURN_IF_ERROR(Check(Finite(c.cut_cluster_threshold_offset()), "classifier.cut_cluster_threshold_offset",
-                           c.cut_cluster_threshold_offset(), "must be finite"));
+  FW_RETURN_IF_ERROR(Check(std::abs(c.cut_cluster_threshold_offset()) <= 100,
+                           "classifier.cut_cluster_threshold_offset", c.cut_cluster_threshold_offset(),
+                           "must be in [-100, 100]"));
   FW_RETURN_IF_ERROR(Check(c.cut_cluster_edge_px() >= 1 && c.cut_cluster_edge_px() <= 100,
                            "classifier.cut_cluster_edge_px", c.cut_cluster_edge_px(), "must be in [1, 100] px"));
   FW_RETURN_IF_ERROR(Check(c.detection_merge_radius_m() >= 0 && Finite(c.detection_merge_radius_m()),

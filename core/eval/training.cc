@@ -176,6 +176,24 @@ absl::StatusOr<GridSearchResult> GridSearch(const SampleSet& samples,
                                             const GridSearchOptions& options,
                                             const ProgressFn& progress, const std::string& stage) {
   GridSearchResult result;
+  // Checked before the grid is built: a step of 1e-300 would fill memory.
+  constexpr double kMaxGridPoints = 10000;
+  const auto span = [](double lo, double hi, double step) {
+    return std::isfinite(lo) && std::isfinite(hi) && step > 0 && std::isfinite(step) && hi >= lo
+               ? std::floor((hi - lo) / step + 1e-9) + 1
+               : -1.0;
+  };
+  const double nc = span(options.log2c_min, options.log2c_max, options.log2c_step);
+  const double ng = span(options.log2g_min, options.log2g_max, options.log2g_step);
+  if (nc < 1 || ng < 1) {
+    return absl::InvalidArgumentError(
+        "grid search: each log2 range needs finite MIN <= MAX and a finite STEP > 0");
+  }
+  if (nc * ng > kMaxGridPoints) {
+    return absl::InvalidArgumentError(absl::StrCat("grid search: ", nc, " x ", ng,
+                                                   " points, more than ", kMaxGridPoints,
+                                                   " (use a coarser STEP)"));
+  }
   for (double lc = options.log2c_min; lc <= options.log2c_max + 1e-9; lc += options.log2c_step) {
     for (double lg = options.log2g_min; lg <= options.log2g_max + 1e-9; lg += options.log2g_step) {
       GridPoint p;

@@ -117,8 +117,11 @@ absl::StatusOr<std::vector<std::string>> FindSequences(const std::string& datase
     return absl::NotFoundError(absl::StrCat(dataset_dir, ": not a folder"));
   }
   std::vector<std::string> out;
+  // error_code overloads throughout: an entry that cannot be followed (a
+  // symlink loop, a dangling link, no permission) is skipped, not thrown.
   for (const auto& entry : fs::directory_iterator(dataset_dir, ec)) {
-    if (entry.is_directory() && fs::exists(entry.path() / "sequence.yaml")) {
+    std::error_code entry_ec;
+    if (entry.is_directory(entry_ec) && fs::exists(entry.path() / "sequence.yaml", entry_ec)) {
       out.push_back(entry.path().string());
     }
   }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
@@ -95,6 +96,39 @@ absl::Status ValidateOptions(const v1::SimOptions& o) {
   }
   if (o.patrol().map_resolution_m() <= 0.005 || o.patrol().people() < 0) {
     return absl::InvalidArgumentError("patrol: map_resolution_m must be > 0.005 m and people >= 0");
+  }
+  // Bounded, so that a typo is an error rather than an abort, a machine's
+  // memory or a loop without end.
+  if (!(o.patrol().frame_rate_hz() >= 0.1 && o.patrol().frame_rate_hz() <= 1000)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "patrol.frame_rate_hz = ", o.patrol().frame_rate_hz(), ", must be in [0.1, 1000] Hz"));
+  }
+  if (o.patrol().people() > 20) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("patrol.people = ", o.patrol().people(), ", must be at most 20"));
+  }
+  const auto& sc = o.scene();
+  for (const auto& [name, lo, hi] :
+       {std::tuple{"lab_a", sc.lab_a_min_width_m(), sc.lab_a_max_width_m()},
+        std::tuple{"lab_a", sc.lab_a_min_depth_m(), sc.lab_a_max_depth_m()},
+        std::tuple{"lab_b", sc.lab_b_min_width_m(), sc.lab_b_max_width_m()},
+        std::tuple{"lab_b", sc.lab_b_min_depth_m(), sc.lab_b_max_depth_m()},
+        std::tuple{"apartment", sc.apartment_min_width_m(), sc.apartment_max_width_m()},
+        std::tuple{"apartment", sc.apartment_min_depth_m(), sc.apartment_max_depth_m()}}) {
+    if (!(lo >= 2.0 && hi <= 50.0 && lo <= hi)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "scene: ", name, " room sizes must be in [2, 50] m with min <= max, got ", lo, " .. ", hi));
+    }
+  }
+  if (!(sc.min_wall_height_m() >= 1.0 && sc.max_wall_height_m() <= 10.0 &&
+        sc.min_wall_height_m() <= sc.max_wall_height_m())) {
+    return absl::InvalidArgumentError("scene: wall heights must be in [1, 10] m with min <= max");
+  }
+  if (sc.min_floor_clutter() < 0 || sc.max_floor_clutter() > 100 ||
+      sc.min_floor_clutter() > sc.max_floor_clutter() || sc.min_upright_people() < 0 ||
+      sc.max_upright_people() > 20 || sc.min_upright_people() > sc.max_upright_people()) {
+    return absl::InvalidArgumentError(
+        "scene: floor clutter counts must be in [0, 100] and upright people in [0, 20], min <= max");
   }
   return absl::OkStatus();
 }

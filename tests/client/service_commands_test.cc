@@ -250,6 +250,37 @@ TEST(ServiceCommandsTest, StatusHealthIsZeroOnlyWhenServing) {
   EXPECT_NE(out.find("health check"), std::string::npos) << out;
 }
 
+TEST(ServiceCommandsTest, AStateFileThatIsNotASequenceNumberIsRefusedAndKept) {
+  // Once read as 0 and overwritten: a --state-file naming another file by
+  // mistake lost that file.
+  TempDir dir;
+  const std::string state = dir.file("state");
+  std::ofstream(state) << "not a number\n";
+  std::string out;
+  EXPECT_EQ(RunCommand(Floorwatch() + " watch --server 127.0.0.1:1 --give-up 1 --state-file " + state +
+                           " 2>&1",
+                       &out),
+            2);
+  EXPECT_NE(out.find("does not hold a sequence number"), std::string::npos) << out;
+  std::ifstream in(state);
+  std::string kept;
+  std::getline(in, kept);
+  EXPECT_EQ(kept, "not a number");
+}
+
+TEST(ServiceCommandsTest, StreamWithAPictureThatCannotBeWrittenExitsOne) {
+  TempDir dir;
+  ServerProcess server(dir.path(), 0);
+  const int port = server.WaitPort();
+  ASSERT_GT(port, 0);
+  const std::string seq = WriteSequence(dir.file("seq"), 3, 1.0, 2000);
+  std::string out;
+  EXPECT_EQ(RunCommand(Floorwatch() + " stream " + seq + " --server 127.0.0.1:" + std::to_string(port) +
+                           " --quiet --png " + dir.file("no/such/folder/x.png") + " 2>&1",
+                       &out),
+            1);
+}
+
 TEST(ServiceCommandsTest, StreamToUnknownSiteFailsWithNotFound) {
   TempDir dir;
   ServerProcess server(dir.path(), 0);

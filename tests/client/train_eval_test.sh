@@ -145,6 +145,17 @@ assert meta["near"] != default["near"] or meta["far"] != default["far"], "0.3 ch
 print("bench applies the models' recorded pre-processing")
 PY
 
+# --debug-png with a sequence named "../escaped/pwn": the pictures stay in
+# the folder given (the name's '/' and leading '.' become '_').
+mkdir -p "$work/esc/dbg/inner"
+cp -r "$work/test" "$work/esc/seq"
+sed -i 's|^name: .*|name: ../escaped/pwn|' "$work/esc/seq/sequence.yaml"
+"$fw" detect "$work/esc/seq" --models "$work/models" --debug-png "$work/esc/dbg/inner" >/dev/null \
+  || { echo "detect --debug-png failed"; exit 1; }
+[ ! -e "$work/esc/dbg/escaped" ] || { echo "--debug-png wrote outside its folder"; exit 1; }
+ls "$work/esc/dbg/inner"/_._escaped_pwn_000000.png >/dev/null || { echo "--debug-png picture missing"; exit 1; }
+rm -rf "$work/esc"
+
 # detect --patches: every patch with its 16 features, every cluster with the
 # cluster SVM's input (9 for the paper's set), the frame's visible people.
 "$fw" detect "$work/test" --models "$work/models" --patches --json "$work/patches.jsonl" >/dev/null \

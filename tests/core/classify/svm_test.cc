@@ -196,6 +196,55 @@ TEST(SvmClassifierTest, AModelFileWithoutAPositiveGammaIsRefused) {
   }
 }
 
+TEST(SvmClassifierTest, AModelFileWithAMissingOrNonFiniteHeaderOrValueIsRefused) {
+  // Once: no rho line crashed the dense copy; nr_class 100000 made libsvm
+  // allocate unchecked; nan coefficients and values loaded and detected
+  // nothing; labels 0 and 2 flipped the sign.
+  std::vector<std::vector<float>> x;
+  std::vector<int> y;
+  MakeBlobs(200, 4, 6, &x, &y);
+  auto svm = SvmClassifier::Train(x, y, 0.5, 2.0);
+  ASSERT_TRUE(svm.ok());
+  ScopedDir dir;
+  ASSERT_TRUE(svm->Save(dir.file("m.svm"), dir.file("m.scale")).ok());
+  std::ifstream in(dir.file("m.svm"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto line_of = [&](const std::string& key) {
+    const size_t at = text.find("\n" + key + " ") + 1;
+    return std::pair{at, text.find('\n', at) + 1};
+  };
+  auto without = [&](const std::string& key) {
+    auto [at, end] = line_of(key);
+    return text.substr(0, at) + text.substr(end);
+  };
+  auto with = [&](const std::string& key, const std::string& line) {
+    auto [at, end] = line_of(key);
+    return text.substr(0, at) + line + "\n" + text.substr(end);
+  };
+  const size_t sv = text.find("SV\n") + 3;
+  const size_t first_space = text.find(' ', sv);
+  struct Case {
+    std::string name, file, says;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"no rho", without("rho"), "rho"},
+           {"rho nan", with("rho", "rho nan"), "rho"},
+           {"two rho", with("rho", "rho 0.1 0.2"), "rho"},
+           {"no gamma", without("gamma"), "gamma"},
+           {"nr_class 100000", with("nr_class", "nr_class 100000"), "nr_class"},
+           {"labels 0 2", with("label", "label 0 2"), "label"},
+           {"no nr_sv", without("nr_sv"), "nr_sv"},
+           {"coefficient nan", text.substr(0, sv) + "nan" + text.substr(first_space), "coefficient"},
+           {"value nan", text.substr(0, text.find(':', sv) + 1) + "nan" + text.substr(text.find(' ', text.find(':', sv))), "value"},
+       }) {
+    std::ofstream(dir.file("bad.svm")) << c.file;
+    auto loaded = SvmClassifier::Load(dir.file("bad.svm"), dir.file("m.scale"));
+    EXPECT_EQ(loaded.status().code(), absl::StatusCode::kDataLoss) << c.name << ": " << loaded.status();
+    EXPECT_THAT(loaded.status().message(), ::testing::HasSubstr(c.says)) << c.name;
+  }
+  EXPECT_TRUE(SvmClassifier::Load(dir.file("m.svm"), dir.file("m.scale")).ok());
+}
+
 TEST(SvmClassifierTest, BatchedEvaluationOverSeveralSupportVectorTiles) {
   // Overlapping blobs and a soft margin: most samples become support
   // vectors, more than one 256-wide tile of DecisionValues and not a
@@ -490,6 +539,22 @@ TEST(ModelSetTest, SavesAndLoadsBothModelsAndMetadata) {
   EXPECT_DOUBLE_EQ(*loaded->cluster_threshold, 0.25);
   EXPECT_NEAR(loaded->patch->DecisionValue(px[3]), set.patch->DecisionValue(px[3]), 1e-6);  // libsvm writes SVs with 8 digits
   EXPECT_FALSE(loaded->detector_options.has_classifier());  // none recorded: the paper's
+}
+
+TEST(ModelSetTest, AThresholdThatIsNotAFiniteNumberIsRefused) {
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  MakeBlobs(60, kPatchFeatureCount, 5, &px, &py);
+  ModelSet set;
+  set.patch = std::make_shared<SvmClassifier>(*SvmClassifier::Train(px, py, 62.5, 0.51));
+  for (const char* meta : {"cluster_threshold: .nan\n", "patch_threshold: .inf\n"}) {
+    set.metadata_yaml = meta;
+    ScopedDir dir;
+    ASSERT_TRUE(SaveModelSet(set, dir.path()).ok());
+    auto loaded = LoadModelSet(dir.path());
+    EXPECT_EQ(loaded.status().code(), absl::StatusCode::kDataLoss) << meta;
+    EXPECT_THAT(loaded.status().message(), ::testing::HasSubstr("threshold")) << meta;
+  }
 }
 
 TEST(ModelSetTest, LoadsTheDetectorOptionsTheModelsWereTrainedWith) {

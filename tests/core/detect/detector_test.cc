@@ -70,6 +70,8 @@ TEST(DetectorRobustnessTest, OptionsOutOfRangeAreInvalidArgumentNamingTheOption)
       {"baseline.cluster_tolerance_m", [](auto* o) { o->mutable_baseline()->set_cluster_tolerance_m(0); }},
       {"classifier.rejected_split_tolerance_m", [](auto* o) { o->mutable_classifier()->set_rejected_split_tolerance_m(-0.25); }},
       {"classifier.cut_cluster_edge_px", [](auto* o) { o->mutable_classifier()->set_cut_cluster_edge_px(0); }},
+      // Once accepted: decision values of 1e40 squared overflowed into NaN positions.
+      {"classifier.patch_decision_offset", [](auto* o) { o->mutable_classifier()->set_patch_decision_offset(1e40); }},
       {"classifier.cut_cluster_threshold_offset", [](auto* o) {
          o->mutable_classifier()->set_cut_cluster_threshold_offset(std::numeric_limits<double>::infinity());
        }},

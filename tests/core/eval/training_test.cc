@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
 namespace floorwatch {
@@ -75,6 +77,18 @@ TEST(BalanceTest, HardNegativeMiningSwapsRandomNegativesForTheOnesTheModelCallsP
   for (double d : retrained->DecisionValues(hx)) after += d > 0;
   EXPECT_GE(before, 30);
   EXPECT_LE(after, 10);
+}
+
+TEST(GridSearchTest, AGridTooFineOrNotFiniteIsInvalidArgumentBeforeItIsBuilt) {
+  const SampleSet s = TwoBlobs(20, 20, 3);
+  GridSearchOptions g;
+  g.log2c_min = 0;
+  g.log2c_max = 1;
+  g.log2c_step = 1e-300;  // once: a grid that filled memory
+  EXPECT_EQ(GridSearch(s, g).status().code(), absl::StatusCode::kInvalidArgument);
+  g.log2c_step = 1;
+  g.log2g_max = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(GridSearch(s, g).status().code(), absl::StatusCode::kInvalidArgument);
 }
 
 TEST(GridSearchTest, IsReproducibleBySeedAndFindsASeparatingModel) {

@@ -170,6 +170,13 @@ TEST(DatasetTest, FindsSequencesOneLevelDeepOrItself) {
   EXPECT_EQ(self->size(), 1u);
   TempDir empty;
   EXPECT_EQ(FindSequences(empty.path()).status().code(), absl::StatusCode::kNotFound);
+  // Entries that cannot be followed are skipped, not thrown (a symlink loop
+  // once aborted every command with an uncaught filesystem_error).
+  std::filesystem::create_symlink("loop", dir.file("loop"));
+  std::filesystem::create_symlink("missing", dir.file("dangling"));
+  auto still = FindSequences(dir.path());
+  ASSERT_TRUE(still.ok()) << still.status();
+  EXPECT_EQ(still->size(), 2u);
 }
 
 // The real Kinect captures beside the repository.

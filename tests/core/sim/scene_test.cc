@@ -692,6 +692,26 @@ TEST_F(SequenceTest, PatrolReadsBackWithFloorAtZeroCameraAtItsHeightAndConsisten
   (void)labelled;
 }
 
+TEST_F(SequenceTest, RoomSizesFrameRatesAndCountsOutOfRangeAreInvalidArgument) {
+  // Once: negative room sizes aborted (std::length_error), 1e6 m rooms ran
+  // out of memory, a frame rate of 1e-300 Hz planned a patrol for ever.
+  for (auto bad : std::vector<std::function<void(v1::SimOptions*)>>{
+           [](v1::SimOptions* o) { o->mutable_scene()->set_lab_b_min_width_m(-5); },
+           [](v1::SimOptions* o) { o->mutable_scene()->set_lab_b_max_width_m(1e6); },
+           [](v1::SimOptions* o) { o->mutable_scene()->set_apartment_min_depth_m(20); },  // above max
+           [](v1::SimOptions* o) { o->mutable_scene()->set_max_floor_clutter(10000); },
+           [](v1::SimOptions* o) { o->mutable_scene()->set_min_wall_height_m(0.1); },
+           [](v1::SimOptions* o) { o->mutable_patrol()->set_frame_rate_hz(1e-300); },
+           [](v1::SimOptions* o) { o->mutable_patrol()->set_frame_rate_hz(1e300); },
+           [](v1::SimOptions* o) { o->mutable_patrol()->set_people(200); }}) {
+    v1::SimOptions o = SmallOptions();
+    bad(&o);
+    absl::Status s = GenerateStatic(3, 2, dir_.string(), "s", o, Body(), false, nullptr);
+    EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << s;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "sequence.yaml"));
+  }
+}
+
 TEST_F(SequenceTest, BadCorrelatedErrorRangesAreInvalidArgumentAndWriteNothing) {
   v1::SimOptions o = SmallOptions();
   o.mutable_noise()->set_correlated_sigma_1m_mm(2.0);

@@ -133,6 +133,11 @@ int RunDetect(const DetectArgs& a) {
     }
   }
   std::unique_ptr<DetectorInterface> detector;
+  // Options out of range: said once here, not once per frame.
+  if (auto s = ValidateDetectorOptions(options); !s.ok()) {
+    std::cerr << "floorwatch detect: " << s.message() << "\n";
+    return 1;
+  }
   if (a.method == "baseline") {
     detector = CreateBaselineDetector(options);
   } else if (a.method == "sv" || a.method == "reference") {
@@ -140,6 +145,10 @@ int RunDetect(const DetectArgs& a) {
     if (!models.ok()) {
       std::cerr << "floorwatch detect: cannot load models: " << models.status().message()
                 << " (train them with `floorwatch train`, or pass --models DIR)\n";
+      return 1;
+    }
+    if (auto s = ValidateDetectorOptions(EffectiveDetectorOptions(options, *models)); !s.ok()) {
+      std::cerr << "floorwatch detect: " << s.message() << "\n";
       return 1;
     }
     detector = a.method == "sv" ? CreateSupervoxelDetector(options, *models)
@@ -295,7 +304,9 @@ int RunDetect(const DetectArgs& a) {
   std::cout << absl::StrFormat("%d frame(s), %d with a detection, %d error(s)\n", frames,
                                with_detections, failures);
   if (frames == 0) {
-    std::cerr << "floorwatch detect: " << a.sequence << ": no frames (empty depth.txt?)\n";
+    std::cerr << "floorwatch detect: " << a.sequence
+              << (failures > 0 ? ": no frame could be read and detected (the errors above)\n"
+                               : ": no frames (empty depth.txt?)\n");
     return 1;
   }
   return failures > 0 ? 1 : 0;

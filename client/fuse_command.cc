@@ -168,11 +168,25 @@ int RunFuse(const FuseArgs& a) {
     }
     robots.push_back({id, std::move(*seq)});
   }
+  // One site, one map: sequences whose maps differ are of other sites and
+  // would be verified against the wrong map and fused as one.
   std::optional<OccupancyMap> map;
+  std::string map_of;
   for (const RobotSequence& r : robots) {
-    if (r.sequence.map().has_value()) {
-      map = *r.sequence.map();
-      break;
+    if (!r.sequence.map().has_value()) continue;
+    const OccupancyMap& m = *r.sequence.map();
+    if (!map.has_value()) {
+      map = m;
+      map_of = r.robot_id;
+      continue;
+    }
+    if (m.width != map->width || m.height != map->height || m.resolution != map->resolution ||
+        m.origin_x != map->origin_x || m.origin_y != map->origin_y ||
+        m.origin_yaw != map->origin_yaw || m.data != map->data) {
+      std::cerr << "floorwatch fuse: " << r.robot_id << " and " << map_of
+                << " have different maps: fuse takes the sequences of one site (fuse each site on "
+                   "its own)\n";
+      return 2;
     }
   }
   if (!map.has_value()) {

@@ -150,6 +150,18 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
         [&](int thread, size_t i, const OpenedSequence& seq, const Frame& frame) -> absl::Status {
           FrameOutcome& o = outcomes[i];
           FW_RETURN_IF_ERROR(CheckGroundTruth(seq.sequence, frame, options.visibility));
+          // Who is visible comes from the labels: a sequence with people in
+          // people.txt and a frame without labels cannot be scored (every
+          // detection would count as false). One without people is all
+          // negatives, labels or not (the real captures).
+          const bool labelled =
+              frame.labels.has_value() || (frame.cloud.has_value() && frame.cloud->has_labels());
+          if (!labelled && !seq.sequence.people().empty()) {
+            return absl::FailedPreconditionError(absl::StrCat(
+                frame.source, ": no person labels (labels/ or the PCD's label field) in a sequence whose "
+                "people.txt lists people: eval scores against the labels (use `floorwatch detect` for "
+                "unlabelled data)"));
+          }
           o.people = VisiblePeopleXY(seq.sequence, frame, options.visibility, &o.people_pixels);
           auto r = sv[thread]->Detect(frame, request);
           if (!r.ok()) return Annotate(r.status(), frame.source);

@@ -156,6 +156,22 @@ sed -i 's|^name: .*|name: ../escaped/pwn|' "$work/esc/seq/sequence.yaml"
 ls "$work/esc/dbg/inner"/_._escaped_pwn_000000.png >/dev/null || { echo "--debug-png picture missing"; exit 1; }
 rm -rf "$work/esc"
 
+# eval needs the labels of a sequence that lists people (every detection
+# would count as false); fuse takes the sequences of one site (one map).
+cp -r "$work/test" "$work/unlabelled"
+rm -rf "$work/unlabelled/labels"
+if "$fw" eval --data "$work/unlabelled" --models "$work/models" >/dev/null 2>"$work/unlabelled.err"; then
+  echo "eval scored a sequence without labels"; exit 1
+fi
+grep -q "no person labels" "$work/unlabelled.err" || { echo "eval: unclear error"; cat "$work/unlabelled.err"; exit 1; }
+"$fw" sim --preset demo --seed 9 --frames 2 --out "$work/other-site" 2>/dev/null
+set +e
+"$fw" fuse "$work/test" "$work/other-site" --models "$work/models" >/dev/null 2>"$work/fuse.err"
+rc=$?
+set -e
+[ "$rc" = 2 ] && grep -q "different maps" "$work/fuse.err" || { echo "fuse of two sites: rc $rc"; cat "$work/fuse.err"; exit 1; }
+rm -rf "$work/unlabelled" "$work/other-site"
+
 # detect --patches: every patch with its 16 features, every cluster with the
 # cluster SVM's input (9 for the paper's set), the frame's visible people.
 "$fw" detect "$work/test" --models "$work/models" --patches --json "$work/patches.jsonl" >/dev/null \

@@ -37,7 +37,10 @@ void RegisterSimCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<Args>();
   sub->add_option("--preset", args->preset, "demo | part1 | lab-a | lab-b | apartments")
       ->capture_default_str();
-  sub->add_option("--seed", args->seed, "random seed (everything follows from it)")->capture_default_str();
+  // CLI11 would wrap -1 and saturate 2^64 and beyond to the same seed.
+  sub->add_option("--seed", args->seed, "random seed, 0..2^63 (everything follows from it)")
+      ->capture_default_str()
+      ->check(CLI::Range(static_cast<uint64_t>(0), static_cast<uint64_t>(1) << 63));
   sub->add_option("--out", args->out, "output folder (a sequence or a dataset, see above)");
   // Bounded so a typo cannot fill the disk (a Kinect v2 frame with its
   // labels is ~220 kB: 100,000 frames are ~22 GB).

@@ -26,6 +26,13 @@ absl::StatusOr<Sequence> Sequence::Open(const std::string& dir) {
   seq.dir_ = dir;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return absl::NotFoundError(absl::StrCat(dir, ": not a folder"));
+  // A folder (or a device) where a text file belongs reads as empty; say so.
+  for (const char* name : {"sequence.yaml", "depth.txt", "poses.txt", "people.txt"}) {
+    const fs::path p = fs::path(dir) / name;
+    if (fs::exists(p, ec) && !fs::is_regular_file(p, ec)) {
+      return absl::InvalidArgumentError(absl::StrCat(p.string(), ": not a regular file"));
+    }
+  }
   FW_ASSIGN_OR_RETURN(seq.info_, ReadSequenceYaml(dir + "/sequence.yaml"));
   FW_ASSIGN_OR_RETURN(seq.frames_, ReadDepthList(dir + "/depth.txt"));
   const std::string poses_path = dir + "/poses.txt";

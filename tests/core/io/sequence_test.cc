@@ -153,6 +153,21 @@ TEST(SequenceTest, MapWhoseImageIsMissingFailsToOpen) {
   EXPECT_EQ(Sequence::Open(dir.path()).status().code(), absl::StatusCode::kNotFound);
 }
 
+TEST(DatasetTest, AFolderWhereATextFileBelongsIsInvalidArgument) {
+  // Once read as an empty file: no people, no poses, "empty depth.txt?".
+  for (const char* name : {"people.txt", "poses.txt"}) {
+    TempDir dir;
+    auto w = SequenceWriter::Create(dir.path(), SmallCamera(SequenceKind::kStatic));
+    ASSERT_TRUE(w.ok());
+    ASSERT_TRUE(w->Finish().ok());
+    std::filesystem::remove(dir.file(name));
+    std::filesystem::create_directory(dir.file(name));
+    auto seq = Sequence::Open(dir.path());
+    EXPECT_EQ(seq.status().code(), absl::StatusCode::kInvalidArgument) << name;
+    EXPECT_THAT(std::string(seq.status().message()), ::testing::HasSubstr("not a regular file")) << name;
+  }
+}
+
 TEST(DatasetTest, FindsSequencesOneLevelDeepOrItself) {
   TempDir dir;
   for (const char* name : {"b", "a"}) {

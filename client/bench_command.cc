@@ -248,7 +248,7 @@ int RunBench(const BenchArgs& a) {
     return 1;
   }
   const int n = std::max<int>(a.frames, 1);
-  const int nref = std::max(1, std::min(a.reference_frames, n));
+  const int nref = std::min(a.reference_frames, n);
   auto fast = CreateSupervoxelDetector(options, models);
   auto ref = CreateReferenceDetector(options, models);
   const double load_before = LoadAverage();
@@ -338,7 +338,7 @@ void RegisterBenchCommand(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(1, 1000000));
   sub->add_option("--reference-frames", args->reference_frames,
                   "Frames for the (slow) reference, at most --frames")
-      ->check(CLI::Range(0, 1000000));
+      ->check(CLI::Range(1, 1000000));
   sub->add_option("--models", args->models, "Models folder (default models/default)");
   sub->add_option("--config", args->config, "YAML DetectorOptions");
   sub->add_flag("--filter-agreement", args->filter_agreement,

@@ -360,7 +360,8 @@ void RegisterFuseCommand(CLI::App& app, int* exit_code) {
                   "sv (default), baseline, reference (stock PCL), or labels (ground truth "
                   "as detections, to show the fusion alone)");
   sub->add_option("--label-min-points", args->label_min_points,
-                  "--method labels: fewest visible points of a person to detect it (500)");
+                  "--method labels: fewest visible points of a person to detect it (500)")
+      ->check(CLI::Range(1, 100000000));
   sub->add_option("--config", args->config, "DetectorOptions YAML");
   sub->add_option("--fusion-config", args->fusion_config, "FusionOptions YAML");
   sub->add_option("--map-config", args->map_config, "MapVerificationOptions YAML");

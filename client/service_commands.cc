@@ -39,6 +39,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_format.h"
+#include "client/cli_checks.h"
 #include "client/commands.h"
 #include "client/patrol_png.h"
 #include "core/common/percentile.h"
@@ -603,8 +604,9 @@ int RunLoadtest(const LoadArgs& a) {
     std::cerr << "floorwatch loadtest: only a loopback server (127.x, localhost, [::1])\n";
     return 2;
   }
-  if (a.robots < 1 || a.robots > 64 || a.seconds <= 0 || a.seconds > 600 || a.fps <= 0 ||
-      a.fps > 120) {
+  // Written so that NaN fails too.
+  if (a.robots < 1 || a.robots > 64 || !(a.seconds > 0 && a.seconds <= 600) ||
+      !(a.fps > 0 && a.fps <= 120)) {
     std::cerr << "floorwatch loadtest: robots 1..64, seconds (0, 600], fps (0, 120]\n";
     return 2;
   }
@@ -764,8 +766,10 @@ void RegisterServiceCommands(CLI::App& app, int* exit_code) {
     sub->add_option("--after", args->after, "start after this sequence number");
     sub->add_option("--site", args->site, "only this site");
     sub->add_option("--state-file", args->state_file, "keep the last sequence seen here");
-    sub->add_option("--count", args->count, "exit after this many events");
-    sub->add_option("--give-up", args->give_up_s, "exit after this many seconds disconnected");
+    sub->add_option("--give-up", args->give_up_s, "exit after this many seconds disconnected (0 = never)")
+        ->check(FiniteRange(0.0, 1e9));
+    sub->add_option("--count", args->count, "exit after this many events (0 = never)")
+        ->check(CLI::NonNegativeNumber);
     sub->callback([args, exit_code] { *exit_code = RunWatch(*args); });
   }
   {
@@ -778,6 +782,7 @@ void RegisterServiceCommands(CLI::App& app, int* exit_code) {
                   "only the standard health check: print SERVING/NOT_SERVING, exit 0 if SERVING "
                   "(no token needed; for container and systemd health checks)");
     sub->add_option("--timeout", *timeout, "--health: seconds to wait for the answer")
+        ->check(FiniteRange(0.001, 3600.0))
         ->capture_default_str();
     sub->callback([conn, health, timeout, exit_code] {
       *exit_code = *health ? RunHealth(*conn, *timeout) : RunStatus(*conn);

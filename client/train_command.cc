@@ -8,6 +8,7 @@
 
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "client/cli_checks.h"
 #include "client/commands.h"
 #include "core/classify/model_set.h"
 #include "core/common/options_io.h"
@@ -148,13 +149,13 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
   sub->add_flag("--no-search", a->no_search, "Skip cross-validation; use the paper's C and gamma");
   sub->add_option("--folds", a->folds, "Cross-validation folds")->check(CLI::Range(2, 100));
   sub->add_option("--cv-samples", a->cv_samples, "Samples used for cross-validation per SVM");
-  sub->add_option("--neg-ratio", a->neg_ratio, "Negatives kept per positive")->check(CLI::PositiveNumber);
+  sub->add_option("--neg-ratio", a->neg_ratio, "Negatives kept per positive")->check(FinitePositive());
   sub->add_option("--cluster-neg-ratio", a->cluster_neg_ratio,
                   "Negatives kept per positive for the cluster SVM (default: --neg-ratio)")
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositive());
   sub->add_option("--hard-negatives", a->hard_negatives,
                   "Share of the patch SVM's negatives mined as hard negatives (0 = all random)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(FiniteRange(0.0, 1.0));
   sub->add_option("--max-patch-positives", a->max_patch_positives,
                   "Patch positives used for training at most (subsampled; negatives follow --neg-ratio)")
       ->check(CLI::PositiveNumber);
@@ -164,11 +165,11 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--cluster-offsets", a->cluster_offsets,
                   "Patch decision offsets, one pass of cluster samples each (e.g. 0,0.5)")
       ->delimiter(',')
-      ->check(CLI::Range(-5.0, 5.0));
+      ->check(FiniteRange(-5.0, 5.0));
   sub->add_option("--cluster-part-samples", a->cluster_part_samples,
                   "Also train the cluster SVM on the parts of each cluster at this tolerance, m, as "
                   "the rejected-cluster split makes them (0 = off)")
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(FiniteRange(0.0, 10.0));
   sub->add_flag("--cluster-log-counts", a->cluster_log_counts,
                 "Scale the cluster SVM's patch counts as log(1 + n) before min/max (recorded in "
                 "cluster.scale)");
@@ -189,14 +190,14 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
   sub->add_flag("--ungrouped", a->ungrouped, "Sample-wise cross-validation folds (not by frame group)");
   sub->add_option("--select-tolerance", a->select_tolerance,
                   "Choose the simplest grid point within this F0.5 of the best")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(FiniteRange(0.0, 1.0));
   sub->add_option("--cluster-select-tolerance", a->cluster_select_tolerance,
                   "As --select-tolerance, for the cluster SVM only (default: --select-tolerance)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(FiniteRange(0.0, 1.0));
   sub->add_option("--cluster-threshold", a->cluster_threshold,
                   "Cluster SVM decision threshold to record in metadata.yaml (chosen on validation data; "
                   "default: none, the options' 0)")
-      ->check(CLI::Range(-10.0, 10.0));
+      ->check(FiniteRange(-10.0, 10.0));
   sub->add_option("--log2c", a->log2c, "C grid, log2 MIN:MAX:STEP");
   sub->add_option("--log2g", a->log2g, "gamma grid, log2 MIN:MAX:STEP");
   sub->callback([a, exit_code] {

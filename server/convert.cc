@@ -88,9 +88,7 @@ absl::StatusOr<Frame> FrameFromProto(const v1::Frame& in, const CameraIntrinsics
     return absl::InvalidArgumentError("frame.pose is required in a Patrol session");
   }
   if (depth_scale == 0) depth_scale = 0.001;
-  if (!std::isfinite(depth_scale) || depth_scale < 0) {
-    return absl::InvalidArgumentError(absl::StrCat("depth_scale ", depth_scale, " is not positive"));
-  }
+  if (absl::Status s = ValidateDepthScale(depth_scale); !s.ok()) return s;
   const size_t pixels = static_cast<size_t>(k.width) * static_cast<size_t>(k.height);
   if (in.has_depth()) {
     const std::string& bytes = in.depth().data();

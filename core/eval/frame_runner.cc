@@ -99,13 +99,14 @@ std::vector<Eigen::Vector2d> VisiblePeopleXY(const Sequence& seq, const Frame& f
 absl::Status CheckGroundTruth(const Sequence& seq, const Frame& frame,
                               const VisibilityOptions& options) {
   if (!frame.labels) return absl::OkStatus();
+  const std::string& labels = frame.labels_source.empty() ? frame.source : frame.labels_source;
   const PointCloud cloud = FrameCloud(frame);
   for (const auto& [id, n] : VisiblePeopleWithPixels(cloud, options)) {
     bool located = false;
     for (const PersonLocation& p : seq.people()) located |= p.id == id;
     if (!located) {
       return absl::InvalidArgumentError(absl::StrCat(
-          frame.source, ": the labels show person ", id, " (", n,
+          labels, ": the labels show person ", id, " (", n,
           " pixels) but the sequence's people.txt has no line for it"));
     }
     if (!frame.T_map_camera) {

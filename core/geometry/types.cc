@@ -15,8 +15,11 @@ absl::Status CameraIntrinsics::Validate() const {
     return absl::InvalidArgumentError(
         absl::StrCat("camera focal lengths must be finite and positive, got fx=", fx, " fy=", fy));
   }
-  if (!std::isfinite(cx) || !std::isfinite(cy)) {
-    return absl::InvalidArgumentError("camera principal point must be finite");
+  // Within the image, give or take its size (a cropped or shifted sensor).
+  if (!std::isfinite(cx) || !std::isfinite(cy) || cx < -width || cx > 2.0 * width || cy < -height ||
+      cy > 2.0 * height) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "camera principal point (", cx, ", ", cy, ") must be finite and within the image's size of it"));
   }
   return absl::OkStatus();
 }
@@ -81,6 +84,14 @@ PointCloud TransformCloud(const PointCloud& cloud, const Eigen::Isometry3d& T) {
     if (IsFinite(p)) p = R * p + t;
   }
   return out;
+}
+
+absl::Status ValidateDepthScale(double depth_scale) {
+  if (!(depth_scale >= 1e-6 && depth_scale <= 1.0)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("depth_scale ", depth_scale, " is not in [1e-6, 1] m per unit"));
+  }
+  return absl::OkStatus();
 }
 
 absl::Status ValidatePose(const Eigen::Vector3d& t, const Eigen::Quaterniond& q, double tolerance) {

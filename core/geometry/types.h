@@ -39,13 +39,18 @@ struct CameraIntrinsics {
   static CameraIntrinsics KinectV2() { return {512, 424, 365.5, 365.5, 254.9, 205.4}; }
 
   // INVALID_ARGUMENT unless width/height are in 1..16384, focal lengths are
-  // finite and positive, and the principal point is finite.
+  // finite and positive, and the principal point is finite and within the
+  // image give or take its size (cx in [-width, 2 width], likewise cy).
   absl::Status Validate() const;
   bool operator==(const CameraIntrinsics& o) const {
     return width == o.width && height == o.height && fx == o.fx && fy == o.fy && cx == o.cx &&
            cy == o.cy;
   }
 };
+
+// INVALID_ARGUMENT unless metres per depth unit is in [1e-6, 1] (a
+// micrometre .. a metre; Kinect v2 images are 0.001).
+absl::Status ValidateDepthScale(double depth_scale);
 
 // A 16-bit depth image: depth along the optical axis, metres = value *
 // depth_scale, 0 = no return. Row-major, data.size() == width * height.
@@ -129,6 +134,7 @@ struct Frame {
   std::optional<PointCloud> cloud;  // camera optical frame
   std::optional<LabelImage> labels;  // for depth frames; clouds carry labels inline
   std::string source;                // file it was read from, for messages
+  std::string labels_source;         // file `labels` was read from, for messages
 };
 
 // Back-projects a depth image to an organised cloud in the optical frame;

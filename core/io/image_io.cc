@@ -67,6 +67,9 @@ absl::StatusOr<RasterImage> ReadPng(const std::string& path) {
   png_read_info(png, info);
   const png_byte color = png_get_color_type(png, info);
   const png_byte depth = png_get_bit_depth(png, info);
+  image.file_bit_depth = depth;
+  image.file_channels = png_get_channels(png, info);
+  image.file_palette = color == PNG_COLOR_TYPE_PALETTE;
   if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
   if (color == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
   if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
@@ -109,8 +112,8 @@ absl::StatusOr<RasterImage> ReadGray16Png(const std::string& path) {
   FW_ASSIGN_OR_RETURN(RasterImage img, ReadPng(path));
   if (img.channels != 1 || img.bit_depth != 16) {
     return absl::InvalidArgumentError(absl::StrCat(
-        path, ": a depth PNG must be 16-bit single channel, this one is ", img.bit_depth,
-        "-bit with ", img.channels, " channel(s)"));
+        path, ": a depth PNG must be 16-bit single channel, this one is ", img.file_bit_depth,
+        "-bit with ", img.file_channels, " channel(s)", img.file_palette ? " (a palette image)" : ""));
   }
   return img;
 }

@@ -27,6 +27,10 @@ struct RasterImage {
   int channels = 1;
   int bit_depth = 8;
   int max_value = 255;
+  // As stored in the file, before palette and 1/2/4-bit expansion (for messages).
+  int file_bit_depth = 8;
+  int file_channels = 1;
+  bool file_palette = false;
   std::vector<uint16_t> samples;  // width * height * channels
   uint16_t at(int x, int y, int c = 0) const {
     return samples[(static_cast<size_t>(y) * width + x) * channels + c];

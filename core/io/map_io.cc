@@ -164,15 +164,19 @@ absl::StatusOr<OccupancyMap> LoadMapYaml(const std::string& yaml_path) {
         yaml_path, ": need 0 <= free_thresh < occupied_thresh <= 1, got free_thresh ",
         params.free_thresh, " and occupied_thresh ", params.occupied_thresh));
   }
-  if (!(resolution > 0) || !std::isfinite(resolution)) {
-    return absl::InvalidArgumentError(absl::StrCat(yaml_path, ": resolution must be positive"));
+  // Bounded like a real map: 1 mm .. 10 m cells, an origin within 1e6 m.
+  if (!(resolution >= 1e-3 && resolution <= 10.0)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(yaml_path, ": resolution ", resolution, " m is not in [0.001, 10] m"));
   }
   if (origin.size() != 3) {
     return absl::InvalidArgumentError(absl::StrCat(
         yaml_path, ": origin must have 3 elements [x, y, yaw], not ", origin.size()));
   }
   for (double v : origin) {
-    if (!std::isfinite(v)) return absl::InvalidArgumentError(absl::StrCat(yaml_path, ": origin not finite"));
+    if (!std::isfinite(v) || std::abs(v) > 1e6) {
+      return absl::InvalidArgumentError(absl::StrCat(yaml_path, ": origin not finite or beyond 1e6"));
+    }
   }
   if (image[0] != '/') {
     const size_t slash = yaml_path.find_last_of('/');

@@ -96,7 +96,7 @@ absl::Status ValidatePcdFile(const std::string& path) {
   if (width < 0 || height < 1) return bad("WIDTH/HEIGHT");
   if (points >= 0 && points != width * height) return bad("POINTS != WIDTH * HEIGHT");
   if (width * height > 100'000'000) return bad("too many points");
-  long point_step = 0;
+  long point_step = 0, values_per_point = 0;
   for (size_t i = 0; i < fields.size(); ++i) {
     int size = 0, count = 1;
     if (!absl::SimpleAtoi(sizes[i], &size) || (size != 1 && size != 2 && size != 4 && size != 8)) {
@@ -105,9 +105,33 @@ absl::Status ValidatePcdFile(const std::string& path) {
     if (!counts.empty() && (!absl::SimpleAtoi(counts[i], &count) || count < 1)) return bad("COUNT");
     if (types[i] != "F" && types[i] != "I" && types[i] != "U") return bad("TYPE");
     point_step += static_cast<long>(size) * count;
+    values_per_point += count;
   }
   const size_t remaining = pos <= data.size() ? data.size() - pos : 0;
-  if (encoding == "binary") {
+  if (encoding == "ascii") {
+    // PCL reads a short line's missing values as 0 and a missing line as a
+    // point at the origin: count values per line and lines here.
+    long line_no = 0, seen = 0;
+    while (pos < data.size() && seen < width * height) {
+      size_t eol = data.find('\n', pos);
+      if (eol == std::string::npos) eol = data.size();
+      const absl::string_view line(data.data() + pos, eol - pos);
+      pos = eol + 1;
+      ++line_no;
+      const std::vector<absl::string_view> values =
+          absl::StrSplit(line, absl::ByAnyChar(" \t\r"), absl::SkipEmpty());
+      if (values.empty()) continue;
+      if (static_cast<long>(values.size()) != values_per_point) {
+        return bad(absl::StrCat("data line ", line_no, " has ", values.size(), " values, the header needs ",
+                                values_per_point));
+      }
+      ++seen;
+    }
+    if (seen < width * height) {
+      return absl::DataLossError(absl::StrCat(path, ": PCD ascii data truncated: ", seen, " of ",
+                                              width * height, " points"));
+    }
+  } else if (encoding == "binary") {
     if (remaining < static_cast<size_t>(point_step * width * height)) {
       return absl::DataLossError(absl::StrCat(path, ": PCD binary data truncated"));
     }

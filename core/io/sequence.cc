@@ -74,10 +74,10 @@ absl::StatusOr<Frame> Sequence::LoadFrame(size_t i) const {
   const CameraIntrinsics& cam = info_.camera;
   if (absl::EndsWithIgnoreCase(entry.path, ".pcd")) {
     FW_ASSIGN_OR_RETURN(PointCloud cloud, ReadPcd(path));
-    if (cloud.organised() && (cloud.width != cam.width || cloud.height != cam.height)) {
-      // Organised clouds need not match the depth camera (they carry XYZ),
-      // but a mismatch is worth knowing about; they are still usable.
-    }
+    // An organised cloud need not match the camera (it carries XYZ, and the
+    // single-view stages use its own rows and columns); the multi-view
+    // analyser, which projects into the camera's image, refuses one that
+    // does not (MakeCameraView), and unorganised clouds alike.
     frame.cloud = std::move(cloud);
     return frame;
   }
@@ -108,6 +108,7 @@ absl::StatusOr<Frame> Sequence::LoadFrame(size_t i) const {
     labels.height = lab.height;
     labels.data = std::move(lab.samples);
     frame.labels = std::move(labels);
+    frame.labels_source = label_path;
   } else if (fs::is_directory(dir_ + "/labels", ec)) {
     // A labelled sequence labels every frame: a frame without its label
     // image would be scored as one without people.

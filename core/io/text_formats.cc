@@ -170,9 +170,8 @@ absl::StatusOr<SequenceInfo> ParseSequenceYaml(const std::string& text, const st
         have_camera = true;
       } else if (key == "depth_scale") {
         info.depth_scale = value.as<double>();
-        if (!std::isfinite(info.depth_scale) || info.depth_scale <= 0) {
-          return absl::InvalidArgumentError(
-              absl::StrCat(where(kv.first), ": depth_scale must be positive"));
+        if (absl::Status s = ValidateDepthScale(info.depth_scale); !s.ok()) {
+          return absl::InvalidArgumentError(absl::StrCat(where(kv.first), ": ", s.message()));
         }
       } else if (key == "map") {
         info.map = value.IsNull() ? "" : value.as<std::string>();

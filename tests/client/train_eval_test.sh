@@ -331,4 +331,12 @@ printf 'min_detection_ratio: 0.25\n' > "$work/ratio-fusion.yaml"
 "$fw" eval --data "$seq_dir" --models "$work/models" --fusion-config "$work/ratio-fusion.yaml" \
   --json "$work/eval-ratio.json" >"$work/eval-ratio.log" 2>&1 || { cat "$work/eval-ratio.log"; exit 1; }
 grep -q '"multi_view"' "$work/eval-ratio.json" || { echo "eval --fusion-config wrote no multi_view"; exit 1; }
+# NaN passes CLI11's own range checks; every number option refuses it.
+expect_error "not a finite number" "$fw" train --data "$work/train" --out "$work/nan-models" --neg-ratio nan
+expect_error "not a finite number" "$fw" train --data "$work/train" --out "$work/nan-models" --cluster-offsets 0,nan
+[ ! -e "$work/nan-models" ] || { echo "train wrote models for --neg-ratio nan"; exit 1; }
+expect_error "not in range" "$fw" bench "$seq_dir" --reference-frames 0 --models "$work/models"
+expect_error "not in range" "$fw" fuse "$seq_dir" --method labels --label-min-points -5
+expect_error "not a finite number" "$fw" watch --give-up -1
+expect_error "not a finite number" "$fw" status --health --timeout nan
 echo "bad input to eval, fuse, sim, detect and bench is refused with a clear error"

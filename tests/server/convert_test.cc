@@ -108,6 +108,14 @@ TEST(ConvertTest, ImageBytesNotMatchingTheIntrinsicsAreInvalidArgument) {
   cloud.mutable_cloud()->set_xyz(std::string(48, '\0'));
   EXPECT_EQ(FrameFromProto(cloud, SmallCamera(), 0.001, false).status().code(),
             absl::StatusCode::kInvalidArgument);
+  // A depth scale outside [1e-6, 1] m per unit (0 means the default 0.001).
+  wire.mutable_depth()->set_data(std::string(24, '\0'));
+  EXPECT_TRUE(FrameFromProto(wire, SmallCamera(), 0.0, false).ok());
+  for (double bad : {-0.001, 2.0, 1e-9, std::nan("")}) {
+    auto scaled = FrameFromProto(wire, SmallCamera(), bad, false);
+    EXPECT_EQ(scaled.status().code(), absl::StatusCode::kInvalidArgument) << bad;
+    EXPECT_NE(scaled.status().message().find("depth_scale"), std::string::npos) << bad;
+  }
   // Neither depth nor cloud.
   v1::Frame empty;
   EXPECT_EQ(FrameFromProto(empty, SmallCamera(), 0.001, false).status().code(),

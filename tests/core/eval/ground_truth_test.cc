@@ -53,6 +53,9 @@ TEST(CheckGroundTruthTest, AVisiblePersonNeedsAPeopleLineAndAPose) {
   const absl::Status s = CheckGroundTruth(*unlocated, *f2, VisibilityOptions());
   EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(s.message().find("people.txt has no line for it"), std::string::npos) << s.message();
+  // The message names the label image that shows the person, not the depth image.
+  EXPECT_NE(s.message().find("labels/"), std::string::npos) << s.message();
+  EXPECT_EQ(s.message().find("depth/"), std::string::npos) << s.message();
 
   auto no_pose = Write(dir.path() + "/no_pose", false, {{1, 1.0, 0.0}});
   ASSERT_TRUE(no_pose.ok()) << no_pose.status();

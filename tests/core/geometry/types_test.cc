@@ -1,5 +1,7 @@
 #include "core/geometry/types.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace floorwatch {
@@ -67,6 +69,24 @@ TEST(IntrinsicsTest, RejectsNonsense) {
   EXPECT_FALSE((CameraIntrinsics{0, 424, 365, 365, 250, 200}).Validate().ok());
   EXPECT_FALSE((CameraIntrinsics{512, 424, -1, 365, 250, 200}).Validate().ok());
   EXPECT_FALSE((CameraIntrinsics{512, 424, 365, 365, std::nan(""), 200}).Validate().ok());
+  // A principal point off the image by up to its size is a shifted or
+  // cropped sensor; farther (or a sign error, a value in metres) is refused.
+  EXPECT_TRUE((CameraIntrinsics{512, 424, 365, 365, -512, 848}).Validate().ok());
+  EXPECT_TRUE((CameraIntrinsics{512, 424, 365, 365, 1024, -424}).Validate().ok());
+  EXPECT_FALSE((CameraIntrinsics{512, 424, 365, 365, -513, 200}).Validate().ok());
+  EXPECT_FALSE((CameraIntrinsics{512, 424, 365, 365, 250, 849}).Validate().ok());
+  EXPECT_FALSE((CameraIntrinsics{512, 424, 365, 365, 1e12, 200}).Validate().ok());
+}
+
+TEST(DepthScaleTest, AcceptsMicrometresToMetresPerUnit) {
+  EXPECT_TRUE(ValidateDepthScale(0.001).ok());
+  EXPECT_TRUE(ValidateDepthScale(1e-6).ok());
+  EXPECT_TRUE(ValidateDepthScale(1.0).ok());
+  for (double bad : {0.0, -0.001, 9e-7, 1.5, 1e300, std::nan(""), HUGE_VAL}) {
+    const absl::Status s = ValidateDepthScale(bad);
+    EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << bad;
+    EXPECT_NE(s.message().find("depth_scale"), std::string::npos) << bad;
+  }
 }
 
 }  // namespace

@@ -71,6 +71,26 @@ TEST(PngTest, EightBitDepthPngIsRejectedForDepth) {
   ASSERT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(r.status().message(), HasSubstr("16-bit"));
   EXPECT_THAT(r.status().message(), HasSubstr("g.png"));
+  EXPECT_THAT(r.status().message(), HasSubstr("this one is 8-bit"));
+}
+
+TEST(PngTest, OneBitPngIsReadAndNamedAsOneBitWhenRejectedForDepth) {
+  TempDir dir;
+  // A 4x2 1-bit grey PNG, each row 1 0 1 0.
+  static const char kOneBit[] =
+      "\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x00\x04\x00"
+      "\x00\x00\x02\x01\x00\x00\x00\x00\x57\xd3\x40\xce\x00\x00\x00\x0c\x49\x44\x41\x54\x78"
+      "\x9c\x63\x58\xc0\xb0\x00\x00\x02\x84\x01\x41\x46\x8b\x1d\x8c\x00\x00\x00\x00\x49\x45"
+      "\x4e\x44\xae\x42\x60\x82";
+  WriteTextFile(dir.file("b.png"), std::string(kOneBit, sizeof(kOneBit) - 1));
+  auto any = ReadPng(dir.file("b.png"));
+  ASSERT_TRUE(any.ok()) << any.status();
+  EXPECT_EQ(any->file_bit_depth, 1);
+  EXPECT_EQ(any->bit_depth, 8);  // expanded
+  EXPECT_EQ(any->samples, (std::vector<uint16_t>{255, 0, 255, 0, 255, 0, 255, 0}));
+  auto r = ReadGray16Png(dir.file("b.png"));
+  ASSERT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(r.status().message(), HasSubstr("this one is 1-bit with 1 channel"));
 }
 
 TEST(PngTest, TruncatedPngIsDataLoss) {
@@ -190,6 +210,28 @@ TEST(PcdTest, MissingZFieldIsInvalidArgumentNamingIt) {
   auto r = ReadPcd(dir.file("noz.pcd"));
   ASSERT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(r.status().message(), HasSubstr("'z'"));
+}
+
+TEST(PcdTest, AsciiDataWithMissingValuesOrPointsIsRefused) {
+  TempDir dir;
+  const std::string header =
+      "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+      "WIDTH 3\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n";
+  WriteTextFile(dir.file("ok.pcd"), header + "1 2 3\n4 5 6\n\n7 8 9\n");
+  auto ok = ReadPcd(dir.file("ok.pcd"));
+  ASSERT_TRUE(ok.ok()) << ok.status();
+  EXPECT_FLOAT_EQ(ok->points[2].z(), 9.0f);
+  // PCL would read the short line's z as 0: a point on the camera.
+  WriteTextFile(dir.file("short.pcd"), header + "1 2 3\n4 5\n7 8 9\n");
+  auto s = ReadPcd(dir.file("short.pcd"));
+  EXPECT_EQ(s.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(s.status().message(), HasSubstr("data line 2 has 2 values, the header needs 3"));
+  WriteTextFile(dir.file("long.pcd"), header + "1 2 3 4\n4 5 6\n7 8 9\n");
+  EXPECT_EQ(ReadPcd(dir.file("long.pcd")).status().code(), absl::StatusCode::kInvalidArgument);
+  WriteTextFile(dir.file("cut.pcd"), header + "1 2 3\n4 5 6\n");
+  auto c = ReadPcd(dir.file("cut.pcd"));
+  EXPECT_EQ(c.status().code(), absl::StatusCode::kDataLoss);
+  EXPECT_THAT(c.status().message(), HasSubstr("2 of 3 points"));
 }
 
 TEST(PcdTest, GarbageAndMissingFiles) {

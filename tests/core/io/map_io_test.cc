@@ -187,6 +187,24 @@ TEST(MapIoTest, BadMetadataIsInvalidArgument) {
     EXPECT_EQ(m.status().code(), absl::StatusCode::kInvalidArgument) << t;
     EXPECT_THAT(std::string(m.status().message()), ::testing::HasSubstr("free_thresh")) << t;
   }
+  // Cells of 1 mm .. 10 m, an origin within 1e6 m: a resolution of 1e-300
+  // would put every point of a room into cells billions apart, 1e300 the
+  // whole world into one cell.
+  for (const char* r : {"0", "-0.05", "1e-300", "0.0009", "11", "1e300", ".nan", ".inf"}) {
+    WriteTextFile(dir.file("f.yaml"), std::string("image: i.pgm\nresolution: ") + r +
+                                          "\nnegate: 0\norigin: [0, 0, 0]\n"
+                                          "occupied_thresh: 0.65\nfree_thresh: 0.2\n");
+    auto m = LoadMapYaml(dir.file("f.yaml"));
+    EXPECT_EQ(m.status().code(), absl::StatusCode::kInvalidArgument) << r;
+    EXPECT_THAT(std::string(m.status().message()), ::testing::HasSubstr("resolution")) << r;
+  }
+  for (const char* o : {"[1e7, 0, 0]", "[0, -2e6, 0]", "[0, 0, .nan]", "[.inf, 0, 0]"}) {
+    WriteTextFile(dir.file("g.yaml"), std::string("image: i.pgm\nresolution: 0.05\nnegate: 0\norigin: ") + o +
+                                          "\noccupied_thresh: 0.65\nfree_thresh: 0.2\n");
+    auto m = LoadMapYaml(dir.file("g.yaml"));
+    EXPECT_EQ(m.status().code(), absl::StatusCode::kInvalidArgument) << o;
+    EXPECT_THAT(std::string(m.status().message()), ::testing::HasSubstr("origin")) << o;
+  }
 }
 
 }  // namespace

@@ -93,6 +93,15 @@ TEST(SequenceYamlTest, WrongFormatMissingCameraAndBadValuesAreRejected) {
   std::string neg = kGoodYaml;
   neg.replace(neg.find("depth_scale: 0.001"), 18, "depth_scale: -1");
   EXPECT_EQ(ParseSequenceYaml(neg, "a").status().code(), absl::StatusCode::kInvalidArgument);
+  // Metres per unit in [1e-6, 1]: 1000 (millimetres read as kilometres) or
+  // 1e-300 would give depths no sensor measures.
+  for (const char* bad : {"depth_scale: 1000", "depth_scale: 1e-300", "depth_scale: .nan"}) {
+    std::string y = kGoodYaml;
+    y.replace(y.find("depth_scale: 0.001"), 18, bad);
+    auto info = ParseSequenceYaml(y, "a");
+    EXPECT_EQ(info.status().code(), absl::StatusCode::kInvalidArgument) << bad;
+    EXPECT_THAT(info.status().message(), HasSubstr("depth_scale")) << bad;
+  }
   std::string kind = kGoodYaml;
   kind.replace(kind.find("kind: patrol"), 12, "kind: walk");
   EXPECT_EQ(ParseSequenceYaml(kind, "a").status().code(), absl::StatusCode::kInvalidArgument);

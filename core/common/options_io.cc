@@ -1,10 +1,14 @@
 #include "core/common/options_io.h"
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include <google/protobuf/util/json_util.h>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include "absl/strings/str_cat.h"
@@ -85,7 +89,59 @@ void ToJson(const YAML::Node& node, std::string* out) {
   }
 }
 
+// Walks the node as its users do (aliases expanded, each time they occur)
+// and stops at kMaxYamlDepth levels or kMaxYamlNodes nodes: a few lines of
+// anchors and aliases expand to 10^12 nodes (a hang), and an anchor used
+// inside itself makes a cycle (a stack overflow).
+absl::Status CheckYamlBounded(const YAML::Node& node, const std::string& source, int depth,
+                              size_t* visited) {
+  if (depth > kMaxYamlDepth) {
+    return absl::InvalidArgumentError(absl::StrCat(source, ":", node.Mark().line + 1,
+                                                   ": YAML nested deeper than ", kMaxYamlDepth,
+                                                   " levels (or an alias used inside its anchor)"));
+  }
+  if (++*visited > kMaxYamlNodes) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        source, ": YAML has more than ", kMaxYamlNodes, " values (aliases counted each time they are used)"));
+  }
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      if (absl::Status s = CheckYamlBounded(kv.first, source, depth + 1, visited); !s.ok()) return s;
+      if (absl::Status s = CheckYamlBounded(kv.second, source, depth + 1, visited); !s.ok()) return s;
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) {
+      if (absl::Status s = CheckYamlBounded(item, source, depth + 1, visited); !s.ok()) return s;
+    }
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckYamlKeysUniqueWithin(const YAML::Node& node, const std::string& source) {
+  if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : YamlToJson(kv.first);
+      if (!seen.insert(key).second) {
+        return absl::InvalidArgumentError(absl::StrCat(source, ":", kv.first.Mark().line + 1,
+                                                       ": key '", key, "' given twice"));
+      }
+      if (absl::Status s = CheckYamlKeysUniqueWithin(kv.second, source); !s.ok()) return s;
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) {
+      if (absl::Status s = CheckYamlKeysUniqueWithin(item, source); !s.ok()) return s;
+    }
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
+
+absl::Status CheckYamlBounded(const YAML::Node& node, const std::string& source) {
+  size_t visited = 0;
+  return CheckYamlBounded(node, source, 0, &visited);
+}
 
 std::string YamlToJson(const YAML::Node& node) {
   std::string out;
@@ -99,6 +155,7 @@ absl::Status MergeOptionsFromYamlNode(const YAML::Node& node, google::protobuf::
   if (!node.IsMap()) {
     return absl::InvalidArgumentError(absl::StrCat(source, ": options must be a YAML mapping"));
   }
+  if (absl::Status s = CheckYamlBounded(node, source); !s.ok()) return s;
   std::string json;
   try {
     json = YamlToJson(node);
@@ -118,22 +175,8 @@ absl::Status MergeOptionsFromYamlNode(const YAML::Node& node, google::protobuf::
 }
 
 absl::Status CheckYamlKeysUnique(const YAML::Node& node, const std::string& source) {
-  if (node.IsMap()) {
-    std::set<std::string> seen;
-    for (const auto& kv : node) {
-      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : YamlToJson(kv.first);
-      if (!seen.insert(key).second) {
-        return absl::InvalidArgumentError(absl::StrCat(source, ":", kv.first.Mark().line + 1,
-                                                       ": key '", key, "' given twice"));
-      }
-      if (absl::Status s = CheckYamlKeysUnique(kv.second, source); !s.ok()) return s;
-    }
-  } else if (node.IsSequence()) {
-    for (const auto& item : node) {
-      if (absl::Status s = CheckYamlKeysUnique(item, source); !s.ok()) return s;
-    }
-  }
-  return absl::OkStatus();
+  if (absl::Status s = CheckYamlBounded(node, source); !s.ok()) return s;
+  return CheckYamlKeysUniqueWithin(node, source);
 }
 
 absl::Status MergeOptionsFromYaml(const std::string& yaml_text, google::protobuf::Message* message,
@@ -141,6 +184,9 @@ absl::Status MergeOptionsFromYaml(const std::string& yaml_text, google::protobuf
   YAML::Node node;
   try {
     node = YAML::Load(yaml_text);
+  } catch (const YAML::DeepRecursion& e) {  // its message says "bad file"
+    return absl::InvalidArgumentError(absl::StrCat(source, ":", e.mark.line + 1,
+                                                   ": YAML nested too deeply"));
   } catch (const YAML::Exception& e) {
     return absl::InvalidArgumentError(absl::StrCat(source, ": YAML error at line ", e.mark.line + 1,
                                                    ": ", e.msg));
@@ -150,11 +196,28 @@ absl::Status MergeOptionsFromYaml(const std::string& yaml_text, google::protobuf
 }
 
 absl::Status MergeOptionsFromYamlFile(const std::string& path, google::protobuf::Message* message) {
-  std::ifstream in(path);
-  if (!in) return absl::NotFoundError(absl::StrCat(path, ": cannot open options file"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return MergeOptionsFromYaml(ss.str(), message, path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    return absl::InvalidArgumentError(absl::StrCat(path, ": is a folder, not a YAML options file"));
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return absl::NotFoundError(
+        absl::StrCat(path, ": cannot open options file (", std::strerror(errno), ")"));
+  }
+  // Read in pieces, at most kMaxYamlFileBytes (a device such as /dev/zero
+  // never ends).
+  std::string text;
+  char buf[65536];
+  while (in.read(buf, sizeof(buf)) || in.gcount() > 0) {
+    text.append(buf, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxYamlFileBytes) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          path, ": larger than ", kMaxYamlFileBytes / (1 << 20), " MiB, not an options file"));
+    }
+  }
+  if (in.bad()) return absl::DataLossError(absl::StrCat(path, ": read error"));
+  return MergeOptionsFromYaml(text, message, path);
 }
 
 std::string OptionsToJson(const google::protobuf::Message& message) {

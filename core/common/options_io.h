@@ -9,6 +9,7 @@
 #ifndef FLOORWATCH_CORE_COMMON_OPTIONS_IO_H_
 #define FLOORWATCH_CORE_COMMON_OPTIONS_IO_H_
 
+#include <cstddef>
 #include <string>
 
 #include <google/protobuf/message.h>
@@ -30,7 +31,8 @@ absl::Status MergeOptionsFromYaml(const std::string& yaml_text, google::protobuf
                                   const std::string& source = "options");
 absl::Status MergeOptionsFromYamlNode(const YAML::Node& node, google::protobuf::Message* message,
                                       const std::string& source = "options");
-// As above from a file: NOT_FOUND when it cannot be read.
+// As above from a file: NOT_FOUND when it cannot be opened, INVALID_ARGUMENT
+// when it is a folder or larger than kMaxYamlFileBytes.
 absl::Status MergeOptionsFromYamlFile(const std::string& path, google::protobuf::Message* message);
 
 // The message as YAML-compatible JSON, every field with its value (defaults
@@ -42,9 +44,20 @@ std::string OptionsToJson(const google::protobuf::Message& message);
 // would say, e.g. {"classifier": {"min_positive_neighbours": 3}}.
 std::string SetOptionsToJson(const google::protobuf::Message& message);
 
+// Limits of an options (or dataset) YAML document: file size, nesting and
+// values with aliases expanded each time they are used (a few lines of
+// anchors expand to 10^12 values; an alias inside its own anchor is a cycle).
+inline constexpr size_t kMaxYamlFileBytes = 16u << 20;
+inline constexpr int kMaxYamlDepth = 64;
+inline constexpr size_t kMaxYamlNodes = 1000000;
+
+// INVALID_ARGUMENT naming `source` when the document nests deeper than
+// kMaxYamlDepth or holds more than kMaxYamlNodes values, aliases expanded.
+absl::Status CheckYamlBounded(const YAML::Node& node, const std::string& source);
+
 // INVALID_ARGUMENT naming `source`, the key and its line when a mapping in
 // `node` (at any depth) has the same key twice: yaml-cpp keeps both and a
-// lookup quietly takes one of them.
+// lookup quietly takes one of them. Checks CheckYamlBounded first.
 absl::Status CheckYamlKeysUnique(const YAML::Node& node, const std::string& source);
 
 // Converts a YAML node to JSON text (maps, sequences, scalars: numbers and

@@ -1,7 +1,13 @@
 #include "core/common/options_io.h"
 
+#include <filesystem>
+#include <fstream>
+#include <string>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <yaml-cpp/yaml.h>
 
 #include "floorwatch/v1/options.pb.h"
 
@@ -70,6 +76,63 @@ TEST(OptionsTest, EmptyDocumentChangesNothing) {
   v1::DetectorOptions o;
   EXPECT_TRUE(MergeOptionsFromYaml("", &o).ok());
   EXPECT_DOUBLE_EQ(o.preprocess().max_height_m(), 0.66);
+}
+
+TEST(OptionsTest, AliasesThatExpandWithoutEndAreRefusedNotWalked) {
+  // 12 lines whose aliases expand to 10^12 values: walked, a hang.
+  std::string laughs = "a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int i = 1; i < 12; ++i) {
+    laughs += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int j = 0; j < 10; ++j) laughs += (j ? ", *a" : "*a") + std::to_string(i - 1);
+    laughs += "]\n";
+  }
+  v1::DetectorOptions o;
+  const auto s = MergeOptionsFromYaml(laughs, &o, "t.yaml");
+  ASSERT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(s.message(), ::testing::HasSubstr("t.yaml"));
+  EXPECT_THAT(s.message(), ::testing::HasSubstr("values"));
+  // The check the dataset readers use on their own documents is bounded too.
+  EXPECT_EQ(CheckYamlKeysUnique(YAML::Load(laughs), "t.yaml").code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+TEST(OptionsTest, AnAliasInsideItsOwnAnchorIsAnErrorNotAStackOverflow) {
+  v1::DetectorOptions o;
+  const auto s = MergeOptionsFromYaml("preprocess: &x [*x]\n", &o, "t.yaml");
+  ASSERT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(s.message(), ::testing::HasSubstr("nested deeper"));
+  const auto t = MergeOptionsFromYaml("a: &x {b: *x}\n", &o, "t.yaml");
+  EXPECT_EQ(t.code(), absl::StatusCode::kInvalidArgument);
+}
+
+TEST(OptionsTest, DeepNestingIsNamedAsSuch) {
+  v1::DetectorOptions o;
+  const auto s =
+      MergeOptionsFromYaml("a: " + std::string(5000, '[') + std::string(5000, ']') + "\n", &o, "t.yaml");
+  ASSERT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(s.message(), ::testing::HasSubstr("nested"));
+  EXPECT_THAT(s.message(), ::testing::Not(::testing::HasSubstr("bad file")));
+  // Aliases used properly still work.
+  v1::FusionOptions f;
+  ASSERT_TRUE(MergeOptionsFromYaml("max_age_s: &t 30\nclear_after_s: *t\n", &f).ok());
+  EXPECT_DOUBLE_EQ(f.clear_after_s(), 30);
+}
+
+TEST(OptionsTest, AFolderOrAnEndlessFileIsNotAnEmptyOptionsFile) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "options_io_dir";
+  std::filesystem::create_directories(dir);
+  v1::DetectorOptions o;
+  const auto s = MergeOptionsFromYamlFile(dir.string(), &o);
+  ASSERT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(s.message(), ::testing::HasSubstr("folder"));
+  EXPECT_THAT(s.message(), ::testing::HasSubstr(dir.string()));
+  const auto z = MergeOptionsFromYamlFile("/dev/zero", &o);
+  ASSERT_EQ(z.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(z.message(), ::testing::HasSubstr("MiB"));
+  const std::string file = (dir / "ok.yaml").string();
+  std::ofstream(file) << "preprocess: {max_height_m: 0.5}\n";
+  ASSERT_TRUE(MergeOptionsFromYamlFile(file, &o).ok());
+  EXPECT_DOUBLE_EQ(o.preprocess().max_height_m(), 0.5);
 }
 
 }  // namespace

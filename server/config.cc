@@ -1,12 +1,14 @@
 #include "server/config.h"
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <set>
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "core/common/options_io.h"
+#include "server/convert.h"
 
 namespace floorwatch::server {
 namespace {
@@ -47,11 +49,25 @@ bool IsLoopbackAddress(const std::string& a) {
 absl::Status ValidateServerConfig(const ServerConfig& c) {
   auto bad = [](const std::string& m) { return absl::InvalidArgumentError("config: " + m); };
   if (c.listen_address().empty()) return bad("listen_address is empty");
-  if (c.workers() < 1 || c.workers() > 256) return bad("workers must be in 1..256");
-  if (c.max_queue() < 1) return bad("max_queue must be >= 1");
-  if (c.max_sessions() < 1) return bad("max_sessions must be >= 1");
-  if (c.max_frame_bytes() < 1024) return bad("max_frame_bytes must be >= 1024");
-  if (!(c.max_fps() >= 0)) return bad("max_fps must be >= 0");
+  // The same ranges as the command-line flags: gRPC's receive limit is an
+  // int (a larger max_frame_bytes was cut to 2^31-1 while SessionStarted
+  // promised the robots the larger value), and max_fps 1e300 was no limit.
+  if (c.workers() < 1 || c.workers() > 256) {
+    return bad(absl::StrCat("workers = ", c.workers(), ", must be in 1..256"));
+  }
+  if (c.max_queue() < 1 || c.max_queue() > 1000000) {
+    return bad(absl::StrCat("max_queue = ", c.max_queue(), ", must be in 1..1000000"));
+  }
+  if (c.max_sessions() < 1 || c.max_sessions() > 1000000) {
+    return bad(absl::StrCat("max_sessions = ", c.max_sessions(), ", must be in 1..1000000"));
+  }
+  if (c.max_frame_bytes() < 1024 || c.max_frame_bytes() > INT32_MAX) {
+    return bad(absl::StrCat("max_frame_bytes = ", c.max_frame_bytes(), ", must be in 1024..",
+                            INT32_MAX));
+  }
+  if (!(c.max_fps() >= 0 && c.max_fps() <= 10000)) {
+    return bad(absl::StrCat("max_fps = ", c.max_fps(), ", must be in 0..10000 (0 = no limit)"));
+  }
   if (!(c.recent_alerts_s() >= 0) || !std::isfinite(c.recent_alerts_s())) {
     return bad("recent_alerts_s must be >= 0 and finite");
   }
@@ -65,6 +81,12 @@ absl::Status ValidateServerConfig(const ServerConfig& c) {
   std::set<std::string> ids;
   for (const SiteConfig& s : c.sites()) {
     if (s.id().empty()) return bad("sites[].id is empty");
+    // Robots name it in SessionStart (robot ids have the same bounds), and
+    // it starts every alert id in the log.
+    if (s.id().size() > 128 || HasControlByte(s.id())) {
+      return bad(absl::StrCat("site id ", QuoteId(s.id()),
+                              " must be 1..128 bytes without control characters"));
+    }
     if (s.map().empty()) return bad(absl::StrCat("site '", s.id(), "' has no map"));
     if (!ids.insert(s.id()).second) return bad(absl::StrCat("duplicate site id '", s.id(), "'"));
   }

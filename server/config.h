@@ -21,10 +21,14 @@ namespace floorwatch::server {
 // INVALID_ARGUMENT for a syntax error or an unknown key (naming the file).
 absl::Status LoadServerConfig(const std::string& path, ServerConfig* config);
 
-// INVALID_ARGUMENT naming the field: workers/max_queue/max_sessions < 1,
-// max_frame_bytes < 1 kB, negative max_fps, duplicate or empty site ids, a
-// site without a map, a TLS key without a certificate (or vice versa), a
-// non-loopback listen address without TLS unless allow_insecure_remote.
+// INVALID_ARGUMENT naming the field, its value and its range: workers
+// outside 1..256, max_queue/max_sessions outside 1..1000000, max_frame_bytes
+// outside 1024..2^31-1, max_fps outside 0..10000 (the flags' ranges),
+// duplicate or empty site ids or ones over 128 bytes or with a control
+// character, a site without a map, a TLS key without a certificate (or vice
+// versa), a non-loopback listen address without TLS unless
+// allow_insecure_remote. floorwatch-server checks it before loading the
+// models and names the config file.
 absl::Status ValidateServerConfig(const ServerConfig& config);
 
 // True for 127.0.0.0/8, [::1], "localhost" and unix: addresses.

@@ -3,6 +3,7 @@
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/health_check_service_interface.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -14,16 +15,35 @@
 namespace floorwatch::server {
 namespace {
 
+// A TLS file's text. gRPC takes an empty or garbled PEM (a folder reads as
+// empty) only to fail in BuildAndStart, which the server reported as
+// "cannot listen on ADDRESS": the file and the field are named here instead.
+absl::StatusOr<std::string> ReadPemFile(const char* field, const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    return absl::InvalidArgumentError(absl::StrCat("config: ", field, " '", path, "' is a folder, not a PEM file"));
+  }
+  auto text = ReadFileToString(path);
+  if (!text.ok()) {
+    return absl::Status(text.status().code(), absl::StrCat("config: ", field, ": ", text.status().message()));
+  }
+  if (text->find("-----BEGIN ") == std::string::npos) {
+    return absl::InvalidArgumentError(absl::StrCat("config: ", field, " '", path,
+                                                   "' is not a PEM file (no -----BEGIN line)"));
+  }
+  return text;
+}
+
 absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> MakeCredentials(const ServerConfig& c) {
   if (!c.has_tls() || c.tls().cert_file().empty()) return grpc::InsecureServerCredentials();
-  auto cert = ReadFileToString(c.tls().cert_file());
+  auto cert = ReadPemFile("tls.cert_file", c.tls().cert_file());
   if (!cert.ok()) return cert.status();
-  auto key = ReadFileToString(c.tls().key_file());
+  auto key = ReadPemFile("tls.key_file", c.tls().key_file());
   if (!key.ok()) return key.status();
   grpc::SslServerCredentialsOptions opts;
   opts.pem_key_cert_pairs.push_back({*key, *cert});
   if (!c.tls().client_ca_file().empty()) {
-    auto ca = ReadFileToString(c.tls().client_ca_file());
+    auto ca = ReadPemFile("tls.client_ca_file", c.tls().client_ca_file());
     if (!ca.ok()) return ca.status();
     opts.pem_root_certs = *ca;
     opts.client_certificate_request = GRPC_SSL_REQUEST_AND_REQUIRE_CLIENT_CERTIFICATE_AND_VERIFY;
@@ -65,8 +85,12 @@ absl::StatusOr<std::unique_ptr<FloorwatchServer>> FloorwatchServer::Start(
   builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
   server->server_ = builder.BuildAndStart();
   if (!server->server_ || server->port_ == 0) {
-    return absl::FailedPreconditionError(
-        absl::StrCat("cannot listen on '", config.listen_address(), "'"));
+    const bool tls = config.has_tls() && !config.tls().cert_file().empty();
+    return absl::FailedPreconditionError(absl::StrCat(
+        "cannot listen on '", config.listen_address(), "'",
+        tls ? " (or gRPC refused tls.cert_file / tls.key_file: a key that is not the "
+              "certificate's, or a PEM it cannot parse; see its log above)"
+            : ""));
   }
   // The port is up; the health service says NOT_SERVING until the models
   // and maps are loaded.

@@ -88,6 +88,15 @@ int Run(int argc, char** argv) {
     *config.add_sites() = site;
   }
 
+  // Checked before the models load, naming the file: the flags above
+  // override it, so the message names both when a file was given.
+  if (absl::Status s = floorwatch::server::ValidateServerConfig(config); !s.ok()) {
+    std::cerr << "floorwatch-server: "
+              << (config_file.empty() ? "" : config_file + " (with the command line's flags): ")
+              << s << "\n";
+    return 2;
+  }
+
   // Block the signals in every thread; one thread waits for them.
   sigset_t signals;
   sigemptyset(&signals);

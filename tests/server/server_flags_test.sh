@@ -17,4 +17,16 @@ expect_refused "--workers: Value -2 not in range 1 to 256" --workers -2
 expect_refused "--max-sessions: Value 0 not in range" --max-sessions 0
 expect_refused "--max-fps: Value -1 not in range" --max-fps -1
 expect_refused "--max-frame-bytes: Value 10 not in range 1024" --max-frame-bytes 10
+# The same limits from a config file: refused before the models load, the
+# file, the key and the range named (once accepted: max_fps 1e300 was no
+# limit at all).
+cfg="$(mktemp -d)"
+trap 'rm -rf "$cfg"' EXIT
+printf 'max_fps: 1e300\n' > "$cfg/fps.yaml"
+expect_refused "$cfg/fps.yaml (with the command line's flags): INVALID_ARGUMENT: config: max_fps = 1e+300, must be in 0..10000" \
+  --config "$cfg/fps.yaml" --models /nonexistent
+printf 'max_frame_bytes: 99999999999\n' > "$cfg/bytes.yaml"
+expect_refused "max_frame_bytes = 99999999999, must be in 1024..2147483647" --config "$cfg/bytes.yaml"
+mkdir "$cfg/folder.yaml"
+expect_refused "folder.yaml: is a folder" --config "$cfg/folder.yaml"
 exit $fail

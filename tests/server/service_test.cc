@@ -1048,6 +1048,47 @@ TEST_F(ServiceTest, DrainAndRecentAlertsOutOfRangeAreConfigErrors) {
   }
 }
 
+TEST_F(ServiceTest, LimitsHaveTheFlagsRangesInTheConfigToo) {
+  // The flags refused these; from a config file they were taken: max_fps
+  // 1e300 was no limit, max_frame_bytes 1e11 was cut to 2^31-1 for gRPC
+  // while SessionStarted told the robots 1e11.
+  const auto refused = [](server::ServerConfig c, const std::string& field) {
+    absl::Status s = server::ValidateServerConfig(c);
+    EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << field;
+    EXPECT_NE(s.message().find(field), std::string::npos) << s.message();
+  };
+  server::ServerConfig c = config_;
+  c.set_max_fps(1e300);
+  refused(c, "max_fps");
+  c = config_;
+  c.set_max_fps(std::numeric_limits<double>::infinity());
+  refused(c, "max_fps");
+  c = config_;
+  c.set_max_frame_bytes(100000000000ull);
+  refused(c, "max_frame_bytes");
+  c = config_;
+  c.set_max_sessions(1000001);
+  refused(c, "max_sessions");
+  c = config_;
+  c.set_max_queue(std::numeric_limits<int>::max());
+  refused(c, "max_queue");
+  c = config_;
+  c.set_max_fps(10000);
+  c.set_max_frame_bytes(std::numeric_limits<int32_t>::max());
+  EXPECT_TRUE(server::ValidateServerConfig(c).ok());
+}
+
+TEST_F(ServiceTest, SiteIdsHaveTheRobotIdsBounds) {
+  for (const std::string& bad : {std::string("ho\nme"), std::string("a\0b", 3), std::string(129, 'x')}) {
+    server::ServerConfig c = config_;
+    c.add_sites()->set_id(bad);
+    c.mutable_sites(c.sites_size() - 1)->set_map("map.yaml");
+    absl::Status s = server::ValidateServerConfig(c);
+    EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << bad.size();
+    EXPECT_NE(s.message().find("site id"), std::string::npos) << s.message();
+  }
+}
+
 TEST_F(ServiceTest, IntrinsicsWhoseFrameCannotFitIsResourceExhausted) {
   config_.set_max_frame_bytes(4096);
   StartServer(config_);

@@ -83,5 +83,34 @@ TEST_F(TlsTest, KeyWithoutCertificateIsRejectedAtStart) {
   EXPECT_EQ(s.status().code(), absl::StatusCode::kInvalidArgument);
 }
 
+TEST_F(TlsTest, AFolderOrANonPemTlsFileIsNamedNotTheListenAddress) {
+  // Once "cannot listen on '127.0.0.1:0'": gRPC took the empty or garbled
+  // PEM and failed to build the server.
+  const std::string d = dir_.path();
+  WriteTextFile(d + "/garbage.pem", "not a certificate\n");
+  WriteTextFile(d + "/empty.pem", "");
+  for (const auto& [field, path] : {std::pair{"tls.cert_file", d},
+                                    std::pair{"tls.cert_file", d + "/garbage.pem"},
+                                    std::pair{"tls.key_file", d + "/empty.pem"},
+                                    std::pair{"tls.client_ca_file", d + "/garbage.pem"}}) {
+    server::ServerConfig c = config_;
+    if (std::string(field) == "tls.cert_file") c.mutable_tls()->set_cert_file(path);
+    if (std::string(field) == "tls.key_file") c.mutable_tls()->set_key_file(path);
+    if (std::string(field) == "tls.client_ca_file") c.mutable_tls()->set_client_ca_file(path);
+    auto s = server::FloorwatchServer::Start(c, FakeDeps());
+    ASSERT_FALSE(s.ok()) << field << " " << path;
+    EXPECT_EQ(s.status().code(), absl::StatusCode::kInvalidArgument) << s.status();
+    EXPECT_NE(s.status().message().find(field), std::string::npos) << s.status();
+    EXPECT_NE(s.status().message().find(path), std::string::npos) << s.status();
+  }
+}
+
+TEST_F(TlsTest, AKeyThatIsNotTheCertificatesSaysTlsMayBeTheCause) {
+  config_.mutable_tls()->set_key_file(dir_.file("client.key"));
+  auto s = server::FloorwatchServer::Start(config_, FakeDeps());
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.status().message().find("tls.key_file"), std::string::npos) << s.status();
+}
+
 }  // namespace
 }  // namespace floorwatch::testing

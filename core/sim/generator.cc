@@ -7,7 +7,11 @@
 #include <sstream>
 #include <tuple>
 
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/message.h>
+
 #include "absl/status/status.h"
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
@@ -52,7 +56,36 @@ Mount DrawMount(const v1::SimOptions& o, Rng* rng) {
   return m;
 }
 
+// Every number of the options finite, every *_probability and *_fraction
+// in [0, 1]: a NaN or infinite pitch, height or rocking sigma aborted in
+// Embree's ray check, an infinite map resolution in std::bad_alloc, a NaN
+// turn rate or robot radius passed the range checks below (NaN compares
+// false) and a probability of 5 was taken as always.
+absl::Status CheckNumbers(const google::protobuf::Message& m, const std::string& prefix) {
+  const google::protobuf::Descriptor* d = m.GetDescriptor();
+  const google::protobuf::Reflection* r = m.GetReflection();
+  for (int i = 0; i < d->field_count(); ++i) {
+    const google::protobuf::FieldDescriptor* f = d->field(i);
+    if (f->is_repeated()) continue;
+    const std::string name = prefix + f->name();
+    if (f->cpp_type() == google::protobuf::FieldDescriptor::CPPTYPE_MESSAGE) {
+      FW_RETURN_IF_ERROR(CheckNumbers(r->GetMessage(m, f), name + "."));
+    } else if (f->cpp_type() == google::protobuf::FieldDescriptor::CPPTYPE_DOUBLE) {
+      const double v = r->GetDouble(m, f);
+      if (!std::isfinite(v)) {
+        return absl::InvalidArgumentError(absl::StrCat("sim option ", name, " = ", v, ": must be finite"));
+      }
+      if ((absl::EndsWith(f->name(), "_probability") || absl::EndsWith(f->name(), "_fraction")) &&
+          !(v >= 0 && v <= 1)) {
+        return absl::InvalidArgumentError(absl::StrCat("sim option ", name, " = ", v, ": must be in [0, 1]"));
+      }
+    }
+  }
+  return absl::OkStatus();
+}
+
 absl::Status ValidateOptions(const v1::SimOptions& o) {
+  FW_RETURN_IF_ERROR(CheckNumbers(o, ""));
   const auto& s = o.sensor();
   const CameraIntrinsics k{s.width(), s.height(), s.fx(), s.fy(), s.cx(), s.cy()};
   FW_RETURN_IF_ERROR(Annotate(k.Validate(), "sensor"));
@@ -108,6 +141,24 @@ absl::Status ValidateOptions(const v1::SimOptions& o) {
         absl::StrCat("patrol.people = ", o.patrol().people(), ", must be at most 20"));
   }
   const auto& sc = o.scene();
+  // 1000 m of clearance around each fallen person hung the scene builder.
+  for (const auto& [name, v] : {std::pair{"scene.fallen_clearance_m", sc.fallen_clearance_m()},
+                                std::pair{"scene.doorway_clearance_m", sc.doorway_clearance_m()}}) {
+    if (!(v >= 0 && v <= 5)) {
+      return absl::InvalidArgumentError(absl::StrCat("sim option ", name, " = ", v, ": must be in [0, 5] m"));
+    }
+  }
+  // 2e9 subjects ended in std::bad_alloc; a frame interval of 0 failed
+  // after the first frame with "timestamps must increase".
+  const auto& st = o.static_frames();
+  if (st.subjects() > 1000 || st.views() > 100) {
+    return absl::InvalidArgumentError(absl::StrCat("static_frames: subjects = ", st.subjects(), ", views = ",
+                                                   st.views(), ": at most 1000 subjects and 100 views"));
+  }
+  if (!(st.frame_interval_s() >= 1e-3 && st.frame_interval_s() <= 3600)) {
+    return absl::InvalidArgumentError(absl::StrCat("sim option static_frames.frame_interval_s = ",
+                                                   st.frame_interval_s(), ": must be in [0.001, 3600] s"));
+  }
   for (const auto& [name, lo, hi] :
        {std::tuple{"lab_a", sc.lab_a_min_width_m(), sc.lab_a_max_width_m()},
         std::tuple{"lab_a", sc.lab_a_min_depth_m(), sc.lab_a_max_depth_m()},

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <iterator>
 #include <memory>
 
@@ -708,6 +709,36 @@ TEST_F(SequenceTest, RoomSizesFrameRatesAndCountsOutOfRangeAreInvalidArgument) {
     bad(&o);
     absl::Status s = GenerateStatic(3, 2, dir_.string(), "s", o, Body(), false, nullptr);
     EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << s;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "sequence.yaml"));
+  }
+}
+
+TEST_F(SequenceTest, NonFiniteNumbersProbabilitiesAboveOneAndHugeCountsAreInvalidArgument) {
+  // Once: a NaN or infinite pitch, height or rocking sigma aborted in
+  // Embree's ray check, an infinite map resolution in std::bad_alloc, 2e9
+  // static subjects in std::bad_alloc, 1000 m of clearance round a fallen
+  // person hung; a NaN turn rate and a probability of 5 were taken.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const auto& [field, bad] : std::vector<std::pair<std::string, std::function<void(v1::SimOptions*)>>>{
+           {"sensor.pitch_deg", [=](v1::SimOptions* o) { o->mutable_sensor()->set_pitch_deg(nan); }},
+           {"sensor.roll_deg", [=](v1::SimOptions* o) { o->mutable_sensor()->set_roll_deg(inf); }},
+           {"sensor.frame_pitch_sigma_deg",
+            [=](v1::SimOptions* o) { o->mutable_sensor()->set_frame_pitch_sigma_deg(nan); }},
+           {"patrol.map_resolution_m", [=](v1::SimOptions* o) { o->mutable_patrol()->set_map_resolution_m(inf); }},
+           {"patrol.turn_rate_radps", [=](v1::SimOptions* o) { o->mutable_patrol()->set_turn_rate_radps(nan); }},
+           {"sensor.rocking_still_fraction",
+            [](v1::SimOptions* o) { o->mutable_sensor()->set_rocking_still_fraction(5); }},
+           {"noise.dropout_probability", [](v1::SimOptions* o) { o->mutable_noise()->set_dropout_probability(-0.1); }},
+           {"scene.fallen_clearance_m", [](v1::SimOptions* o) { o->mutable_scene()->set_fallen_clearance_m(1000); }},
+           {"subjects", [](v1::SimOptions* o) { o->mutable_static_frames()->set_subjects(2000000000); }},
+           {"static_frames.frame_interval_s",
+            [](v1::SimOptions* o) { o->mutable_static_frames()->set_frame_interval_s(0); }}}) {
+    v1::SimOptions o = SmallOptions();
+    bad(&o);
+    absl::Status s = GenerateStatic(3, 2, dir_.string(), "s", o, Body(), false, nullptr);
+    EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << field << ": " << s;
+    EXPECT_NE(s.message().find(field), std::string::npos) << s;
     EXPECT_FALSE(std::filesystem::exists(dir_ / "sequence.yaml"));
   }
 }

@@ -34,16 +34,38 @@ absl::StatusOr<ModelSet> LoadModelSet(const std::string& dir) {
                    "the detector options the models were trained with)"));
   }
   {
+    // A folder, an unreadable or empty file, or a document that is not a
+    // mapping once loaded as "no metadata": the models then ran without the
+    // detector options they were trained with and unchecked.
+    if (fs::is_directory(meta_path, ec)) {
+      return absl::DataLossError(absl::StrCat(meta_path, ": is a folder, not the models' metadata"));
+    }
     std::ifstream in(meta_path, std::ios::binary);
+    if (!in) return absl::DataLossError(absl::StrCat(meta_path, ": cannot be read"));
     std::stringstream ss;
     ss << in.rdbuf();
     set.metadata_yaml = ss.str();
+    // The key being read, for a conversion error's message.
+    std::string key;
     try {
       const YAML::Node meta = YAML::Load(set.metadata_yaml);
-      if (meta.IsMap()) {
+      if (!meta.IsMap()) {
+        return absl::DataLossError(absl::StrCat(
+            meta_path, ": not a YAML mapping (floorwatch train writes feature_version and the "
+                       "detector options the models were trained with)"));
+      }
+      // A key given twice: yaml-cpp's lookup quietly takes one of them.
+      if (absl::Status s = CheckYamlKeysUnique(meta, meta_path); !s.ok()) {
+        return absl::DataLossError(s.message());
+      }
+      {
+        key = "feature_version (an integer)";
         if (meta["feature_version"]) set.feature_version = meta["feature_version"].as<int>();
+        key = "patch_threshold (a number)";
         if (meta["patch_threshold"]) set.patch_threshold = meta["patch_threshold"].as<double>();
+        key = "cluster_threshold (a number)";
         if (meta["cluster_threshold"]) set.cluster_threshold = meta["cluster_threshold"].as<double>();
+        key.clear();
         if (const YAML::Node d = meta["detector"]; d && !d.IsNull()) {
           if (absl::Status s = MergeOptionsFromYamlNode(d, &set.detector_options, meta_path + ": detector");
               !s.ok()) {
@@ -54,6 +76,10 @@ absl::StatusOr<ModelSet> LoadModelSet(const std::string& dir) {
         }
       }
     } catch (const YAML::Exception& e) {
+      if (!key.empty()) {
+        return absl::DataLossError(absl::StrCat(meta_path, ":", e.mark.line + 1, ": ", key,
+                                                " cannot be read: ", e.msg));
+      }
       return absl::DataLossError(absl::StrCat(meta_path, ": ", e.what()));
     }
     for (const auto& [name, value] : {std::pair{"patch_threshold", set.patch_threshold},

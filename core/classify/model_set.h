@@ -19,7 +19,10 @@
 // The cluster SVM is optional: a folder with only patch.{svm,scale} loads
 // (the detector then returns clusters with their features, unclassified).
 // Failure modes of LoadModelSet: NOT_FOUND (folder or patch model missing),
-// DATA_LOSS (unreadable file or YAML), FAILED_PRECONDITION (feature_version
+// DATA_LOSS (unreadable file or YAML; a metadata.yaml that is a folder,
+// empty or not a mapping, has a key twice or a value of the wrong type,
+// naming the key; a scale file whose max - min overflows or with more
+// lines than its count), FAILED_PRECONDITION (feature_version
 // or dimensions differ from core/features/feature_defs.h, or `detector`
 // holds a key this build does not know).
 //

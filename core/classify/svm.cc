@@ -233,7 +233,9 @@ absl::StatusOr<FeatureScaling> FeatureScaling::Load(const std::string& path) {
   }
   for (long j = 0; j < dims; ++j) {
     lines >> s.min_[j] >> s.max_[j];
-    if (!lines || !std::isfinite(s.min_[j]) || !std::isfinite(s.max_[j]) || s.max_[j] < s.min_[j]) {
+    // max - min must be finite too: -1e308 1e308 scaled every value to -1.
+    if (!lines || !std::isfinite(s.min_[j]) || !std::isfinite(s.max_[j]) || s.max_[j] < s.min_[j] ||
+        !std::isfinite(s.max_[j] - s.min_[j])) {
       return absl::DataLossError(absl::StrCat(path, ": bad min/max on line ", j + 3));
     }
     if (!v2) continue;
@@ -258,6 +260,12 @@ absl::StatusOr<FeatureScaling> FeatureScaling::Load(const std::string& path) {
         return absl::DataLossError(absl::StrCat(path, ": bad quantile knots on line ", j + 3));
       }
     }
+  }
+  // More than the count says: which of the two is right cannot be told.
+  lines >> std::ws;
+  if (!lines.eof()) {
+    return absl::DataLossError(absl::StrCat(path, ": more values than its ", dims, " dimensions after line ",
+                                            dims + 2));
   }
   return s;
 }

@@ -387,6 +387,20 @@ TEST(FeatureScalingTest, Log1pScalingIsSavedAsVersion2AndPlainAsVersion1) {
             absl::StatusCode::kDataLoss);
 }
 
+TEST(FeatureScalingTest, ARangeThatOverflowsOrValuesBeyondTheCountAreRefused) {
+  ScopedDir dir;
+  // max - min = inf: every value scaled to -1, the SVM saw one constant.
+  std::ofstream(dir.file("huge.scale")) << "floorwatch-scale v1\n1\n-1e308 1e308\n";
+  EXPECT_EQ(FeatureScaling::Load(dir.file("huge.scale")).status().code(), absl::StatusCode::kDataLoss);
+  // A line more than the count: one of the two is wrong.
+  std::ofstream(dir.file("long.scale")) << "floorwatch-scale v1\n1\n0 1\n0 2\n";
+  auto s = FeatureScaling::Load(dir.file("long.scale"));
+  EXPECT_EQ(s.status().code(), absl::StatusCode::kDataLoss);
+  EXPECT_THAT(s.status().message(), ::testing::HasSubstr("more values"));
+  std::ofstream(dir.file("ok.scale")) << "floorwatch-scale v1\n1\n0 1\n\n";  // a trailing blank line is fine
+  EXPECT_TRUE(FeatureScaling::Load(dir.file("ok.scale")).ok());
+}
+
 TEST(FeatureScalingTest, QuantileDimensionsSpreadTheSamplesEvenlyWhateverTheirTails) {
   // 0..99 and one far outlier: min/max would put every ordinary sample
   // within 0.02 of -1; the quantiles spread them over [-1, 1].
@@ -555,6 +569,46 @@ TEST(ModelSetTest, AThresholdThatIsNotAFiniteNumberIsRefused) {
     EXPECT_EQ(loaded.status().code(), absl::StatusCode::kDataLoss) << meta;
     EXPECT_THAT(loaded.status().message(), ::testing::HasSubstr("threshold")) << meta;
   }
+}
+
+TEST(ModelSetTest, MetadataThatIsAFolderEmptyNotAMappingOrHasAKeyTwiceIsRefused) {
+  // Once each loaded as "no metadata": the models ran without the detector
+  // options they were trained with, their feature version unchecked; of a
+  // key given twice, yaml-cpp's lookup took the first.
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  MakeBlobs(60, kPatchFeatureCount, 5, &px, &py);
+  ModelSet set;
+  set.patch = std::make_shared<SvmClassifier>(*SvmClassifier::Train(px, py, 62.5, 0.51));
+  for (const std::string& meta : {std::string(""), std::string("- 1\n- 2\n"), std::string("just text\n"),
+                                  std::string("feature_version: 1\nfeature_version: 7\n"), std::string("folder")}) {
+    ScopedDir dir;
+    ASSERT_TRUE(SaveModelSet(set, dir.path()).ok());
+    const std::string path = dir.path() + "/metadata.yaml";
+    std::filesystem::remove(path);
+    if (meta == "folder") {
+      std::filesystem::create_directory(path);
+    } else {
+      std::ofstream(path) << meta;
+    }
+    auto loaded = LoadModelSet(dir.path());
+    EXPECT_EQ(loaded.status().code(), absl::StatusCode::kDataLoss) << meta;
+    EXPECT_THAT(loaded.status().message(), ::testing::HasSubstr("metadata.yaml")) << meta;
+  }
+}
+
+TEST(ModelSetTest, AMetadataValueOfTheWrongTypeNamesItsKey) {
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  MakeBlobs(60, kPatchFeatureCount, 5, &px, &py);
+  ModelSet set;
+  set.patch = std::make_shared<SvmClassifier>(*SvmClassifier::Train(px, py, 62.5, 0.51));
+  set.metadata_yaml = "feature_version: one\n";
+  ScopedDir dir;
+  ASSERT_TRUE(SaveModelSet(set, dir.path()).ok());
+  auto loaded = LoadModelSet(dir.path());
+  EXPECT_EQ(loaded.status().code(), absl::StatusCode::kDataLoss);
+  EXPECT_THAT(loaded.status().message(), ::testing::HasSubstr("feature_version (an integer)"));
 }
 
 TEST(ModelSetTest, LoadsTheDetectorOptionsTheModelsWereTrainedWith) {

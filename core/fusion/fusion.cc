@@ -77,6 +77,14 @@ absl::Status ValidateFusionOptions(const v1::FusionOptions& o) {
     return absl::InvalidArgumentError(
         absl::StrFormat("FusionOptions.max_detections = %d, must be >= 1", o.max_detections()));
   }
+  // The site keeps at most max_detections, so a cluster never reaches more:
+  // with min_detections above it no one was ever validated, silently.
+  if (o.min_detections() > o.max_detections()) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "FusionOptions.min_detections = %d must be at most max_detections = %d (the detections a "
+        "site keeps; a cluster could never reach min_detections)",
+        o.min_detections(), o.max_detections()));
+  }
   if (!(o.view_min_range_m() < o.view_max_range_m())) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "FusionOptions.view_min_range_m = %g must be below view_max_range_m = %g",

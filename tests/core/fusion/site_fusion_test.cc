@@ -60,6 +60,20 @@ std::vector<AlertEvent> FeedPerson(SiteFusion& site, double from, double to, dou
   return all;
 }
 
+TEST(SiteFusionTest, MinDetectionsAboveMaxDetectionsIsRefused) {
+  // Once accepted: a site keeps at most max_detections, so no cluster ever
+  // reached min_detections and no one was validated, without a word.
+  v1::FusionOptions o;
+  o.set_min_detections(50);
+  o.set_max_detections(10);
+  absl::Status s = ValidateFusionOptions(o);
+  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message().find("min_detections = 50"), std::string::npos) << s;
+  EXPECT_NE(s.message().find("max_detections = 10"), std::string::npos) << s;
+  o.set_max_detections(50);
+  EXPECT_TRUE(ValidateFusionOptions(o).ok());
+}
+
 TEST(SiteFusionTest, ValidatesEveryPeriodOfSensorTime) {
   auto site = MakeSite();
   // t0 = 0: validations at 10, 20, ...

@@ -134,8 +134,9 @@ int RunDetect(const DetectArgs& a) {
   }
   std::unique_ptr<DetectorInterface> detector;
   // Options out of range: said once here, not once per frame.
+  const std::string from_config = a.config.empty() ? "" : " (in --config " + a.config + ")";
   if (auto s = ValidateDetectorOptions(options); !s.ok()) {
-    std::cerr << "floorwatch detect: " << s.message() << "\n";
+    std::cerr << "floorwatch detect: " << s.message() << from_config << "\n";
     return 1;
   }
   if (a.method == "baseline") {
@@ -148,7 +149,9 @@ int RunDetect(const DetectArgs& a) {
       return 1;
     }
     if (auto s = ValidateDetectorOptions(EffectiveDetectorOptions(options, *models)); !s.ok()) {
-      std::cerr << "floorwatch detect: " << s.message() << "\n";
+      std::cerr << "floorwatch detect: " << s.message() << " (the options of " << a.models
+                << "/metadata.yaml" << (a.config.empty() ? "" : " under those of --config " + a.config)
+                << ")\n";
       return 1;
     }
     detector = a.method == "sv" ? CreateSupervoxelDetector(options, *models)

@@ -82,7 +82,11 @@ void RegisterSimCommand(CLI::App& app, int* exit_code) {
     }
     const absl::Status s = floorwatch::sim::RunPreset(req, &std::cerr, ::isatty(STDERR_FILENO) != 0);
     if (!s.ok()) {
-      std::cerr << "\nfloorwatch sim: " << s.message() << "\n";
+      std::cerr << "\nfloorwatch sim: " << s.message()
+                << (s.code() == absl::StatusCode::kInvalidArgument && !args->config.empty()
+                        ? " (options from --config " + args->config + ")"
+                        : "")
+                << "\n";
       *exit_code = s.code() == absl::StatusCode::kInvalidArgument ? 2 : 1;
       return;
     }

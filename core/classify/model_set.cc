@@ -84,8 +84,9 @@ absl::StatusOr<ModelSet> LoadModelSet(const std::string& dir) {
     }
     for (const auto& [name, value] : {std::pair{"patch_threshold", set.patch_threshold},
                                       std::pair{"cluster_threshold", set.cluster_threshold}}) {
-      if (value.has_value() && !std::isfinite(*value)) {
-        return absl::DataLossError(absl::StrCat(meta_path, ": ", name, " is not a finite number"));
+      if (value.has_value() && !(std::abs(*value) <= 100)) {
+        return absl::DataLossError(
+            absl::StrCat(meta_path, ": ", name, " ", *value, " is not a number in [-100, 100]"));
       }
     }
     if (set.feature_version != 0 && set.feature_version != kFeatureVersion) {

@@ -547,8 +547,11 @@ absl::Status ValidateDetectorOptions(const v1::DetectorOptions& options) {
   }
   FW_RETURN_IF_ERROR(Check(v.min_voxels() >= 1, "supervoxels.min_voxels", v.min_voxels(), "must be >= 1"));
   const v1::ClassifierOptions& c = options.classifier();
-  FW_RETURN_IF_ERROR(Check(Finite(c.patch_threshold()), "classifier.patch_threshold", c.patch_threshold(), "must be finite"));
-  FW_RETURN_IF_ERROR(Check(Finite(c.cluster_threshold()), "classifier.cluster_threshold", c.cluster_threshold(), "must be finite"));
+  // SVM decision values are a few units: a threshold of 1e300 would find nothing, silently.
+  FW_RETURN_IF_ERROR(Check(std::abs(c.patch_threshold()) <= 100, "classifier.patch_threshold", c.patch_threshold(),
+                           "must be in [-100, 100]"));
+  FW_RETURN_IF_ERROR(Check(std::abs(c.cluster_threshold()) <= 100, "classifier.cluster_threshold",
+                           c.cluster_threshold(), "must be in [-100, 100]"));
   FW_RETURN_IF_ERROR(Check(std::abs(c.patch_decision_offset()) <= 100, "classifier.patch_decision_offset",
                            c.patch_decision_offset(), "must be in [-100, 100] (SVM decision values are a few units)"));
   FW_RETURN_IF_ERROR(Check(c.min_positive_neighbours() >= 0, "classifier.min_positive_neighbours",
@@ -580,6 +583,22 @@ absl::Status ValidateDetectorOptions(const v1::DetectorOptions& options) {
                            b.cluster_tolerance_m(), "must be in (0, 10] m"));
   FW_RETURN_IF_ERROR(Check(b.min_cluster_points() >= 1, "baseline.min_cluster_points", b.min_cluster_points(), "must be >= 1"));
   FW_RETURN_IF_ERROR(Check(b.voxel_m() >= 0 && b.voxel_m() <= 1, "baseline.voxel_m", b.voxel_m(), "must be in [0, 1] m"));
+  // The OBB rules: each a finite size of at most 10 m, each minimum at most its maximum.
+  for (const auto& [name, value] : {std::pair{"baseline.min_length_m", b.min_length_m()},
+                                    std::pair{"baseline.max_length_m", b.max_length_m()},
+                                    std::pair{"baseline.min_width_m", b.min_width_m()},
+                                    std::pair{"baseline.max_width_m", b.max_width_m()},
+                                    std::pair{"baseline.min_top_height_m", b.min_top_height_m()},
+                                    std::pair{"baseline.max_top_height_m", b.max_top_height_m()},
+                                    std::pair{"baseline.max_bottom_height_m", b.max_bottom_height_m()}}) {
+    FW_RETURN_IF_ERROR(Check(value >= 0 && value <= 10, name, value, "must be in [0, 10] m"));
+  }
+  FW_RETURN_IF_ERROR(Check(b.min_length_m() <= b.max_length_m(), "baseline.min_length_m", b.min_length_m(),
+                           "must be at most baseline.max_length_m"));
+  FW_RETURN_IF_ERROR(Check(b.min_width_m() <= b.max_width_m(), "baseline.min_width_m", b.min_width_m(),
+                           "must be at most baseline.max_width_m"));
+  FW_RETURN_IF_ERROR(Check(b.min_top_height_m() <= b.max_top_height_m(), "baseline.min_top_height_m",
+                           b.min_top_height_m(), "must be at most baseline.max_top_height_m"));
   return absl::OkStatus();
 }
 

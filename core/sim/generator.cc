@@ -140,6 +140,37 @@ absl::Status ValidateOptions(const v1::SimOptions& o) {
     return absl::InvalidArgumentError(
         absl::StrCat("patrol.people = ", o.patrol().people(), ", must be at most 20"));
   }
+  // Orders and signs the scene and patrol builders assume (each once
+  // accepted: a negative pause moved the clock back, min above max drew
+  // from an empty range or made an empty map band).
+  const auto& pa = o.patrol();
+  if (!(pa.waypoint_pause_s() >= 0 && pa.waypoint_pause_s() <= 60)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("patrol.waypoint_pause_s = ", pa.waypoint_pause_s(), ", must be in [0, 60] s"));
+  }
+  if (!(pa.min_speed_mps() > 0 && pa.max_speed_mps() <= 5 && pa.min_speed_mps() <= pa.max_speed_mps())) {
+    return absl::InvalidArgumentError(absl::StrCat("patrol: speeds must be in (0, 5] m/s with min <= max, got ",
+                                                   pa.min_speed_mps(), " .. ", pa.max_speed_mps()));
+  }
+  if (!(pa.map_min_height_m() >= 0 && pa.map_min_height_m() < pa.map_max_height_m() &&
+        pa.map_max_height_m() <= 10)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("patrol: need 0 <= map_min_height_m < map_max_height_m <= 10 m, got ",
+                     pa.map_min_height_m(), " .. ", pa.map_max_height_m()));
+  }
+  if (!(n.grazing_start_deg() >= 0 && n.grazing_start_deg() < n.grazing_end_deg() &&
+        n.grazing_end_deg() <= 90)) {
+    return absl::InvalidArgumentError(absl::StrCat("noise: need 0 <= grazing_start_deg < grazing_end_deg <= 90, got ",
+                                                   n.grazing_start_deg(), " .. ", n.grazing_end_deg()));
+  }
+  if (n.correlated_cell_px() < 1 || n.correlated_cell_px() > 1000) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("noise.correlated_cell_px = ", n.correlated_cell_px(), ", must be in [1, 1000] px"));
+  }
+  if (!(s.height_jitter_m() >= 0 && s.height_jitter_m() < s.height_m() - 0.05)) {
+    return absl::InvalidArgumentError(absl::StrCat("sensor.height_jitter_m = ", s.height_jitter_m(),
+                                                   ", must be >= 0 and keep the sensor above 0.05 m"));
+  }
   const auto& sc = o.scene();
   // 1000 m of clearance around each fallen person hung the scene builder.
   for (const auto& [name, v] : {std::pair{"scene.fallen_clearance_m", sc.fallen_clearance_m()},

@@ -555,13 +555,13 @@ TEST(ModelSetTest, SavesAndLoadsBothModelsAndMetadata) {
   EXPECT_FALSE(loaded->detector_options.has_classifier());  // none recorded: the paper's
 }
 
-TEST(ModelSetTest, AThresholdThatIsNotAFiniteNumberIsRefused) {
+TEST(ModelSetTest, AThresholdThatIsNotANumberInPlusMinus100IsRefused) {
   std::vector<std::vector<float>> px;
   std::vector<int> py;
   MakeBlobs(60, kPatchFeatureCount, 5, &px, &py);
   ModelSet set;
   set.patch = std::make_shared<SvmClassifier>(*SvmClassifier::Train(px, py, 62.5, 0.51));
-  for (const char* meta : {"cluster_threshold: .nan\n", "patch_threshold: .inf\n"}) {
+  for (const char* meta : {"cluster_threshold: .nan\n", "patch_threshold: .inf\n", "cluster_threshold: 1e300\n"}) {
     set.metadata_yaml = meta;
     ScopedDir dir;
     ASSERT_TRUE(SaveModelSet(set, dir.path()).ok());

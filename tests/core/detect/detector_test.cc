@@ -72,6 +72,16 @@ TEST(DetectorRobustnessTest, OptionsOutOfRangeAreInvalidArgumentNamingTheOption)
       {"classifier.cut_cluster_edge_px", [](auto* o) { o->mutable_classifier()->set_cut_cluster_edge_px(0); }},
       // Once accepted: decision values of 1e40 squared overflowed into NaN positions.
       {"classifier.patch_decision_offset", [](auto* o) { o->mutable_classifier()->set_patch_decision_offset(1e40); }},
+      // Once accepted and nothing found, silently.
+      {"classifier.cluster_threshold", [](auto* o) { o->mutable_classifier()->set_cluster_threshold(1e300); }},
+      {"classifier.patch_threshold", [](auto* o) { o->mutable_classifier()->set_patch_threshold(-101); }},
+      // Once unchecked: NaN made the baseline find nothing, min > max the same.
+      {"baseline.max_length_m", [](auto* o) { o->mutable_baseline()->set_max_length_m(std::nan("")); }},
+      {"baseline.min_width_m", [](auto* o) {
+         o->mutable_baseline()->set_min_width_m(0.9);
+         o->mutable_baseline()->set_max_width_m(0.5);
+       }},
+      {"baseline.max_bottom_height_m", [](auto* o) { o->mutable_baseline()->set_max_bottom_height_m(-1); }},
       {"classifier.cut_cluster_threshold_offset", [](auto* o) {
          o->mutable_classifier()->set_cut_cluster_threshold_offset(std::numeric_limits<double>::infinity());
        }},

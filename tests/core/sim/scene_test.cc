@@ -713,6 +713,25 @@ TEST_F(SequenceTest, RoomSizesFrameRatesAndCountsOutOfRangeAreInvalidArgument) {
   }
 }
 
+TEST_F(SequenceTest, RangesGivenTheWrongWayRoundAndNegativeTimesAreInvalidArgument) {
+  // Once accepted: a negative pause, min above max of the speeds, the map's
+  // height band or the grazing dropout, a zero cell of the correlated error.
+  for (const auto& [field, bad] : std::vector<std::pair<std::string, std::function<void(v1::SimOptions*)>>>{
+           {"waypoint_pause_s", [](v1::SimOptions* o) { o->mutable_patrol()->set_waypoint_pause_s(-1); }},
+           {"speeds", [](v1::SimOptions* o) { o->mutable_patrol()->set_max_speed_mps(0.1); }},
+           {"map_min_height_m", [](v1::SimOptions* o) { o->mutable_patrol()->set_map_min_height_m(0.5); }},
+           {"grazing_start_deg", [](v1::SimOptions* o) { o->mutable_noise()->set_grazing_start_deg(88); }},
+           {"correlated_cell_px", [](v1::SimOptions* o) { o->mutable_noise()->set_correlated_cell_px(0); }},
+           {"height_jitter_m", [](v1::SimOptions* o) { o->mutable_sensor()->set_height_jitter_m(100); }}}) {
+    v1::SimOptions o = SmallOptions();
+    bad(&o);
+    absl::Status s = GenerateStatic(3, 2, dir_.string(), "s", o, Body(), false, nullptr);
+    EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << field << ": " << s;
+    EXPECT_NE(s.message().find(field), std::string::npos) << s;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "sequence.yaml"));
+  }
+}
+
 TEST_F(SequenceTest, NonFiniteNumbersProbabilitiesAboveOneAndHugeCountsAreInvalidArgument) {
   // Once: a NaN or infinite pitch, height or rocking sigma aborted in
   // Embree's ray check, an infinite map resolution in std::bad_alloc, 2e9

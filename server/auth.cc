@@ -1,5 +1,6 @@
 #include "server/auth.h"
 
+#include <filesystem>
 #include <fstream>
 
 #include "absl/strings/ascii.h"
@@ -9,6 +10,11 @@
 namespace floorwatch::server {
 
 absl::StatusOr<std::set<std::string>> LoadTokensFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    // A folder opens as a stream that reads nothing ("no token").
+    return absl::InvalidArgumentError(absl::StrCat("tokens file ", path, ": not a regular file"));
+  }
   std::ifstream in(path);
   if (!in) return absl::NotFoundError(absl::StrCat("tokens file ", path, ": cannot open"));
   std::set<std::string> tokens;

@@ -12,6 +12,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 
+#include "server/auth.h"
 #include "server/config.h"
 #include "server/convert.h"
 #include "server/detector_factory.h"
@@ -1282,6 +1283,21 @@ TEST_F(ServiceTest, ShutdownLetsTheInFlightFrameFinish) {
   grpc::Status s = stream->Finish();
   EXPECT_EQ(s.error_code(), grpc::StatusCode::UNAVAILABLE) << s.error_message();
   stopper.join();
+}
+
+TEST(TokensFileTest, CommentsAndBlankLinesSkippedAndBadFilesNamed) {
+  TempDir dir;
+  WriteTextFile(dir.file("tokens"), "# robots\n  secret-1  \n\nsecret-2\n");
+  auto tokens = server::LoadTokensFile(dir.file("tokens"));
+  ASSERT_TRUE(tokens.ok()) << tokens.status();
+  EXPECT_EQ(*tokens, (std::set<std::string>{"secret-1", "secret-2"}));
+  WriteTextFile(dir.file("empty"), "# nothing but a comment\n");
+  EXPECT_EQ(server::LoadTokensFile(dir.file("empty")).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(server::LoadTokensFile(dir.file("none")).status().code(), absl::StatusCode::kNotFound);
+  // A folder was "no token".
+  auto folder = server::LoadTokensFile(dir.path());
+  EXPECT_EQ(folder.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(folder.status().message().find("not a regular file"), std::string::npos) << folder.status();
 }
 
 TEST_F(ServiceTest, BearerTokenIsRequiredWhenConfigured) {

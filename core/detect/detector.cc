@@ -505,6 +505,10 @@ absl::Status ValidateDetectorOptions(const v1::DetectorOptions& options) {
   FW_RETURN_IF_ERROR(Check(p.floor_min_inliers() >= 3, "preprocess.floor_min_inliers", p.floor_min_inliers(), "must be >= 3"));
   FW_RETURN_IF_ERROR(Check(p.outlier_mean_k() >= 1 && p.outlier_mean_k() <= 1000, "preprocess.outlier_mean_k",
                            p.outlier_mean_k(), "must be in [1, 1000]"));
+  // The approximation's error grows with the slack (k_smallest.h); at k or
+  // more it could count every distance at the trial threshold.
+  FW_RETURN_IF_ERROR(Check(p.outlier_window_k_slack() >= 0 && p.outlier_window_k_slack() <= 10,
+                           "preprocess.outlier_window_k_slack", p.outlier_window_k_slack(), "must be in [0, 10]"));
   FW_RETURN_IF_ERROR(Check(Finite(p.outlier_stddev_mul()), "preprocess.outlier_stddev_mul", p.outlier_stddev_mul(), "must be finite"));
   FW_RETURN_IF_ERROR(Check(Finite(p.outlier_window_stddev_mul()), "preprocess.outlier_window_stddev_mul",
                            p.outlier_window_stddev_mul(), "must be finite"));

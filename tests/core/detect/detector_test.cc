@@ -72,6 +72,8 @@ TEST(DetectorRobustnessTest, OptionsOutOfRangeAreInvalidArgumentNamingTheOption)
       {"classifier.cut_cluster_edge_px", [](auto* o) { o->mutable_classifier()->set_cut_cluster_edge_px(0); }},
       // Once accepted: decision values of 1e40 squared overflowed into NaN positions.
       {"classifier.patch_decision_offset", [](auto* o) { o->mutable_classifier()->set_patch_decision_offset(1e40); }},
+      {"preprocess.outlier_window_k_slack", [](auto* o) { o->mutable_preprocess()->set_outlier_window_k_slack(-1); }},
+      {"preprocess.outlier_window_k_slack", [](auto* o) { o->mutable_preprocess()->set_outlier_window_k_slack(50); }},
       // Once accepted and nothing found, silently.
       {"classifier.cluster_threshold", [](auto* o) { o->mutable_classifier()->set_cluster_threshold(1e300); }},
       {"classifier.patch_threshold", [](auto* o) { o->mutable_classifier()->set_patch_threshold(-101); }},

@@ -106,8 +106,16 @@ int Run(int argc, char** argv) {
 
   auto deps = floorwatch::server::MakeDefaultDeps(config);
   if (!deps.ok()) {
-    std::cerr << "floorwatch-server: " << deps.status() << "\n";
-    return 1;
+    // INVALID_ARGUMENT here is the `detector:` block (under the models'
+    // own options): a configuration error, named and exit 2 like the rest.
+    const bool bad_config = deps.status().code() == absl::StatusCode::kInvalidArgument;
+    std::cerr << "floorwatch-server: "
+              << (bad_config && !config_file.empty()
+                      ? "the detector: block of " + config_file + " (over the options of " +
+                            config.models_dir() + "/metadata.yaml): "
+                      : "")
+              << deps.status() << "\n";
+    return bad_config ? 2 : 1;
   }
   auto server = floorwatch::server::FloorwatchServer::Start(config, std::move(*deps));
   if (!server.ok()) {

@@ -61,6 +61,7 @@ endif()
 # floorwatch-server's numeric flags out of range are refused at parse time.
 if(TARGET floorwatch-server)
   add_test(NAME server_flags_out_of_range_test
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/server_flags_test.sh $<TARGET_FILE:floorwatch-server>)
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/server_flags_test.sh $<TARGET_FILE:floorwatch-server>
+            ${PROJECT_SOURCE_DIR}/models/default)
   set_tests_properties(server_flags_out_of_range_test PROPERTIES LABELS server TIMEOUT 60)
 endif()

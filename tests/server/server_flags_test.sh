@@ -3,6 +3,7 @@
 # anything starts (non-zero exit, the flag and its range named).
 set -u
 server="$1"
+models="${2:?models folder}"
 fail=0
 expect_refused() {  # expect_refused PATTERN ARGS...
   local pattern="$1"; shift
@@ -29,4 +30,11 @@ printf 'max_frame_bytes: 99999999999\n' > "$cfg/bytes.yaml"
 expect_refused "max_frame_bytes = 99999999999, must be in 1024..2147483647" --config "$cfg/bytes.yaml"
 mkdir "$cfg/folder.yaml"
 expect_refused "folder.yaml: is a folder" --config "$cfg/folder.yaml"
+# A detector: block out of range: named with its file, exit 2.
+printf 'detector: {classifier: {cluster_threshold: 1e300}}\n' > "$cfg/detector.yaml"
+out="$(timeout 20 "$server" --config "$cfg/detector.yaml" --models "$models" 2>&1)"; rc=$?
+if [ "$rc" -ne 2 ] || ! grep -q -- "the detector: block of $cfg/detector.yaml" <<<"$out" ||
+   ! grep -q -- "classifier.cluster_threshold" <<<"$out"; then
+  echo "detector block not refused as expected (rc $rc)"; echo "$out"; fail=1
+fi
 exit $fail

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cstdint>
 #include <mutex>
 #include <optional>
@@ -129,10 +130,27 @@ v1::Alert AlertFromRow(sqlite3_stmt* s) {
   return a;
 }
 
-#define FW_TRY(expr, ctx)                                                    \
-  do {                                                                       \
-    absl::Status _s = (expr);                                                \
-    if (!_s.ok()) return absl::InternalError(absl::StrCat(ctx, ": ", _s.message())); \
+// The most specific status for an SQLite result code: a file that is not
+// a database or is corrupt is DATA_LOSS, a full disk RESOURCE_EXHAUSTED, a
+// read-only file PERMISSION_DENIED, a lock held too long UNAVAILABLE.
+absl::Status SqliteStatus(int rc, const std::string& message) {
+  switch (rc & 0xff) {
+    case SQLITE_CORRUPT:
+    case SQLITE_NOTADB: return absl::DataLossError(message);
+    case SQLITE_FULL: return absl::ResourceExhaustedError(message);
+    case SQLITE_READONLY:
+    case SQLITE_PERM:
+    case SQLITE_AUTH: return absl::PermissionDeniedError(message);
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED: return absl::UnavailableError(message);
+    default: return absl::InternalError(message);
+  }
+}
+
+#define FW_TRY(expr)                    \
+  do {                                  \
+    absl::Status _s = (expr);           \
+    if (!_s.ok()) return _s;            \
   } while (0)
 
 class SqliteAlertLog final : public AlertLogInterface {
@@ -140,13 +158,13 @@ class SqliteAlertLog final : public AlertLogInterface {
   explicit SqliteAlertLog(sqlite3* db) : db_(db) {}
   ~SqliteAlertLog() override { sqlite3_close(db_); }
 
-  absl::Status Init(const std::string& path) {
+  absl::Status Init() {
     for (const char* pragma : {"PRAGMA journal_mode=WAL;", "PRAGMA synchronous=FULL;",
                                "PRAGMA busy_timeout=5000;"}) {
-      FW_TRY(Exec(pragma), path);
+      FW_TRY(Exec(pragma));
     }
-    FW_TRY(Exec(kSchema), path);
-    for (const auto& added : kAddedColumns) FW_TRY(AddColumnIfMissing(added), path);
+    FW_TRY(Exec(kSchema));
+    for (const auto& added : kAddedColumns) FW_TRY(AddColumnIfMissing(added));
     return absl::OkStatus();
   }
 
@@ -263,14 +281,14 @@ class SqliteAlertLog final : public AlertLogInterface {
 
  private:
   absl::Status Error(const std::string& what) const {
-    return absl::InternalError(absl::StrCat("alert log: ", what, ": ", sqlite3_errmsg(db_)));
+    return SqliteStatus(sqlite3_extended_errcode(db_), absl::StrCat(what, ": ", sqlite3_errmsg(db_)));
   }
   absl::Status Exec(const char* sql) const {
     char* err = nullptr;
-    if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+    if (const int rc = sqlite3_exec(db_, sql, nullptr, nullptr, &err); rc != SQLITE_OK) {
       std::string msg = err ? err : "unknown error";
       sqlite3_free(err);
-      return absl::InternalError(absl::StrCat("alert log: ", msg));
+      return SqliteStatus(rc, msg);
     }
     return absl::OkStatus();
   }
@@ -363,12 +381,20 @@ absl::StatusOr<std::unique_ptr<AlertLogInterface>> OpenSqliteAlertLog(const std:
   if (rc != SQLITE_OK) {
     std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
     sqlite3_close(db);
-    return absl::InternalError(absl::StrCat("alert log ", path, ": ", msg));
+    std::error_code ec;
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    if ((rc & 0xff) == SQLITE_CANTOPEN && !parent.empty() && !std::filesystem::is_directory(parent, ec)) {
+      return absl::NotFoundError(absl::StrCat("alert log ", path, ": ", msg, " (no folder ", parent.string(), ")"));
+    }
+    if ((rc & 0xff) == SQLITE_CANTOPEN && std::filesystem::is_directory(path, ec)) {
+      return absl::FailedPreconditionError(absl::StrCat("alert log ", path, ": a folder, not a file"));
+    }
+    return SqliteStatus(rc, absl::StrCat("alert log ", path, ": ", msg));
   }
   auto log = std::make_unique<SqliteAlertLog>(db);
-  absl::Status s = log->Init(path);
+  absl::Status s = log->Init();
   if (s.ok()) s = log->LoadLastSequence();
-  if (!s.ok()) return absl::InternalError(absl::StrCat("alert log ", path, ": ", s.message()));
+  if (!s.ok()) return absl::Status(s.code(), absl::StrCat("alert log ", path, ": ", s.message()));
   return std::unique_ptr<AlertLogInterface>(std::move(log));
 }
 

@@ -55,8 +55,12 @@ class AlertLogInterface {
   virtual uint64_t LastSequence() const = 0;
 };
 
-// Opens (creating when missing) the SQLite log at `path`. INTERNAL when the
-// file cannot be opened or is not a floorwatch alert log.
+// Opens (creating when missing) the SQLite log at `path`. NOT_FOUND when its
+// folder does not exist, FAILED_PRECONDITION when `path` is a folder,
+// DATA_LOSS when the file is not an SQLite database or is corrupt,
+// PERMISSION_DENIED when it is read-only, UNAVAILABLE when another process
+// holds its lock, INTERNAL otherwise. Appends and reads later give the
+// same codes (RESOURCE_EXHAUSTED for a full disk).
 absl::StatusOr<std::unique_ptr<AlertLogInterface>> OpenSqliteAlertLog(const std::string& path);
 
 // Server wall clock, milliseconds since the Unix epoch.

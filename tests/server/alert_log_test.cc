@@ -265,9 +265,19 @@ TEST(SqliteAlertLogTest, LogWrittenBeforeMergedIntoGetsTheColumnOnOpen) {
   EXPECT_EQ((*resolved)->resolved_by(), "carer");
 }
 
-TEST(SqliteAlertLogTest, UnopenablePathIsInternal) {
-  EXPECT_EQ(OpenSqliteAlertLog("/nonexistent-dir/x/alerts.db").status().code(),
-            absl::StatusCode::kInternal);
+TEST(SqliteAlertLogTest, UnopenablePathsAndFilesThatAreNotALogGetTheirOwnCodes) {
+  // Each was INTERNAL, the path named three times.
+  auto missing = OpenSqliteAlertLog("/nonexistent-dir/x/alerts.db");
+  EXPECT_EQ(missing.status().code(), absl::StatusCode::kNotFound) << missing.status();
+  floorwatch::testing::TempDir dir;
+  EXPECT_EQ(OpenSqliteAlertLog(dir.path()).status().code(), absl::StatusCode::kFailedPrecondition);
+  for (const std::string& junk : {std::string(5000, 'x'), std::string("SQLite format 3") + '\0' + "garbage"}) {
+    floorwatch::testing::WriteTextFile(dir.file("junk.db"), junk);
+    auto log = OpenSqliteAlertLog(dir.file("junk.db"));
+    EXPECT_EQ(log.status().code(), absl::StatusCode::kDataLoss) << log.status();
+    const std::string message(log.status().message());
+    EXPECT_EQ(message.find(dir.file("junk.db")), message.rfind(dir.file("junk.db"))) << message;
+  }
 }
 
 }  // namespace

@@ -54,6 +54,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr int kKeepaliveTimeMs = 15000;
+constexpr int kKeepaliveTimeoutMs = 5000;
+
 struct Connection {
   std::string server = "127.0.0.1:50051";
   std::string token;
@@ -94,6 +97,15 @@ struct Connection {
     }
     grpc::ChannelArguments args;
     args.SetMaxReceiveMessageSize(64 << 20);
+    // Ping the server every 15 s of a call and drop the connection when a
+    // ping goes unanswered for 5 s: a server that froze, lost power or
+    // network keeps the TCP connection open, and without this `stream` and
+    // `watch` waited on it forever (watch never reconnected). The server
+    // accepts pings every 10 s (server/server.cc); 0 = pings without data
+    // are never throttled (gRPC's default, 2, stops an idle watch's pings).
+    args.SetInt(GRPC_ARG_KEEPALIVE_TIME_MS, kKeepaliveTimeMs);
+    args.SetInt(GRPC_ARG_KEEPALIVE_TIMEOUT_MS, kKeepaliveTimeoutMs);
+    args.SetInt(GRPC_ARG_HTTP2_MAX_PINGS_WITHOUT_DATA, 0);
     return grpc::CreateCustomChannel(server, creds, args);
   }
 
@@ -369,6 +381,10 @@ int RunWatch(const WatchArgs& a) {
     req.set_after_sequence(last);
     req.set_site_id(a.site);
     auto reader = stub->WatchAlerts(&ctx, req);
+    // The request has been sent when WatchAlerts returns: READY now means it
+    // went out on a connection, so the server was reached (even if it sends
+    // no event before the connection drops).
+    const bool reached = channel->GetState(false) == GRPC_CHANNEL_READY;
     v1::AlertEvent e;
     bool got_any = false;
     while (reader->Read(&e)) {
@@ -415,7 +431,10 @@ int RunWatch(const WatchArgs& a) {
       std::cerr << "floorwatch watch: " << StatusText(s) << "\n";
       return 1;
     }
-    if (got_any) disconnected_since = Clock::now();
+    // --give-up counts the time without a connection: from the end of a
+    // call that reached the server (it used to be from the last event, so a
+    // watch quiet for longer than --give-up gave up at the first drop).
+    if (reached || got_any) disconnected_since = Clock::now();
     if (a.give_up_s > 0 &&
         std::chrono::duration<double>(Clock::now() - disconnected_since).count() > a.give_up_s) {
       std::cerr << "floorwatch watch: giving up: " << StatusText(s) << "\n";

@@ -37,7 +37,10 @@ class ServerProcess {
       _exit(127);
     }
   }
-  ~ServerProcess() { Stop(SIGKILL); }
+  ~ServerProcess() {
+    Signal(SIGCONT);
+    Stop(SIGKILL);
+  }
   int WaitPort() {
     for (int i = 0; i < 500; ++i) {
       std::ifstream in(dir_ + "/port");
@@ -46,6 +49,11 @@ class ServerProcess {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     return 0;
+  }
+  // Sends `sig` without waiting (SIGSTOP freezes the server: its
+  // connections stay open but nothing answers).
+  void Signal(int sig) {
+    if (pid_ > 0) kill(pid_, sig);
   }
   void Stop(int sig) {
     if (pid_ <= 0) return;
@@ -373,6 +381,93 @@ TEST(ServiceCommandsTest, WatchFromBeyondAResetLogReplaysItFromTheStart) {
   int saved = 0;
   state >> saved;
   EXPECT_EQ(saved, 1);
+}
+
+TEST(ServiceCommandsTest, WatchGiveUpCountsFromTheDropNotFromTheLastEvent) {
+  // --give-up 6 on a watch that had been connected for 7 s without an
+  // event: it gave up at once when the server restarted (the window was
+  // counted from the last event), though the server was back in 2 s.
+  TempDir dir;
+  const std::string seq = WriteSequence(dir.file("seq"), 25, 10.0, 2000);
+  auto first = std::make_unique<ServerProcess>(dir.path(), 0);
+  const int port = first->WaitPort();
+  ASSERT_GT(port, 0);
+  const std::string addr = "127.0.0.1:" + std::to_string(port);
+  const std::string watch_out = dir.file("watch.txt");
+  int watch_rc = -1;
+  std::thread watcher([&] {
+    std::string ignored;
+    watch_rc = RunCommand("timeout 60 " + Floorwatch() + " watch --server " + addr +
+                              " --count 1 --give-up 6 > " + watch_out + " 2>" + dir.file("watch.err"),
+                          &ignored);
+  });
+  std::this_thread::sleep_for(std::chrono::seconds(7));
+  first->Stop(SIGKILL);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ServerProcess second(dir.path(), port);
+  ASSERT_EQ(second.WaitPort(), port);
+  std::string out;
+  ASSERT_EQ(RunCommand(Floorwatch() + " stream " + seq + " --server " + addr +
+                           " --rate max --quiet >/dev/null 2>&1",
+                       &out),
+            0);
+  watcher.join();
+  std::ifstream err(dir.file("watch.err"));
+  const std::string errors((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(watch_rc, 0) << errors;
+  std::ifstream in(watch_out);
+  const std::string printed((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(printed.find("#1 CONFIRMED"), std::string::npos) << printed << errors;
+}
+
+TEST(ServiceCommandsTest, AFrozenServerEndsStreamAndWatchReconnects) {
+  // A server that stops answering but keeps its connections open (frozen,
+  // or its host lost power or network): `stream` and `watch` waited on it
+  // forever. Now the client's keepalive pings (15 s, 5 s to answer) drop
+  // the connection: stream exits 1, watch reconnects.
+  TempDir dir;
+  const std::string seq = WriteSequence(dir.file("seq"), 400, 10.0, 2000);  // 40 s recorded
+  ServerProcess server(dir.path(), 0);
+  const int port = server.WaitPort();
+  ASSERT_GT(port, 0);
+  const std::string addr = "127.0.0.1:" + std::to_string(port);
+  const std::string watch_err = dir.file("watch.err");
+  int watch_rc = -1;
+  std::thread watcher([&] {
+    std::string ignored;
+    watch_rc = RunCommand("timeout 60 " + Floorwatch() + " watch --server " + addr +
+                              " --give-up 1 >/dev/null 2>" + watch_err,
+                          &ignored);
+  });
+  int stream_rc = -1;
+  std::string stream_out;
+  const auto begin = std::chrono::steady_clock::now();
+  std::thread streamer([&] {
+    stream_rc = RunCommand("timeout 60 " + Floorwatch() + " stream " + seq + " --server " + addr +
+                               " --quiet 2>&1",
+                           &stream_out);
+  });
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  server.Signal(SIGSTOP);
+  streamer.join();
+  const double stream_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  EXPECT_EQ(stream_rc, 1) << stream_out;
+  EXPECT_LT(stream_s, 35) << stream_out;
+  EXPECT_NE(stream_out.find("UNAVAILABLE"), std::string::npos) << stream_out;
+  // The watch saw its connection drop while the server is still frozen
+  // (killed, the server's sockets would close and tell it anyway).
+  std::string errors;
+  for (int i = 0; i < 150 && errors.find("reconnecting") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::ifstream err(watch_err);
+    errors.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
+  }
+  EXPECT_NE(errors.find("reconnecting"), std::string::npos) << errors;
+  server.Signal(SIGCONT);
+  server.Stop(SIGKILL);
+  watcher.join();
+  EXPECT_EQ(watch_rc, 1);  // --give-up 1 with the server gone
 }
 
 }  // namespace

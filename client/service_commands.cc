@@ -118,6 +118,35 @@ struct Connection {
   }
 };
 
+// What to do about the failures people meet first (docs/service.md, "When
+// the server misbehaves"); empty when there is nothing to add.
+std::string StatusHint(const grpc::Status& s) {
+  const std::string& m = s.error_message();
+  switch (s.error_code()) {
+    case grpc::StatusCode::UNAUTHENTICATED:
+      return " (the server wants a bearer token: --token TOKEN or $FLOORWATCH_TOKEN)";
+    case grpc::StatusCode::NOT_FOUND:
+      if (absl::StrContains(m, "unknown site/map id")) {
+        return " (--site ID names one of the server's sites; `floorwatch status` lists them)";
+      }
+      return "";
+    case grpc::StatusCode::UNAVAILABLE:
+      if (absl::StrContains(m, "keepalive watchdog timeout")) {
+        return " (the server stopped answering: frozen, or the network to it is down)";
+      }
+      if (absl::StrContains(m, "Ssl handshake failed") || absl::StrContains(m, "wrong version number")) {
+        return " (TLS failed: the server may be plaintext (drop --tls-*), or --tls-ca is not its CA)";
+      }
+      if (absl::StrContains(m, "Socket closed")) {
+        return " (the server closed the connection: if it uses TLS, pass --tls-ca)";
+      }
+      if (absl::StrContains(m, "Connection refused")) return " (is floorwatch-server running at --server?)";
+      return "";
+    default:
+      return "";
+  }
+}
+
 std::string StatusText(const grpc::Status& s) {
   static const char* kNames[] = {"OK", "CANCELLED", "UNKNOWN", "INVALID_ARGUMENT",
                                  "DEADLINE_EXCEEDED", "NOT_FOUND", "ALREADY_EXISTS",
@@ -126,7 +155,7 @@ std::string StatusText(const grpc::Status& s) {
                                  "UNAVAILABLE", "DATA_LOSS", "UNAUTHENTICATED"};
   const int code = static_cast<int>(s.error_code());
   const char* name = code >= 0 && code <= 16 ? kNames[code] : "?";
-  return absl::StrFormat("%s: %s", name, s.error_message());
+  return absl::StrFormat("%s: %s%s", name, s.error_message(), StatusHint(s));
 }
 
 const char* TypeName(v1::AlertEvent::Type t) {

@@ -301,6 +301,31 @@ TEST(ServiceCommandsTest, StreamToUnknownSiteFailsWithNotFound) {
                 &out),
             1);
   EXPECT_NE(out.find("NOT_FOUND"), std::string::npos) << out;
+  // What to do about it, and about a server that is not there.
+  EXPECT_NE(out.find("`floorwatch status` lists them"), std::string::npos) << out;
+  server.Stop(SIGKILL);
+  EXPECT_EQ(RunCommand(Floorwatch() + " status --server 127.0.0.1:" + std::to_string(port) + " 2>&1", &out), 1);
+  EXPECT_NE(out.find("is floorwatch-server running at --server?"), std::string::npos) << out;
+}
+
+TEST(ServiceCommandsTest, AMissingTokenSaysHowToGiveOne) {
+  TempDir dir;
+  std::ofstream(dir.file("tokens")) << "secret\n";
+  ServerProcess server(dir.path(), 0);  // serves with DIR/tokens
+  const int port = server.WaitPort();
+  ASSERT_GT(port, 0);
+  std::string out;
+  EXPECT_EQ(RunCommand("env -u FLOORWATCH_TOKEN " + Floorwatch() + " status --server 127.0.0.1:" +
+                           std::to_string(port) + " 2>&1",
+                       &out),
+            1);
+  EXPECT_NE(out.find("UNAUTHENTICATED"), std::string::npos) << out;
+  EXPECT_NE(out.find("--token TOKEN or $FLOORWATCH_TOKEN"), std::string::npos) << out;
+  EXPECT_EQ(RunCommand(Floorwatch() + " status --token secret --server 127.0.0.1:" + std::to_string(port) +
+                           " 2>&1",
+                       &out),
+            0)
+      << out;
 }
 
 TEST(ServiceCommandsTest, WatchResumesAfterServerRestartWithoutLoss) {

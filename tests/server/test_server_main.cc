@@ -2,10 +2,12 @@
 // test site (tests/server/server_test_util.h), for tests that need a server
 // process (kill and restart, the Python client).
 //
-//   floorwatch-test-server DIR [PORT]   # writes DIR/port once serving; alert log DIR/alerts.db
+//   floorwatch-test-server DIR [PORT]   # writes DIR/port once serving; alert log DIR/alerts.db;
+//                                       # bearer tokens from DIR/tokens when it exists
 #include <signal.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "tests/server/server_test_util.h"
@@ -19,6 +21,7 @@ int main(int argc, char** argv) {
   floorwatch::server::ServerConfig config = floorwatch::testing::TestConfig(dir);
   config.set_listen_address(std::string("127.0.0.1:") + (argc > 2 ? argv[2] : "0"));
   config.set_port_file(dir + "/port");
+  if (std::filesystem::exists(dir + "/tokens")) config.set_tokens_file(dir + "/tokens");
   sigset_t signals;
   sigemptyset(&signals);
   sigaddset(&signals, SIGTERM);

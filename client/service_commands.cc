@@ -310,6 +310,7 @@ int RunStream(const StreamArgs& a) {
   if (status.ok()) {
     grpc::ClientContext list_ctx;
     a.conn.Prepare(&list_ctx);
+    list_ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
     v1::ListAlertsRequest list_req;
     list_req.set_site_id(site);
     v1::ListAlertsResponse list;
@@ -692,6 +693,7 @@ int RunLoadtest(const LoadArgs& a) {
   auto info = [&](v1::ServerInfo* out) {
     grpc::ClientContext ctx;
     a.conn.Prepare(&ctx);
+    ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
     return stub->GetServerInfo(&ctx, {}, out);
   };
   v1::ServerInfo before;

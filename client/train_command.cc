@@ -33,6 +33,7 @@ struct TrainArgs {
   double hard_negatives = 0.0;
   size_t max_patch_positives = 6000;
   size_t max_cluster_positives = 3000;
+  int patch_bags = 1;
   std::vector<double> cluster_offsets = {0.0};
   double cluster_part_samples = 0.0;
   bool cluster_log_counts = false;
@@ -91,6 +92,7 @@ int RunTrain(const TrainArgs& a, const std::string& command_line) {
   opts.cluster_negatives_per_positive = a.cluster_neg_ratio;
   opts.hard_negative_share = a.hard_negatives;
   opts.max_patch_positives = a.max_patch_positives;
+  opts.patch_bags = a.patch_bags;
   opts.max_cluster_positives = a.max_cluster_positives;
   opts.cluster_decision_offsets = a.cluster_offsets;
   opts.cluster_part_samples_tolerance_m = a.cluster_part_samples;
@@ -159,6 +161,10 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--max-patch-positives", a->max_patch_positives,
                   "Patch positives used for training at most (subsampled; negatives follow --neg-ratio)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--patch-bags", a->patch_bags,
+                  "Bagging: average this many patch SVMs, each on its own balanced draw of the "
+                  "patch samples (1 = one SVM; each adds its support vectors to every frame)")
+      ->check(CLI::Range(1, 16));
   sub->add_option("--max-cluster-positives", a->max_cluster_positives,
                   "Cluster positives used for training at most (subsampled; negatives follow --neg-ratio)")
       ->check(CLI::PositiveNumber);
@@ -215,6 +221,7 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
     if (a->max_patch_positives != 6000) {
       cmd += " --max-patch-positives " + std::to_string(a->max_patch_positives);
     }
+    if (a->patch_bags != 1) cmd += " --patch-bags " + std::to_string(a->patch_bags);
     if (a->max_cluster_positives != 3000) {
       cmd += " --max-cluster-positives " + std::to_string(a->max_cluster_positives);
     }

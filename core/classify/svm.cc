@@ -14,6 +14,7 @@
 #include <fstream>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -385,6 +386,24 @@ absl::StatusOr<SvmClassifier> SvmClassifier::Train(const std::vector<std::vector
   if (absl::Status s = ValidateTrainingSet(features, labels); !s.ok()) return s;
   auto scaling = FeatureScaling::Fit(features, modes);
   if (!scaling.ok()) return scaling.status();
+  return Train(features, labels, C, gamma, *std::move(scaling));
+}
+
+absl::StatusOr<SvmClassifier> SvmClassifier::Train(const std::vector<std::vector<float>>& features,
+                                                   const std::vector<int>& labels, double C,
+                                                   double gamma, FeatureScaling fixed_scaling) {
+  SilenceLibsvmOnce();
+  if (!(C > 0) || !std::isfinite(C)) return absl::InvalidArgumentError(absl::StrCat("svm: C must be > 0, got ", C));
+  if (!(gamma > 0) || !std::isfinite(gamma)) {
+    return absl::InvalidArgumentError(absl::StrCat("svm: gamma must be > 0, got ", gamma));
+  }
+  if (absl::Status s = ValidateTrainingSet(features, labels); !s.ok()) return s;
+  if (fixed_scaling.dimensions() != static_cast<int>(features[0].size())) {
+    return absl::InvalidArgumentError(absl::StrCat("svm: a scaling of ", fixed_scaling.dimensions(),
+                                                   " dimensions for ", features[0].size(),
+                                                   " features"));
+  }
+  std::optional<FeatureScaling> scaling(std::move(fixed_scaling));
 
   const int dims = scaling->dimensions();
   auto storage = std::make_shared<Storage>();
@@ -432,6 +451,98 @@ absl::StatusOr<SvmClassifier> SvmClassifier::Train(const std::vector<std::vector
   out.sign_ = (out.model_->label != nullptr && out.model_->label[0] == 1) ? 1.0 : -1.0;
   out.C_ = C;
   out.gamma_ = gamma;
+  out.BuildDense();
+  return out;
+}
+
+absl::StatusOr<SvmClassifier> SvmClassifier::Average(
+    const std::vector<const SvmClassifier*>& members) {
+  if (members.empty()) return absl::InvalidArgumentError("svm: no models to average");
+  for (size_t k = 0; k < members.size(); ++k) {
+    if (members[k] == nullptr || !members[k]->trained()) {
+      return absl::InvalidArgumentError(absl::StrCat("svm: model ", k + 1, " to average is not trained"));
+    }
+    if (members[k]->gamma_ != members[0]->gamma_) {
+      return absl::InvalidArgumentError(absl::StrCat("svm: the models to average differ in gamma (",
+                                                     members[0]->gamma_, " and ", members[k]->gamma_,
+                                                     ")"));
+    }
+    if (members[k]->scaling_ != members[0]->scaling_) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("svm: model ", k + 1, " to average has another feature scaling"));
+    }
+  }
+  const int dims = members[0]->scaling_.dimensions();
+  const double share = 1.0 / static_cast<double>(members.size());
+  // Support vectors by value (their scaled features), coefficients summed in
+  // the +1-first sign convention.
+  std::map<std::vector<double>, double> coef_of;
+  std::vector<std::vector<double>> order;  // first-seen order, for a stable file
+  double rho = 0.0;
+  for (const SvmClassifier* m : members) {
+    rho += m->sign_ * m->rho_ * share;
+    for (size_t i = 0; i < m->dense_coef_.size(); ++i) {
+      std::vector<double> sv(m->dense_sv_.begin() + static_cast<std::ptrdiff_t>(i * dims),
+                             m->dense_sv_.begin() + static_cast<std::ptrdiff_t>((i + 1) * dims));
+      auto [it, inserted] = coef_of.emplace(sv, 0.0);
+      if (inserted) order.push_back(std::move(sv));
+      it->second += m->sign_ * m->dense_coef_[i] * share;
+    }
+  }
+  // libsvm lists the first label's support vectors first: +1 (positive
+  // coefficients), then -1. A coefficient that cancelled to 0 is dropped.
+  std::vector<const std::vector<double>*> pos, neg;
+  for (const auto& sv : order) {
+    const double c = coef_of[sv];
+    if (c > 0) pos.push_back(&sv);
+    if (c < 0) neg.push_back(&sv);
+  }
+  const int l = static_cast<int>(pos.size() + neg.size());
+  auto storage = std::make_shared<Storage>();
+  storage->nodes.resize(static_cast<size_t>(l) * (dims + 1));
+  storage->rows.resize(l);
+  // The model's arrays are malloc'ed: svm_free_and_destroy_model frees them
+  // (but not the nodes, free_sv = 0, which `storage` owns).
+  auto* model = static_cast<svm_model*>(std::calloc(1, sizeof(svm_model)));
+  if (model == nullptr) return absl::ResourceExhaustedError("svm: out of memory averaging models");
+  model->param = members[0]->model_->param;
+  model->param.C = members[0]->C_;
+  model->nr_class = 2;
+  model->l = l;
+  model->SV = static_cast<svm_node**>(std::malloc(sizeof(svm_node*) * std::max(l, 1)));
+  model->sv_coef = static_cast<double**>(std::malloc(sizeof(double*)));
+  model->sv_coef[0] = static_cast<double*>(std::malloc(sizeof(double) * std::max(l, 1)));
+  model->rho = static_cast<double*>(std::malloc(sizeof(double)));
+  model->rho[0] = rho;
+  model->label = static_cast<int*>(std::malloc(sizeof(int) * 2));
+  model->label[0] = 1;
+  model->label[1] = -1;
+  model->nSV = static_cast<int*>(std::malloc(sizeof(int) * 2));
+  model->nSV[0] = static_cast<int>(pos.size());
+  model->nSV[1] = static_cast<int>(neg.size());
+  model->free_sv = 0;
+  int i = 0;
+  for (const auto* group : {&pos, &neg}) {
+    for (const std::vector<double>* sv : *group) {
+      svm_node* row = &storage->nodes[static_cast<size_t>(i) * (dims + 1)];
+      for (int j = 0; j < dims; ++j) row[j] = svm_node{j + 1, (*sv)[j]};
+      row[dims] = svm_node{-1, 0.0};
+      storage->rows[i] = row;
+      model->SV[i] = row;
+      model->sv_coef[0][i] = coef_of[*sv];
+      ++i;
+    }
+  }
+  SvmClassifier out;
+  out.model_ = model;
+  out.storage_ = std::move(storage);
+  out.scaling_ = members[0]->scaling_;
+  out.sign_ = 1.0;
+  out.C_ = members[0]->C_;
+  for (const SvmClassifier* m : members) {
+    if (m->C_ != out.C_) out.C_ = 0.0;
+  }
+  out.gamma_ = members[0]->gamma_;
   out.BuildDense();
   return out;
 }

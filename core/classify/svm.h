@@ -81,6 +81,12 @@ class FeatureScaling {
   const std::vector<ScaleMode>& modes() const { return modes_; }
   ScaleMode mode(size_t j) const { return modes_.empty() ? ScaleMode::kMinMax : modes_[j]; }
 
+  // The same mapping: dimensions, modes, min/max and knots all equal.
+  bool operator==(const FeatureScaling& o) const {
+    return min_ == o.min_ && max_ == o.max_ && modes_ == o.modes_ && knots_ == o.knots_;
+  }
+  bool operator!=(const FeatureScaling& o) const { return !(*this == o); }
+
   // Text file I/O; INTERNAL / NOT_FOUND / DATA_LOSS naming the path.
   absl::Status Save(const std::string& path) const;
   static absl::StatusOr<FeatureScaling> Load(const std::string& path);
@@ -119,6 +125,25 @@ class SvmClassifier {
                                              const std::vector<int>& labels, double C,
                                              double gamma,
                                              const std::vector<ScaleMode>& modes = {});
+
+  // The same with a given scaling instead of one fitted on `features` (the
+  // members of a bag share one, so that Average can sum them). INVALID_ARGUMENT
+  // as above, or when the scaling's dimensions are not the features'.
+  static absl::StatusOr<SvmClassifier> Train(const std::vector<std::vector<float>>& features,
+                                             const std::vector<int>& labels, double C,
+                                             double gamma, FeatureScaling scaling);
+
+  // Bagging: the one RBF SVM whose decision value is the mean of the
+  // members' decision values, sum_k (sum_i a_ki K(x, s_ki) - rho_k) / K. With
+  // one gamma and one scaling that is again a libsvm RBF C-SVC: the union of
+  // the support vectors (one that several members share once, its
+  // coefficients summed) with coefficients a_ki / K and rho the mean rho.
+  // So it saves, loads and runs as any other model (the detector, the
+  // files and the server need no change); it costs the sum of the members'
+  // support vectors. INVALID_ARGUMENT when `members` is empty, one is
+  // untrained, or their gammas or scalings differ. C() is the members'
+  // (their common C, or 0 when they differ).
+  static absl::StatusOr<SvmClassifier> Average(const std::vector<const SvmClassifier*>& members);
 
   // Signed decision value, positive = class +1. `x` must have dimensions()
   // entries (aborts otherwise: a programmer error). 0 when not trained.

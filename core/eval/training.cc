@@ -414,12 +414,74 @@ absl::StatusOr<SampleSet> TrainingSet(const SampleSet& samples, double neg_ratio
   return mined_set;
 }
 
+// Seeds of the bags after the first (which uses the recipe's own seed, so
+// one bag is the unbagged recipe exactly).
+constexpr uint64_t kBagSeedStride = 1000003;
+
+// The final SVM of a recipe with C and gamma chosen: one model on `first`
+// (the balanced set of `seed`) when bags == 1; otherwise `bags` members,
+// the k-th on the balanced set of seed + k * kBagSeedStride, trained with one
+// scaling fitted on all of their samples and averaged into one model
+// (SvmClassifier::Average), `threads` members at a time.
+absl::StatusOr<SvmClassifier> TrainFinal(const SampleSet& samples, const SampleSet& first,
+                                         double neg_ratio, double default_C, double default_gamma,
+                                         size_t max_positives, uint64_t seed, double hard_share,
+                                         double C, double gamma,
+                                         const std::vector<ScaleMode>& scale_modes, int bags,
+                                         int threads, const ProgressFn& progress,
+                                         const std::string& name) {
+  if (bags <= 1) return SvmClassifier::Train(first.x, first.y, C, gamma, scale_modes);
+  std::vector<SampleSet> sets;
+  sets.push_back(first);
+  for (int k = 1; k < bags; ++k) {
+    FW_ASSIGN_OR_RETURN(SampleSet set,
+                        TrainingSet(samples, neg_ratio, default_C, default_gamma, max_positives,
+                                    seed + static_cast<uint64_t>(k) * kBagSeedStride, hard_share,
+                                    nullptr, "", nullptr));
+    sets.push_back(std::move(set));
+  }
+  std::vector<std::vector<float>> all;
+  for (const SampleSet& set : sets) all.insert(all.end(), set.x.begin(), set.x.end());
+  FW_ASSIGN_OR_RETURN(const FeatureScaling scaling, FeatureScaling::Fit(all, scale_modes));
+  all.clear();
+  all.shrink_to_fit();
+  std::vector<absl::StatusOr<SvmClassifier>> members;
+  for (int k = 0; k < bags; ++k) members.emplace_back(absl::UnknownError("not trained"));
+  std::atomic<int> next{0}, done{0};
+  std::mutex progress_mutex;
+  const std::string stage = absl::StrCat(name, " bags");
+  if (progress) progress(stage, 0, bags);
+  auto worker = [&] {
+    for (int k = next++; k < bags; k = next++) {
+      members[k] = SvmClassifier::Train(sets[k].x, sets[k].y, C, gamma, scaling);
+      const int n = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(stage, n, bags);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min(std::max(1, threads), bags); ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  std::vector<const SvmClassifier*> trained;
+  for (int k = 0; k < bags; ++k) {
+    if (!members[k].ok()) {
+      return absl::Status(members[k].status().code(),
+                          absl::StrCat(name, " bag ", k + 1, ": ", members[k].status().message()));
+    }
+    trained.push_back(&*members[k]);
+  }
+  return SvmClassifier::Average(trained);
+}
+
 absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options, double neg_ratio,
                       double default_C, double default_gamma, size_t max_positives,
                       uint64_t seed, double hard_share, double select_tolerance,
                       const ProgressFn& progress, const std::string& name,
                       SvmTrainingSummary* summary, SvmClassifier* model,
-                      const std::vector<ScaleMode>& scale_modes = {}) {
+                      const std::vector<ScaleMode>& scale_modes = {}, int bags = 1) {
   summary->samples = samples.y.size();
   summary->positives = samples.positives();
   if (summary->positives == 0 || summary->positives == summary->samples) {
@@ -445,8 +507,12 @@ absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options, 
     summary->C = summary->search.best.C;
     summary->gamma = summary->search.best.gamma;
   }
-  FW_ASSIGN_OR_RETURN(*model, SvmClassifier::Train(balanced.x, balanced.y, summary->C,
-                                                   summary->gamma, scale_modes));
+  FW_ASSIGN_OR_RETURN(*model, TrainFinal(samples, balanced, neg_ratio, default_C, default_gamma,
+                                         max_positives, seed, hard_share, summary->C,
+                                         summary->gamma, scale_modes, bags, options.threads,
+                                         progress, name));
+  summary->bags = std::max(1, bags);
+  summary->support_vectors = static_cast<size_t>(model->num_support_vectors());
   summary->training_fit = ScoreDecisions(model->DecisionValues(balanced.x), balanced.y);
   return absl::OkStatus();
 }
@@ -455,9 +521,11 @@ std::string SummaryYaml(const std::string& name, const SvmTrainingSummary& s) {
   std::string out = absl::StrFormat(
       "%s:\n  samples: %d\n  positives: %d\n  used: %d\n  used_positives: %d\n"
       "  hard_negatives: %d\n  C: %.6g\n"
-      "  gamma: %.6g\n  training_fit: {accuracy: %.4f, precision: %.4f, recall: %.4f, f05: %.4f}\n",
+      "  gamma: %.6g\n  bags: %d\n  support_vectors: %d\n"
+      "  training_fit: {accuracy: %.4f, precision: %.4f, recall: %.4f, f05: %.4f}\n",
       name, s.samples, s.positives, s.used, s.used_positives, s.hard_negatives, s.C, s.gamma,
-      s.training_fit.accuracy, s.training_fit.precision, s.training_fit.recall, s.training_fit.f05);
+      s.bags, s.support_vectors, s.training_fit.accuracy, s.training_fit.precision,
+      s.training_fit.recall, s.training_fit.f05);
   if (!s.search.grid.empty()) {
     absl::StrAppendFormat(&out,
                           "  cross_validation:\n    samples: %d\n    best: {C: %.6g, gamma: %.6g, "
@@ -513,7 +581,7 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
                               options.max_patch_positives,
                               options.seed, options.hard_negative_share,
                               options.grid.select_tolerance, progress, "patch SVM", &report.patch,
-                              patch_model.get(), patch_modes));
+                              patch_model.get(), patch_modes, options.patch_bags));
 
   // 2. Cluster samples: the pipeline with a patch SVM gives the clusters of
   //    positive patches and their features. Cross-fitting: the frames are
@@ -560,10 +628,14 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
           const SampleSet balanced,
           TrainingSet(rest, options.negatives_per_positive, 62.5, 0.51, options.max_patch_positives,
                       options.seed + 11 + f, options.hard_negative_share, nullptr, "", nullptr));
-      if (progress) progress(absl::StrCat("patch SVM cross-fit ", f + 1, "/", folds), 0, 1);
-      FW_ASSIGN_OR_RETURN(SvmClassifier m,
-                          SvmClassifier::Train(balanced.x, balanced.y, report.patch.C,
-                                               report.patch.gamma, patch_modes));
+      const std::string stage = absl::StrCat("patch SVM cross-fit ", f + 1, "/", folds);
+      if (progress) progress(stage, 0, 1);
+      FW_ASSIGN_OR_RETURN(
+          SvmClassifier m,
+          TrainFinal(rest, balanced, options.negatives_per_positive, 62.5, 0.51,
+                     options.max_patch_positives, options.seed + 11 + f,
+                     options.hard_negative_share, report.patch.C, report.patch.gamma, patch_modes,
+                     options.patch_bags, options.threads, progress, stage));
       fold_model = std::make_shared<SvmClassifier>(std::move(m));
     }
     ModelSet with_patch;

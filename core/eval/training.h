@@ -143,6 +143,16 @@ struct TrainingOptions {
   // bags, blankets, cushions and sitting people's legs. 0 = random only.
   double hard_negative_share = 0.0;
   size_t max_patch_positives = 6000;
+  // Beyond the paper, opt-in: bagging of the patch SVM. This many balanced
+  // sets are drawn from the patch samples (the first with `seed`, as
+  // without bagging), each gets an SVM with the C and gamma the grid chose
+  // and one common scaling, and the patch SVM is their average, saved as
+  // one libsvm model (SvmClassifier::Average). Two trainings of one recipe
+  // differ as much as the changes measured between them (docs/results.md),
+  // and a bag of K draws varies less; each member adds its support vectors
+  // to every frame's patch classification. The cross-fit patch SVMs that
+  // make the cluster samples are bagged the same way. 1 = one SVM.
+  int patch_bags = 1;
   size_t max_cluster_positives = 3000;
   // The cluster SVM's grid-point choice: the simplest within this F0.5 of
   // the best; unset = grid.select_tolerance, as the patch SVM.
@@ -201,7 +211,9 @@ struct SvmTrainingSummary {
   size_t hard_negatives = 0;  // mined negatives among the used ones
   GridSearchResult search;  // empty grid when !search
   double C = 0, gamma = 0;
-  CvMetrics training_fit;  // the final model on its own training set
+  int bags = 1;               // members averaged into the final model
+  size_t support_vectors = 0;  // of the final model
+  CvMetrics training_fit;  // the final model on its (first bag's) training set
 };
 
 struct TrainingReport {

@@ -273,6 +273,27 @@ print("quantile scaling: both .scale files in mode 2")
 PY
 "$fw" detect "$work/test" --models "$work/models-q" >/dev/null \
   || { echo "detect with quantile-scaled models failed"; exit 1; }
+# --patch-bags 3: the patch SVM is the average of three SVMs on three
+# draws, one libsvm model with more support vectors than one draw's; the
+# metadata and the command say so, and detect runs on it.
+"$fw" train --data "$work/train" --data "$work/train-patrols" --out "$work/models-bag" --no-search \
+  --threads 2 --config "$work/detector.yaml" --patch-bags 3 >"$work/train-bag.log" 2>&1 \
+  || { cat "$work/train-bag.log"; exit 1; }
+/usr/bin/python3 - "$work/models-bag" "$work/models" <<'PY'
+import re, sys
+def patch(folder):
+    m = open(folder + "/metadata.yaml").read()
+    sec = m[m.index("\npatch:"):m.index("\ncluster:")]
+    return m, int(re.search(r"\n  bags: (\d+)", sec).group(1)), int(re.search(r"\n  support_vectors: (\d+)", sec).group(1))
+meta, bags, sv = patch(sys.argv[1])
+_, one_bag, one_sv = patch(sys.argv[2])
+assert "--patch-bags 3" in meta and bags == 3 and one_bag == 1, (bags, one_bag)
+total = int(re.search(r"\ntotal_sv (\d+)", open(sys.argv[1] + "/patch.svm").read()).group(1))
+assert total == sv and sv > one_sv, (total, sv, one_sv)
+print("patch bags: 3 members, %d support vectors against %d" % (sv, one_sv))
+PY
+"$fw" detect "$work/test" --models "$work/models-bag" >/dev/null \
+  || { echo "detect with bagged models failed"; exit 1; }
 # fuse: the ground-truth labels of the demo patrol as detections confirm the
 # person in view within 1 m; with n^ raised out of reach the cluster stays
 # pending, and --verbose reports it with its looks (every frame that
@@ -336,6 +357,8 @@ expect_error "not a finite number" "$fw" train --data "$work/train" --out "$work
 expect_error "not a finite number" "$fw" train --data "$work/train" --out "$work/nan-models" --cluster-offsets 0,nan
 [ ! -e "$work/nan-models" ] || { echo "train wrote models for --neg-ratio nan"; exit 1; }
 expect_error "not in range" "$fw" bench "$seq_dir" --reference-frames 0 --models "$work/models"
+expect_error "not in range" "$fw" train --data "$work/train" --out "$work/bag-models" --patch-bags 0
+[ ! -e "$work/bag-models" ] || { echo "train wrote models for --patch-bags 0"; exit 1; }
 expect_error "not in range" "$fw" fuse "$seq_dir" --method labels --label-min-points -5
 expect_error "not a finite number" "$fw" watch --give-up -1
 expect_error "not a finite number" "$fw" status --health --timeout nan

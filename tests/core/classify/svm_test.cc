@@ -140,6 +140,99 @@ TEST(SvmClassifierTest, SaveAndLoadGiveTheSameDecisionValuesUnderACommaLocale) {
   }
 }
 
+// Bagging: the averaged model's decision is the mean of its members', through
+// every evaluation path and after a save and load; a support vector that two
+// members share is stored once.
+TEST(SvmClassifierTest, AverageOfModelsIsTheMeanOfTheirDecisionValues) {
+  std::vector<std::vector<float>> x_all;
+  std::vector<int> y_all;
+  MakeBlobs(600, 5, 21, &x_all, &y_all);
+  auto scaling = FeatureScaling::Fit(x_all);
+  ASSERT_TRUE(scaling.ok());
+  // Three overlapping draws (members share samples 100..299), one with a
+  // negative first so that libsvm stores its labels the other way round.
+  std::vector<std::vector<std::vector<float>>> xs(3);
+  std::vector<std::vector<int>> ys(3);
+  for (int i = 0; i < 300; ++i) {
+    xs[0].push_back(x_all[i]);
+    ys[0].push_back(y_all[i]);
+    xs[1].push_back(x_all[i + 100]);
+    ys[1].push_back(y_all[i + 100]);
+    xs[2].push_back(x_all[i + 300]);
+    ys[2].push_back(y_all[i + 300]);
+  }
+  std::swap(xs[2][0], xs[2][1]);
+  std::swap(ys[2][0], ys[2][1]);
+  ASSERT_EQ(ys[2][0], -1);
+  std::vector<SvmClassifier> members;
+  for (int k = 0; k < 3; ++k) {
+    auto m = SvmClassifier::Train(xs[k], ys[k], 2.0, 0.5, *scaling);
+    ASSERT_TRUE(m.ok()) << m.status();
+    EXPECT_TRUE(m->scaling() == *scaling);
+    members.push_back(*std::move(m));
+  }
+  auto avg = SvmClassifier::Average({&members[0], &members[1], &members[2]});
+  ASSERT_TRUE(avg.ok()) << avg.status();
+  const int sum_sv = members[0].num_support_vectors() + members[1].num_support_vectors() +
+                     members[2].num_support_vectors();
+  EXPECT_LT(avg->num_support_vectors(), sum_sv);  // members 0 and 1 share samples
+  EXPECT_GT(avg->num_support_vectors(), sum_sv / 2);
+  EXPECT_DOUBLE_EQ(avg->gamma(), 0.5);
+  EXPECT_DOUBLE_EQ(avg->C(), 2.0);
+  ScopedDir dir;
+  ASSERT_TRUE(avg->Save(dir.file("bag.svm"), dir.file("bag.scale")).ok());
+  auto loaded = SvmClassifier::Load(dir.file("bag.svm"), dir.file("bag.scale"));
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  EXPECT_EQ(loaded->num_support_vectors(), avg->num_support_vectors());
+  const std::vector<double> batch = avg->DecisionValues(x_all);
+  for (size_t i = 0; i < x_all.size(); i += 3) {
+    const double mean = (members[0].DecisionValue(x_all[i]) + members[1].DecisionValue(x_all[i]) +
+                         members[2].DecisionValue(x_all[i])) /
+                        3.0;
+    EXPECT_NEAR(avg->DecisionValue(x_all[i]), mean, 1e-9) << "sample " << i;
+    EXPECT_NEAR(avg->LibsvmDecisionValue(x_all[i]), mean, 1e-9) << "sample " << i;
+    EXPECT_NEAR(batch[i], mean, 1e-3 * std::max(1.0, std::abs(mean))) << "sample " << i;
+    EXPECT_NEAR(loaded->DecisionValue(x_all[i]), mean, 1e-5) << "sample " << i;
+  }
+  // One member: the same model.
+  auto one = SvmClassifier::Average({&members[2]});
+  ASSERT_TRUE(one.ok());
+  EXPECT_EQ(one->num_support_vectors(), members[2].num_support_vectors());
+  EXPECT_NEAR(one->DecisionValue(x_all[7]), members[2].DecisionValue(x_all[7]), 1e-9);
+}
+
+TEST(SvmClassifierTest, AverageRefusesNoModelsAnUntrainedOneOrMismatchedGammaOrScaling) {
+  std::vector<std::vector<float>> x;
+  std::vector<int> y;
+  MakeBlobs(100, 3, 4, &x, &y);
+  auto scaling = FeatureScaling::Fit(x);
+  ASSERT_TRUE(scaling.ok());
+  auto a = SvmClassifier::Train(x, y, 1.0, 0.5, *scaling);
+  auto b = SvmClassifier::Train(x, y, 1.0, 0.25, *scaling);
+  // Its own scaling, fitted on half the samples: another mapping.
+  const std::vector<std::vector<float>> half(x.begin(), x.begin() + 50);
+  const std::vector<int> half_y(y.begin(), y.begin() + 50);
+  auto c = SvmClassifier::Train(half, half_y, 1.0, 0.5);
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+  const SvmClassifier untrained;
+  EXPECT_EQ(SvmClassifier::Average({}).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(SvmClassifier::Average({&*a, &untrained}).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(SvmClassifier::Average({&*a, nullptr}).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  auto gamma = SvmClassifier::Average({&*a, &*b});
+  EXPECT_EQ(gamma.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(gamma.status().message()), testing::HasSubstr("gamma"));
+  auto scale = SvmClassifier::Average({&*a, &*c});
+  EXPECT_EQ(scale.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(scale.status().message()), testing::HasSubstr("scaling"));
+  // A scaling of other dimensions than the features is refused at training.
+  auto other = FeatureScaling::Fit({{1.0f, 2.0f}, {3.0f, 4.0f}});
+  ASSERT_TRUE(other.ok());
+  EXPECT_EQ(SvmClassifier::Train(x, y, 1.0, 0.5, *other).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
 TEST(SvmClassifierTest, ATruncatedOrMismatchedModelFileIsRefused) {
   std::vector<std::vector<float>> x;
   std::vector<int> y;

@@ -23,6 +23,7 @@
 // present a client certificate (mTLS).
 #include <algorithm>
 #include <atomic>
+#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -206,6 +207,18 @@ struct StreamArgs {
   std::string png;  // picture of the patrol (needs the sequence's map)
 };
 
+// Set by the first SIGINT or SIGTERM during `stream`: the patrol then ends
+// as if the sequence had, so the summary is printed and the server runs its
+// end-of-patrol validation; the handler restores the default, so a second
+// signal ends the program at once.
+std::atomic<int> g_stream_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
+
+extern "C" void OnStreamSignal(int sig) {
+  g_stream_signal.store(sig);
+  std::signal(sig, SIG_DFL);
+}
+
 int RunStream(const StreamArgs& a) {
   auto seq = Sequence::Open(a.sequence);
   if (!seq.ok()) {
@@ -246,7 +259,10 @@ int RunStream(const StreamArgs& a) {
   const auto begin = Clock::now();
   const double t0 = seq->size() ? seq->frames()[0].timestamp : 0.0;
   auto next_send = Clock::now();
-  for (size_t i = 0; i < seq->size(); ++i) {
+  g_stream_signal.store(0);
+  std::signal(SIGINT, OnStreamSignal);
+  std::signal(SIGTERM, OnStreamSignal);
+  for (size_t i = 0; i < seq->size() && g_stream_signal.load() == 0; ++i) {
     auto frame = seq->LoadFrame(i);
     if (!frame.ok()) {
       std::cerr << "\nfloorwatch stream: " << frame.status().message() << "\n";
@@ -261,6 +277,7 @@ int RunStream(const StreamArgs& a) {
       next_send = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                      std::chrono::duration<double>(1.0 / max_fps));
     }
+    if (g_stream_signal.load() != 0) break;
     req.Clear();
     server::FrameToProto(*frame, req.mutable_frame());
     const auto sent = Clock::now();
@@ -296,7 +313,15 @@ int RunStream(const StreamArgs& a) {
   }
   stream->WritesDone();
   grpc::Status status = stream->Finish();
+  const int interrupted = g_stream_signal.load();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   if (!a.quiet) std::cerr << "\n";
+  if (interrupted != 0) {
+    std::cerr << absl::StrFormat("floorwatch stream: %s after %zu of %zu frames; the patrol was ended\n",
+                                 interrupted == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)",
+                                 latencies.size(), seq->size());
+  }
   const double secs = std::chrono::duration<double>(Clock::now() - begin).count();
   std::cout << absl::StrFormat(
       "streamed %zu/%zu frames in %.1f s (%.1f fps); latency p50 %.1f ms, p99 %.1f ms; %zu alert "
@@ -360,6 +385,7 @@ int RunStream(const StreamArgs& a) {
     std::cerr << "floorwatch stream: " << StatusText(status) << "\n";
     return 1;
   }
+  if (interrupted != 0) return 128 + interrupted;  // as the shell reports a signal
   return latencies.size() == seq->size() && !png_failed ? 0 : 1;
 }
 

@@ -558,8 +558,11 @@ absl::Status ValidateDetectorOptions(const v1::DetectorOptions& options) {
                            c.cluster_threshold(), "must be in [-100, 100]"));
   FW_RETURN_IF_ERROR(Check(std::abs(c.patch_decision_offset()) <= 100, "classifier.patch_decision_offset",
                            c.patch_decision_offset(), "must be in [-100, 100] (SVM decision values are a few units)"));
-  FW_RETURN_IF_ERROR(Check(c.min_positive_neighbours() >= 0, "classifier.min_positive_neighbours",
-                           c.min_positive_neighbours(), "must be >= 0"));
+  // A frame holds a few hundred patches (about a thousand at most): a count
+  // beyond these bounds finds nothing, silently.
+  FW_RETURN_IF_ERROR(Check(c.min_positive_neighbours() >= 0 && c.min_positive_neighbours() <= 1000,
+                           "classifier.min_positive_neighbours", c.min_positive_neighbours(),
+                           "must be in [0, 1000]"));
   FW_RETURN_IF_ERROR(Check(c.neighbour_radius_m() > 0 && c.neighbour_radius_m() <= 10, "classifier.neighbour_radius_m",
                            c.neighbour_radius_m(), "must be in (0, 10] m"));
   FW_RETURN_IF_ERROR(Check(c.patch_context_radius_m() > 0 && c.patch_context_radius_m() <= 10,
@@ -567,7 +570,8 @@ absl::Status ValidateDetectorOptions(const v1::DetectorOptions& options) {
                            "must be in (0, 10] m"));
   FW_RETURN_IF_ERROR(Check(c.cluster_tolerance_m() > 0 && c.cluster_tolerance_m() <= 10, "classifier.cluster_tolerance_m",
                            c.cluster_tolerance_m(), "must be in (0, 10] m"));
-  FW_RETURN_IF_ERROR(Check(c.min_cluster_patches() >= 1, "classifier.min_cluster_patches", c.min_cluster_patches(), "must be >= 1"));
+  FW_RETURN_IF_ERROR(Check(c.min_cluster_patches() >= 1 && c.min_cluster_patches() <= 1000,
+                           "classifier.min_cluster_patches", c.min_cluster_patches(), "must be in [1, 1000]"));
   FW_RETURN_IF_ERROR(Check(c.max_cluster_length_m() >= 0 && Finite(c.max_cluster_length_m()),
                            "classifier.max_cluster_length_m", c.max_cluster_length_m(), "must be >= 0 (0 = off)"));
   FW_RETURN_IF_ERROR(Check(c.min_split_tolerance_m() > 0 && Finite(c.min_split_tolerance_m()),

@@ -143,6 +143,34 @@ TEST(ServiceCommandsTest, StreamPrintsDetectionsAndValidatedPeopleThenStatus) {
   EXPECT_NE(status.find("ACTIVE"), std::string::npos) << status;
 }
 
+// Ctrl-C (SIGINT) during `stream` ends the patrol as if the sequence had:
+// the frames sent so far are summarised, the server's closing validation
+// runs (the validated people are listed) and the exit status is 130.
+TEST(ServiceCommandsTest, StreamInterruptedBySigintEndsThePatrolAndPrintsTheSummary) {
+  TempDir dir;
+  ServerProcess server(dir.path(), 0);
+  const int port = server.WaitPort();
+  ASSERT_GT(port, 0);
+  // 100 frames at 10 Hz, streamed at the recorded rate: 10 s.
+  const std::string seq = WriteSequence(dir.file("seq"), 100, 10.0, 2000);
+  ASSERT_FALSE(seq.empty());
+  std::string out;
+  const std::string addr = "127.0.0.1:" + std::to_string(port);
+  const int rc = RunCommand("sh -c '" + Floorwatch() + " stream " + seq + " --server " + addr +
+                                " --quiet 2>&1 & p=$!; sleep 2.5; kill -INT $p; wait $p'",
+                            &out);
+  EXPECT_EQ(rc, 130) << out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(streamed (\d+)/100 frames)"))) << out;
+  const int sent = std::stoi(m[1]);
+  EXPECT_GT(sent, 5) << out;
+  EXPECT_LT(sent, 100) << out;
+  EXPECT_NE(out.find("interrupted (SIGINT) after " + std::to_string(sent) + " of 100 frames"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("validated people: 1"), std::string::npos) << out;
+}
+
 TEST(ServiceCommandsTest, StreamWatchAndStatusShowAMergeOfTwoAlerts) {
   TempDir dir;
   ServerProcess server(dir.path(), 0);

@@ -75,6 +75,9 @@ TEST(DetectorRobustnessTest, OptionsOutOfRangeAreInvalidArgumentNamingTheOption)
       {"preprocess.outlier_window_k_slack", [](auto* o) { o->mutable_preprocess()->set_outlier_window_k_slack(-1); }},
       {"preprocess.outlier_window_k_slack", [](auto* o) { o->mutable_preprocess()->set_outlier_window_k_slack(50); }},
       // Once accepted and nothing found, silently.
+      {"classifier.min_positive_neighbours", [](auto* o) { o->mutable_classifier()->set_min_positive_neighbours(2000000000); }},
+      {"classifier.min_cluster_patches", [](auto* o) { o->mutable_classifier()->set_min_cluster_patches(1001); }},
+      {"classifier.min_cluster_patches", [](auto* o) { o->mutable_classifier()->set_min_cluster_patches(0); }},
       {"classifier.cluster_threshold", [](auto* o) { o->mutable_classifier()->set_cluster_threshold(1e300); }},
       {"classifier.patch_threshold", [](auto* o) { o->mutable_classifier()->set_patch_threshold(-101); }},
       // Once unchecked: NaN made the baseline find nothing, min > max the same.

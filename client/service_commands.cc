@@ -433,6 +433,29 @@ int RunWatch(const WatchArgs& a) {
   for (;;) {
     grpc::ClientContext ctx;
     a.conn.Prepare(&ctx);
+    if (a.give_up_s > 0) {
+      // A port that accepts TCP but never answers holds a call in
+      // CONNECTING for gRPC's 20 s connect timeout, past --give-up: the
+      // connection is awaited here, up to the give-up time. READY, or a
+      // failure (refused, no route: the call below then fails at once with
+      // its reason), goes on to the call.
+      const auto give_up_at =
+          disconnected_since +
+          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(a.give_up_s));
+      for (;;) {
+        const grpc_connectivity_state state = channel->GetState(/*try_to_connect=*/true);
+        if (state != GRPC_CHANNEL_IDLE && state != GRPC_CHANNEL_CONNECTING) break;
+        if (Clock::now() >= give_up_at) {
+          std::cerr << absl::StrFormat(
+              "floorwatch watch: giving up: no connection to %s within --give-up %g s (the port "
+              "accepts no gRPC connection)\n",
+              a.conn.server, a.give_up_s);
+          return 1;
+        }
+        const auto wait = std::min<Clock::duration>(give_up_at - Clock::now(), std::chrono::seconds(1));
+        channel->WaitForStateChange(state, std::chrono::system_clock::now() + wait);
+      }
+    }
     v1::WatchAlertsRequest req;
     req.set_after_sequence(last);
     req.set_site_id(a.site);
@@ -496,9 +519,15 @@ int RunWatch(const WatchArgs& a) {
       std::cerr << "floorwatch watch: giving up: " << StatusText(s) << "\n";
       return 1;
     }
+    double pause = backoff;
+    if (a.give_up_s > 0) {  // no sleeping past the give-up time
+      const double left =
+          a.give_up_s - std::chrono::duration<double>(Clock::now() - disconnected_since).count();
+      pause = std::clamp(left + 0.05, 0.0, backoff);
+    }
     std::cerr << absl::StrFormat("floorwatch watch: %s; reconnecting in %.2f s after #%d\n",
-                                 StatusText(s), backoff, last);
-    std::this_thread::sleep_for(std::chrono::duration<double>(backoff));
+                                 StatusText(s), pause, last);
+    std::this_thread::sleep_for(std::chrono::duration<double>(pause));
     backoff = std::min(5.0, backoff * 2);
   }
 }

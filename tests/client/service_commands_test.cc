@@ -2,7 +2,10 @@
 // (floorwatch-test-server: fake detector, test site "home"): stream a
 // sequence, print status, watch alerts across a server restart, a merge of
 // two alerts as each command shows it, and the health check.
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -471,6 +474,31 @@ TEST(ServiceCommandsTest, WatchGiveUpCountsFromTheDropNotFromTheLastEvent) {
   std::ifstream in(watch_out);
   const std::string printed((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(printed.find("#1 CONFIRMED"), std::string::npos) << printed << errors;
+}
+
+// A port that accepts TCP but never speaks gRPC held watch's call for
+// gRPC's 20 s connect timeout, so `--give-up 2` gave up after 20 s; it now
+// gives up within the 2 s, naming the address.
+TEST(ServiceCommandsTest, WatchGiveUpHoldsAgainstAPortThatAcceptsButNeverAnswers) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_in sa{};
+  sa.sin_family = AF_INET;
+  sa.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  sa.sin_port = 0;
+  ASSERT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&sa), sizeof(sa)), 0);
+  ASSERT_EQ(listen(fd, 16), 0);  // the kernel completes the handshakes; nothing reads
+  socklen_t len = sizeof(sa);
+  ASSERT_EQ(getsockname(fd, reinterpret_cast<sockaddr*>(&sa), &len), 0);
+  const std::string addr = "127.0.0.1:" + std::to_string(ntohs(sa.sin_port));
+  std::string out;
+  const auto start = std::chrono::steady_clock::now();
+  const int rc = RunCommand("timeout 60 " + Floorwatch() + " watch --server " + addr + " --give-up 2 2>&1", &out);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  close(fd);
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(out.find("giving up: no connection to " + addr + " within --give-up 2 s"), std::string::npos) << out;
+  EXPECT_LT(secs, 12.0) << out;  // 20 s and more before
 }
 
 TEST(ServiceCommandsTest, AFrozenServerEndsStreamAndWatchReconnects) {

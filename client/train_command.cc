@@ -47,6 +47,8 @@ struct TrainArgs {
   bool ungrouped = false;
   std::string log2c = "-5:13:2";
   std::string log2g = "-15:3:2";
+  std::string cluster_log2c;  // empty: --log2c
+  std::string cluster_log2g;  // empty: --log2g
 };
 
 // "MIN:MAX:STEP" -> the three numbers; false when malformed.
@@ -110,6 +112,18 @@ int RunTrain(const TrainArgs& a, const std::string& command_line) {
     std::cerr << "floorwatch train: --log2c/--log2g must be MIN:MAX:STEP with MIN <= MAX and STEP > 0"
                  " (got '" << a.log2c << "', '" << a.log2g << "')\n";
     return 2;
+  }
+  if (!a.cluster_log2c.empty() || !a.cluster_log2g.empty()) {
+    GridRange r;
+    const std::string c = a.cluster_log2c.empty() ? a.log2c : a.cluster_log2c;
+    const std::string g = a.cluster_log2g.empty() ? a.log2g : a.cluster_log2g;
+    if (!ParseRange(c, &r.log2c_min, &r.log2c_max, &r.log2c_step) ||
+        !ParseRange(g, &r.log2g_min, &r.log2g_max, &r.log2g_step)) {
+      std::cerr << "floorwatch train: --cluster-log2c/--cluster-log2g must be MIN:MAX:STEP with MIN <= "
+                   "MAX and STEP > 0 (got '" << c << "', '" << g << "')\n";
+      return 2;
+    }
+    opts.cluster_grid = r;
   }
   opts.command_line = command_line;
   if (!a.config.empty()) {
@@ -206,6 +220,10 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
       ->check(FiniteRange(-10.0, 10.0));
   sub->add_option("--log2c", a->log2c, "C grid, log2 MIN:MAX:STEP");
   sub->add_option("--log2g", a->log2g, "gamma grid, log2 MIN:MAX:STEP");
+  sub->add_option("--cluster-log2c", a->cluster_log2c,
+                  "The cluster SVM's C grid, log2 MIN:MAX:STEP (default: --log2c)");
+  sub->add_option("--cluster-log2g", a->cluster_log2g,
+                  "The cluster SVM's gamma grid, log2 MIN:MAX:STEP (default: --log2g)");
   sub->callback([a, exit_code] {
     std::string cmd = "floorwatch train";
     for (const auto& d : a->data) cmd += " --data " + d;
@@ -245,6 +263,8 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
     if (!std::isnan(a->cluster_threshold)) cmd += absl::StrFormat(" --cluster-threshold %g", a->cluster_threshold);
     if (a->log2c != "-5:13:2") cmd += " --log2c " + a->log2c;
     if (a->log2g != "-15:3:2") cmd += " --log2g " + a->log2g;
+    if (!a->cluster_log2c.empty()) cmd += " --cluster-log2c " + a->cluster_log2c;
+    if (!a->cluster_log2g.empty()) cmd += " --cluster-log2g " + a->cluster_log2g;
     cmd += " --seed " + std::to_string(a->seed);
     *exit_code = RunTrain(*a, cmd);
   });

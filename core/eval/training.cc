@@ -481,7 +481,8 @@ absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options, 
                       uint64_t seed, double hard_share, double select_tolerance,
                       const ProgressFn& progress, const std::string& name,
                       SvmTrainingSummary* summary, SvmClassifier* model,
-                      const std::vector<ScaleMode>& scale_modes = {}, int bags = 1) {
+                      const std::vector<ScaleMode>& scale_modes = {}, int bags = 1,
+                      const std::optional<GridRange>& range = std::nullopt) {
   summary->samples = samples.y.size();
   summary->positives = samples.positives();
   if (summary->positives == 0 || summary->positives == summary->samples) {
@@ -502,6 +503,14 @@ absl::Status TrainOne(const SampleSet& samples, const TrainingOptions& options, 
     grid.seed = seed;
     grid.select_tolerance = select_tolerance;
     grid.scale_modes = scale_modes;
+    if (range) {
+      grid.log2c_min = range->log2c_min;
+      grid.log2c_max = range->log2c_max;
+      grid.log2c_step = range->log2c_step;
+      grid.log2g_min = range->log2g_min;
+      grid.log2g_max = range->log2g_max;
+      grid.log2g_step = range->log2g_step;
+    }
     FW_ASSIGN_OR_RETURN(summary->search,
                         GridSearch(balanced, grid, progress, absl::StrCat(name, " grid search")));
     summary->C = summary->search.best.C;
@@ -681,7 +690,7 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
                               options.max_cluster_positives, options.seed + 1, /*hard_share=*/0.0,
                               options.cluster_select_tolerance.value_or(options.grid.select_tolerance),
                               progress, "cluster SVM", &report.cluster, cluster_model.get(),
-                              cluster_modes));
+                              cluster_modes, /*bags=*/1, options.cluster_grid));
 
   report.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -96,6 +96,12 @@ struct GridSearchOptions {
   std::vector<ScaleMode> scale_modes;
 };
 
+// A log2 grid's ranges alone (GridSearchOptions has the rest).
+struct GridRange {
+  double log2c_min = -5, log2c_max = 13, log2c_step = 2;
+  double log2g_min = -15, log2g_max = 3, log2g_step = 2;
+};
+
 struct GridPoint {
   double C = 0;
   double gamma = 0;
@@ -196,6 +202,11 @@ struct TrainingOptions {
   bool patch_quantile_scaling = false;
   bool cluster_quantile_scaling = false;
   GridSearchOptions grid;
+  // The cluster SVM's own C and gamma ranges (unset: grid's, as the patch
+  // SVM's). Two trainings of one recipe differ on held-out data mostly by
+  // the cluster SVM's pick, which cross-validation on the training data
+  // makes within its noise (docs/results.md); this narrows the pick.
+  std::optional<GridRange> cluster_grid;
   v1::DetectorOptions detector;
   VisibilityOptions visibility;
   int threads = 2;             // frames processed in parallel

@@ -61,6 +61,31 @@ assert p > 0 and u == 3 * p, ("patch", u, p)
 u, p = used(cluster)
 assert p > 0 and p < u <= 2 * p, ("cluster", u, p)
 PY
+# The cluster SVM's own grid (--cluster-log2c/--cluster-log2g): one point,
+# so it is chosen; the patch SVM keeps --log2c/--log2g (four points).
+"$fw" train --data "$work/train" --data "$work/train-patrols" --out "$work/models-cgrid" --threads 2 \
+  --folds 2 --log2c -1:1:2 --log2g -3:-1:2 --cv-samples 400 --cluster-log2c 3:3:1 --cluster-log2g 1:1:1 \
+  >"$work/train-cgrid.log" 2>&1 || { cat "$work/train-cgrid.log"; exit 1; }
+/usr/bin/python3 - "$work/models-cgrid/metadata.yaml" <<'PY'
+import re, sys
+m = open(sys.argv[1]).read()
+assert "--cluster-log2c 3:3:1 --cluster-log2g 1:1:1" in m, "command lacks the cluster grid"
+patch = m[m.index("\npatch:"):m.index("\ncluster:")]
+cluster = m[m.index("\ncluster:"):]
+assert re.search(r"\n  C: 8\n  gamma: 2\n", cluster), cluster[:300]
+assert len(re.findall(r"- \{log2c:", cluster)) == 1, "cluster grid is not one point"
+pts = re.findall(r"- \{log2c: ([-\d.]+), log2g: ([-\d.]+)", patch)
+assert sorted(set(pts)) == [("-1.00", "-1.00"), ("-1.00", "-3.00"), ("1.00", "-1.00"), ("1.00", "-3.00")], pts
+print("cluster grid of its own: C = 8, gamma = 2; patch grid", len(pts), "points")
+PY
+expect_grid_error() {
+  if "$fw" train --data "$work/train" --out "$work/bad-grid" "$@" >"$work/grid.err" 2>&1; then
+    echo "train accepted $*"; exit 1
+  fi
+  grep -q "cluster-log2c/--cluster-log2g must be MIN:MAX:STEP" "$work/grid.err" || { cat "$work/grid.err"; exit 1; }
+}
+expect_grid_error --cluster-log2g 3:1:1
+expect_grid_error --cluster-log2c nan:1:1
 "$fw" eval --data "$work/test" --models "$work/models" --json "$work/eval.json" \
   --report "$work/eval.md" --pr-plot "$work/pr.png" >"$work/eval.log" 2>&1 || { cat "$work/eval.log"; exit 1; }
 /usr/bin/python3 - "$work/eval.json" <<'PY'

@@ -1,9 +1,9 @@
 # floorwatch-server (and the floorwatch client) on Debian 12, from Debian's
-# packages only. NOT BUILT YET: docker is not available where this project
-# is developed (see deploy/README.md for what was checked instead).
+# packages only. Built and checked at run time by deploy/smoke-test.sh
+# (deploy/README.md has its figures).
 #
-# Build from the repository root (the context is the whole checkout;
-# deploy/Dockerfile.dockerignore keeps build trees and out/ out of it):
+# Build from the repository root (the context is the whole checkout; the
+# root's .dockerignore keeps build trees and out/ out of it):
 #   docker build -f deploy/Dockerfile -t floorwatch-server .
 # Run (maps and the alert log in a volume; see deploy/README.md):
 #   docker run -p 50051:50051 -v floorwatch:/var/lib/floorwatch floorwatch-server \

@@ -119,8 +119,10 @@ TEST(DeployTest, DockerfilePathsAgreeWithTheRepoTheBuildAndTheConfig) {
             std::string::npos);
   EXPECT_NE(docker.find("\nEXPOSE 50051"), std::string::npos);
   EXPECT_NE(config.listen_address().find(":50051"), std::string::npos);
-  // The build context leaves build trees and generated data out.
-  const std::string ignore = Read("deploy/Dockerfile.dockerignore");
+  // The build context leaves build trees and generated data out; the file
+  // is the root's .dockerignore, which the classic builder (Debian's
+  // docker.io) reads too.
+  const std::string ignore = Read(".dockerignore");
   for (const char* p : {"\nbuild\n", "\nbuild-*\n", "\nout\n"}) {
     EXPECT_NE(ignore.find(p), std::string::npos) << p;
   }

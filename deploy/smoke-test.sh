@@ -1,0 +1,213 @@
+#!/usr/bin/env bash
+# Builds deploy/Dockerfile and checks the image at run time, with the
+# image's own programs only (nothing built on the host is used):
+#
+#   1. the image builds from the repository root and runs as `floorwatch`;
+#   2. without TLS and without --allow-insecure-remote it refuses to start
+#      (exit 2, naming the reason);
+#   3. `floorwatch sim` in the image makes the demo patrol (seed 1) into the
+#      volume, and the server starts on it as site `demo`: the health check
+#      answers SERVING and the published port accepts connections;
+#   4. a `watch` subscriber and a `stream` of the whole patrol: every frame
+#      is processed, at least one person is validated, and the subscriber
+#      sees a CONFIRMED event for each validated person;
+#   5. Docker's HEALTHCHECK turns the container `healthy`;
+#   6. `docker stop` (SIGTERM) drains and stops within Docker's 10 s, exit 0;
+#   7. started again, the server takes the active alerts over from the
+#      alert log in the volume.
+#
+# Usage: deploy/smoke-test.sh [--keep-image]
+#
+# Installs docker.io (Debian's Docker) when docker is missing and, as root,
+# starts dockerd when no daemon answers (and stops it again at the end).
+# The base image debian:12 is used when present, else pulled; where no
+# container registry is reachable it is made with debootstrap from the
+# Debian archive (minbase, with the host's apt sources). Debian's docker.io
+# has no BuildKit (no buildx package), so the classic builder runs and the
+# context is filtered by the repository's .dockerignore.
+# Everything the test makes (containers, the volume, the image unless
+# --keep-image) is removed at the end. Exit 0 when every check passed.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+keep_image=0
+for arg in "$@"; do
+  case "$arg" in
+    --keep-image) keep_image=1 ;;
+    -h|--help) sed -n '2,29p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "smoke-test: unknown argument '$arg' (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+tag="floorwatch-server:smoke-$$"
+name="floorwatch-smoke-$$"
+vol="floorwatch-smoke-$$"
+work="$(mktemp -d)"
+dockerd_pid=""
+step() { printf '\n== %s\n' "$*"; }
+ok() { printf 'ok: %s\n' "$*"; }
+fail() {
+  printf 'smoke-test FAILED: %s\n' "$*" >&2
+  if docker inspect "$name" >/dev/null 2>&1; then
+    echo "--- server log:" >&2
+    docker logs "$name" 2>&1 | tail -n 30 >&2
+  fi
+  exit 1
+}
+cleanup() {
+  docker rm -f "$name" "$name-watch" >/dev/null 2>&1 || true
+  docker volume rm "$vol" >/dev/null 2>&1 || true
+  if [ "$keep_image" = 0 ]; then docker image rm "$tag" >/dev/null 2>&1 || true; fi
+  if [ -n "$dockerd_pid" ]; then
+    kill "$dockerd_pid" 2>/dev/null || true
+    wait "$dockerd_pid" 2>/dev/null || true
+  fi
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
+
+step "docker"
+install_docker() {
+  echo "installing docker.io (Debian's Docker)"
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q docker.io >"$work/apt.log" 2>&1 ||
+    { tail -n 20 "$work/apt.log" >&2; fail "apt-get install docker.io failed"; }
+}
+command -v docker >/dev/null 2>&1 || install_docker
+if ! docker info >/dev/null 2>&1; then
+  [ "$(id -u)" = 0 ] || fail "no Docker daemon answers; start one (systemctl start docker) or run as root"
+  command -v dockerd >/dev/null 2>&1 || [ -x /usr/sbin/dockerd ] || install_docker
+  echo "starting dockerd (log: $work/dockerd.log)"
+  "$(command -v dockerd || echo /usr/sbin/dockerd)" >"$work/dockerd.log" 2>&1 &
+  dockerd_pid=$!
+  for _ in $(seq 1 60); do docker info >/dev/null 2>&1 && break; sleep 0.5; done
+  docker info >/dev/null 2>&1 || { tail -n 20 "$work/dockerd.log" >&2; fail "dockerd did not start"; }
+fi
+ok "$(docker version --format 'Docker client {{.Client.Version}}, daemon {{.Server.Version}}')"
+
+step "base image debian:12"
+if docker image inspect debian:12 >/dev/null 2>&1; then
+  ok "debian:12 is present"
+elif timeout 120 docker pull -q debian:12 >"$work/pull.log" 2>&1; then
+  ok "debian:12 pulled"
+else
+  echo "no registry answered ($(tail -n 1 "$work/pull.log")); making debian:12 with debootstrap"
+  command -v debootstrap >/dev/null 2>&1 ||
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q debootstrap >"$work/apt.log" 2>&1 ||
+    fail "apt-get install debootstrap failed"
+  rootfs="$work/rootfs"
+  as_root debootstrap --variant=minbase bookworm "$rootfs" http://deb.debian.org/debian \
+    >"$work/debootstrap.log" 2>&1 || { tail -n 20 "$work/debootstrap.log" >&2; fail "debootstrap failed"; }
+  # The host's apt sources (the archive, updates and security), as in
+  # Docker's own debian:12; no package lists or downloaded packages.
+  if [ -f /etc/apt/sources.list.d/debian.sources ]; then
+    as_root cp /etc/apt/sources.list.d/debian.sources "$rootfs/etc/apt/sources.list.d/"
+    as_root rm -f "$rootfs/etc/apt/sources.list"
+  fi
+  as_root rm -rf "$rootfs/var/lib/apt/lists/"* "$rootfs/var/cache/apt/archives/"*.deb
+  as_root tar -C "$rootfs" -c . | docker import - debian:12 >/dev/null
+  as_root rm -rf "$rootfs"
+  ok "debian:12 made with debootstrap and imported"
+fi
+
+step "1. build"
+start=$SECONDS
+docker build -f "$here/deploy/Dockerfile" -t "$tag" "$here" >"$work/build.log" 2>&1 ||
+  { tail -n 40 "$work/build.log" >&2; fail "docker build failed"; }
+context="$(grep -m1 'Sending build context' "$work/build.log" | sed 's/.*Docker daemon *//' || true)"
+size="$(docker image inspect --format '{{.Size}}' "$tag")"
+ok "built in $((SECONDS - start)) s (context ${context:-?}), image $((size / 1000000)) MB"
+user="$(docker image inspect --format '{{.Config.User}}' "$tag")"
+[ "$user" = floorwatch ] || fail "the image runs as '$user', not floorwatch"
+ok "runs as user floorwatch"
+
+step "2. no TLS, no --allow-insecure-remote"
+set +e
+docker run --rm "$tag" >"$work/insecure.log" 2>&1
+rc=$?
+set -e
+[ "$rc" = 2 ] || { cat "$work/insecure.log" >&2; fail "expected exit 2, got $rc"; }
+grep -q "is not loopback and TLS is off" "$work/insecure.log" ||
+  { cat "$work/insecure.log" >&2; fail "the refusal does not name the reason"; }
+ok "refused, exit 2: $(tail -n 1 "$work/insecure.log" | cut -c1-120)..."
+
+step "3. the demo patrol and the server"
+docker volume create "$vol" >/dev/null
+client() {  # runs the image's floorwatch client in the server's network namespace
+  docker run --rm --network "container:$name" -v "$vol:/var/lib/floorwatch" --entrypoint floorwatch "$tag" "$@"
+}
+# The simulator's body mesh is the shared MakeHuman one (not in the image).
+mesh="$here/../shared/data/meshes/makehuman"
+[ -f "$mesh/base.obj" ] || fail "no $mesh/base.obj (../shared beside the checkout)"
+docker run --rm -v "$vol:/var/lib/floorwatch" -v "$(realpath "$mesh"):/mesh:ro" --entrypoint sh "$tag" -c \
+  'echo "body: {mesh_dir: /mesh}" >/tmp/sim.yaml &&
+   floorwatch sim --preset demo --seed 1 --frames 450 --config /tmp/sim.yaml --out /var/lib/floorwatch/demo' \
+  >"$work/sim.log" 2>&1 ||
+  { tail -n 20 "$work/sim.log" >&2; fail "floorwatch sim in the image failed"; }
+ok "demo patrol simulated in the volume ($(docker run --rm -v "$vol:/d" --entrypoint sh "$tag" -c 'grep -vc "^#" /d/demo/people.txt') people)"
+docker run -d --name "$name" -p 127.0.0.1::50051 -v "$vol:/var/lib/floorwatch" "$tag" \
+  --site demo=/var/lib/floorwatch/demo/map.yaml --allow-insecure-remote >/dev/null
+up=0
+for _ in $(seq 1 60); do
+  if client status --health --timeout 2 --server 127.0.0.1:50051 >"$work/health.log" 2>&1; then up=1; break; fi
+  [ "$(docker inspect --format '{{.State.Running}}' "$name")" = true ] || fail "the server exited"
+  sleep 1
+done
+[ "$up" = 1 ] || fail "no SERVING within 60 s: $(cat "$work/health.log")"
+ok "health: $(cat "$work/health.log")"
+hostport="$(docker port "$name" 50051/tcp | head -n 1)"
+(exec 3<>"/dev/tcp/${hostport%:*}/${hostport##*:}") 2>/dev/null || fail "the published port $hostport refuses connections"
+ok "published port $hostport accepts connections"
+
+step "4. watch and stream"
+docker run -d --name "$name-watch" --network "container:$name" --entrypoint floorwatch "$tag" \
+  watch --server 127.0.0.1:50051 --site demo >/dev/null
+sleep 1
+client stream /var/lib/floorwatch/demo --server 127.0.0.1:50051 --site demo --rate max 2>/dev/null |
+  tr '\r' '\n' | grep -v '^\[' >"$work/stream.log" || { cat "$work/stream.log" >&2; fail "stream failed"; }
+grep -q '^streamed 450/450 frames' "$work/stream.log" || { cat "$work/stream.log" >&2; fail "not every frame was streamed"; }
+validated="$(sed -n 's/^validated people: \([0-9]*\).*/\1/p' "$work/stream.log")"
+[ "${validated:-0}" -ge 1 ] || { cat "$work/stream.log" >&2; fail "no person validated"; }
+ok "$(grep '^streamed' "$work/stream.log")"
+ok "validated people: $validated"
+sleep 1
+confirmed="$(docker logs "$name-watch" 2>/dev/null | grep -c ' CONFIRMED ' || true)"
+[ "$confirmed" -ge "$validated" ] ||
+  { docker logs "$name-watch" >&2; fail "the subscriber saw $confirmed CONFIRMED events for $validated people"; }
+ok "the subscriber saw $confirmed CONFIRMED events"
+docker rm -f "$name-watch" >/dev/null
+
+step "5. Docker's health check"
+health=""
+for _ in $(seq 1 50); do  # the first check runs 30 s after the start
+  health="$(docker inspect --format '{{.State.Health.Status}}' "$name")"
+  [ "$health" = healthy ] && break
+  [ "$health" = unhealthy ] && break
+  sleep 1
+done
+[ "$health" = healthy ] || fail "container health is '$health'"
+ok "container healthy"
+
+step "6. docker stop"
+start_ms=$(($(date +%s%N) / 1000000))
+docker stop "$name" >/dev/null
+took="$(awk -v ms="$(($(date +%s%N) / 1000000 - start_ms))" 'BEGIN {printf "%.1f", ms / 1000}')"
+code="$(docker inspect --format '{{.State.ExitCode}}' "$name")"
+[ "$code" = 0 ] || fail "exit code $code after docker stop"
+docker logs "$name" 2>&1 | grep -q 'draining' || fail "the server did not drain"
+awk -v t="$took" 'BEGIN {exit !(t < 10)}' || fail "docker stop took $took s (docker kills at 10 s)"
+ok "stopped in $took s, exit 0, drained"
+
+step "7. restart on the same volume"
+docker start "$name" >/dev/null
+up=0
+for _ in $(seq 1 60); do
+  if client status --server 127.0.0.1:50051 >"$work/status.log" 2>&1; then up=1; break; fi
+  sleep 1
+done
+[ "$up" = 1 ] || fail "the restarted server does not answer"
+taken="$(sed -n 's/^alerts taken over from an earlier server run.*: \([0-9]*\)$/\1/p' "$work/status.log")"
+[ "${taken:-0}" -ge "$validated" ] || { cat "$work/status.log" >&2; fail "alerts taken over: ${taken:-none}"; }
+ok "alerts taken over from the log in the volume: $taken"
+
+printf '\nsmoke-test: every check passed (image %s)\n' "$tag"

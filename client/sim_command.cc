@@ -71,7 +71,7 @@ void RegisterSimCommand(CLI::App& app, int* exit_code) {
       }
     }
     if (args->print_config) {
-      std::cout << OptionsToJson(req.options) << "\n";
+      std::cout << OptionsToJson(floorwatch::sim::PresetOptions(req)) << "\n";
       *exit_code = 0;
       return;
     }

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -220,13 +221,46 @@ absl::Status MergeOptionsFromYamlFile(const std::string& path, google::protobuf:
   return MergeOptionsFromYaml(text, message, path);
 }
 
+void FillDefaults(google::protobuf::Message* message) {
+  using google::protobuf::FieldDescriptor;
+  const google::protobuf::Descriptor* d = message->GetDescriptor();
+  const google::protobuf::Reflection* r = message->GetReflection();
+  for (int i = 0; i < d->field_count(); ++i) {
+    const FieldDescriptor* f = d->field(i);
+    if (f->is_repeated() || f->containing_oneof() != nullptr) continue;
+    if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
+      FillDefaults(r->MutableMessage(message, f));
+      continue;
+    }
+    if (r->HasField(*message, f)) continue;
+    switch (f->cpp_type()) {
+      case FieldDescriptor::CPPTYPE_INT32: r->SetInt32(message, f, f->default_value_int32()); break;
+      case FieldDescriptor::CPPTYPE_INT64: r->SetInt64(message, f, f->default_value_int64()); break;
+      case FieldDescriptor::CPPTYPE_UINT32: r->SetUInt32(message, f, f->default_value_uint32()); break;
+      case FieldDescriptor::CPPTYPE_UINT64: r->SetUInt64(message, f, f->default_value_uint64()); break;
+      case FieldDescriptor::CPPTYPE_DOUBLE: r->SetDouble(message, f, f->default_value_double()); break;
+      case FieldDescriptor::CPPTYPE_FLOAT: r->SetFloat(message, f, f->default_value_float()); break;
+      case FieldDescriptor::CPPTYPE_BOOL: r->SetBool(message, f, f->default_value_bool()); break;
+      case FieldDescriptor::CPPTYPE_ENUM: r->SetEnum(message, f, f->default_value_enum()); break;
+      case FieldDescriptor::CPPTYPE_STRING: r->SetString(message, f, f->default_value_string()); break;
+      case FieldDescriptor::CPPTYPE_MESSAGE: break;
+    }
+  }
+}
+
 std::string OptionsToJson(const google::protobuf::Message& message) {
+  // proto2 fields that were never set are not printed by the JSON printer
+  // (always_print_primitive_fields is for proto3 fields without presence),
+  // so a copy with every declared default set is printed.
+  std::unique_ptr<google::protobuf::Message> full(message.New());
+  full->CopyFrom(message);
+  FillDefaults(full.get());
   std::string out;
   google::protobuf::util::JsonPrintOptions opts;
   opts.always_print_primitive_fields = true;
   opts.preserve_proto_field_names = true;
   opts.add_whitespace = true;
-  (void)google::protobuf::util::MessageToJsonString(message, &out, opts);
+  (void)google::protobuf::util::MessageToJsonString(*full, &out, opts);
   return out;
 }
 

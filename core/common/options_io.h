@@ -35,8 +35,15 @@ absl::Status MergeOptionsFromYamlNode(const YAML::Node& node, google::protobuf::
 // when it is a folder or larger than kMaxYamlFileBytes.
 absl::Status MergeOptionsFromYamlFile(const std::string& path, google::protobuf::Message* message);
 
-// The message as YAML-compatible JSON, every field with its value (defaults
-// included), for printing the effective configuration.
+// Sets every singular field that is not set, in the message and its
+// sub-messages, to its declared default (proto2 [default = ...]); repeated
+// fields and oneof members are left as they are. The values the code reads
+// do not change; has_*() becomes true.
+void FillDefaults(google::protobuf::Message* message);
+
+// The message as YAML-compatible JSON, every field with its value (declared
+// defaults included, as FillDefaults), for printing the effective
+// configuration.
 std::string OptionsToJson(const google::protobuf::Message& message);
 
 // Only the fields set in the message (proto2 presence), as one line of

@@ -520,6 +520,14 @@ absl::Status GenerateStatic(uint64_t seed, int frames, const std::string& dir, c
   return WriteStringToFile(dir + "/scene.txt", description.str());
 }
 
+v1::SimOptions PresetOptions(const SimRequest& req) {
+  v1::SimOptions o = req.options;
+  // The demo tilts the sensor down a little (unless the configuration sets
+  // a pitch) so that the floor is in view in the small room.
+  if (req.preset == "demo" && !o.sensor().has_pitch_deg()) o.mutable_sensor()->set_pitch_deg(-8.0);
+  return o;
+}
+
 absl::Status RunPreset(const SimRequest& req, std::ostream* out, bool progress_tty) {
   const std::vector<std::string> names = PresetNames();
   if (std::find(names.begin(), names.end(), req.preset) == names.end()) {
@@ -534,10 +542,7 @@ absl::Status RunPreset(const SimRequest& req, std::ostream* out, bool progress_t
   if (req.preset == "demo") {
     const int frames = req.frames > 0 ? req.frames : 150;
     Progress p(out, frames, progress_tty);
-    // The demo tilts the sensor down a little (unless the configuration
-    // sets a pitch) so that the floor is in view in the small room.
-    v1::SimOptions demo = o;
-    if (!demo.sensor().has_pitch_deg()) demo.mutable_sensor()->set_pitch_deg(-8.0);
+    const v1::SimOptions demo = PresetOptions(req);
     FW_RETURN_IF_ERROR(GeneratePatrol(EnvironmentKind::kLabB, DeriveSeed(req.seed, "demo"), frames, req.out,
                                       "demo_lab_b_patrol", demo, body, req.preview, &p));
     p.Done();

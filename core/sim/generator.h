@@ -53,6 +53,12 @@ std::vector<std::string> PresetNames();
 // write a line at each tenth, so that logs stay short.
 absl::Status RunPreset(const SimRequest& request, std::ostream* progress, bool progress_tty = true);
 
+// The options a preset runs with: the request's, plus what the preset sets
+// itself where the request leaves it unset (demo: the sensor pitched 8
+// degrees down). What `floorwatch sim --print-config` prints, with the
+// declared defaults filled in.
+v1::SimOptions PresetOptions(const SimRequest& request);
+
 // Where the MakeHuman files are: options.body().mesh_dir() when set, else
 // ../shared/data/meshes/makehuman relative to the working directory or the
 // source tree. NOT_FOUND when none has base.obj.

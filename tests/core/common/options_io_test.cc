@@ -46,6 +46,38 @@ TEST(OptionsTest, YamlOverridesOnlyWhatItNames) {
   EXPECT_EQ(o.classifier().min_positive_neighbours(), 3);
 }
 
+TEST(OptionsTest, FillDefaultsSetsWhatIsUnsetAndKeepsWhatIsSet) {
+  v1::DetectorOptions o;
+  o.mutable_preprocess()->set_max_height_m(0.5);
+  ASSERT_FALSE(o.preprocess().has_floor_split_m());
+  FillDefaults(&o);
+  EXPECT_TRUE(o.preprocess().has_floor_split_m());
+  EXPECT_DOUBLE_EQ(o.preprocess().floor_split_m(), 3.0);
+  EXPECT_DOUBLE_EQ(o.preprocess().max_height_m(), 0.5);  // set: kept
+  EXPECT_TRUE(o.classifier().has_min_positive_neighbours());
+  EXPECT_EQ(o.classifier().min_positive_neighbours(), 5);
+}
+
+TEST(OptionsTest, OptionsToJsonPrintsEveryDefaultAndReadsBackTheSame) {
+  // Unset proto2 fields are printed with their declared defaults (the JSON
+  // printer alone prints none of them), and the output is an options file
+  // the loader takes back as the same message.
+  v1::DetectorOptions o;
+  o.mutable_classifier()->set_min_positive_neighbours(3);
+  const std::string json = OptionsToJson(o);
+  EXPECT_THAT(json, testing::HasSubstr("\"floor_split_m\": 3"));
+  EXPECT_THAT(json, testing::HasSubstr("\"max_height_m\": 0.66"));
+  EXPECT_THAT(json, testing::HasSubstr("\"min_positive_neighbours\": 3"));
+  v1::DetectorOptions back;
+  ASSERT_TRUE(MergeOptionsFromYaml(json, &back, "printed.json").ok()) << json;
+  v1::DetectorOptions full = o;
+  FillDefaults(&full);
+  EXPECT_EQ(back.SerializeAsString(), full.SerializeAsString());
+  EXPECT_EQ(OptionsToJson(back), json);
+  // The input is not changed.
+  EXPECT_FALSE(o.preprocess().has_floor_split_m());
+}
+
 TEST(OptionsTest, UnknownKeyIsAnError) {
   v1::DetectorOptions o;
   const auto s = MergeOptionsFromYaml("preprocess:\n  max_heigth_m: 0.5\n", &o, "t.yaml");

@@ -26,14 +26,17 @@
 # has no BuildKit (no buildx package), so the classic builder runs and the
 # context is filtered by the repository's .dockerignore.
 # Everything the test makes (containers, the volume, the image unless
-# --keep-image) is removed at the end. Exit 0 when every check passed.
+# --keep-image) is removed at the end. Exit 0 when every check passed, 1
+# when one failed, 2 on a bad argument, 3 when no Docker daemon can run here
+# (docker.io cannot be installed, dockerd does not start, or not root and
+# none answers): the image was then not checked.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 keep_image=0
 for arg in "$@"; do
   case "$arg" in
     --keep-image) keep_image=1 ;;
-    -h|--help) sed -n '2,29p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,32p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "smoke-test: unknown argument '$arg' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -44,6 +47,7 @@ vol="floorwatch-smoke-$$"
 work="$(mktemp -d)"
 dockerd_pid=""
 step() { printf '\n== %s\n' "$*"; }
+unavailable() { printf 'smoke-test UNAVAILABLE (the image was not checked): %s\n' "$*" >&2; exit 3; }
 ok() { printf 'ok: %s\n' "$*"; }
 fail() {
   printf 'smoke-test FAILED: %s\n' "$*" >&2
@@ -71,17 +75,17 @@ step "docker"
 install_docker() {
   echo "installing docker.io (Debian's Docker)"
   as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q docker.io >"$work/apt.log" 2>&1 ||
-    { tail -n 20 "$work/apt.log" >&2; fail "apt-get install docker.io failed"; }
+    { tail -n 20 "$work/apt.log" >&2; unavailable "apt-get install docker.io failed"; }
 }
 command -v docker >/dev/null 2>&1 || install_docker
 if ! docker info >/dev/null 2>&1; then
-  [ "$(id -u)" = 0 ] || fail "no Docker daemon answers; start one (systemctl start docker) or run as root"
+  [ "$(id -u)" = 0 ] || unavailable "no Docker daemon answers; start one (systemctl start docker) or run as root"
   command -v dockerd >/dev/null 2>&1 || [ -x /usr/sbin/dockerd ] || install_docker
   echo "starting dockerd (log: $work/dockerd.log)"
   "$(command -v dockerd || echo /usr/sbin/dockerd)" >"$work/dockerd.log" 2>&1 &
   dockerd_pid=$!
   for _ in $(seq 1 60); do docker info >/dev/null 2>&1 && break; sleep 0.5; done
-  docker info >/dev/null 2>&1 || { tail -n 20 "$work/dockerd.log" >&2; fail "dockerd did not start"; }
+  docker info >/dev/null 2>&1 || { tail -n 20 "$work/dockerd.log" >&2; unavailable "dockerd did not start"; }
 fi
 ok "$(docker version --format 'Docker client {{.Client.Version}}, daemon {{.Server.Version}}')"
 

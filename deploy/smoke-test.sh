@@ -14,7 +14,12 @@
 #   5. Docker's HEALTHCHECK turns the container `healthy`;
 #   6. `docker stop` (SIGTERM) drains and stops within Docker's 10 s, exit 0;
 #   7. started again, the server takes the active alerts over from the
-#      alert log in the volume.
+#      alert log in the volume;
+#   8. the systemd unit, installed by deploy/README.md's commands in a
+#      container with systemd as PID 1: it serves and streams, `systemctl
+#      stop` stops it, a SIGKILL is restarted, a configuration error fails
+#      at once without restarts. (Where Docker cannot run systemd, this step
+#      says UNAVAILABLE and the rest still counts.)
 #
 # Usage: deploy/smoke-test.sh [--keep-image]
 #
@@ -36,7 +41,7 @@ keep_image=0
 for arg in "$@"; do
   case "$arg" in
     --keep-image) keep_image=1 ;;
-    -h|--help) sed -n '2,32p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,37p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "smoke-test: unknown argument '$arg' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -58,8 +63,9 @@ fail() {
   exit 1
 }
 cleanup() {
-  docker rm -f "$name" "$name-watch" >/dev/null 2>&1 || true
+  docker rm -f "$name" "$name-watch" "$name-systemd" >/dev/null 2>&1 || true
   docker volume rm "$vol" >/dev/null 2>&1 || true
+  docker image rm "$tag-systemd" >/dev/null 2>&1 || true
   if [ "$keep_image" = 0 ]; then docker image rm "$tag" >/dev/null 2>&1 || true; fi
   if [ -n "$dockerd_pid" ]; then
     kill "$dockerd_pid" 2>/dev/null || true
@@ -214,4 +220,88 @@ taken="$(sed -n 's/^alerts taken over from an earlier server run.*: \([0-9]*\)$/
 [ "${taken:-0}" -ge "$validated" ] || { cat "$work/status.log" >&2; fail "alerts taken over: ${taken:-none}"; }
 ok "alerts taken over from the log in the volume: $taken"
 
-printf '\nsmoke-test: every check passed (image %s)\n' "$tag"
+step "8. the systemd unit, installed as deploy/README.md says, under systemd"
+docker stop "$name" >/dev/null
+# The image plus systemd as PID 1: a Debian 12 host with the runtime
+# packages, the programs in /usr/local/bin and the models in
+# /opt/floorwatch/models, as the README's install commands leave them.
+docker build -t "$tag-systemd" - >"$work/systemd-build.log" 2>&1 <<DOCKERFILE ||
+FROM $tag
+USER root
+RUN export DEBIAN_FRONTEND=noninteractive && apt-get update \\
+ && apt-get install -y --no-install-recommends systemd systemd-sysv && rm -rf /var/lib/apt/lists/*
+ENTRYPOINT []
+CMD ["/lib/systemd/systemd"]
+DOCKERFILE
+  { tail -n 20 "$work/systemd-build.log" >&2; fail "the image with systemd did not build"; }
+systemd_ok=0
+if docker run -d --name "$name-systemd" --cap-add SYS_ADMIN --security-opt seccomp=unconfined \
+     -v /sys/fs/cgroup:/sys/fs/cgroup:ro --tmpfs /run --tmpfs /run/lock \
+     -v "$vol:/smoke:ro" -v "$here/deploy:/deploy:ro" "$tag-systemd" >"$work/systemd-run.log" 2>&1; then
+  # Until systemd has made its bus, systemctl says "Failed to connect to bus".
+  for _ in $(seq 1 60); do
+    state="$(timeout 10 docker exec "$name-systemd" systemctl is-system-running --wait 2>&1 || true)"
+    case "$state" in running|degraded) systemd_ok=1; break ;; esac
+    sleep 1
+  done
+else
+  state="$(cat "$work/systemd-run.log")"
+fi
+if [ "$systemd_ok" = 0 ]; then
+  # Not a failure of the unit: this machine's Docker cannot run systemd as
+  # a container's PID 1 (it needs CAP_SYS_ADMIN and the cgroup tree).
+  echo "UNAVAILABLE: systemd does not run in a container here ($state); the unit was not checked"
+  systemd_checked=0
+else
+  systemd_checked=1
+  sd() { docker exec "$name-systemd" sh -c "$1"; }
+  sd 'set -e
+    install -D -m 644 /deploy/floorwatch-server.yaml /etc/floorwatch/floorwatch-server.yaml
+    id floorwatch >/dev/null 2>&1 || useradd --system --home-dir /var/lib/floorwatch --shell /usr/sbin/nologin floorwatch
+    install -d -o floorwatch -g floorwatch /var/lib/floorwatch/maps
+    install -o floorwatch -g floorwatch -m 644 /smoke/demo/map.yaml /var/lib/floorwatch/maps/home.yaml
+    install -o floorwatch -g floorwatch -m 644 /smoke/demo/$(sed -n "s/^image: *//p" /smoke/demo/map.yaml) /var/lib/floorwatch/maps/
+    install -m 644 /deploy/floorwatch-server.service /etc/systemd/system/
+    systemctl daemon-reload && systemctl enable --now floorwatch-server' >"$work/systemd-install.log" 2>&1 ||
+    { cat "$work/systemd-install.log" >&2; fail "the README's install commands failed"; }
+  up=0
+  for _ in $(seq 1 60); do
+    sd 'floorwatch status --health --timeout 2 --server 127.0.0.1:50051' >/dev/null 2>&1 && { up=1; break; }
+    sleep 1
+  done
+  [ "$up" = 1 ] || { sd 'systemctl status floorwatch-server --no-pager' >&2 || true; fail "the unit's server does not answer"; }
+  ok "systemctl enable --now: $(sd 'systemctl is-active floorwatch-server'), SERVING on 127.0.0.1:50051 as $(sd 'stat -c %U /proc/$(systemctl show -p MainPID --value floorwatch-server)')"
+  sd 'floorwatch stream /smoke/demo --server 127.0.0.1:50051 --site home --rate max 2>/dev/null' |
+    tr '\r' '\n' | grep '^validated people' >"$work/systemd-stream.log" || fail "stream to the unit's server failed"
+  ok "stream: $(cat "$work/systemd-stream.log")"
+  sd 'systemctl stop floorwatch-server'
+  [ "$(sd 'systemctl is-active floorwatch-server' || true)" = inactive ] || fail "systemctl stop left it $(sd 'systemctl is-active floorwatch-server')"
+  sd 'journalctl -u floorwatch-server --no-pager' | grep -q 'floorwatch-server: stopped' || fail "no 'stopped' in the journal"
+  ok "systemctl stop: inactive, the journal says it stopped"
+  sd 'systemctl start floorwatch-server; sleep 2; kill -9 $(systemctl show -p MainPID --value floorwatch-server)'
+  restarted=0
+  for _ in $(seq 1 20); do
+    [ "$(sd 'systemctl show -p NRestarts --value floorwatch-server')" -ge 1 ] &&
+      [ "$(sd 'systemctl is-active floorwatch-server' || true)" = active ] && { restarted=1; break; }
+    sleep 1
+  done
+  [ "$restarted" = 1 ] || fail "not restarted after kill -9"
+  ok "killed (SIGKILL): restarted by systemd (Restart=on-failure)"
+  # A configuration error (exit 2) is not retried: failed at once, with the
+  # server's message in the journal.
+  sd 'sed -i "s/^max_fps: .*/max_fps: 1e300/" /etc/floorwatch/floorwatch-server.yaml; systemctl reset-failed floorwatch-server;
+      systemctl restart floorwatch-server || true; sleep 3'
+  state="$(sd 'systemctl is-active floorwatch-server' || true)"
+  restarts="$(sd 'systemctl show -p NRestarts --value floorwatch-server')"
+  [ "$state" = failed ] && [ "$restarts" = 0 ] || fail "a bad config left the unit $state after $restarts restarts"
+  sd 'journalctl -u floorwatch-server --no-pager' >"$work/journal.log"
+  grep -q 'INVALID_ARGUMENT: config: max_fps = 1e+300' "$work/journal.log" ||
+    { tail -n 5 "$work/journal.log" >&2; fail "the journal does not give the config error"; }
+  ok "a bad config: failed at once (no restart, RestartPreventExitStatus=2), the journal names max_fps"
+fi
+
+if [ "$systemd_checked" = 1 ]; then
+  printf '\nsmoke-test: every check passed (image %s)\n' "$tag"
+else
+  printf '\nsmoke-test: every check passed but the systemd unit, which could not run here (image %s)\n' "$tag"
+fi

@@ -49,6 +49,11 @@ TEST(DeployTest, SystemdConfigLoadsAndValidatesWithInstalledPaths) {
   EXPECT_NE(unit.find("ExecStart=/usr/local/bin/floorwatch-server --config "
                       "/etc/floorwatch/floorwatch-server.yaml"),
             std::string::npos);
+  // A configuration error (the server's exit 2) is not retried; exit 1 (a
+  // file that cannot be opened) is (deploy/smoke-test.sh runs both under
+  // systemd).
+  EXPECT_NE(unit.find("\nRestart=on-failure\n"), std::string::npos);
+  EXPECT_NE(unit.find("\nRestartPreventExitStatus=2\n"), std::string::npos);
   // systemd's stop timeout outlasts the drain (plus gRPC's 1 s grace).
   std::smatch m;
   ASSERT_TRUE(std::regex_search(unit, m, std::regex("TimeoutStopSec=([0-9]+)")));

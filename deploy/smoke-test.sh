@@ -31,7 +31,8 @@
 # has no BuildKit (no buildx package), so the classic builder runs and the
 # context is filtered by the repository's .dockerignore.
 # Everything the test makes (containers, the volume, the image unless
-# --keep-image) is removed at the end. Exit 0 when every check passed, 1
+# --keep-image) is removed at the end; the build stage stays as Docker's
+# cache (an untagged 3.8 GB image: `docker image prune` removes it). Exit 0 when every check passed, 1
 # when one failed, 2 on a bad argument, 3 when no Docker daemon can run here
 # (docker.io cannot be installed, dockerd does not start, or not root and
 # none answers): the image was then not checked.
@@ -41,7 +42,7 @@ keep_image=0
 for arg in "$@"; do
   case "$arg" in
     --keep-image) keep_image=1 ;;
-    -h|--help) sed -n '2,37p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,38p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "smoke-test: unknown argument '$arg' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -63,7 +64,7 @@ fail() {
   exit 1
 }
 cleanup() {
-  docker rm -f "$name" "$name-watch" "$name-systemd" >/dev/null 2>&1 || true
+  docker rm -f -v "$name" "$name-watch" "$name-systemd" >/dev/null 2>&1 || true
   docker volume rm "$vol" >/dev/null 2>&1 || true
   docker image rm "$tag-systemd" >/dev/null 2>&1 || true
   if [ "$keep_image" = 0 ]; then docker image rm "$tag" >/dev/null 2>&1 || true; fi
@@ -185,7 +186,7 @@ confirmed="$(docker logs "$name-watch" 2>/dev/null | grep -c ' CONFIRMED ' || tr
 [ "$confirmed" -ge "$validated" ] ||
   { docker logs "$name-watch" >&2; fail "the subscriber saw $confirmed CONFIRMED events for $validated people"; }
 ok "the subscriber saw $confirmed CONFIRMED events"
-docker rm -f "$name-watch" >/dev/null
+docker rm -f -v "$name-watch" >/dev/null
 
 step "5. Docker's health check"
 health=""

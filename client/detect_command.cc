@@ -1,5 +1,6 @@
 // floorwatch detect SEQUENCE [--models DIR] [--method sv|baseline|reference]
 //   [--json FILE] [--patches] [--debug-png DIR] [--config FILE]
+// floorwatch detect --print-config [--models DIR] [--method M] [--config FILE]
 // Runs a single-view detector on every frame of a sequence (or of every
 // sequence of a dataset folder) and prints one line per frame; with --json,
 // writes one JSON object per frame per line (../shared/docs/reports.md).
@@ -51,6 +52,7 @@ struct DetectArgs {
   std::string config;
   bool patches = false;    // add every patch and cluster to the JSON
   std::string debug_png;   // folder for a top view of each frame's patches
+  bool print_config = false;  // print the options the detector runs with, and exit
 };
 
 // The sequence's name as a part of a file name in --debug-png DIR: every
@@ -125,6 +127,11 @@ RasterImage TopView(const DetectionResult& r, const std::vector<PersonLocation>&
 }
 
 int RunDetect(const DetectArgs& a) {
+  if (a.sequence.empty() && !a.print_config) {
+    std::cerr << "floorwatch detect: SEQUENCE is required (a sequence folder or a dataset of "
+                 "sequences; see --help)\n";
+    return 2;
+  }
   v1::DetectorOptions options;
   if (!a.config.empty()) {
     if (auto s = MergeOptionsFromYamlFile(a.config, &options); !s.ok()) {
@@ -140,6 +147,10 @@ int RunDetect(const DetectArgs& a) {
     return 1;
   }
   if (a.method == "baseline") {
+    if (a.print_config) {
+      std::cout << OptionsToJson(options) << "\n";
+      return 0;
+    }
     detector = CreateBaselineDetector(options);
   } else if (a.method == "sv" || a.method == "reference") {
     auto models = LoadModelSet(a.models);
@@ -153,6 +164,10 @@ int RunDetect(const DetectArgs& a) {
                 << "/metadata.yaml" << (a.config.empty() ? "" : " under those of --config " + a.config)
                 << ")\n";
       return 1;
+    }
+    if (a.print_config) {
+      std::cout << OptionsToJson(EffectiveDetectorOptions(options, *models)) << "\n";
+      return 0;
     }
     detector = a.method == "sv" ? CreateSupervoxelDetector(options, *models)
                                 : CreateReferenceDetector(options, *models);
@@ -320,12 +335,16 @@ int RunDetect(const DetectArgs& a) {
 void RegisterDetectCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<DetectArgs>();
   auto* sub = app.add_subcommand("detect", "Run the single-view detector on a sequence");
-  sub->add_option("sequence", args->sequence, "Sequence folder (or a dataset of sequences)")->required();
+  sub->add_option("sequence", args->sequence,
+                  "Sequence folder (or a dataset of sequences); required but with --print-config");
   sub->add_option("--models", args->models, "Models folder (default models/default)");
   sub->add_option("--method", args->method, "sv (default), baseline or reference (stock PCL)");
   sub->add_option("--json", args->json, "Write one JSON object per frame per line to FILE");
   sub->add_option("--config", args->config, "YAML DetectorOptions overriding the paper's values");
   sub->add_flag("--patches", args->patches, "Also write every patch and cluster to the --json lines");
+  sub->add_flag("--print-config", args->print_config,
+                "Print the options the detector runs with as JSON (the paper's values, under the models' "
+                "metadata.yaml options, under --config) and exit");
   sub->add_option("--debug-png", args->debug_png,
                   "Write a top view of each frame's patches and clusters to DIR/<sequence>_<frame>.png");
   sub->callback([args, exit_code] { *exit_code = RunDetect(*args); });

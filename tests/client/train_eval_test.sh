@@ -170,6 +170,28 @@ assert meta["near"] != default["near"] or meta["far"] != default["far"], "0.3 ch
 print("bench applies the models' recorded pre-processing")
 PY
 
+# detect --print-config: the options the detector runs with, every field
+# (the paper's values under the models' recorded ones under --config); the
+# baseline uses no models. Without it, SEQUENCE is required (exit 2).
+printf 'classifier: {min_positive_neighbours: 2}\n' > "$work/n2.yaml"
+"$fw" detect --models "$work/models-s" --print-config >"$work/pc-models.json"
+"$fw" detect --models "$work/models-s" --config "$work/n2.yaml" --print-config >"$work/pc-config.json"
+"$fw" detect --models "$work/models-s" --method baseline --print-config >"$work/pc-baseline.json"
+/usr/bin/python3 - "$work/pc-models.json" "$work/pc-config.json" "$work/pc-baseline.json" <<'PY'
+import json, sys
+models, config, baseline = (json.load(open(f)) for f in sys.argv[1:])
+assert models["preprocess"]["outlier_window_stddev_mul"] == 0.3, models["preprocess"]
+assert models["preprocess"]["floor_split_m"] == 3, models["preprocess"]  # a default, printed
+assert models["classifier"]["min_positive_neighbours"] == 5, models["classifier"]
+assert config["classifier"]["min_positive_neighbours"] == 2, config["classifier"]
+assert config["preprocess"]["outlier_window_stddev_mul"] == 0.3, config["preprocess"]
+assert baseline["preprocess"]["outlier_window_stddev_mul"] == 0, baseline["preprocess"]
+print("detect --print-config prints the effective options")
+PY
+if "$fw" detect --models "$work/models" >"$work/noseq.log" 2>&1; then echo "detect ran without SEQUENCE"; exit 1; fi
+[ "$("$fw" detect --models "$work/models" >/dev/null 2>&1; echo $?)" = 2 ] || { echo "detect without SEQUENCE: not exit 2"; exit 1; }
+grep -q "SEQUENCE is required" "$work/noseq.log" || { cat "$work/noseq.log"; exit 1; }
+
 # --debug-png with a sequence named "../escaped/pwn": the pictures stay in
 # the folder given (the name's '/' and leading '.' become '_').
 mkdir -p "$work/esc/dbg/inner"

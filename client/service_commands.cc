@@ -42,6 +42,7 @@
 #include "absl/strings/str_format.h"
 #include "client/cli_checks.h"
 #include "client/commands.h"
+#include "client/connection.h"
 #include "client/patrol_png.h"
 #include "core/common/percentile.h"
 #include "core/io/sequence.h"
@@ -54,70 +55,6 @@ namespace floorwatch::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-constexpr int kKeepaliveTimeMs = 15000;
-constexpr int kKeepaliveTimeoutMs = 5000;
-
-struct Connection {
-  std::string server = "127.0.0.1:50051";
-  std::string token;
-  std::string tls_ca, tls_cert, tls_key;
-
-  void AddOptions(CLI::App* sub) {
-    sub->add_option("--server", server, "server address host:port")->capture_default_str();
-    sub->add_option("--token", token, "bearer token (default: $FLOORWATCH_TOKEN)");
-    sub->add_option("--tls-ca", tls_ca, "PEM CA of the server certificate (enables TLS)");
-    sub->add_option("--tls-cert", tls_cert, "PEM client certificate (mTLS; enables TLS, with gRPC's default roots without --tls-ca)");
-    sub->add_option("--tls-key", tls_key, "PEM client key (mTLS, with --tls-cert)");
-  }
-
-  std::shared_ptr<grpc::Channel> Channel(std::string* error) const {
-    std::shared_ptr<grpc::ChannelCredentials> creds;
-    if (tls_cert.empty() != tls_key.empty()) {
-      *error = "--tls-cert and --tls-key go together (mTLS)";
-      return nullptr;
-    }
-    // TLS when any --tls-* is given; without --tls-ca the server
-    // certificate is checked against gRPC's default roots.
-    if (tls_ca.empty() && tls_cert.empty()) {
-      creds = grpc::InsecureChannelCredentials();
-    } else {
-      grpc::SslCredentialsOptions opts;
-      for (auto [path, out] : {std::pair{&tls_ca, &opts.pem_root_certs},
-                               std::pair{&tls_cert, &opts.pem_cert_chain},
-                               std::pair{&tls_key, &opts.pem_private_key}}) {
-        if (path->empty()) continue;
-        auto text = ReadFileToString(*path);
-        if (!text.ok()) {
-          *error = std::string(text.status().message());
-          return nullptr;
-        }
-        *out = *text;
-      }
-      creds = grpc::SslCredentials(opts);
-    }
-    grpc::ChannelArguments args;
-    args.SetMaxReceiveMessageSize(64 << 20);
-    // Ping the server every 15 s of a call and drop the connection when a
-    // ping goes unanswered for 5 s: a server that froze, lost power or
-    // network keeps the TCP connection open, and without this `stream` and
-    // `watch` waited on it forever (watch never reconnected). The server
-    // accepts pings every 10 s (server/server.cc); 0 = pings without data
-    // are never throttled (gRPC's default, 2, stops an idle watch's pings).
-    args.SetInt(GRPC_ARG_KEEPALIVE_TIME_MS, kKeepaliveTimeMs);
-    args.SetInt(GRPC_ARG_KEEPALIVE_TIMEOUT_MS, kKeepaliveTimeoutMs);
-    args.SetInt(GRPC_ARG_HTTP2_MAX_PINGS_WITHOUT_DATA, 0);
-    return grpc::CreateCustomChannel(server, creds, args);
-  }
-
-  void Prepare(grpc::ClientContext* ctx) const {
-    std::string t = token;
-    if (t.empty()) {
-      if (const char* env = std::getenv("FLOORWATCH_TOKEN")) t = env;
-    }
-    if (!t.empty()) ctx->AddMetadata("authorization", "Bearer " + t);
-  }
-};
 
 // What to do about the failures people meet first (docs/service.md, "When
 // the server misbehaves"); empty when there is nothing to add.
@@ -534,25 +471,6 @@ int RunWatch(const WatchArgs& a) {
 
 // ---------------------------------------------------------------- status
 
-// The standard health service for the whole server (server/health_check.h):
-// prints SERVING / NOT_SERVING and returns 0 only for SERVING. Needs no
-// bearer token (the server leaves health open): the container's health check.
-int RunHealth(const Connection& conn, double timeout_s) {
-  std::string error;
-  auto channel = conn.Channel(&error);
-  if (!channel) {
-    std::cerr << "floorwatch status: " << error << "\n";
-    return 1;
-  }
-  absl::StatusOr<server::HealthStatus> health = server::CheckHealth(channel, timeout_s);
-  if (!health.ok()) {
-    std::cerr << "floorwatch status: " << health.status() << "\n";
-    return 1;
-  }
-  std::cout << server::HealthStatusName(*health) << "\n";
-  return *health == server::HealthStatus::kServing ? 0 : 1;
-}
-
 int RunStatus(const Connection& conn) {
   std::string error;
   auto channel = conn.Channel(&error);
@@ -890,7 +808,7 @@ void RegisterServiceCommands(CLI::App& app, int* exit_code) {
         ->check(FiniteRange(0.001, 3600.0))
         ->capture_default_str();
     sub->callback([conn, health, timeout, exit_code] {
-      *exit_code = *health ? RunHealth(*conn, *timeout) : RunStatus(*conn);
+      *exit_code = *health ? RunHealthCheck(*conn, *timeout, "floorwatch status") : RunStatus(*conn);
     });
   }
   {

@@ -22,12 +22,20 @@ target_link_libraries(floorwatch_server_config_proto PUBLIC floorwatch::options_
 
 # The API's wire helpers shared by the server, the floorwatch client and the
 # tests: proto <-> core conversions, the health-service client.
+# The health-service client alone (gRPC, no PCL): floorwatch-health links
+# only this.
+floorwatch_cc_library(
+  NAME health_check
+  HDRS health_check.h
+  SRCS health_check.cc
+  DEPS gRPC::grpc++ absl::status absl::statusor absl::strings
+)
 floorwatch_cc_library(
   NAME server_convert
-  HDRS convert.h health_check.h
-  SRCS convert.cc health_check.cc
-  DEPS floorwatch::api_proto floorwatch::geometry gRPC::grpc++ absl::status absl::statusor
-       absl::strings
+  HDRS convert.h
+  SRCS convert.cc
+  DEPS floorwatch::api_proto floorwatch::geometry floorwatch::health_check gRPC::grpc++ absl::status
+       absl::statusor absl::strings
 )
 
 set(_fw_server_deps floorwatch::server_convert floorwatch::api_proto floorwatch_server_config_proto floorwatch::io

@@ -4,8 +4,9 @@ if(TARGET floorwatch AND TARGET floorwatch-test-server)
     DEPS floorwatch_server_testing floorwatch::io LABELS client)
   target_compile_definitions(client_service_commands_test PRIVATE
     FLOORWATCH_TEST_SERVER="$<TARGET_FILE:floorwatch-test-server>"
-    FLOORWATCH_CLI="$<TARGET_FILE:floorwatch>")
-  add_dependencies(client_service_commands_test floorwatch floorwatch-test-server)
+    FLOORWATCH_CLI="$<TARGET_FILE:floorwatch>"
+    FLOORWATCH_HEALTH="$<TARGET_FILE:floorwatch-health>")
+  add_dependencies(client_service_commands_test floorwatch floorwatch-health floorwatch-test-server)
 endif()
 
 # A tiny end-to-end train -> eval on a few simulated frames (the full

@@ -18,6 +18,8 @@
 #include <memory>
 #include <regex>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -267,26 +269,33 @@ TEST(ServiceCommandsTest, ResolveEndsAnAlertAsWatchAndStatusShow) {
 }
 
 TEST(ServiceCommandsTest, StatusHealthIsZeroOnlyWhenServing) {
+  // `floorwatch status --health` and `floorwatch-health` (the server-only
+  // image's health check, which links no PCL) answer alike.
+  const std::vector<std::pair<std::string, std::string>> probes = {
+      {"status --health", Floorwatch() + " status --health"}, {"floorwatch-health", FLOORWATCH_HEALTH}};
   TempDir dir;
   int port = 0;
   {
     ServerProcess server(dir.path(), 0);
     port = server.WaitPort();
     ASSERT_GT(port, 0);
-    std::string out;
-    EXPECT_EQ(RunCommand(Floorwatch() + " status --health --server 127.0.0.1:" +
-                             std::to_string(port),
-                         &out),
-              0);
-    EXPECT_EQ(out, "SERVING\n");
+    for (const auto& [what, probe] : probes) {
+      std::string out;
+      EXPECT_EQ(RunCommand(probe + " --server 127.0.0.1:" + std::to_string(port), &out), 0) << what;
+      EXPECT_EQ(out, "SERVING\n") << what;
+    }
     server.Stop(SIGKILL);
   }
+  for (const auto& [what, probe] : probes) {
+    std::string out;
+    EXPECT_EQ(RunCommand(probe + " --timeout 1 --server 127.0.0.1:" + std::to_string(port) + " 2>&1", &out), 1)
+        << what;
+    EXPECT_NE(out.find("health check"), std::string::npos) << what << ": " << out;
+  }
+  // A bad argument: exit 2 with CLI11's message.
   std::string out;
-  EXPECT_EQ(RunCommand(Floorwatch() + " status --health --timeout 1 --server 127.0.0.1:" +
-                           std::to_string(port) + " 2>&1",
-                       &out),
-            1);
-  EXPECT_NE(out.find("health check"), std::string::npos) << out;
+  EXPECT_EQ(RunCommand(std::string(FLOORWATCH_HEALTH) + " --timeout nan 2>&1", &out), 2) << out;
+  EXPECT_NE(out.find("--timeout"), std::string::npos) << out;
 }
 
 TEST(ServiceCommandsTest, AStateFileThatIsNotASequenceNumberIsRefusedAndKept) {

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Builds deploy/Dockerfile and checks the image at run time, with the
-# image's own programs only (nothing built on the host is used):
+# Builds deploy/Dockerfile and checks the images at run time, with their
+# own programs only (nothing built on the host is used): the server runs
+# from the default image, the clients from --target full.
 #
-#   1. the image builds from the repository root and runs as `floorwatch`;
+#   1. both images build from the repository root (the default, the server's
+#      alone, and --target full, with the client) and run as `floorwatch`;
+#      the server's holds no client and no VTK;
 #   2. without TLS and without --allow-insecure-remote it refuses to start
 #      (exit 2, naming the reason);
 #   3. `floorwatch sim` in the image makes the demo patrol (seed 1) into the
@@ -31,7 +34,7 @@
 # has no BuildKit (no buildx package), so the classic builder runs and the
 # context is filtered by the repository's .dockerignore.
 # Everything the test makes (containers, the volume, the image unless
-# --keep-image) is removed at the end; the build stage stays as Docker's
+# --keep-image: both) is removed at the end; the build stage stays as Docker's
 # cache (an untagged 3.8 GB image: `docker image prune` removes it). Exit 0 when every check passed, 1
 # when one failed, 2 on a bad argument, 3 when no Docker daemon can run here
 # (docker.io cannot be installed, dockerd does not start, or not root and
@@ -42,7 +45,7 @@ keep_image=0
 for arg in "$@"; do
   case "$arg" in
     --keep-image) keep_image=1 ;;
-    -h|--help) sed -n '2,38p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,41p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "smoke-test: unknown argument '$arg' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -67,7 +70,7 @@ cleanup() {
   docker rm -f -v "$name" "$name-watch" "$name-systemd" >/dev/null 2>&1 || true
   docker volume rm "$vol" >/dev/null 2>&1 || true
   docker image rm "$tag-systemd" >/dev/null 2>&1 || true
-  if [ "$keep_image" = 0 ]; then docker image rm "$tag" >/dev/null 2>&1 || true; fi
+  if [ "$keep_image" = 0 ]; then docker image rm "$tag" "$tag-full" >/dev/null 2>&1 || true; fi
   if [ -n "$dockerd_pid" ]; then
     kill "$dockerd_pid" 2>/dev/null || true
     wait "$dockerd_pid" 2>/dev/null || true
@@ -126,11 +129,23 @@ start=$SECONDS
 docker build -f "$here/deploy/Dockerfile" -t "$tag" "$here" >"$work/build.log" 2>&1 ||
   { tail -n 40 "$work/build.log" >&2; fail "docker build failed"; }
 context="$(grep -m1 'Sending build context' "$work/build.log" | sed 's/.*Docker daemon *//' || true)"
+docker build -f "$here/deploy/Dockerfile" --target full -t "$tag-full" "$here" >"$work/build-full.log" 2>&1 ||
+  { tail -n 40 "$work/build-full.log" >&2; fail "docker build --target full failed"; }
 size="$(docker image inspect --format '{{.Size}}' "$tag")"
-ok "built in $((SECONDS - start)) s (context ${context:-?}), image $((size / 1000000)) MB"
-user="$(docker image inspect --format '{{.Config.User}}' "$tag")"
-[ "$user" = floorwatch ] || fail "the image runs as '$user', not floorwatch"
-ok "runs as user floorwatch"
+size_full="$(docker image inspect --format '{{.Size}}' "$tag-full")"
+ok "built in $((SECONDS - start)) s (context ${context:-?}): the server's image $((size / 1000000)) MB, --target full $((size_full / 1000000)) MB"
+for image in "$tag" "$tag-full"; do
+  user="$(docker image inspect --format '{{.Config.User}}' "$image")"
+  [ "$user" = floorwatch ] || fail "$image runs as '$user', not floorwatch"
+done
+ok "both run as user floorwatch"
+# The server's image has the server and its health check, not the client
+# nor the VTK that the client's PCD reader loads.
+docker run --rm --entrypoint sh "$tag" -c \
+  'command -v floorwatch-server && command -v floorwatch-health && ! command -v floorwatch &&
+   ! ls /usr/lib/x86_64-linux-gnu/libvtk* /usr/lib/x86_64-linux-gnu/libpcl_io* 2>/dev/null' >/dev/null ||
+  fail "the server's image holds the client or VTK, or lacks floorwatch-health"
+ok "the server's image: floorwatch-server and floorwatch-health, no client, no VTK, no PCL I/O"
 
 step "2. no TLS, no --allow-insecure-remote"
 set +e
@@ -145,12 +160,12 @@ ok "refused, exit 2: $(tail -n 1 "$work/insecure.log" | cut -c1-120)..."
 step "3. the demo patrol and the server"
 docker volume create "$vol" >/dev/null
 client() {  # runs the image's floorwatch client in the server's network namespace
-  docker run --rm --network "container:$name" -v "$vol:/var/lib/floorwatch" --entrypoint floorwatch "$tag" "$@"
+  docker run --rm --network "container:$name" -v "$vol:/var/lib/floorwatch" --entrypoint floorwatch "$tag-full" "$@"
 }
 # The simulator's body mesh is the shared MakeHuman one (not in the image).
 mesh="$here/../shared/data/meshes/makehuman"
 [ -f "$mesh/base.obj" ] || fail "no $mesh/base.obj (../shared beside the checkout)"
-docker run --rm -v "$vol:/var/lib/floorwatch" -v "$(realpath "$mesh"):/mesh:ro" --entrypoint sh "$tag" -c \
+docker run --rm -v "$vol:/var/lib/floorwatch" -v "$(realpath "$mesh"):/mesh:ro" --entrypoint sh "$tag-full" -c \
   'echo "body: {mesh_dir: /mesh}" >/tmp/sim.yaml &&
    floorwatch sim --preset demo --seed 1 --frames 450 --config /tmp/sim.yaml --out /var/lib/floorwatch/demo' \
   >"$work/sim.log" 2>&1 ||
@@ -171,7 +186,7 @@ hostport="$(docker port "$name" 50051/tcp | head -n 1)"
 ok "published port $hostport accepts connections"
 
 step "4. watch and stream"
-docker run -d --name "$name-watch" --network "container:$name" --entrypoint floorwatch "$tag" \
+docker run -d --name "$name-watch" --network "container:$name" --entrypoint floorwatch "$tag-full" \
   watch --server 127.0.0.1:50051 --site demo >/dev/null
 sleep 1
 client stream /var/lib/floorwatch/demo --server 127.0.0.1:50051 --site demo --rate max 2>/dev/null |
@@ -227,7 +242,7 @@ docker stop "$name" >/dev/null
 # packages, the programs in /usr/local/bin and the models in
 # /opt/floorwatch/models, as the README's install commands leave them.
 docker build -t "$tag-systemd" - >"$work/systemd-build.log" 2>&1 <<DOCKERFILE ||
-FROM $tag
+FROM $tag-full
 USER root
 RUN export DEBIAN_FRONTEND=noninteractive && apt-get update \\
  && apt-get install -y --no-install-recommends systemd systemd-sysv && rm -rf /var/lib/apt/lists/*
@@ -302,7 +317,7 @@ else
 fi
 
 if [ "$systemd_checked" = 1 ]; then
-  printf '\nsmoke-test: every check passed (image %s)\n' "$tag"
+  printf '\nsmoke-test: every check passed (images %s, %s-full)\n' "$tag" "$tag"
 else
-  printf '\nsmoke-test: every check passed but the systemd unit, which could not run here (image %s)\n' "$tag"
+  printf '\nsmoke-test: every check passed but the systemd unit, which could not run here (images %s, %s-full)\n' "$tag" "$tag"
 fi

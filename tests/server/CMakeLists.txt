@@ -25,8 +25,9 @@ add_dependencies(server_restart_test floorwatch-test-server)
 floorwatch_cc_test(NAME server_deploy_test SRCS deploy_test.cc
   DEPS floorwatch::server LABELS server)
 target_compile_definitions(server_deploy_test PRIVATE
-  FLOORWATCH_TEST_SERVER="$<TARGET_FILE:floorwatch-test-server>")
-add_dependencies(server_deploy_test floorwatch-test-server)
+  FLOORWATCH_TEST_SERVER="$<TARGET_FILE:floorwatch-test-server>"
+  FLOORWATCH_HEALTH="$<TARGET_FILE:floorwatch-health>")
+add_dependencies(server_deploy_test floorwatch-test-server floorwatch-health)
 
 # The Python grpcio client (Debian's /usr/bin/python3 with python3-grpcio
 # and python3-grpc-tools; stubs generated at test time into the build dir).

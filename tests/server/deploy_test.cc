@@ -113,12 +113,19 @@ TEST(DeployTest, DockerfilePathsAgreeWithTheRepoTheBuildAndTheConfig) {
   EXPECT_NE(Read("server/server.cmake").find("add_executable(floorwatch-server "),
             std::string::npos);
   EXPECT_NE(Read("client/CMakeLists.txt").find("add_executable(floorwatch\n"), std::string::npos);
-  EXPECT_NE(docker.find("ninja -C /build floorwatch-server floorwatch"), std::string::npos);
+  EXPECT_NE(Read("client/CMakeLists.txt").find("add_executable(floorwatch-health "), std::string::npos);
+  EXPECT_NE(docker.find("ninja -C /build floorwatch-server floorwatch-health floorwatch"),
+            std::string::npos);
+  EXPECT_NE(docker.find("/build/client/floorwatch-health"), std::string::npos);
+  // The default image is the last stage, the server's alone; the client is
+  // in --target full.
+  EXPECT_NE(docker.find("\nFROM runtime AS full"), std::string::npos);
+  EXPECT_EQ(docker.rfind("\nFROM "), docker.find("\nFROM runtime AS server"));
   // Runs as an unprivileged user; the volume holds the log; the health
-  // check is the client's --health mode on the container's port.
+  // check is floorwatch-health (no PCL) on the container's port.
   EXPECT_NE(docker.find("\nUSER floorwatch"), std::string::npos);
   EXPECT_NE(docker.find("\nVOLUME /var/lib/floorwatch"), std::string::npos);
-  EXPECT_NE(docker.find("floorwatch status --health"), std::string::npos);
+  EXPECT_NE(docker.find("CMD floorwatch-health --timeout 5"), std::string::npos);
   EXPECT_NE(docker.find("--server 127.0.0.1:" +
                         config.listen_address().substr(config.listen_address().rfind(':') + 1)),
             std::string::npos);
@@ -137,15 +144,17 @@ TEST(DeployTest, RuntimePackagesOfABuiltProgramAreDebianPackages) {
   if (std::system("command -v dpkg-query >/dev/null 2>&1") != 0) {
     GTEST_SKIP() << "not a Debian system";
   }
-  const std::string cmd =
-      "bash " + kRepo + "/deploy/runtime-packages.sh " FLOORWATCH_TEST_SERVER " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
+  // runtime-packages.sh on a program: its output, and whether it exited 0.
+  auto packages_of = [](const std::string& program, std::string* out) {
+    FILE* p = popen(("bash " + kRepo + "/deploy/runtime-packages.sh " + program + " 2>&1").c_str(), "r");
+    if (p == nullptr) return false;
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, p)) > 0) out->append(buf, n);
+    return pclose(p) == 0;
+  };
   std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  ASSERT_EQ(pclose(p), 0) << out;
+  ASSERT_TRUE(packages_of(FLOORWATCH_TEST_SERVER, &out)) << out;
   std::set<std::string> packages;
   std::istringstream lines(out);
   for (std::string line; std::getline(lines, line);) packages.insert(line);
@@ -156,6 +165,13 @@ TEST(DeployTest, RuntimePackagesOfABuiltProgramAreDebianPackages) {
   for (const std::string& pkg : packages) {
     EXPECT_TRUE(std::regex_match(pkg, std::regex("[a-z0-9][a-z0-9+.-]+"))) << pkg;
   }
+  // The server image's health check needs none of PCL or VTK (the client's
+  // libpcl_io loads VTK: 932 MB of image with it).
+  std::string health_out;
+  ASSERT_TRUE(packages_of(FLOORWATCH_HEALTH, &health_out)) << health_out;
+  EXPECT_NE(health_out.find("libgrpc++1.51"), std::string::npos) << health_out;
+  EXPECT_EQ(health_out.find("libpcl"), std::string::npos) << health_out;
+  EXPECT_EQ(health_out.find("libvtk"), std::string::npos) << health_out;
   // A missing program fails.
   EXPECT_NE(
       std::system(

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -15,8 +16,15 @@ namespace floorwatch::cli {
 namespace {
 
 // A PEM file. Read here rather than with core/io's ReadFileToString so that
-// floorwatch-health links no PCL (and the server image needs no VTK).
+// floorwatch-health links no PCL (and the server image needs no VTK). A
+// folder or an empty file is an error: an empty --tls-ca would make gRPC
+// fall back to its default roots without a word.
 bool ReadPem(const std::string& path, std::string* out, std::string* error) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    *error = path + ": a folder, not a PEM file";
+    return false;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     *error = path + ": cannot open (" + std::strerror(errno) + ")";
@@ -29,6 +37,10 @@ bool ReadPem(const std::string& path, std::string* out, std::string* error) {
     return false;
   }
   *out = text.str();
+  if (out->empty()) {
+    *error = path + ": empty, not a PEM file";
+    return false;
+  }
   return true;
 }
 

@@ -5,6 +5,9 @@
 #                 the server's runtime only, no PCL I/O, no VTK;
 #   --target full the same plus the `floorwatch` client (sim, stream, watch,
 #                 status, ...), whose PCD reader (libpcl_io) loads VTK 9.1.
+# (Debian's docker.io has only the classic builder, which builds every stage
+# up to the target: a plain build makes the full stage too, then tags the
+# last, the server's.)
 #
 # Build from the repository root (the context is the whole checkout; the
 # root's .dockerignore keeps build trees and out/ out of it):

@@ -33,19 +33,21 @@
 # Debian archive (minbase, with the host's apt sources). Debian's docker.io
 # has no BuildKit (no buildx package), so the classic builder runs and the
 # context is filtered by the repository's .dockerignore.
-# Everything the test makes (containers, the volume, the image unless
-# --keep-image: both) is removed at the end; the build stage stays as Docker's
-# cache (an untagged 3.8 GB image: `docker image prune` removes it). Exit 0 when every check passed, 1
+# Everything the test makes (containers, the volume, the images unless
+# --keep-image) is removed at the end, but for what serves the next run:
+# the base image debian:12 (made or pulled) and the build stage as Docker's
+# cache (an untagged 3.8 GB image: `docker image prune` removes it).
+# Exit 0 when every check passed, 1
 # when one failed, 2 on a bad argument, 3 when no Docker daemon can run here
 # (docker.io cannot be installed, dockerd does not start, or not root and
 # none answers): the image was then not checked.
-set -euo pipefail
+set -Eeuo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 keep_image=0
 for arg in "$@"; do
   case "$arg" in
     --keep-image) keep_image=1 ;;
-    -h|--help) sed -n '2,41p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,43p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "smoke-test: unknown argument '$arg' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -66,6 +68,9 @@ fail() {
   fi
   exit 1
 }
+# A command that fails outside a check is a failure too (exit 1, with the
+# line), not its own exit status.
+trap 'fail "line $LINENO: a command exited $?"' ERR
 cleanup() {
   docker rm -f -v "$name" "$name-watch" "$name-systemd" >/dev/null 2>&1 || true
   docker volume rm "$vol" >/dev/null 2>&1 || true
@@ -75,7 +80,7 @@ cleanup() {
     kill "$dockerd_pid" 2>/dev/null || true
     wait "$dockerd_pid" 2>/dev/null || true
   fi
-  rm -rf "$work"
+  rm -rf "$work" || true
 }
 trap cleanup EXIT
 
@@ -84,7 +89,8 @@ as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 step "docker"
 install_docker() {
   echo "installing docker.io (Debian's Docker)"
-  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q docker.io >"$work/apt.log" 2>&1 ||
+  { as_root apt-get update -q && as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q docker.io; } \
+    >"$work/apt.log" 2>&1 ||
     { tail -n 20 "$work/apt.log" >&2; unavailable "apt-get install docker.io failed"; }
 }
 command -v docker >/dev/null 2>&1 || install_docker
@@ -107,7 +113,8 @@ elif timeout 120 docker pull -q debian:12 >"$work/pull.log" 2>&1; then
 else
   echo "no registry answered ($(tail -n 1 "$work/pull.log")); making debian:12 with debootstrap"
   command -v debootstrap >/dev/null 2>&1 ||
-    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q debootstrap >"$work/apt.log" 2>&1 ||
+    { as_root apt-get update -q && as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q debootstrap; } \
+      >"$work/apt.log" 2>&1 ||
     fail "apt-get install debootstrap failed"
   rootfs="$work/rootfs"
   as_root debootstrap --variant=minbase bookworm "$rootfs" http://deb.debian.org/debian \
@@ -143,15 +150,14 @@ ok "both run as user floorwatch"
 # nor the VTK that the client's PCD reader loads.
 docker run --rm --entrypoint sh "$tag" -c \
   'command -v floorwatch-server && command -v floorwatch-health && ! command -v floorwatch &&
-   ! ls /usr/lib/x86_64-linux-gnu/libvtk* /usr/lib/x86_64-linux-gnu/libpcl_io* 2>/dev/null' >/dev/null ||
+   ! ls /usr/lib/*/libvtk* >/dev/null 2>&1 && ! ls /usr/lib/*/libpcl_io* >/dev/null 2>&1 &&
+   ls /usr/lib/*/libpcl_common* >/dev/null' >/dev/null ||
   fail "the server's image holds the client or VTK, or lacks floorwatch-health"
 ok "the server's image: floorwatch-server and floorwatch-health, no client, no VTK, no PCL I/O"
 
 step "2. no TLS, no --allow-insecure-remote"
-set +e
-docker run --rm "$tag" >"$work/insecure.log" 2>&1
-rc=$?
-set -e
+rc=0
+docker run --rm "$tag" >"$work/insecure.log" 2>&1 || rc=$?
 [ "$rc" = 2 ] || { cat "$work/insecure.log" >&2; fail "expected exit 2, got $rc"; }
 grep -q "is not loopback and TLS is off" "$work/insecure.log" ||
   { cat "$work/insecure.log" >&2; fail "the refusal does not name the reason"; }
@@ -181,9 +187,12 @@ for _ in $(seq 1 60); do
 done
 [ "$up" = 1 ] || fail "no SERVING within 60 s: $(cat "$work/health.log")"
 ok "health: $(cat "$work/health.log")"
+# Through the published port, from the host's network (Docker's proxy
+# accepts TCP on it even with nothing behind, so a real call is made).
 hostport="$(docker port "$name" 50051/tcp | head -n 1)"
-(exec 3<>"/dev/tcp/${hostport%:*}/${hostport##*:}") 2>/dev/null || fail "the published port $hostport refuses connections"
-ok "published port $hostport accepts connections"
+docker run --rm --network host --entrypoint floorwatch-health "$tag" --timeout 5 --server "$hostport" \
+  >"$work/hostport.log" 2>&1 || fail "the published port $hostport: $(cat "$work/hostport.log")"
+ok "through the published port $hostport: $(cat "$work/hostport.log")"
 
 step "4. watch and stream"
 docker run -d --name "$name-watch" --network "container:$name" --entrypoint floorwatch "$tag-full" \
@@ -196,11 +205,19 @@ validated="$(sed -n 's/^validated people: \([0-9]*\).*/\1/p' "$work/stream.log")
 [ "${validated:-0}" -ge 1 ] || { cat "$work/stream.log" >&2; fail "no person validated"; }
 ok "$(grep '^streamed' "$work/stream.log")"
 ok "validated people: $validated"
-sleep 1
-confirmed="$(docker logs "$name-watch" 2>/dev/null | grep -c ' CONFIRMED ' || true)"
-[ "$confirmed" -ge "$validated" ] ||
-  { docker logs "$name-watch" >&2; fail "the subscriber saw $confirmed CONFIRMED events for $validated people"; }
-ok "the subscriber saw $confirmed CONFIRMED events"
+# Each validated person (an alert id of stream's summary) reaches the
+# subscriber as a CONFIRMED event of that id (waiting up to 15 s for it).
+ids="$(sed -n 's/^  \([^ ]*\) at (.*detections$/\1/p' "$work/stream.log")"
+[ "$(echo "$ids" | grep -c . || true)" = "$validated" ] || { cat "$work/stream.log" >&2; fail "the summary lists no alert id per person"; }
+missing="$ids"
+for _ in $(seq 1 30); do
+  docker logs "$name-watch" >"$work/watch.log" 2>&1
+  missing="$(for id in $ids; do grep -q " CONFIRMED $id " "$work/watch.log" || echo "$id"; done)"
+  [ -z "$missing" ] && break
+  sleep 0.5
+done
+[ -z "$missing" ] || { cat "$work/watch.log" >&2; fail "the subscriber saw no CONFIRMED event of: $missing"; }
+ok "the subscriber saw a CONFIRMED event of each: $(echo $ids)"
 docker rm -f -v "$name-watch" >/dev/null
 
 step "5. Docker's health check"
@@ -251,8 +268,15 @@ CMD ["/lib/systemd/systemd"]
 DOCKERFILE
   { tail -n 20 "$work/systemd-build.log" >&2; fail "the image with systemd did not build"; }
 systemd_ok=0
+# systemd needs the cgroup tree: read-only under cgroup v1 (as measured
+# here); under v2 the host's namespace, writable (not measured here).
+if [ "$(docker info --format '{{.CgroupVersion}}' 2>/dev/null)" = 2 ]; then
+  cgroup_opts=(--cgroupns=host -v /sys/fs/cgroup:/sys/fs/cgroup:rw)
+else
+  cgroup_opts=(-v /sys/fs/cgroup:/sys/fs/cgroup:ro)
+fi
 if docker run -d --name "$name-systemd" --cap-add SYS_ADMIN --security-opt seccomp=unconfined \
-     -v /sys/fs/cgroup:/sys/fs/cgroup:ro --tmpfs /run --tmpfs /run/lock \
+     "${cgroup_opts[@]}" --tmpfs /run --tmpfs /run/lock \
      -v "$vol:/smoke:ro" -v "$here/deploy:/deploy:ro" "$tag-systemd" >"$work/systemd-run.log" 2>&1; then
   # Until systemd has made its bus, systemctl says "Failed to connect to bus".
   for _ in $(seq 1 60); do
@@ -289,6 +313,8 @@ else
   ok "systemctl enable --now: $(sd 'systemctl is-active floorwatch-server'), SERVING on 127.0.0.1:50051 as $(sd 'stat -c %U /proc/$(systemctl show -p MainPID --value floorwatch-server)')"
   sd 'floorwatch stream /smoke/demo --server 127.0.0.1:50051 --site home --rate max 2>/dev/null' |
     tr '\r' '\n' | grep '^validated people' >"$work/systemd-stream.log" || fail "stream to the unit's server failed"
+  n="$(sed -n 's/^validated people: \([0-9]*\).*/\1/p' "$work/systemd-stream.log")"
+  [ "${n:-0}" -ge 1 ] || fail "the unit's server validated nobody: $(cat "$work/systemd-stream.log")"
   ok "stream: $(cat "$work/systemd-stream.log")"
   sd 'systemctl stop floorwatch-server'
   [ "$(sd 'systemctl is-active floorwatch-server' || true)" = inactive ] || fail "systemctl stop left it $(sd 'systemctl is-active floorwatch-server')"

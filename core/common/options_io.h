@@ -37,8 +37,12 @@ absl::Status MergeOptionsFromYamlFile(const std::string& path, google::protobuf:
 
 // Sets every singular field that is not set, in the message and its
 // sub-messages, to its declared default (proto2 [default = ...]); repeated
-// fields and oneof members are left as they are. The values the code reads
-// do not change; has_*() becomes true.
+// fields and oneof members are left as they are. The getters return what
+// they did, but has_*() becomes true: code that falls back to another value
+// when a field is unset (a models' threshold, a preset's pitch) no longer
+// does, and the message used as an overlay (MergeFrom) sets every field.
+// So fill only a copy that has already had every such fallback applied,
+// for printing (OptionsToJson).
 void FillDefaults(google::protobuf::Message* message);
 
 // The message as YAML-compatible JSON, every field with its value (declared

@@ -82,8 +82,8 @@ class SupervoxelDetector final : public DetectorInterface {
   SupervoxelDetector(const v1::DetectorOptions& options, const ModelSet& models, bool reference)
       : options_(EffectiveDetectorOptions(options, models)), models_(models), reference_(reference) {
     // A threshold set explicitly in the options (the caller's or the models'
-    // `detector`) wins; else the models' own top-level one (metadata.yaml);
-    // else the options' default.
+    // `detector`) wins; else the models' own top-level one (metadata.yaml,
+    // already applied by EffectiveDetectorOptions); else the options' default.
     const auto& c = options_.classifier();
     patch_threshold_ = c.has_patch_threshold() ? c.patch_threshold()
                                                : models.patch_threshold.value_or(c.patch_threshold());
@@ -456,6 +456,12 @@ v1::DetectorOptions EffectiveDetectorOptions(const v1::DetectorOptions& options,
                                              const ModelSet& models) {
   v1::DetectorOptions merged = models.detector_options;
   merged.MergeFrom(options);
+  // The models' own top-level thresholds (metadata.yaml) where neither sets
+  // one, so that the result is what the detector runs with (printed by
+  // `floorwatch detect --print-config`).
+  v1::ClassifierOptions* c = merged.mutable_classifier();
+  if (!c->has_patch_threshold() && models.patch_threshold) c->set_patch_threshold(*models.patch_threshold);
+  if (!c->has_cluster_threshold() && models.cluster_threshold) c->set_cluster_threshold(*models.cluster_threshold);
   return merged;
 }
 

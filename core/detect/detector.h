@@ -62,7 +62,9 @@ absl::Status ValidateDetectorOptions(const v1::DetectorOptions& options);
 
 // The options the supervoxel and reference detectors run with: the models'
 // own (ModelSet::detector_options, the options they were trained with) with
-// every field the caller set explicitly applied over them. The baseline
+// every field the caller set explicitly applied over them, and the models'
+// top-level patch and cluster thresholds (metadata.yaml) where neither sets
+// one. The baseline
 // does not use models and runs with the caller's options as given.
 v1::DetectorOptions EffectiveDetectorOptions(const v1::DetectorOptions& options,
                                              const ModelSet& models);

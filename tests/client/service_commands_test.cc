@@ -296,6 +296,18 @@ TEST(ServiceCommandsTest, StatusHealthIsZeroOnlyWhenServing) {
   std::string out;
   EXPECT_EQ(RunCommand(std::string(FLOORWATCH_HEALTH) + " --timeout nan 2>&1", &out), 2) << out;
   EXPECT_NE(out.find("--timeout"), std::string::npos) << out;
+  // An empty or folder --tls-ca is refused (gRPC would take an empty one
+  // for its default roots), by both probes: exit 1 naming the file.
+  const std::string empty_pem = dir.file("empty.pem");
+  std::ofstream(empty_pem).close();
+  for (const auto& [what, probe] : probes) {
+    for (const auto& [pem, says] : {std::pair{empty_pem, std::string("empty, not a PEM file")},
+                                    std::pair{dir.path(), std::string("a folder, not a PEM file")}}) {
+      out.clear();
+      EXPECT_EQ(RunCommand(probe + " --tls-ca " + pem + " --server 127.0.0.1:1 2>&1", &out), 1) << what;
+      EXPECT_NE(out.find(pem + ": " + says), std::string::npos) << what << ": " << out;
+    }
+  }
 }
 
 TEST(ServiceCommandsTest, AStateFileThatIsNotASequenceNumberIsRefusedAndKept) {

@@ -171,21 +171,32 @@ print("bench applies the models' recorded pre-processing")
 PY
 
 # detect --print-config: the options the detector runs with, every field
-# (the paper's values under the models' recorded ones under --config); the
-# baseline uses no models. Without it, SEQUENCE is required (exit 2).
+# (the paper's values under the models' recorded ones under --config, and
+# the models' top-level thresholds of metadata.yaml where neither sets one);
+# the baseline uses no models. Without it, SEQUENCE is required (exit 2).
+cp -r "$work/models" "$work/models-p"
+sed -i 's/^detector: .*/detector: {"classifier":{"min_positive_neighbours":4},"preprocess":{"outlier_window_stddev_mul":0.3}}/' \
+  "$work/models-p/metadata.yaml"
+echo "cluster_threshold: 0.25" >> "$work/models-p/metadata.yaml"
 printf 'classifier: {min_positive_neighbours: 2}\n' > "$work/n2.yaml"
-"$fw" detect --models "$work/models-s" --print-config >"$work/pc-models.json"
-"$fw" detect --models "$work/models-s" --config "$work/n2.yaml" --print-config >"$work/pc-config.json"
-"$fw" detect --models "$work/models-s" --method baseline --print-config >"$work/pc-baseline.json"
-/usr/bin/python3 - "$work/pc-models.json" "$work/pc-config.json" "$work/pc-baseline.json" <<'PY'
+printf 'classifier: {cluster_threshold: -0.5}\n' > "$work/t.yaml"
+"$fw" detect --models "$work/models-p" --print-config >"$work/pc-models.json"
+"$fw" detect --models "$work/models-p" --config "$work/n2.yaml" --print-config >"$work/pc-config.json"
+"$fw" detect --models "$work/models-p" --config "$work/t.yaml" --print-config >"$work/pc-threshold.json"
+"$fw" detect --models "$work/models-p" --method baseline --print-config >"$work/pc-baseline.json"
+/usr/bin/python3 - "$work"/pc-models.json "$work"/pc-config.json "$work"/pc-threshold.json "$work"/pc-baseline.json <<'PY'
 import json, sys
-models, config, baseline = (json.load(open(f)) for f in sys.argv[1:])
+models, config, threshold, baseline = (json.load(open(f)) for f in sys.argv[1:])
 assert models["preprocess"]["outlier_window_stddev_mul"] == 0.3, models["preprocess"]
 assert models["preprocess"]["floor_split_m"] == 3, models["preprocess"]  # a default, printed
-assert models["classifier"]["min_positive_neighbours"] == 5, models["classifier"]
+assert models["classifier"]["min_positive_neighbours"] == 4, models["classifier"]
+assert models["classifier"]["cluster_threshold"] == 0.25, models["classifier"]  # metadata's top level
 assert config["classifier"]["min_positive_neighbours"] == 2, config["classifier"]
+assert config["classifier"]["cluster_threshold"] == 0.25, config["classifier"]
 assert config["preprocess"]["outlier_window_stddev_mul"] == 0.3, config["preprocess"]
+assert threshold["classifier"]["cluster_threshold"] == -0.5, threshold["classifier"]
 assert baseline["preprocess"]["outlier_window_stddev_mul"] == 0, baseline["preprocess"]
+assert baseline["classifier"]["min_positive_neighbours"] == 5, baseline["classifier"]
 print("detect --print-config prints the effective options")
 PY
 if "$fw" detect --models "$work/models" >"$work/noseq.log" 2>&1; then echo "detect ran without SEQUENCE"; exit 1; fi

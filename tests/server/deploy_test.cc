@@ -116,7 +116,10 @@ TEST(DeployTest, DockerfilePathsAgreeWithTheRepoTheBuildAndTheConfig) {
   EXPECT_NE(Read("client/CMakeLists.txt").find("add_executable(floorwatch-health "), std::string::npos);
   EXPECT_NE(docker.find("ninja -C /build floorwatch-server floorwatch-health floorwatch"),
             std::string::npos);
-  EXPECT_NE(docker.find("/build/client/floorwatch-health"), std::string::npos);
+  EXPECT_NE(docker.find("COPY --from=build /build/server/floorwatch-server /build/client/floorwatch-health "
+                        "/usr/local/bin/"),
+            std::string::npos);
+  EXPECT_NE(docker.find("COPY --from=build /build/client/floorwatch /usr/local/bin/"), std::string::npos);
   // The default image is the last stage, the server's alone; the client is
   // in --target full.
   EXPECT_NE(docker.find("\nFROM runtime AS full"), std::string::npos);

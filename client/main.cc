@@ -26,7 +26,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every usage error (an unknown flag, a
+    // missing argument, a value out of range) exits 2 with CLI11's message,
+    // not CLI11's own codes (105, 106, 109, ...).
+    return app.exit(e) == 0 ? 0 : 2;
   }
   return exit_code;
 }

@@ -199,6 +199,13 @@ assert baseline["preprocess"]["outlier_window_stddev_mul"] == 0, baseline["prepr
 assert baseline["classifier"]["min_positive_neighbours"] == 5, baseline["classifier"]
 print("detect --print-config prints the effective options")
 PY
+# Usage errors of any command exit 2 (not CLI11's 105/106/109): a value out
+# of range, a missing argument, an unknown flag; --help and --version 0.
+for args in "watch --give-up nan" "stream" "info --no-such-flag" "sim --frames -1"; do
+  rc=0; "$fw" $args >"$work/usage.log" 2>&1 || rc=$?
+  [ "$rc" = 2 ] || { echo "floorwatch $args: exit $rc, not 2"; cat "$work/usage.log"; exit 1; }
+done
+"$fw" --version >/dev/null && "$fw" detect --help >/dev/null || { echo "--version/--help not 0"; exit 1; }
 if "$fw" detect --models "$work/models" >"$work/noseq.log" 2>&1; then echo "detect ran without SEQUENCE"; exit 1; fi
 [ "$("$fw" detect --models "$work/models" >/dev/null 2>&1; echo $?)" = 2 ] || { echo "detect without SEQUENCE: not exit 2"; exit 1; }
 grep -q "SEQUENCE is required" "$work/noseq.log" || { cat "$work/noseq.log"; exit 1; }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # floorwatch-server's numeric flags out of range: each is refused before
-# anything starts (non-zero exit, the flag and its range named).
+# anything starts (exit 2, a usage or configuration error, with the flag
+# and its range named; CLI11's own codes, 105 and up, are not used).
 set -u
 server="$1"
 models="${2:?models folder}"
@@ -9,7 +10,7 @@ expect_refused() {  # expect_refused PATTERN ARGS...
   local pattern="$1"; shift
   local out rc
   out="$(timeout 10 "$server" "$@" 2>&1)"; rc=$?
-  if [ "$rc" -eq 0 ] || ! grep -q -- "$pattern" <<<"$out"; then
+  if [ "$rc" -ne 2 ] || ! grep -q -- "$pattern" <<<"$out"; then
     echo "not refused as expected ($pattern, rc $rc): $server $*"; echo "$out"; fail=1
   fi
 }
@@ -18,6 +19,8 @@ expect_refused "--workers: Value -2 not in range 1 to 256" --workers -2
 expect_refused "--max-sessions: Value 0 not in range" --max-sessions 0
 expect_refused "--max-fps: Value -1 not in range" --max-fps -1
 expect_refused "--max-frame-bytes: Value 10 not in range 1024" --max-frame-bytes 10
+expect_refused "The following argument was not expected: --no-such-flag" --no-such-flag
+if ! timeout 10 "$server" --help >/dev/null 2>&1; then echo "--help did not exit 0"; fail=1; fi
 # The same limits from a config file: refused before the models load, the
 # file, the key and the range named (once accepted: max_fps 1e300 was no
 # limit at all).

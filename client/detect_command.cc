@@ -336,7 +336,7 @@ void RegisterDetectCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<DetectArgs>();
   auto* sub = app.add_subcommand("detect", "Run the single-view detector on a sequence");
   sub->add_option("sequence", args->sequence,
-                  "Sequence folder (or a dataset of sequences); required but with --print-config");
+                  "Sequence folder (or a dataset of sequences); required except with --print-config");
   sub->add_option("--models", args->models, "Models folder (default models/default)");
   sub->add_option("--method", args->method, "sv (default), baseline or reference (stock PCL)");
   sub->add_option("--json", args->json, "Write one JSON object per frame per line to FILE");

@@ -7,9 +7,11 @@
 #include "client/commands.h"
 #include "core/classify/model_set.h"
 #include "core/common/options_io.h"
+#include "core/detect/detector.h"
 #include "core/eval/evaluation.h"
 #include "core/eval/plot.h"
 #include "core/io/text_formats.h"
+#include "core/map/map_verification.h"
 
 namespace floorwatch::cli {
 namespace {
@@ -44,6 +46,14 @@ int RunEval(const EvalArgs& a) {
       return 2;
     }
   }
+  // Options out of range: said once here, naming --config, not by the
+  // first frame after the progress bar has started.
+  if (auto s = ValidateDetectorOptions(EffectiveDetectorOptions(opts.detector, *models)); !s.ok()) {
+    std::cerr << "floorwatch eval: " << s.message() << " (the options of " << a.models
+              << "/metadata.yaml" << (a.config.empty() ? "" : " under those of --config " + a.config)
+              << ")\n";
+    return 2;
+  }
   if (!a.fusion_config.empty()) {
     absl::Status s = MergeOptionsFromYamlFile(a.fusion_config, &opts.fusion);
     if (s.ok()) s = ValidateFusionOptions(opts.fusion);
@@ -53,7 +63,8 @@ int RunEval(const EvalArgs& a) {
     }
   }
   if (!a.map_config.empty()) {
-    const absl::Status s = MergeOptionsFromYamlFile(a.map_config, &opts.map);
+    absl::Status s = MergeOptionsFromYamlFile(a.map_config, &opts.map);
+    if (s.ok()) s = ValidateMapVerificationOptions(opts.map);
     if (!s.ok()) {
       std::cerr << "floorwatch eval: " << s.message() << "\n";
       return 2;

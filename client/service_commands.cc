@@ -30,8 +30,12 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <map>
 #include <mutex>
+#include <set>
+#include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <grpcpp/grpcpp.h>
@@ -156,6 +160,26 @@ extern "C" void OnStreamSignal(int sig) {
   std::signal(sig, SIG_DFL);
 }
 
+// A server note with its numbers taken out ("robot r1 already sent a frame
+// at 12.5 s ..." and "... at 12.6 s ..." are one kind): stream reports each
+// kind once when it first comes, and how many frames carried it at the end.
+std::string NoteKind(const std::string& note) {
+  std::string kind;
+  for (size_t i = 0; i < note.size();) {
+    if (absl::ascii_isdigit(static_cast<unsigned char>(note[i]))) {
+      while (i < note.size() && (absl::ascii_isdigit(static_cast<unsigned char>(note[i])) ||
+                                 (note[i] == '.' && i + 1 < note.size() &&
+                                  absl::ascii_isdigit(static_cast<unsigned char>(note[i + 1]))))) {
+        ++i;
+      }
+      kind += '#';
+    } else {
+      kind += note[i++];
+    }
+  }
+  return kind;
+}
+
 int RunStream(const StreamArgs& a) {
   auto seq = Sequence::Open(a.sequence);
   if (!seq.ok()) {
@@ -193,6 +217,10 @@ int RunStream(const StreamArgs& a) {
   PatrolPicture picture;
   v1::FrameResult last;
   size_t alerts = 0;
+  // The server's notes by kind (NoteKind): frames that carried it, and the
+  // first text, in the order first seen.
+  std::vector<std::pair<std::string, size_t>> notes;
+  std::map<std::string, size_t> note_index;
   const auto begin = Clock::now();
   const double t0 = seq->size() ? seq->frames()[0].timestamp : 0.0;
   auto next_send = Clock::now();
@@ -225,6 +253,17 @@ int RunStream(const StreamArgs& a) {
     for (const v1::Detection& d : last.kept()) picture.kept.emplace_back(d.centroid().x(), d.centroid().y());
     for (const v1::Detection& d : last.map_rejected()) {
       picture.rejected.emplace_back(d.centroid().x(), d.centroid().y());
+    }
+    std::set<size_t> noted;  // a kind counts once a frame
+    for (const std::string& note : last.diagnostics()) {
+      const std::string kind = NoteKind(note);
+      auto [it, first] = note_index.emplace(kind, notes.size());
+      if (first) {
+        notes.emplace_back(note, 0);
+        if (!a.quiet) std::cerr << "\r" << std::string(60, ' ') << "\r";
+        std::cerr << absl::StrFormat("frame %zu: server note: %s\n", i, note);
+      }
+      if (noted.insert(it->second).second) ++notes[it->second].second;
     }
     const double elapsed = std::chrono::duration<double>(Clock::now() - begin).count();
     if (!a.quiet) ProgressBar(i + 1, seq->size(), elapsed > 0 ? (i + 1) / elapsed : 0.0);
@@ -265,6 +304,10 @@ int RunStream(const StreamArgs& a) {
       "events\n",
       latencies.size(), seq->size(), secs, secs > 0 ? latencies.size() / secs : 0.0,
       NearestRankPercentile(latencies, 0.5), NearestRankPercentile(latencies, 0.99), alerts);
+  for (const auto& [note, frames] : notes) {
+    std::cerr << absl::StrFormat("server note in %zu of %zu frames: %s%s\n", frames, latencies.size(),
+                                 note, frames > 1 ? " (the first; the others alike)" : "");
+  }
   // The server runs the site's pending validation when the patrol ends
   // (docs/service.md): the site's active alerts after it are the result.
   std::vector<Eigen::Vector2d> validated;

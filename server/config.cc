@@ -8,6 +8,8 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "core/common/options_io.h"
+#include "core/fusion/fusion.h"
+#include "core/map/map_verification.h"
 #include "server/convert.h"
 
 namespace floorwatch::server {
@@ -77,6 +79,15 @@ absl::Status ValidateServerConfig(const ServerConfig& c) {
   if (!(c.session_idle_timeout_s() >= 0) || c.session_idle_timeout_s() > 1e7 ||
       (c.session_idle_timeout_s() > 0 && c.session_idle_timeout_s() < 0.01)) {
     return bad("session_idle_timeout_s must be 0 (no idle timeout) or in 0.01..1e7");
+  }
+  // Checked here, not only when a site is made from them: a server with no
+  // site yet (sites come with the config of a later deployment) must not
+  // start on options every site would refuse.
+  if (absl::Status s = ValidateFusionOptions(c.fusion()); !s.ok()) {
+    return bad(absl::StrCat("fusion: ", s.message()));
+  }
+  if (absl::Status s = ValidateMapVerificationOptions(c.map_verification()); !s.ok()) {
+    return bad(absl::StrCat("map_verification: ", s.message()));
   }
   std::set<std::string> ids;
   for (const SiteConfig& s : c.sites()) {

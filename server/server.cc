@@ -53,6 +53,8 @@ absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> MakeCredentials(const S
 
 }  // namespace
 
+absl::Status CheckTlsFiles(const ServerConfig& config) { return MakeCredentials(config).status(); }
+
 absl::StatusOr<std::unique_ptr<FloorwatchServer>> FloorwatchServer::Start(
     const ServerConfig& config, ServiceDeps deps) {
   absl::Status valid = ValidateServerConfig(config);

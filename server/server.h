@@ -24,6 +24,13 @@
 
 namespace floorwatch::server {
 
+// Reads config.tls's files as Start does, so that floorwatch-server can
+// refuse them before it loads the models: INVALID_ARGUMENT for a folder or
+// a file that is not PEM (no -----BEGIN line; a configuration error), the
+// read's own status (NOT_FOUND, PERMISSION_DENIED) for a file it cannot
+// read. OK without TLS.
+absl::Status CheckTlsFiles(const ServerConfig& config);
+
 class FloorwatchServer {
  public:
   // Validates the config, builds the service (loads maps, detectors, alert

@@ -100,6 +100,14 @@ int Run(int argc, char** argv) {
     return 2;
   }
 
+  // The TLS files too, before the models load: one that is not PEM is a
+  // configuration error (exit 2, not retried by the systemd unit); one that
+  // cannot be read (a volume not mounted yet) exits 1 like a map.
+  if (absl::Status s = floorwatch::server::CheckTlsFiles(config); !s.ok()) {
+    std::cerr << "floorwatch-server: " << s << "\n";
+    return s.code() == absl::StatusCode::kInvalidArgument ? 2 : 1;
+  }
+
   // Block the signals in every thread; one thread waits for them.
   sigset_t signals;
   sigemptyset(&signals);

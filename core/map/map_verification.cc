@@ -28,6 +28,11 @@ absl::StatusOr<MapVerifier> MapVerifier::Create(OccupancyMap map,
       !std::isfinite(map.origin_yaw)) {
     return absl::InvalidArgumentError("map verification: map origin is not finite");
   }
+  if (absl::Status s = ValidateMapVerificationOptions(options); !s.ok()) return s;
+  return MapVerifier(std::move(map), options);
+}
+
+absl::Status ValidateMapVerificationOptions(const v1::MapVerificationOptions& options) {
   const double k = options.occupied_threshold();
   if (!(k > 0.0 && k <= 1.0)) {
     return absl::InvalidArgumentError(absl::StrFormat(
@@ -38,7 +43,7 @@ absl::StatusOr<MapVerifier> MapVerifier::Create(OccupancyMap map,
     return absl::InvalidArgumentError(absl::StrFormat(
         "MapVerificationOptions.footprint_max_bad_fraction = %g, must be in [0, 1]", f));
   }
-  return MapVerifier(std::move(map), options);
+  return absl::OkStatus();
 }
 
 MapVerifier::MapVerifier(OccupancyMap map, const v1::MapVerificationOptions& options)

@@ -37,6 +37,12 @@ struct MapCheck {
   std::string reason;       // empty when ok: "unknown cell", "occupied 100%", "outside the map"
 };
 
+// INVALID_ARGUMENT, naming the field, when occupied_threshold is not in
+// (0, 1] or footprint_max_bad_fraction is not in [0, 1]. Create checks it
+// too; callers that take options before any map (floorwatch-server's
+// config, `floorwatch eval --map-config`) check them up front with it.
+absl::Status ValidateMapVerificationOptions(const v1::MapVerificationOptions& options);
+
 class MapVerifier {
  public:
   // INVALID_ARGUMENT when the map is empty or inconsistent (data size !=

@@ -148,6 +148,39 @@ TEST(ServiceCommandsTest, StreamPrintsDetectionsAndValidatedPeopleThenStatus) {
   EXPECT_NE(status.find("ACTIVE"), std::string::npos) << status;
 }
 
+// The server's notes reach the user: the same recording streamed again is
+// a resend of every frame (not fused again), which `stream` showed only as
+// "0 alert events". Each kind of note is printed once, when it first comes,
+// and counted at the end.
+TEST(ServiceCommandsTest, StreamReportsTheServersNotesOncePerKindWithTheirCount) {
+  TempDir dir;
+  ServerProcess server(dir.path(), 0);
+  const int port = server.WaitPort();
+  ASSERT_GT(port, 0);
+  const std::string seq = WriteSequence(dir.file("seq"), 12, 10.0, 2000);
+  ASSERT_FALSE(seq.empty());
+  const std::string cmd = Floorwatch() + " stream " + seq + " --server 127.0.0.1:" +
+                          std::to_string(port) + " --rate max --quiet 2>&1";
+  std::string first;
+  ASSERT_EQ(RunCommand(cmd, &first), 0) << first;
+  EXPECT_EQ(first.find("server note"), std::string::npos) << first;
+  std::string again;
+  ASSERT_EQ(RunCommand(cmd, &again), 0) << again;
+  EXPECT_NE(again.find("0 alert events"), std::string::npos) << again;
+  // Once as it comes (frame 0), with the first frame's time...
+  const std::regex note("frame 0: server note: robot \\S+ already sent a frame at 10\\.0+ s");
+  EXPECT_TRUE(std::regex_search(again, note)) << again;
+  size_t count = 0;
+  for (size_t at = again.find("already sent a frame"); at != std::string::npos;
+       at = again.find("already sent a frame", at + 1)) {
+    ++count;
+  }
+  // ... and once in the summary: the 12 resends are one kind.
+  EXPECT_EQ(count, 2u) << again;
+  EXPECT_NE(again.find("server note in 12 of 12 frames: robot"), std::string::npos) << again;
+  EXPECT_NE(again.find("(the first; the others alike)"), std::string::npos) << again;
+}
+
 // Ctrl-C (SIGINT) during `stream` ends the patrol as if the sequence had:
 // the frames sent so far are summarised, the server's closing validation
 // runs (the validated people are listed) and the exit status is 130.

@@ -402,6 +402,13 @@ expect_error "not in range" "$fw" sim --preset lab-a --frames -5 --out "$work/ne
 [ ! -e "$work/neg" ] || { echo "sim wrote output for --frames -5"; exit 1; }
 printf 'preprocess: {outlier_window_radius_px: 100000}\n' > "$work/huge-window.yaml"
 expect_error "outlier_window_radius_px" "$fw" detect "$seq_dir" --models "$work/models" --config "$work/huge-window.yaml"
+# eval refuses it before any frame, naming the file, exit 2 (it had named
+# the first frame after its progress bar had started).
+rc=0
+"$fw" eval --data "$seq_dir" --models "$work/models" --config "$work/huge-window.yaml" >"$work/err.log" 2>&1 || rc=$?
+[ "$rc" -eq 2 ] && grep -q -- "outlier_window_radius_px.*under those of --config $work/huge-window.yaml" "$work/err.log" \
+  && ! grep -q "depth/" "$work/err.log" \
+  || { echo "eval --config out of range: rc $rc"; cat "$work/err.log"; exit 1; }
 expect_error "not in range" "$fw" bench "$seq_dir" --frames -1 --models "$work/models"
 printf 'min_detection_ratio: 2.0\n' > "$work/bad-fusion.yaml"
 expect_error "min_detection_ratio = 2, must be in 0..1" "$fw" eval --data "$seq_dir" --models "$work/models" \

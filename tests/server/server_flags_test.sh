@@ -33,6 +33,25 @@ printf 'max_frame_bytes: 99999999999\n' > "$cfg/bytes.yaml"
 expect_refused "max_frame_bytes = 99999999999, must be in 1024..2147483647" --config "$cfg/bytes.yaml"
 mkdir "$cfg/folder.yaml"
 expect_refused "folder.yaml: is a folder" --config "$cfg/folder.yaml"
+# fusion: and map_verification: blocks out of range, with no site to make
+# from them: refused before the models load (--models /nonexistent would
+# fail later), exit 2 (they had started the server when no site was given).
+printf 'fusion: {min_detection_ratio: 3}\n' > "$cfg/fusion.yaml"
+expect_refused "config: fusion: FusionOptions.min_detection_ratio = 3, must be in 0..1" \
+  --config "$cfg/fusion.yaml" --models /nonexistent
+printf 'map_verification: {occupied_threshold: 2}\n' > "$cfg/map.yaml"
+expect_refused "config: map_verification: MapVerificationOptions.occupied_threshold = 2" \
+  --config "$cfg/map.yaml" --models /nonexistent
+# A TLS file that is not PEM is a configuration error too (exit 2, before
+# the models load; it was exit 1 after them, and the unit retried it); one
+# that does not exist exits 1, as a map that cannot be opened.
+: > "$cfg/empty.pem"
+expect_refused "tls.cert_file '$cfg/empty.pem' is not a PEM file" \
+  --tls-cert "$cfg/empty.pem" --tls-key "$cfg/empty.pem" --models /nonexistent
+out="$(timeout 10 "$server" --tls-cert "$cfg/none.pem" --tls-key "$cfg/none.pem" --models /nonexistent 2>&1)"; rc=$?
+if [ "$rc" -ne 1 ] || ! grep -q -- "tls.cert_file" <<<"$out"; then
+  echo "a missing TLS file: expected exit 1 naming tls.cert_file (rc $rc)"; echo "$out"; fail=1
+fi
 # A detector: block out of range: named with its file, exit 2.
 printf 'detector: {classifier: {cluster_threshold: 1e300}}\n' > "$cfg/detector.yaml"
 out="$(timeout 20 "$server" --config "$cfg/detector.yaml" --models "$models" 2>&1)"; rc=$?

@@ -1020,13 +1020,21 @@ TEST_F(ServiceTest, BadFusionOptionsStopTheServerAtStartup) {
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(s.status().message().find("min_detection_ratio"), std::string::npos) << s.status();
-  EXPECT_NE(s.status().message().find("site '"), std::string::npos) << s.status();
+  EXPECT_NE(s.status().message().find("config: fusion: "), std::string::npos) << s.status();
+  // With no site to make from them too (they had started such a server).
+  server::ServerConfig no_site = bad;
+  no_site.clear_sites();
+  auto n = FloorwatchServer::Start(no_site, FakeDeps());
+  ASSERT_FALSE(n.ok());
+  EXPECT_EQ(n.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(n.status().message().find("min_detection_ratio"), std::string::npos) << n.status();
   server::ServerConfig bad_map = config_;
   bad_map.mutable_map_verification()->set_occupied_threshold(0);
   auto m = FloorwatchServer::Start(bad_map, FakeDeps());
   ASSERT_FALSE(m.ok());
   EXPECT_EQ(m.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(m.status().message().find("occupied_threshold"), std::string::npos) << m.status();
+  EXPECT_NE(m.status().message().find("config: map_verification: "), std::string::npos) << m.status();
   config_.mutable_fusion()->set_min_detection_ratio(0.25);
   StartServer(config_);
   ExpectStillServing();

@@ -204,9 +204,17 @@ TEST_F(AlertMergeTest, MergeIsClearedWithMergedIntoLoggedBeforeSentWatchedAndRep
   resume.set_after_sequence(alerts[1].sequence());
   auto replay = stub_->WatchAlerts(&resume_ctx, resume);
   v1::AlertEvent e;
-  ASSERT_TRUE(replay->Read(&e));
+  // On a failed read the stream's status says why (seen once, under
+  // ThreadSanitizer on a loaded machine, without it).
+  auto read = [&] {
+    if (replay->Read(&e)) return true;
+    const grpc::Status s = replay->Finish();
+    ADD_FAILURE() << "the replay ended: " << s.error_code() << " " << s.error_message();
+    return false;
+  };
+  ASSERT_TRUE(read());
   EXPECT_EQ(e.event_id(), alerts[2].event_id());
-  ASSERT_TRUE(replay->Read(&e));
+  ASSERT_TRUE(read());
   EXPECT_EQ(e.event_id(), merge.event_id());
   EXPECT_EQ(e.type(), v1::AlertEvent::CLEARED);
   EXPECT_EQ(e.merged_into(), a);

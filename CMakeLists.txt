@@ -23,6 +23,17 @@ if(FLOORWATCH_SANITIZE)
   add_compile_options(-fsanitize=${_fw_san} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${_fw_san})
 endif()
+# Fuzzing (tests/fuzz/README.md, scripts/fuzz.sh): clang's libFuzzer.
+# Every library gets coverage instrumentation and the targets link
+# libFuzzer's main; without it the targets are ordinary programs that
+# replay their corpus in the test suite.
+option(FLOORWATCH_FUZZ "Build tests/fuzz as libFuzzer targets (clang)" OFF)
+if(FLOORWATCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FLOORWATCH_FUZZ needs clang (CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 option(FLOORWATCH_WERROR "Treat warnings in project code as errors" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

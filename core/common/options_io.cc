@@ -54,7 +54,12 @@ void ToJson(const YAML::Node& node, std::string* out) {
       for (const auto& kv : node) {
         if (!first) out->push_back(',');
         first = false;
-        AppendJsonString(kv.first.as<std::string>(), out);
+        // A key that is itself a mapping or a list (YAML's `? {a: 1} : v`)
+        // is named by its JSON; as<std::string>() would throw on it.
+        AppendJsonString(kv.first.IsScalar() ? kv.first.Scalar()
+                         : kv.first.IsMap() || kv.first.IsSequence() ? YamlToJson(kv.first)
+                                                                     : std::string("null"),
+                         out);
         out->push_back(':');
         ToJson(kv.second, out);
       }
@@ -177,7 +182,11 @@ absl::Status MergeOptionsFromYamlNode(const YAML::Node& node, google::protobuf::
 
 absl::Status CheckYamlKeysUnique(const YAML::Node& node, const std::string& source) {
   if (absl::Status s = CheckYamlBounded(node, source); !s.ok()) return s;
-  return CheckYamlKeysUniqueWithin(node, source);
+  try {
+    return CheckYamlKeysUniqueWithin(node, source);
+  } catch (const YAML::Exception& e) {
+    return absl::InvalidArgumentError(absl::StrCat(source, ": ", e.what()));
+  }
 }
 
 absl::Status MergeOptionsFromYaml(const std::string& yaml_text, google::protobuf::Message* message,

@@ -393,9 +393,7 @@ class BaselineDetector final : public DetectorInterface {
     std::vector<std::vector<int>> members;
     for (size_t i = 0; i < roi.points.size(); ++i) {
       const Eigen::Vector3f& p = roi.points[i];
-      const auto key = (static_cast<uint64_t>(static_cast<uint32_t>(std::floor(p.x() * inv)) & 0x1FFFFF) << 42) |
-                       (static_cast<uint64_t>(static_cast<uint32_t>(std::floor(p.y() * inv)) & 0x1FFFFF) << 21) |
-                       (static_cast<uint64_t>(static_cast<uint32_t>(std::floor(p.z() * inv)) & 0x1FFFFF));
+      const uint64_t key = PackVoxelKey(p, inv);
       auto [it, inserted] = voxel_of.emplace(key, static_cast<int>(sums.size()));
       if (inserted) {
         sums.emplace_back(Eigen::Vector3d::Zero());

@@ -13,6 +13,7 @@
 #ifndef FLOORWATCH_CORE_GEOMETRY_TYPES_H_
 #define FLOORWATCH_CORE_GEOMETRY_TYPES_H_
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -104,6 +105,21 @@ using Pose = Eigen::Isometry3d;
 // unit, and the fusion's validation schedule counts periods up to it).
 inline constexpr double kMaxPoseTranslationM = 1e6;
 inline constexpr double kMaxTimestampS = 1e10;
+
+// A hash key of the voxel of side 1 / inv_side holding p: each axis's
+// voxel index floor(p * inv_side) in 21 bits (two's complement, so voxels
+// 2^21 apart share a key; callers hash points of a range-limited region,
+// far smaller). The index goes through int64 because a float converted
+// straight to an unsigned type is undefined when negative (UBSan's
+// float-cast-overflow); out-of-range values are clamped, never undefined.
+inline uint64_t PackVoxelKey(const Eigen::Vector3f& p, double inv_side) {
+  auto axis = [inv_side](float v) -> uint64_t {
+    const double i = std::floor(static_cast<double>(v) * inv_side);
+    const double bounded = i > 4e18 ? 4e18 : (i < -4e18 ? -4e18 : (i == i ? i : 0.0));
+    return static_cast<uint64_t>(static_cast<int64_t>(bounded)) & 0x1FFFFF;
+  };
+  return (axis(p.x()) << 42) | (axis(p.y()) << 21) | axis(p.z());
+}
 
 // A plane n.p + d = 0 with |n| = 1; SignedDistance > 0 on the side n points to.
 struct Plane {

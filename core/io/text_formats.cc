@@ -115,7 +115,11 @@ absl::StatusOr<SequenceInfo> ParseSequenceYaml(const std::string& text, const st
   };
   try {
     for (const auto& kv : root) {
-      const std::string key = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) {
+        return absl::InvalidArgumentError(
+            absl::StrCat(where(kv.first), ": a key must be a plain name, not a mapping, list or null"));
+      }
+      const std::string key = kv.first.Scalar();
       const YAML::Node& value = kv.second;
       if (key == "format") {
         const std::string f = value.as<std::string>();
@@ -142,7 +146,11 @@ absl::StatusOr<SequenceInfo> ParseSequenceYaml(const std::string& text, const st
         }
         std::set<std::string> seen;
         for (const auto& c : value) {
-          const std::string ck = c.first.as<std::string>();
+          if (!c.first.IsScalar()) {
+            return absl::InvalidArgumentError(
+                absl::StrCat(where(c.first), ": a camera key must be a plain name"));
+          }
+          const std::string ck = c.first.Scalar();
           if (ck == "width") {
             info.camera.width = c.second.as<int>();
           } else if (ck == "height") {

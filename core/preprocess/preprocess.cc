@@ -386,10 +386,7 @@ void RunOutlierFilter(const PointCloud& cloud, const v1::PreprocessOptions& o, O
   std::vector<int> counts, voxel(roi->points.size());
   for (size_t i = 0; i < roi->points.size(); ++i) {
     const Eigen::Vector3f& p = roi->points[i];
-    const uint64_t key =
-        (static_cast<uint64_t>(static_cast<uint32_t>(std::floor(p.x() * inv)) & 0x1FFFFF) << 42) |
-        (static_cast<uint64_t>(static_cast<uint32_t>(std::floor(p.y() * inv)) & 0x1FFFFF) << 21) |
-        (static_cast<uint64_t>(static_cast<uint32_t>(std::floor(p.z() * inv)) & 0x1FFFFF));
+    const uint64_t key = PackVoxelKey(p, inv);
     auto [it, inserted] = voxel_of.emplace(key, static_cast<int>(sums.size()));
     if (inserted) {
       sums.emplace_back(Eigen::Vector3d::Zero());

@@ -95,6 +95,23 @@ TEST(OptionsTest, AKeyGivenTwiceIsAnError) {
   EXPECT_THAT(s.message(), ::testing::HasSubstr("min_positive_neighbours"));
 }
 
+// Found by tests/fuzz: complex keys (YAML's `? key : value` with a
+// mapping or a list as the key) threw out of the duplicate-key check and
+// the JSON conversion.
+TEST(OptionsTest, AKeyThatIsAMappingOrAListIsAnErrorNotACrash) {
+  v1::DetectorOptions o;
+  for (const char* text : {"? {? {a: 1} : 2} : 3\n", "classifier:\n  ? [1, 2]\n  : 3\n",
+                           "? {a: 1}\n: 2\n? {a: 1}\n: 3\n"}) {
+    const auto s = MergeOptionsFromYaml(text, &o, "t.yaml");
+    EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << text;
+    EXPECT_THAT(s.message(), ::testing::HasSubstr("t.yaml")) << text;
+  }
+  const YAML::Node twice = YAML::Load("? {a: 1}\n: 2\n? {a: 1}\n: 3\n");
+  const auto s = CheckYamlKeysUnique(twice, "t.yaml");
+  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(s.message(), ::testing::HasSubstr("given twice"));
+}
+
 TEST(OptionsTest, WrongTypeAndBadSyntaxAreErrors) {
   v1::DetectorOptions o;
   EXPECT_EQ(MergeOptionsFromYaml("preprocess: {outlier_mean_k: many}\n", &o).code(),

@@ -1,6 +1,7 @@
 #include "core/geometry/types.h"
 
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -87,6 +88,33 @@ TEST(DepthScaleTest, AcceptsMicrometresToMetresPerUnit) {
     EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument) << bad;
     EXPECT_NE(s.message().find("depth_scale"), std::string::npos) << bad;
   }
+}
+
+}  // namespace
+}  // namespace floorwatch
+
+namespace floorwatch {
+namespace {
+
+// The voxel hash of the outlier filter and the baseline: found by the
+// options fuzz target (tests/fuzz), whose UBSan flagged the negative float
+// converted straight to uint32 that this replaced.
+TEST(PackVoxelKeyTest, NegativeCoordinatesGetTheirOwnVoxels) {
+  const double inv = 1.0 / 0.1;
+  // Two's complement in 21 bits: voxel -1 is 0x1FFFFF on its axis.
+  EXPECT_EQ(PackVoxelKey({-0.05f, 0.0f, 0.0f}, inv), uint64_t{0x1FFFFF} << 42);
+  EXPECT_EQ(PackVoxelKey({0.0f, -0.05f, 0.25f}, inv), (uint64_t{0x1FFFFF} << 21) | 2);
+  // Points of one voxel share a key, either side of zero they do not.
+  EXPECT_EQ(PackVoxelKey({-0.31f, 1.02f, 0.4f}, inv), PackVoxelKey({-0.39f, 1.09f, 0.49f}, inv));
+  EXPECT_NE(PackVoxelKey({-0.01f, 0.0f, 0.0f}, inv), PackVoxelKey({0.01f, 0.0f, 0.0f}, inv));
+  EXPECT_NE(PackVoxelKey({0.0f, 0.0f, -0.01f}, inv), PackVoxelKey({0.0f, 0.0f, 0.01f}, inv));
+  // Each axis has its own bits.
+  EXPECT_NE(PackVoxelKey({0.15f, 0.0f, 0.0f}, inv), PackVoxelKey({0.0f, 0.15f, 0.0f}, inv));
+  EXPECT_NE(PackVoxelKey({0.0f, 0.15f, 0.0f}, inv), PackVoxelKey({0.0f, 0.0f, 0.15f}, inv));
+  // Out of any range a caller has, and NaN: a key, not undefined behaviour.
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(PackVoxelKey({nan, 0.0f, 0.0f}, inv), PackVoxelKey({0.0f, 0.0f, 0.0f}, inv));
+  (void)PackVoxelKey({3e38f, -3e38f, 0.0f}, inv);
 }
 
 }  // namespace

@@ -71,6 +71,21 @@ TEST(SequenceYamlTest, AKeyGivenTwiceIsAnErrorNamingKeyAndLine) {
   EXPECT_THAT(info.status().message(), HasSubstr("'kind' given twice"));
 }
 
+// Found by tests/fuzz (sequence_files): a key that is itself a mapping
+// whose key is a mapping made the duplicate-key check throw through to
+// std::terminate.
+TEST(SequenceYamlTest, AKeyThatIsAMappingIsAnErrorNotACrash) {
+  const std::string text = std::string(kGoodYaml) + "? {? {a: 1} : 2} : 3\n";
+  auto info = ParseSequenceYaml(text, "seq/sequence.yaml");
+  ASSERT_EQ(info.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(info.status().message(), HasSubstr("seq/sequence.yaml:13"));
+  EXPECT_THAT(info.status().message(), HasSubstr("a key must be a plain name"));
+  auto camera = ParseSequenceYaml(
+      "format: floorwatch-sequence/1\ncamera: {? [w] : 512}\n", "s.yaml");
+  ASSERT_EQ(camera.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(camera.status().message(), HasSubstr("camera key must be a plain name"));
+}
+
 TEST(SequenceYamlTest, UnknownCameraKeyIsAnError) {
   std::string text = kGoodYaml;
   text.replace(text.find("  fx:"), 5, "  fz:");

@@ -1,0 +1,42 @@
+# Fuzz targets for every decoder of outside input (tests/fuzz/README.md).
+# With FLOORWATCH_FUZZ (clang) each is a libFuzzer binary; otherwise each
+# links replay_main.cc and the suite runs it over its corpus folder
+# (label `fuzz`), so the seeds and every input a campaign kept stay tested
+# by the ordinary build.
+add_library(floorwatch_fuzz_util STATIC fuzz_util.h fuzz_util.cc)
+target_link_libraries(floorwatch_fuzz_util PUBLIC floorwatch::testing floorwatch::classify floorwatch::geometry)
+floorwatch_warnings(floorwatch_fuzz_util)
+
+function(floorwatch_fuzz_target name)
+  cmake_parse_arguments(FW "" "" "DEPS" ${ARGN})
+  set(_target ${name}_fuzz)
+  if(FLOORWATCH_FUZZ)
+    add_executable(${_target} ${name}_fuzz.cc)
+    target_link_options(${_target} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${_target} ${name}_fuzz.cc replay_main.cc)
+    add_test(NAME fuzz_corpus_${name}
+             COMMAND ${_target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+    set_tests_properties(fuzz_corpus_${name} PROPERTIES LABELS fuzz TIMEOUT 600)
+  endif()
+  target_link_libraries(${_target} PRIVATE floorwatch_fuzz_util ${FW_DEPS})
+  floorwatch_warnings(${_target})
+endfunction()
+
+floorwatch_fuzz_target(sequence_files DEPS floorwatch::io)
+floorwatch_fuzz_target(map_files DEPS floorwatch::io)
+floorwatch_fuzz_target(image DEPS floorwatch::io)
+floorwatch_fuzz_target(pcd DEPS floorwatch::io floorwatch_pcl)
+floorwatch_fuzz_target(model_files DEPS floorwatch::classify floorwatch::features)
+if(TARGET floorwatch_server)
+  floorwatch_fuzz_target(frame_request DEPS floorwatch::server_convert floorwatch::detect floorwatch::map
+                         floorwatch_pcl)
+  floorwatch_fuzz_target(options DEPS floorwatch::server floorwatch::detect floorwatch::fusion floorwatch::map
+                         floorwatch::common floorwatch_pcl)
+endif()
+
+# Writes the seed corpus of the frame targets (small synthetic frames as
+# API requests): tests/fuzz/make_seeds.sh runs it.
+add_executable(fuzz_make_seeds make_seeds.cc)
+target_link_libraries(fuzz_make_seeds PRIVATE floorwatch_fuzz_util floorwatch::server_convert floorwatch::io floorwatch::features floorwatch_pcl)
+floorwatch_warnings(fuzz_make_seeds)

@@ -1,0 +1,201 @@
+// Writes the seed corpus of every fuzz target into CORPUS_DIR/<target>/
+// (seed-* files; inputs a campaign keeps are added beside them by hand):
+// small valid files of each format, made by the project's own writers and
+// PCL's, so that the seeds follow the formats as the code does.
+//   build/tests/fuzz/fuzz_make_seeds tests/fuzz/corpus
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include "absl/strings/str_cat.h"
+#include "core/features/feature_defs.h"
+#include "core/io/image_io.h"
+#include "floorwatch/v1/detector.pb.h"
+#include "server/convert.h"
+#include "tests/fuzz/fuzz_util.h"
+
+namespace {
+
+std::string g_root;
+
+std::string Dir(const std::string& target) {
+  const std::string d = g_root + "/" + target;
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void Write(const std::string& target, const std::string& name, const std::string& bytes) {
+  const std::string path = Dir(target) + "/seed-" + name;
+  std::ofstream out(path, std::ios::binary);
+  out << bytes;
+  if (!out) {
+    std::fprintf(stderr, "%s: cannot write\n", path.c_str());
+    std::exit(1);
+  }
+  std::printf("%s (%zu bytes)\n", path.c_str(), bytes.size());
+}
+
+std::string Selected(char selector, const std::string& body) { return std::string(1, selector) + body; }
+
+floorwatch::v1::DetectFrameRequest Request(const floorwatch::Frame& frame,
+                                           const floorwatch::CameraIntrinsics& k) {
+  floorwatch::v1::DetectFrameRequest request;
+  floorwatch::server::IntrinsicsToProto(k, request.mutable_intrinsics());
+  floorwatch::server::FrameToProto(frame, request.mutable_frame());
+  return request;
+}
+
+void FrameSeeds() {
+  const floorwatch::Frame depth = floorwatch::fuzz::SyntheticFrame(128, 106);
+  auto request = Request(depth, depth.depth->intrinsics);
+  request.set_depth_scale(0.001);
+  Write("frame_request", "depth-128x106", request.SerializeAsString());
+  request.mutable_frame()->set_want_patches(true);
+  Write("frame_request", "depth-128x106-patches", request.SerializeAsString());
+  request.mutable_frame()->clear_pose();
+  request.mutable_frame()->set_want_patches(false);
+  Write("frame_request", "depth-128x106-no-pose", request.SerializeAsString());
+  const floorwatch::Frame cloud = floorwatch::fuzz::SyntheticCloudFrame(64, 53);
+  Write("frame_request", "cloud-64x53",
+        Request(cloud, floorwatch::fuzz::SyntheticFrame(64, 53).depth->intrinsics).SerializeAsString());
+}
+
+void SequenceSeeds() {
+  Write("sequence_files", "sequence-yaml",
+        Selected(0, "format: floorwatch-sequence/1\nname: lab_b_patrol_1\nkind: patrol\n"
+                    "camera: {width: 512, height: 424, fx: 365.5, fy: 365.5, cx: 254.9, cy: 205.4}\n"
+                    "depth_scale: 0.001\nmap: map.yaml\n"));
+  Write("sequence_files", "depth-txt",
+        Selected(1, "# timestamp path\n0.000000 depth/000000.png\n0.066667 depth/000001.png\n"
+                    "0.133333 clouds/000002.pcd\n"));
+  Write("sequence_files", "poses-txt",
+        Selected(2, "# timestamp tx ty tz qx qy qz qw\n0.000000 1.0 2.0 0.9 -0.5 0.5 -0.5 0.5\n"
+                    "0.066667 1.01 2.0 0.9 -0.521474 0.516085 -0.482969 0.477977\n"));
+  Write("sequence_files", "people-txt", Selected(3, "# id x y\n1 2.5 -0.3\n2 4.0 1.25\n"));
+}
+
+floorwatch::RasterImage Gradient(int w, int h, int bit_depth) {
+  floorwatch::RasterImage img;
+  img.width = w;
+  img.height = h;
+  img.bit_depth = bit_depth;
+  img.max_value = bit_depth == 16 ? 65535 : 255;
+  img.samples.resize(static_cast<size_t>(w) * h);
+  for (size_t i = 0; i < img.samples.size(); ++i) {
+    img.samples[i] = static_cast<uint16_t>(bit_depth == 16 ? 500 + 37 * i : (i * 13) % 256);
+  }
+  return img;
+}
+
+void ImageAndMapSeeds() {
+  const std::string tmp = floorwatch::fuzz::ScratchDir();
+  auto check = [](const absl::Status& s) {
+    if (!s.ok()) {
+      std::fprintf(stderr, "%s\n", std::string(s.message()).c_str());
+      std::exit(1);
+    }
+  };
+  check(floorwatch::WritePng(tmp + "/d16.png", Gradient(8, 6, 16)));
+  check(floorwatch::WritePng(tmp + "/g8.png", Gradient(8, 6, 8)));
+  check(floorwatch::WritePgm(tmp + "/g8.pgm", Gradient(8, 6, 8)));
+  Write("image", "depth16.png", ReadAll(tmp + "/d16.png"));
+  Write("image", "gray8.png", ReadAll(tmp + "/g8.png"));
+  Write("image", "gray8.pgm", ReadAll(tmp + "/g8.pgm"));
+  Write("image", "ascii.pgm", "P2\n# a comment\n3 2\n255\n0 128 255\n205 254 0\n");
+  const std::string yaml_pgm =
+      "image: map.pgm\nresolution: 0.05\norigin: [-1.0, -2.0, 0.0]\nnegate: 0\n"
+      "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  Write("map_files", "trinary-pgm", yaml_pgm + std::string(1, '\0') + ReadAll(tmp + "/g8.pgm"));
+  Write("map_files", "scale-png",
+        "image: map.png\nmode: scale\nresolution: 0.1\norigin: [0, 0, 0.5]\nnegate: 1\n"
+        "occupied_thresh: 0.65\nfree_thresh: 0.25\n" + std::string(1, '\0') + ReadAll(tmp + "/g8.png"));
+}
+
+void PcdSeeds() {
+  pcl::PointCloud<pcl::PointXYZL> cloud;
+  cloud.width = 4;
+  cloud.height = 3;
+  cloud.resize(12);
+  for (int i = 0; i < 12; ++i) {
+    cloud[i].x = 0.1f * (i % 4);
+    cloud[i].y = 0.1f * (i / 4);
+    cloud[i].z = 2.0f + 0.01f * i;
+    cloud[i].label = i % 3;
+  }
+  cloud[5].x = cloud[5].y = cloud[5].z = std::numeric_limits<float>::quiet_NaN();
+  const std::string tmp = floorwatch::fuzz::ScratchDir();
+  pcl::PCDWriter writer;
+  if (writer.writeASCII(tmp + "/a.pcd", cloud) != 0 || writer.writeBinary(tmp + "/b.pcd", cloud) != 0 ||
+      writer.writeBinaryCompressed(tmp + "/c.pcd", cloud) != 0) {
+    std::fprintf(stderr, "PCDWriter failed\n");
+    std::exit(1);
+  }
+  Write("pcd", "ascii.pcd", ReadAll(tmp + "/a.pcd"));
+  Write("pcd", "binary.pcd", ReadAll(tmp + "/b.pcd"));
+  Write("pcd", "binary_compressed.pcd", ReadAll(tmp + "/c.pcd"));
+}
+
+void ModelSeeds() {
+  std::string m =
+      "svm_type c_svc\nkernel_type rbf\ngamma 0.5\nnr_class 2\ntotal_sv 2\nrho 0.1\n"
+      "label 1 -1\nnr_sv 1 1\nSV\n";
+  for (int sign : {1, -1}) {
+    absl::StrAppend(&m, sign);
+    for (int i = 1; i <= floorwatch::kPatchFeatureCount; ++i) absl::StrAppend(&m, " ", i, ":", 0.05 * sign * i);
+    m += "\n";
+  }
+  Write("model_files", "patch-svm", Selected(0, m));
+  std::string s = absl::StrCat("floorwatch-scale v1\n", floorwatch::kPatchFeatureCount, "\n");
+  for (int i = 0; i < floorwatch::kPatchFeatureCount; ++i) absl::StrAppend(&s, "0 ", i + 1, "\n");
+  Write("model_files", "patch-scale", Selected(1, s));
+  Write("model_files", "metadata-yaml",
+        Selected(2, absl::StrCat("feature_version: ", floorwatch::kFeatureVersion,
+                                 "\npatch_threshold: 0.1\ncluster_threshold: -0.2\n"
+                                 "detector:\n  classifier: {min_positive_neighbours: 3}\n")));
+}
+
+void OptionSeeds() {
+  Write("options", "detector",
+        Selected(0, "preprocess: {max_range_m: 6.0}\nsupervoxels: {voxel_resolution_m: 0.06, seed_resolution_m: 0.12}\n"
+                    "classifier: {min_positive_neighbours: 5, neighbour_radius_m: 0.5}\n"));
+  std::string records;
+  for (int i = 0; i < 12; ++i) {
+    const float v[4] = {2.0f + 0.05f * (i % 3), -0.3f, 0.2f, 0.8f};
+    records.append(reinterpret_cast<const char*>(v), sizeof v);
+  }
+  Write("options", "fusion",
+        Selected(1, std::string("linkage_distance_m: 1.0\nmin_frequency_hz: 1.0\nmin_detections: 5\n") +
+                        std::string(1, '\0') + records));
+  Write("options", "map-verification", Selected(2, "footprint_max_bad_fraction: 0.3\n"));
+  Write("options", "server-config",
+        Selected(3, "listen_address: 127.0.0.1:0\nworkers: 2\nsites:\n  - {id: home, map: map.yaml}\n"
+                    "fusion: {min_detections: 5}\n"));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s CORPUS_DIR\n", argv[0]);
+    return 2;
+  }
+  g_root = argv[1];
+  FrameSeeds();
+  SequenceSeeds();
+  ImageAndMapSeeds();
+  PcdSeeds();
+  ModelSeeds();
+  OptionSeeds();
+  return 0;
+}

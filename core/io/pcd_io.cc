@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <limits>
+#include <set>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
@@ -51,6 +52,7 @@ absl::Status ValidatePcdFile(const std::string& path) {
   std::vector<std::string> fields, sizes, types, counts;
   long width = -1, height = -1, points = -1;
   std::string encoding;
+  std::set<std::string> seen_keys;
   auto bad = [&](const std::string& why) {
     return absl::InvalidArgumentError(absl::StrCat(path, ": not a valid PCD file (", why, ")"));
   };
@@ -65,6 +67,15 @@ absl::Status ValidatePcdFile(const std::string& path) {
     if (tok.empty()) continue;
     const std::string& key = tok[0];
     std::vector<std::string> rest(tok.begin() + 1, tok.end());
+    // Each keyword once, and SIZE, TYPE and COUNT after the FIELDS they
+    // describe (the PCD v0.7 order): PCL's reader sizes its field list at
+    // FIELDS, and a SIZE or TYPE before it, or a second FIELDS, made it
+    // read through a null pointer (found by tests/fuzz, pcd).
+    const std::string canonical = key == "COLUMNS" ? "FIELDS" : key;
+    if (!seen_keys.insert(canonical).second) return bad(absl::StrCat(canonical, " given twice"));
+    if ((key == "SIZE" || key == "TYPE" || key == "COUNT") && fields.empty()) {
+      return bad(absl::StrCat(key, " before FIELDS"));
+    }
     if (key == "VERSION" || key == "VIEWPOINT") {
     } else if (key == "FIELDS" || key == "COLUMNS") {
       fields = rest;

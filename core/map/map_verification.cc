@@ -90,7 +90,8 @@ std::string MapVerifier::CheckFootprint(const OrientedBox& box) const {
   int n[3];
   for (int a = 0; a < 3; ++a) {
     const double e = std::max(0.0, box.extents[a]);
-    n[a] = std::clamp(static_cast<int>(std::ceil(e / step)) + 1, 1, kMaxSamplesPerAxis);
+    // Clamped as a double: an int cast of a count beyond int's range is undefined.
+    n[a] = static_cast<int>(std::clamp(std::ceil(e / step) + 1.0, 1.0, double{kMaxSamplesPerAxis}));
   }
   std::set<std::pair<int, int>> cells;
   int outside = 0;  // samples outside the map (counted once per distinct point)

@@ -234,6 +234,32 @@ TEST(PcdTest, AsciiDataWithMissingValuesOrPointsIsRefused) {
   EXPECT_THAT(c.status().message(), HasSubstr("2 of 3 points"));
 }
 
+// Found by tests/fuzz (pcd): SIZE and TYPE lines before FIELDS, then the
+// whole header again, made PCL's PCDReader read through a null pointer.
+// A header keyword given twice or a field description before FIELDS is
+// refused before PCL sees the file.
+TEST(PcdTest, HeaderKeywordsTwiceOrBeforeFieldsAreRefused) {
+  TempDir dir;
+  const std::string body =
+      "SIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\n"
+      "POINTS 1\nDATA ascii\n1 2 3\n";
+  WriteTextFile(dir.file("ok.pcd"), "VERSION 0.7\nFIELDS x y z\n" + body);
+  ASSERT_TRUE(ReadPcd(dir.file("ok.pcd")).ok());
+  WriteTextFile(dir.file("early.pcd"), "VERSION 0.7\nSIZE 4 4 4\nFIELDS x y z\n" + body);
+  auto early = ReadPcd(dir.file("early.pcd"));
+  EXPECT_EQ(early.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(early.status().message(), HasSubstr("SIZE before FIELDS"));
+  WriteTextFile(dir.file("twice.pcd"), "VERSION 0.7\nFIELDS x y z\nFIELDS x y z\n" + body);
+  auto twice = ReadPcd(dir.file("twice.pcd"));
+  EXPECT_EQ(twice.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(twice.status().message(), HasSubstr("FIELDS given twice"));
+  WriteTextFile(dir.file("columns.pcd"), "VERSION 0.7\nCOLUMNS x y z\nFIELDS x y z\n" + body);
+  EXPECT_EQ(ReadPcd(dir.file("columns.pcd")).status().code(), absl::StatusCode::kInvalidArgument);
+  // The committed input the fuzzer found.
+  EXPECT_EQ(ReadPcd(::floorwatch::testing::SourceDir() + "/tests/fuzz/corpus/pcd/found-size-before-fields").status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
 TEST(PcdTest, GarbageAndMissingFiles) {
   TempDir dir;
   WriteTextFile(dir.file("g.pcd"), "not a point cloud\n");

@@ -34,9 +34,13 @@ if(TARGET floorwatch_server)
   floorwatch_fuzz_target(options DEPS floorwatch::server floorwatch::detect floorwatch::fusion floorwatch::map
                          floorwatch::common floorwatch_pcl)
 endif()
+if(TARGET floorwatch_server_testing)
+  floorwatch_fuzz_target(patrol_stream DEPS floorwatch_server_testing floorwatch::server)
+endif()
 
 # Writes the seed corpus of the frame targets (small synthetic frames as
 # API requests): tests/fuzz/make_seeds.sh runs it.
 add_executable(fuzz_make_seeds make_seeds.cc)
-target_link_libraries(fuzz_make_seeds PRIVATE floorwatch_fuzz_util floorwatch::server_convert floorwatch::io floorwatch::features floorwatch_pcl)
+target_link_libraries(fuzz_make_seeds PRIVATE floorwatch_fuzz_util floorwatch::server_convert floorwatch::io floorwatch::features
+                      floorwatch_server_testing floorwatch_pcl)
 floorwatch_warnings(fuzz_make_seeds)

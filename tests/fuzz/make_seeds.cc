@@ -19,6 +19,7 @@
 #include "floorwatch/v1/detector.pb.h"
 #include "server/convert.h"
 #include "tests/fuzz/fuzz_util.h"
+#include "tests/server/server_test_util.h"
 
 namespace {
 
@@ -183,6 +184,36 @@ void OptionSeeds() {
                     "fusion: {min_detections: 5}\n"));
 }
 
+std::string Record(uint8_t op, const std::string& payload) {
+  std::string r(1, static_cast<char>(op));
+  r.push_back(static_cast<char>(payload.size() & 0xff));
+  r.push_back(static_cast<char>(payload.size() >> 8));
+  return r + payload;
+}
+
+std::string U16Pair(unsigned a, unsigned b) {
+  return std::string({static_cast<char>(a & 0xff), static_cast<char>(a >> 8), static_cast<char>(b & 0xff),
+                      static_cast<char>(b >> 8)});
+}
+
+void PatrolSeeds() {
+  // A start and a person seen in 12 frames 0.1 s apart (the test config
+  // validates after 3 detections), then one the map rejects.
+  std::string s = Record(2, "");
+  for (unsigned i = 0; i < 12; ++i) s += Record(1, U16Pair(100 * i, 1500));
+  s += Record(1, U16Pair(1300, 4500));
+  Write("patrol_stream", "start-and-frames", s);
+  // The same as serialized requests, for mutations of their fields.
+  floorwatch::v1::PatrolRequest start;
+  *start.mutable_start() = floorwatch::testing::TestStart("robot-seed");
+  std::string p = Record(0, start.SerializeAsString());
+  for (int i = 0; i < 4; ++i) p += Record(0, floorwatch::testing::TestFrame(0.2 * i, 1500).SerializeAsString());
+  Write("patrol_stream", "serialized", p);
+  // A frame before any start, then a second start.
+  Write("patrol_stream", "out-of-order", Record(1, U16Pair(0, 1500)) + Record(2, "") + Record(2, "") +
+                                             Record(1, U16Pair(50, 1500)) + Record(1, U16Pair(40, 1500)));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -197,5 +228,6 @@ int main(int argc, char** argv) {
   PcdSeeds();
   ModelSeeds();
   OptionSeeds();
+  PatrolSeeds();
   return 0;
 }

@@ -17,7 +17,7 @@ set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
 add_compile_options(-fstack-protector-strong -Wformat -Werror=format-security)
 
 set(FLOORWATCH_SANITIZE "" CACHE STRING
-    "Sanitizers: empty, 'address;undefined' or 'thread'")
+    "Sanitizers: empty, 'address;undefined[;float-cast-overflow]' or 'thread'")
 if(FLOORWATCH_SANITIZE)
   string(REPLACE ";" "," _fw_san "${FLOORWATCH_SANITIZE}")
   add_compile_options(-fsanitize=${_fw_san} -fno-omit-frame-pointer)

@@ -18,17 +18,19 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 kind="${1:-}"
 case "$kind" in
-  address) san="address;undefined"; dir_default="$here/build-asan" ;;
+  # gcc leaves float-cast-overflow out of -fsanitize=undefined (clang has
+  # it in): a negative float converted to an unsigned type is undefined.
+  address) san="address;undefined;float-cast-overflow"; dir_default="$here/build-asan" ;;
   thread)  san="thread";            dir_default="$here/build-tsan" ;;
   *) echo "usage: scripts/sanitize.sh address|thread [CTEST_ARGS...]" >&2; exit 2 ;;
 esac
 shift
 bash "$here/scripts/install-deps.sh"
 build="${FLOORWATCH_SANITIZE_BUILD_DIR:-$dir_default}"
-if [ ! -f "$build/build.ninja" ]; then
-  cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DFLOORWATCH_SANITIZE="$san" >/dev/null
-fi
+# Configured every time, so that a folder made with other sanitizer flags
+# is rebuilt with these.
+cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DFLOORWATCH_SANITIZE="$san" >/dev/null
 # Set before the build too: gtest's test discovery runs each test binary.
 supp="$here/tests/sanitizers"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1"

@@ -61,16 +61,20 @@ absl::Status ValidatePcdFile(const std::string& path) {
     if (eol == std::string::npos) eol = data.size();
     std::string line = data.substr(pos, eol - pos);
     pos = eol + 1;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
+    if (line.empty()) continue;
+    // A header line of nothing but blanks (" ", a tab, a lone "\r") makes
+    // PCL's PCDReader end the header there and then read through a null
+    // pointer (found by tests/fuzz, pcd; an empty line is fine).
+    if (line.find_first_not_of(" \t\r") == std::string::npos) return bad("a header line of only blanks");
+    if (line.back() == '\r') line.pop_back();
+    if (line[0] == '#') continue;
     std::vector<std::string> tok = absl::StrSplit(line, absl::ByAnyChar(" \t"), absl::SkipEmpty());
-    if (tok.empty()) continue;
     const std::string& key = tok[0];
     std::vector<std::string> rest(tok.begin() + 1, tok.end());
-    // Each keyword once, and SIZE, TYPE and COUNT after the FIELDS they
-    // describe (the PCD v0.7 order): PCL's reader sizes its field list at
-    // FIELDS, and a SIZE or TYPE before it, or a second FIELDS, made it
-    // read through a null pointer (found by tests/fuzz, pcd).
+    // Each keyword once (this check and PCL's reader must read the same
+    // header: with a keyword twice this took the last, PCL may not), and
+    // SIZE, TYPE and COUNT after the FIELDS they describe, as PCD v0.7
+    // orders them.
     const std::string canonical = key == "COLUMNS" ? "FIELDS" : key;
     if (!seen_keys.insert(canonical).second) return bad(absl::StrCat(canonical, " given twice"));
     if ((key == "SIZE" || key == "TYPE" || key == "COUNT") && fields.empty()) {

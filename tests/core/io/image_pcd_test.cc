@@ -234,11 +234,12 @@ TEST(PcdTest, AsciiDataWithMissingValuesOrPointsIsRefused) {
   EXPECT_THAT(c.status().message(), HasSubstr("2 of 3 points"));
 }
 
-// Found by tests/fuzz (pcd): SIZE and TYPE lines before FIELDS, then the
-// whole header again, made PCL's PCDReader read through a null pointer.
-// A header keyword given twice or a field description before FIELDS is
-// refused before PCL sees the file.
-TEST(PcdTest, HeaderKeywordsTwiceOrBeforeFieldsAreRefused) {
+// Found by tests/fuzz (pcd): a header line of only blanks (a space, a
+// tab, a lone "\r" of a CRLF file) made PCL's PCDReader end the header
+// there and read through a null pointer. Such a line, a header keyword
+// given twice and a field description before FIELDS are refused before
+// PCL sees the file; an empty line is still fine.
+TEST(PcdTest, BlankHeaderLinesAndKeywordsTwiceOrBeforeFieldsAreRefused) {
   TempDir dir;
   const std::string body =
       "SIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\n"
@@ -255,9 +256,20 @@ TEST(PcdTest, HeaderKeywordsTwiceOrBeforeFieldsAreRefused) {
   EXPECT_THAT(twice.status().message(), HasSubstr("FIELDS given twice"));
   WriteTextFile(dir.file("columns.pcd"), "VERSION 0.7\nCOLUMNS x y z\nFIELDS x y z\n" + body);
   EXPECT_EQ(ReadPcd(dir.file("columns.pcd")).status().code(), absl::StatusCode::kInvalidArgument);
-  // The committed input the fuzzer found.
-  EXPECT_EQ(ReadPcd(::floorwatch::testing::SourceDir() + "/tests/fuzz/corpus/pcd/found-size-before-fields").status().code(),
-            absl::StatusCode::kInvalidArgument);
+  for (const char* blank : {" ", "\t", "\r"}) {
+    WriteTextFile(dir.file("blank.pcd"), "VERSION 0.7\n" + std::string(blank) + "\nFIELDS x y z\n" + body);
+    auto b = ReadPcd(dir.file("blank.pcd"));
+    EXPECT_EQ(b.status().code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_THAT(b.status().message(), HasSubstr("only blanks"));
+  }
+  WriteTextFile(dir.file("empty-line.pcd"), "VERSION 0.7\n\nFIELDS x y z\n" + body);
+  EXPECT_TRUE(ReadPcd(dir.file("empty-line.pcd")).ok());
+  // The two inputs the fuzzer found.
+  for (const char* found : {"found-blank-header-line", "found-blank-header-line-2"}) {
+    EXPECT_EQ(ReadPcd(::floorwatch::testing::SourceDir() + "/tests/fuzz/corpus/pcd/" + found).status().code(),
+              absl::StatusCode::kInvalidArgument)
+        << found;
+  }
 }
 
 TEST(PcdTest, GarbageAndMissingFiles) {

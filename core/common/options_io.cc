@@ -46,6 +46,8 @@ bool LooksLikeNumber(const std::string& s) {
   return end != nullptr && *end == '\0' && s.find_first_of("xXnN") == std::string::npos;
 }
 
+constexpr char kNotAPlainKey[] = "a key must be a plain name, not a mapping, list or null";
+
 void ToJson(const YAML::Node& node, std::string* out) {
   switch (node.Type()) {
     case YAML::NodeType::Map: {
@@ -54,12 +56,13 @@ void ToJson(const YAML::Node& node, std::string* out) {
       for (const auto& kv : node) {
         if (!first) out->push_back(',');
         first = false;
-        // A key that is itself a mapping or a list (YAML's `? {a: 1} : v`)
-        // is named by its JSON; as<std::string>() would throw on it.
-        AppendJsonString(kv.first.IsScalar() ? kv.first.Scalar()
-                         : kv.first.IsMap() || kv.first.IsSequence() ? YamlToJson(kv.first)
-                                                                     : std::string("null"),
-                         out);
+        // A key that is a mapping, a list or null (YAML's `? {a: 1} : v`)
+        // names no option. Refused here: as<std::string>() threw
+        // TypedBadConversion, and naming it by its own JSON grew the
+        // escaped text exponentially with the nesting (both found by
+        // tests/fuzz).
+        if (!kv.first.IsScalar()) throw YAML::Exception(kv.first.Mark(), kNotAPlainKey);
+        AppendJsonString(kv.first.Scalar(), out);
         out->push_back(':');
         ToJson(kv.second, out);
       }
@@ -127,7 +130,11 @@ absl::Status CheckYamlKeysUniqueWithin(const YAML::Node& node, const std::string
   if (node.IsMap()) {
     std::set<std::string> seen;
     for (const auto& kv : node) {
-      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : YamlToJson(kv.first);
+      if (!kv.first.IsScalar()) {
+        return absl::InvalidArgumentError(
+            absl::StrCat(source, ":", kv.first.Mark().line + 1, ": ", kNotAPlainKey));
+      }
+      const std::string& key = kv.first.Scalar();
       if (!seen.insert(key).second) {
         return absl::InvalidArgumentError(absl::StrCat(source, ":", kv.first.Mark().line + 1,
                                                        ": key '", key, "' given twice"));

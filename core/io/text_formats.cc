@@ -115,10 +115,7 @@ absl::StatusOr<SequenceInfo> ParseSequenceYaml(const std::string& text, const st
   };
   try {
     for (const auto& kv : root) {
-      if (!kv.first.IsScalar()) {
-        return absl::InvalidArgumentError(
-            absl::StrCat(where(kv.first), ": a key must be a plain name, not a mapping, list or null"));
-      }
+      // Every key is a scalar: CheckYamlKeysUnique refused the others.
       const std::string key = kv.first.Scalar();
       const YAML::Node& value = kv.second;
       if (key == "format") {
@@ -146,10 +143,6 @@ absl::StatusOr<SequenceInfo> ParseSequenceYaml(const std::string& text, const st
         }
         std::set<std::string> seen;
         for (const auto& c : value) {
-          if (!c.first.IsScalar()) {
-            return absl::InvalidArgumentError(
-                absl::StrCat(where(c.first), ": a camera key must be a plain name"));
-          }
           const std::string ck = c.first.Scalar();
           if (ck == "width") {
             info.camera.width = c.second.as<int>();

@@ -109,7 +109,13 @@ TEST(OptionsTest, AKeyThatIsAMappingOrAListIsAnErrorNotACrash) {
   const YAML::Node twice = YAML::Load("? {a: 1}\n: 2\n? {a: 1}\n: 3\n");
   const auto s = CheckYamlKeysUnique(twice, "t.yaml");
   EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(s.message(), ::testing::HasSubstr("given twice"));
+  EXPECT_THAT(s.message(), ::testing::HasSubstr("t.yaml:1: a key must be a plain name"));
+  // Keys nested in keys 40 deep: refused at the first, not named by their
+  // JSON (whose escaping doubled with each level: the fuzzer's timeout).
+  std::string deep = "x";
+  for (int i = 0; i < 40; ++i) deep += " ? -";
+  const auto d = MergeOptionsFromYaml(deep + "\n", &o, "t.yaml");
+  EXPECT_EQ(d.code(), absl::StatusCode::kInvalidArgument);
 }
 
 TEST(OptionsTest, WrongTypeAndBadSyntaxAreErrors) {

@@ -73,7 +73,8 @@ TEST(SequenceYamlTest, AKeyGivenTwiceIsAnErrorNamingKeyAndLine) {
 
 // Found by tests/fuzz (sequence_files): a key that is itself a mapping
 // whose key is a mapping made the duplicate-key check throw through to
-// std::terminate.
+// std::terminate (and keys nested 40 deep, once that was fixed, took
+// exponential time: tests/fuzz/corpus/sequence_files/found-*).
 TEST(SequenceYamlTest, AKeyThatIsAMappingIsAnErrorNotACrash) {
   const std::string text = std::string(kGoodYaml) + "? {? {a: 1} : 2} : 3\n";
   auto info = ParseSequenceYaml(text, "seq/sequence.yaml");
@@ -83,7 +84,7 @@ TEST(SequenceYamlTest, AKeyThatIsAMappingIsAnErrorNotACrash) {
   auto camera = ParseSequenceYaml(
       "format: floorwatch-sequence/1\ncamera: {? [w] : 512}\n", "s.yaml");
   ASSERT_EQ(camera.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(camera.status().message(), HasSubstr("camera key must be a plain name"));
+  EXPECT_THAT(camera.status().message(), HasSubstr("s.yaml:2: a key must be a plain name"));
 }
 
 TEST(SequenceYamlTest, UnknownCameraKeyIsAnError) {

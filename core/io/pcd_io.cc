@@ -2,14 +2,18 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <set>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
+#include <pcl/io/lzf.h>
 #include <pcl/io/pcd_io.h>
 
+#include "absl/strings/match.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
@@ -18,71 +22,68 @@
 namespace floorwatch {
 namespace {
 
-// Reads field `f` of point `i` as double (any PCL datatype).
-double FieldValue(const pcl::PCLPointCloud2& c, const pcl::PCLPointField& f, size_t i) {
-  const uint8_t* p = c.data.data() + i * c.point_step + f.offset;
-  switch (f.datatype) {
-    case pcl::PCLPointField::INT8: { int8_t v; std::memcpy(&v, p, 1); return v; }
-    case pcl::PCLPointField::UINT8: { uint8_t v; std::memcpy(&v, p, 1); return v; }
-    case pcl::PCLPointField::INT16: { int16_t v; std::memcpy(&v, p, 2); return v; }
-    case pcl::PCLPointField::UINT16: { uint16_t v; std::memcpy(&v, p, 2); return v; }
-    case pcl::PCLPointField::INT32: { int32_t v; std::memcpy(&v, p, 4); return v; }
-    case pcl::PCLPointField::UINT32: { uint32_t v; std::memcpy(&v, p, 4); return v; }
-    case pcl::PCLPointField::FLOAT32: { float v; std::memcpy(&v, p, 4); return v; }
-    case pcl::PCLPointField::FLOAT64: { double v; std::memcpy(&v, p, 8); return v; }
-    default: return std::numeric_limits<double>::quiet_NaN();
-  }
-}
-
-const pcl::PCLPointField* FindField(const pcl::PCLPointCloud2& c, const std::string& name) {
-  for (const auto& f : c.fields) {
-    if (f.name == name) return &f;
-  }
-  return nullptr;
-}
-
-// PCL's PCDReader trusts the header and crashes on some malformed files
-// (garbage text, truncated binary data). This checks the header and the data
-// size first, so bad input gets an error instead of a crash.
-absl::Status ValidatePcdFile(const std::string& path) {
-  auto text = ReadFileToString(path);
-  if (!text.ok()) return text.status();
-  const std::string& data = *text;
-  size_t pos = 0;
-  std::vector<std::string> fields, sizes, types, counts;
-  long width = -1, height = -1, points = -1;
+// The header of a PCD v0.7 file, as ParsePcdHeader read it.
+struct PcdField {
+  std::string name;
+  int size = 4;      // bytes per value: 1, 2, 4 or 8
+  char type = 'F';   // F (float), I (signed), U (unsigned)
+  int count = 1;     // values per point
+  size_t offset = 0; // bytes from the start of a point (binary)
+};
+struct PcdHeader {
+  std::vector<PcdField> fields;
+  long width = -1, height = -1;
   std::string encoding;
+  size_t point_step = 0;        // bytes per point (binary)
+  size_t values_per_point = 0;  // numbers per point (ascii)
+  size_t data_pos = 0;          // first byte after the DATA line
+  size_t points() const { return static_cast<size_t>(width) * static_cast<size_t>(height); }
+  const PcdField* Find(const std::string& name) const {
+    for (const PcdField& f : fields) {
+      if (f.name == name) return &f;
+    }
+    return nullptr;
+  }
+};
+
+// Reads the header of `data` (the whole file) and checks it against the
+// data's size. The data is decoded here too (DecodePcd), not by PCL's
+// PCDReader: tests/fuzz found three inputs that crashed PCL's reader (a
+// header line of only blanks read through a null pointer; a binary body
+// PCL took for a 100 TB string) where this refuses them with an error.
+absl::StatusOr<PcdHeader> ParsePcdHeader(const std::string& path, const std::string& data) {
+  PcdHeader h;
+  size_t pos = 0;
+  std::vector<std::string> names, sizes, types, counts;
   std::set<std::string> seen_keys;
+  long points = -1;
   auto bad = [&](const std::string& why) {
     return absl::InvalidArgumentError(absl::StrCat(path, ": not a valid PCD file (", why, ")"));
   };
-  while (pos < data.size() && encoding.empty()) {
+  while (pos < data.size() && h.encoding.empty()) {
     size_t eol = data.find('\n', pos);
     if (eol == std::string::npos) eol = data.size();
     std::string line = data.substr(pos, eol - pos);
     pos = eol + 1;
     if (line.empty()) continue;
-    // A header line of nothing but blanks (" ", a tab, a lone "\r") makes
-    // PCL's PCDReader end the header there and then read through a null
-    // pointer (found by tests/fuzz, pcd; an empty line is fine).
+    // PCL's reader ended the header at a line of only blanks and then read
+    // through a null pointer; PCD writers never write one.
     if (line.find_first_not_of(" \t\r") == std::string::npos) return bad("a header line of only blanks");
     if (line.back() == '\r') line.pop_back();
     if (line[0] == '#') continue;
     std::vector<std::string> tok = absl::StrSplit(line, absl::ByAnyChar(" \t"), absl::SkipEmpty());
     const std::string& key = tok[0];
     std::vector<std::string> rest(tok.begin() + 1, tok.end());
-    // Each keyword once (this check and PCL's reader must read the same
-    // header: with a keyword twice this took the last, PCL may not), and
-    // SIZE, TYPE and COUNT after the FIELDS they describe, as PCD v0.7
-    // orders them.
+    // Each keyword once, and SIZE, TYPE and COUNT after the FIELDS they
+    // describe, as PCD v0.7 orders them.
     const std::string canonical = key == "COLUMNS" ? "FIELDS" : key;
     if (!seen_keys.insert(canonical).second) return bad(absl::StrCat(canonical, " given twice"));
-    if ((key == "SIZE" || key == "TYPE" || key == "COUNT") && fields.empty()) {
+    if ((key == "SIZE" || key == "TYPE" || key == "COUNT") && names.empty()) {
       return bad(absl::StrCat(key, " before FIELDS"));
     }
     if (key == "VERSION" || key == "VIEWPOINT") {
     } else if (key == "FIELDS" || key == "COLUMNS") {
-      fields = rest;
+      names = rest;
     } else if (key == "SIZE") {
       sizes = rest;
     } else if (key == "TYPE") {
@@ -90,77 +91,193 @@ absl::Status ValidatePcdFile(const std::string& path) {
     } else if (key == "COUNT") {
       counts = rest;
     } else if (key == "WIDTH" && rest.size() == 1) {
-      if (!absl::SimpleAtoi(rest[0], &width)) return bad("WIDTH");
+      if (!absl::SimpleAtoi(rest[0], &h.width)) return bad("WIDTH");
     } else if (key == "HEIGHT" && rest.size() == 1) {
-      if (!absl::SimpleAtoi(rest[0], &height)) return bad("HEIGHT");
+      if (!absl::SimpleAtoi(rest[0], &h.height)) return bad("HEIGHT");
     } else if (key == "POINTS" && rest.size() == 1) {
       if (!absl::SimpleAtoi(rest[0], &points)) return bad("POINTS");
     } else if (key == "DATA" && rest.size() == 1) {
-      encoding = rest[0];
+      h.encoding = rest[0];
     } else {
       return bad(absl::StrCat("unexpected header line '", line.substr(0, 40), "'"));
     }
   }
-  if (encoding != "ascii" && encoding != "binary" && encoding != "binary_compressed") {
+  h.data_pos = std::min(pos, data.size());
+  if (h.encoding != "ascii" && h.encoding != "binary" && h.encoding != "binary_compressed") {
     return bad("no DATA ascii|binary|binary_compressed line");
   }
-  if (fields.empty() || sizes.size() != fields.size() || types.size() != fields.size() ||
-      (!counts.empty() && counts.size() != fields.size())) {
+  if (names.empty() || sizes.size() != names.size() || types.size() != names.size() ||
+      (!counts.empty() && counts.size() != names.size())) {
     return bad("FIELDS, SIZE, TYPE and COUNT disagree");
   }
-  if (width < 0 || height < 1) return bad("WIDTH/HEIGHT");
-  if (points >= 0 && points != width * height) return bad("POINTS != WIDTH * HEIGHT");
-  if (width * height > 100'000'000) return bad("too many points");
-  long point_step = 0, values_per_point = 0;
-  for (size_t i = 0; i < fields.size(); ++i) {
-    int size = 0, count = 1;
-    if (!absl::SimpleAtoi(sizes[i], &size) || (size != 1 && size != 2 && size != 4 && size != 8)) {
+  if (h.width < 0 || h.height < 1) return bad("WIDTH/HEIGHT");
+  if (h.width > 100'000'000 || h.height > 100'000'000 || h.width * h.height > 100'000'000) {
+    return bad("too many points");
+  }
+  if (points >= 0 && points != h.width * h.height) return bad("POINTS != WIDTH * HEIGHT");
+  if (names.size() > 1000) return bad("too many fields");
+  for (size_t i = 0; i < names.size(); ++i) {
+    PcdField f;
+    f.name = names[i];
+    if (!absl::SimpleAtoi(sizes[i], &f.size) || (f.size != 1 && f.size != 2 && f.size != 4 && f.size != 8)) {
       return bad("SIZE");
     }
-    if (!counts.empty() && (!absl::SimpleAtoi(counts[i], &count) || count < 1)) return bad("COUNT");
+    if (!counts.empty() && (!absl::SimpleAtoi(counts[i], &f.count) || f.count < 1 || f.count > 100000)) {
+      return bad("COUNT");
+    }
     if (types[i] != "F" && types[i] != "I" && types[i] != "U") return bad("TYPE");
-    point_step += static_cast<long>(size) * count;
-    values_per_point += count;
+    f.type = types[i][0];
+    if (f.type == 'F' && f.size != 4 && f.size != 8) return bad("a TYPE F field must have SIZE 4 or 8");
+    f.offset = h.point_step;
+    h.point_step += static_cast<size_t>(f.size) * f.count;
+    h.values_per_point += f.count;
+    h.fields.push_back(f);
   }
-  const size_t remaining = pos <= data.size() ? data.size() - pos : 0;
-  if (encoding == "ascii") {
+  for (const char* name : {"x", "y", "z"}) {
+    const PcdField* f = h.Find(name);
+    if (f == nullptr) return absl::InvalidArgumentError(absl::StrCat(path, ": PCD has no '", name, "' field"));
+    if (f->type != 'F') return absl::InvalidArgumentError(absl::StrCat(path, ": PCD field '", name, "' is not float"));
+  }
+  const size_t remaining = data.size() - h.data_pos;
+  if (h.encoding == "binary") {
+    if (remaining < h.point_step * h.points()) {
+      return absl::DataLossError(absl::StrCat(path, ": PCD binary data truncated"));
+    }
+  } else if (h.encoding == "binary_compressed") {
+    if (remaining < 8) return absl::DataLossError(absl::StrCat(path, ": PCD compressed data truncated"));
+    uint32_t compressed = 0, uncompressed = 0;
+    std::memcpy(&compressed, data.data() + h.data_pos, 4);
+    std::memcpy(&uncompressed, data.data() + h.data_pos + 4, 4);
+    if (remaining - 8 < compressed || uncompressed != h.point_step * h.points()) {
+      return absl::DataLossError(absl::StrCat(path, ": PCD compressed data truncated or inconsistent"));
+    }
+  }
+  return h;
+}
+
+// Value `k` of field `f` at `p` (binary, little-endian as PCL writes it).
+double BinaryValue(const uint8_t* p, const PcdField& f) {
+  switch (f.type) {
+    case 'F':
+      if (f.size == 4) { float v; std::memcpy(&v, p, 4); return v; }
+      { double v; std::memcpy(&v, p, 8); return v; }
+    case 'I':
+      switch (f.size) {
+        case 1: { int8_t v; std::memcpy(&v, p, 1); return v; }
+        case 2: { int16_t v; std::memcpy(&v, p, 2); return v; }
+        case 4: { int32_t v; std::memcpy(&v, p, 4); return v; }
+        default: { int64_t v; std::memcpy(&v, p, 8); return static_cast<double>(v); }
+      }
+    default:
+      switch (f.size) {
+        case 1: { uint8_t v; std::memcpy(&v, p, 1); return v; }
+        case 2: { uint16_t v; std::memcpy(&v, p, 2); return v; }
+        case 4: { uint32_t v; std::memcpy(&v, p, 4); return v; }
+        default: { uint64_t v; std::memcpy(&v, p, 8); return static_cast<double>(v); }
+      }
+  }
+}
+
+// The cloud's x, y, z and label from the validated header and the file.
+absl::StatusOr<PointCloud> DecodePcd(const std::string& path, const PcdHeader& h, const std::string& data) {
+  const size_t n = h.points();
+  const PcdField* fields[4] = {h.Find("x"), h.Find("y"), h.Find("z"), h.Find("label")};
+  // values[k][i]: the first value of field k of point i.
+  std::vector<double> values[4];
+  for (int k = 0; k < 4; ++k) {
+    if (fields[k] != nullptr) values[k].resize(n);
+  }
+  if (h.encoding == "ascii") {
     // PCL reads a short line's missing values as 0 and a missing line as a
-    // point at the origin: count values per line and lines here.
-    long line_no = 0, seen = 0;
-    while (pos < data.size() && seen < width * height) {
+    // point at the origin: every line must hold the header's count.
+    std::vector<int> value_index(4, -1);  // index of each wanted field's first value on a line
+    int index = 0;
+    for (const PcdField& f : h.fields) {
+      for (int k = 0; k < 4; ++k) {
+        if (fields[k] == &f) value_index[k] = index;
+      }
+      index += f.count;
+    }
+    size_t pos = h.data_pos, line_no = 0, seen = 0;
+    while (pos < data.size() && seen < n) {
       size_t eol = data.find('\n', pos);
       if (eol == std::string::npos) eol = data.size();
       const absl::string_view line(data.data() + pos, eol - pos);
       pos = eol + 1;
       ++line_no;
-      const std::vector<absl::string_view> values =
+      const std::vector<absl::string_view> tokens =
           absl::StrSplit(line, absl::ByAnyChar(" \t\r"), absl::SkipEmpty());
-      if (values.empty()) continue;
-      if (static_cast<long>(values.size()) != values_per_point) {
-        return bad(absl::StrCat("data line ", line_no, " has ", values.size(), " values, the header needs ",
-                                values_per_point));
+      if (tokens.empty()) continue;
+      if (tokens.size() != h.values_per_point) {
+        return absl::InvalidArgumentError(absl::StrCat(path, ": not a valid PCD file (data line ", line_no,
+                                                       " has ", tokens.size(), " values, the header needs ",
+                                                       h.values_per_point, ")"));
+      }
+      for (int k = 0; k < 4; ++k) {
+        if (fields[k] == nullptr) continue;
+        const absl::string_view t = tokens[value_index[k]];
+        double v = 0;
+        if (absl::EqualsIgnoreCase(t, "nan") || absl::EqualsIgnoreCase(t, "-nan")) {
+          v = std::numeric_limits<double>::quiet_NaN();
+        } else if (!absl::SimpleAtod(t, &v)) {
+          return absl::InvalidArgumentError(absl::StrCat(path, ": not a valid PCD file (data line ", line_no,
+                                                         ": '", t.substr(0, 20), "' is not a number)"));
+        }
+        values[k][seen] = v;
       }
       ++seen;
     }
-    if (seen < width * height) {
-      return absl::DataLossError(absl::StrCat(path, ": PCD ascii data truncated: ", seen, " of ",
-                                              width * height, " points"));
+    if (seen < n) {
+      return absl::DataLossError(absl::StrCat(path, ": PCD ascii data truncated: ", seen, " of ", n, " points"));
     }
-  } else if (encoding == "binary") {
-    if (remaining < static_cast<size_t>(point_step * width * height)) {
-      return absl::DataLossError(absl::StrCat(path, ": PCD binary data truncated"));
+  } else if (h.encoding == "binary") {
+    const uint8_t* base = reinterpret_cast<const uint8_t*>(data.data()) + h.data_pos;
+    for (int k = 0; k < 4; ++k) {
+      if (fields[k] == nullptr) continue;
+      for (size_t i = 0; i < n; ++i) values[k][i] = BinaryValue(base + i * h.point_step + fields[k]->offset, *fields[k]);
     }
-  } else if (encoding == "binary_compressed") {
-    if (remaining < 8) return absl::DataLossError(absl::StrCat(path, ": PCD compressed data truncated"));
+  } else {
+    // binary_compressed: LZF over the fields one after the other, each
+    // field's values for all points together.
     uint32_t compressed = 0, uncompressed = 0;
-    std::memcpy(&compressed, data.data() + pos, 4);
-    std::memcpy(&uncompressed, data.data() + pos + 4, 4);
-    if (remaining - 8 < compressed ||
-        uncompressed != static_cast<uint64_t>(point_step * width * height)) {
-      return absl::DataLossError(absl::StrCat(path, ": PCD compressed data truncated or inconsistent"));
+    std::memcpy(&compressed, data.data() + h.data_pos, 4);
+    std::memcpy(&uncompressed, data.data() + h.data_pos + 4, 4);
+    std::vector<char> raw(uncompressed);
+    const unsigned int got =
+        uncompressed == 0 ? 0
+                          : pcl::lzfDecompress(data.data() + h.data_pos + 8, compressed, raw.data(), uncompressed);
+    if (got != uncompressed) {
+      return absl::DataLossError(absl::StrCat(path, ": PCD compressed data corrupt (", got, " of ", uncompressed,
+                                              " bytes decompressed)"));
+    }
+    size_t block = 0;
+    for (const PcdField& f : h.fields) {
+      const size_t stride = static_cast<size_t>(f.size) * f.count;
+      for (int k = 0; k < 4; ++k) {
+        if (fields[k] != &f) continue;
+        const uint8_t* base = reinterpret_cast<const uint8_t*>(raw.data()) + block;
+        for (size_t i = 0; i < n; ++i) values[k][i] = BinaryValue(base + i * stride, f);
+      }
+      block += stride * n;
     }
   }
-  return absl::OkStatus();
+  PointCloud cloud;
+  cloud.width = static_cast<int>(h.width);
+  cloud.height = static_cast<int>(h.height);
+  cloud.points.resize(n);
+  if (fields[3] != nullptr) cloud.labels.resize(n);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (size_t i = 0; i < n; ++i) {
+    Eigen::Vector3f p(static_cast<float>(values[0][i]), static_cast<float>(values[1][i]),
+                      static_cast<float>(values[2][i]));
+    if (!IsFinite(p)) p = Eigen::Vector3f(nan, nan, nan);
+    cloud.points[i] = p;
+    if (fields[3] != nullptr) {
+      const double l = values[3][i];
+      cloud.labels[i] = (std::isfinite(l) && l > 0 && l <= 4294967295.0) ? static_cast<uint32_t>(l) : 0u;
+    }
+  }
+  return cloud;
 }
 
 }  // namespace
@@ -168,52 +285,11 @@ absl::Status ValidatePcdFile(const std::string& path) {
 absl::StatusOr<PointCloud> ReadPcd(const std::string& path) {
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) return absl::NotFoundError(absl::StrCat(path, ": no such file"));
-  const absl::Status valid = ValidatePcdFile(path);
-  if (!valid.ok()) return valid;
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  pcl::PCLPointCloud2 blob;
-  pcl::PCDReader reader;
-  int result;
-  try {
-    result = reader.read(path, blob);
-  } catch (const std::exception& e) {
-    return absl::InvalidArgumentError(absl::StrCat(path, ": unreadable PCD (", e.what(), ")"));
-  }
-  if (result < 0) return absl::InvalidArgumentError(absl::StrCat(path, ": unreadable or truncated PCD"));
-  const pcl::PCLPointField* fx = FindField(blob, "x");
-  const pcl::PCLPointField* fy = FindField(blob, "y");
-  const pcl::PCLPointField* fz = FindField(blob, "z");
-  for (auto [f, name] : {std::pair{fx, "x"}, std::pair{fy, "y"}, std::pair{fz, "z"}}) {
-    if (f == nullptr) {
-      return absl::InvalidArgumentError(absl::StrCat(path, ": PCD has no '", name, "' field"));
-    }
-    if (f->datatype != pcl::PCLPointField::FLOAT32 && f->datatype != pcl::PCLPointField::FLOAT64) {
-      return absl::InvalidArgumentError(absl::StrCat(path, ": PCD field '", name, "' is not float"));
-    }
-  }
-  const pcl::PCLPointField* fl = FindField(blob, "label");
-  const size_t n = static_cast<size_t>(blob.width) * blob.height;
-  if (blob.data.size() < n * blob.point_step) {
-    return absl::DataLossError(absl::StrCat(path, ": PCD data shorter than its header says"));
-  }
-  PointCloud cloud;
-  cloud.width = static_cast<int>(blob.width);
-  cloud.height = static_cast<int>(blob.height);
-  cloud.points.resize(n);
-  if (fl) cloud.labels.resize(n);
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (size_t i = 0; i < n; ++i) {
-    Eigen::Vector3f p(static_cast<float>(FieldValue(blob, *fx, i)),
-                      static_cast<float>(FieldValue(blob, *fy, i)),
-                      static_cast<float>(FieldValue(blob, *fz, i)));
-    if (!IsFinite(p)) p = Eigen::Vector3f(nan, nan, nan);
-    cloud.points[i] = p;
-    if (fl) {
-      const double l = FieldValue(blob, *fl, i);
-      cloud.labels[i] = (std::isfinite(l) && l > 0) ? static_cast<uint32_t>(l) : 0u;
-    }
-  }
-  return cloud;
+  auto data = ReadFileToString(path);
+  if (!data.ok()) return data.status();
+  auto header = ParsePcdHeader(path, *data);
+  if (!header.ok()) return header.status();
+  return DecodePcd(path, *header, *data);
 }
 
 absl::Status WritePcd(const std::string& path, const PointCloud& cloud, PcdEncoding encoding) {

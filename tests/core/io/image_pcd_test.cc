@@ -264,12 +264,26 @@ TEST(PcdTest, BlankHeaderLinesAndKeywordsTwiceOrBeforeFieldsAreRefused) {
   }
   WriteTextFile(dir.file("empty-line.pcd"), "VERSION 0.7\n\nFIELDS x y z\n" + body);
   EXPECT_TRUE(ReadPcd(dir.file("empty-line.pcd")).ok());
-  // The two inputs the fuzzer found.
+  // The inputs the fuzzer found.
   for (const char* found : {"found-blank-header-line", "found-blank-header-line-2"}) {
     EXPECT_EQ(ReadPcd(::floorwatch::testing::SourceDir() + "/tests/fuzz/corpus/pcd/" + found).status().code(),
               absl::StatusCode::kInvalidArgument)
         << found;
   }
+}
+
+// Found by tests/fuzz (pcd): a binary body holding the bytes "COLUMNS"
+// made PCL's PCDReader (no longer used to read) take it for a header line
+// and allocate a string of 100 TB, then crash. The body is read as the
+// header describes it: x as float64, y, z float32, label uint32.
+TEST(PcdTest, ABinaryBodyIsReadAsItsHeaderSaysWhateverItsBytes) {
+  auto cloud =
+      ReadPcd(::floorwatch::testing::SourceDir() + "/tests/fuzz/corpus/pcd/found-binary-body-with-header-words");
+  ASSERT_TRUE(cloud.ok()) << cloud.status();
+  EXPECT_EQ(cloud->width, 4);
+  EXPECT_EQ(cloud->height, 3);
+  EXPECT_EQ(cloud->points.size(), 12u);
+  EXPECT_EQ(cloud->labels.size(), 12u);
 }
 
 TEST(PcdTest, GarbageAndMissingFiles) {

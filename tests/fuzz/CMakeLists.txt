@@ -4,7 +4,8 @@
 # (label `fuzz`), so the seeds and every input a campaign kept stay tested
 # by the ordinary build.
 add_library(floorwatch_fuzz_util STATIC fuzz_util.h fuzz_util.cc)
-target_link_libraries(floorwatch_fuzz_util PUBLIC floorwatch::testing floorwatch::classify floorwatch::geometry)
+target_link_libraries(floorwatch_fuzz_util PUBLIC floorwatch::testing floorwatch::classify floorwatch::features
+                      floorwatch::geometry absl::strings)
 floorwatch_warnings(floorwatch_fuzz_util)
 
 function(floorwatch_fuzz_target name)

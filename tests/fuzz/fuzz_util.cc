@@ -8,6 +8,9 @@
 
 #include <Eigen/Geometry>
 
+#include "absl/strings/str_cat.h"
+#include "core/features/feature_defs.h"
+
 namespace floorwatch::fuzz {
 namespace {
 
@@ -111,6 +114,26 @@ void Report(const char* stage, const absl::Status& status) {
   static const bool verbose = std::getenv("FLOORWATCH_FUZZ_VERBOSE") != nullptr;
   if (verbose) std::fprintf(stderr, "  %s: %s\n", stage, status.ToString().c_str());
 }
+
+std::string TinyPatchModel() {
+  std::string m =
+      "svm_type c_svc\nkernel_type rbf\ngamma 0.5\nnr_class 2\ntotal_sv 2\nrho 0.1\n"
+      "label 1 -1\nnr_sv 1 1\nSV\n";
+  for (int sign : {1, -1}) {
+    absl::StrAppend(&m, sign);
+    for (int i = 1; i <= kPatchFeatureCount; ++i) absl::StrAppend(&m, " ", i, ":", 0.05 * sign * i);
+    m += "\n";
+  }
+  return m;
+}
+
+std::string TinyPatchScale() {
+  std::string s = absl::StrCat("floorwatch-scale v1\n", kPatchFeatureCount, "\n");
+  for (int i = 0; i < kPatchFeatureCount; ++i) absl::StrAppend(&s, "0 ", i + 1, "\n");
+  return s;
+}
+
+std::string TinyMetadata() { return absl::StrCat("feature_version: ", kFeatureVersion, "\n"); }
 
 const ModelSet& DefaultModels() {
   static const ModelSet* models = [] {

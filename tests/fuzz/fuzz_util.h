@@ -66,6 +66,13 @@ Frame SyntheticFrame(int width, int height);
 // The same frame as an organised XYZ cloud (NaN where there is no return).
 Frame SyntheticCloudFrame(int width, int height);
 
+// A small valid model folder's files: a 2-support-vector patch SVM over
+// the patch features, its scaling and a metadata.yaml (the model_files
+// target's fixed files and seeds).
+std::string TinyPatchModel();
+std::string TinyPatchScale();
+std::string TinyMetadata();
+
 // models/default, loaded once (aborts when missing: the targets need it).
 const ModelSet& DefaultModels();
 

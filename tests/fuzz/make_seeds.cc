@@ -148,18 +148,8 @@ void PcdSeeds() {
 }
 
 void ModelSeeds() {
-  std::string m =
-      "svm_type c_svc\nkernel_type rbf\ngamma 0.5\nnr_class 2\ntotal_sv 2\nrho 0.1\n"
-      "label 1 -1\nnr_sv 1 1\nSV\n";
-  for (int sign : {1, -1}) {
-    absl::StrAppend(&m, sign);
-    for (int i = 1; i <= floorwatch::kPatchFeatureCount; ++i) absl::StrAppend(&m, " ", i, ":", 0.05 * sign * i);
-    m += "\n";
-  }
-  Write("model_files", "patch-svm", Selected(0, m));
-  std::string s = absl::StrCat("floorwatch-scale v1\n", floorwatch::kPatchFeatureCount, "\n");
-  for (int i = 0; i < floorwatch::kPatchFeatureCount; ++i) absl::StrAppend(&s, "0 ", i + 1, "\n");
-  Write("model_files", "patch-scale", Selected(1, s));
+  Write("model_files", "patch-svm", Selected(0, floorwatch::fuzz::TinyPatchModel()));
+  Write("model_files", "patch-scale", Selected(1, floorwatch::fuzz::TinyPatchScale()));
   Write("model_files", "metadata-yaml",
         Selected(2, absl::StrCat("feature_version: ", floorwatch::kFeatureVersion,
                                  "\npatch_threshold: 0.1\ncluster_threshold: -0.2\n"

@@ -98,7 +98,12 @@ TEST(PatchFeaturesTest, ShapeFromVoxelCentroidsAveragesAxialNoiseAway) {
   std::normal_distribution<float> noise(0.0f, 0.01f);
   Patch p;
   std::vector<Eigen::Vector3f> pts;
-  Eigen::Vector3f sum[2][2] = {};
+  // Eigen's default constructor leaves a vector uninitialised, `= {}` too:
+  // zeroed explicitly (the ASan build's stack showed the garbage).
+  Eigen::Vector3f sum[2][2];
+  for (auto& row : sum) {
+    for (auto& v : row) v.setZero();
+  }
   int count[2][2] = {};
   for (int i = 0; i < 24; ++i) {
     for (int j = 0; j < 24; ++j) {

@@ -13,8 +13,9 @@
 # written to build-fuzz/fuzz-artifacts/<target>/ and fails the run. A found
 # input, once fixed, is copied into tests/fuzz/corpus/<target>/ so that the
 # ordinary test suite replays it (ctest -L fuzz).
-# Not part of CI (the instrumented build takes about 20 minutes on 2
-# cores); docs/service.md, "Fuzzing", has the last campaign.
+# Not part of CI (the instrumented build of the targets takes about 5
+# minutes on 2 cores, and a campaign as long as it is given);
+# docs/service.md, "Fuzzing", has the last campaign.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 all=(sequence_files map_files image pcd model_files frame_request options patrol_stream)

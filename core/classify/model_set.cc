@@ -98,15 +98,20 @@ absl::StatusOr<ModelSet> LoadModelSet(const std::string& dir) {
   auto patch = SvmClassifier::Load(dir + "/patch.svm", dir + "/patch.scale");
   if (!patch.ok()) return patch.status();
   {
-    // Table I's 16 features, or 21 with the context; the metadata must say which.
-    const bool context = set.detector_options.classifier().patch_context_features();
-    const int expected = PatchFeatureCount(context);
+    // Table I's 16 features, 21 with the context, one more with the range;
+    // the metadata must say which.
+    const auto& co = set.detector_options.classifier();
+    const bool context = co.patch_context_features();
+    const bool range = co.patch_range_feature();
+    const int expected = PatchFeatureCount(context, range);
     if (patch->dimensions() != expected) {
       return absl::FailedPreconditionError(absl::StrCat(
           dir, "/patch.svm has ", patch->dimensions(), " features, but its metadata.yaml says ",
           expected, " (detector.classifier.patch_context_features: ", context ? "true" : "false",
-          "); this build knows ", PatchFeatureCount(false), " (Table I) or ", PatchFeatureCount(true),
-          " (with the context)"));
+          ", patch_range_feature: ", range ? "true" : "false", "); this build knows ",
+          PatchFeatureCount(false), " (Table I), ", PatchFeatureCount(true), " (with the context), ",
+          PatchFeatureCount(false, true), " (with the range) or ", PatchFeatureCount(true, true),
+          " (both)"));
     }
   }
   set.patch = std::make_shared<const SvmClassifier>(*std::move(patch));
@@ -114,20 +119,22 @@ absl::StatusOr<ModelSet> LoadModelSet(const std::string& dir) {
     auto cluster = SvmClassifier::Load(dir + "/cluster.svm", dir + "/cluster.scale");
     if (!cluster.ok()) return cluster.status();
     // Table II's 9 features, 15 with the height profile, 12 with the
-    // context, 18 with both; the models' metadata (detector options) must
-    // say the same.
+    // context, 18 with both, one more with the range; the models' metadata
+    // (detector options) must say the same.
     const auto& co = set.detector_options.classifier();
     const bool heights = co.cluster_height_features();
     const bool context = co.cluster_context_features();
-    const int expected = ClusterFeatureCount(heights, context);
+    const bool range = co.cluster_range_feature();
+    const int expected = ClusterFeatureCount(heights, context, range);
     if (cluster->dimensions() != expected) {
       return absl::FailedPreconditionError(absl::StrCat(
           dir, "/cluster.svm has ", cluster->dimensions(), " features, but its metadata.yaml says ",
           expected, " (detector.classifier.cluster_height_features: ", heights ? "true" : "false",
-          ", cluster_context_features: ", context ? "true" : "false", "); this build knows ",
+          ", cluster_context_features: ", context ? "true" : "false",
+          ", cluster_range_feature: ", range ? "true" : "false", "); this build knows ",
           ClusterFeatureCount(false, false), " (the paper's), ", ClusterFeatureCount(true, false),
-          " (with the height profile), ", ClusterFeatureCount(false, true), " (with the context) or ",
-          ClusterFeatureCount(true, true), " (both)"));
+          " (with the height profile), ", ClusterFeatureCount(false, true), " (with the context), ",
+          ClusterFeatureCount(true, true), " (both), or one more of each with the range"));
     }
     set.cluster = std::make_shared<const SvmClassifier>(*std::move(cluster));
   }

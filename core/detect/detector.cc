@@ -91,16 +91,19 @@ class SupervoxelDetector final : public DetectorInterface {
                                                    : models.cluster_threshold.value_or(c.cluster_threshold());
     // The cluster SVM's input decides the cluster feature set; without one
     // (training collects cluster samples) the options do.
-    patch_context_ = models.has_patch() ? models.patch->dimensions() == PatchFeatureCount(true)
-                                        : c.patch_context_features();
-    if (models.has_cluster()) {
-      const int dims = models.cluster->dimensions();
-      cluster_heights_ = dims == ClusterFeatureCount(true, false) || dims == ClusterFeatureCount(true, true);
-      cluster_context_ = dims == ClusterFeatureCount(false, true) || dims == ClusterFeatureCount(true, true);
-    } else {
-      cluster_heights_ = c.cluster_height_features();
-      cluster_context_ = c.cluster_context_features();
-    }
+    // (LoadModelSet has checked the sizes against the metadata; models made
+    // in memory of another size compute Table I's and Table II's sets and
+    // the SVM refuses them.)
+    PatchFeatureSet patch_set{c.patch_context_features(), c.patch_range_feature()};
+    if (models.has_patch()) PatchFeatureSetOf(models.patch->dimensions(), &patch_set);
+    patch_context_ = patch_set.context;
+    patch_range_ = patch_set.range;
+    ClusterFeatureSet cluster_set{c.cluster_height_features(), c.cluster_context_features(),
+                                  c.cluster_range_feature()};
+    if (models.has_cluster()) ClusterFeatureSetOf(models.cluster->dimensions(), &cluster_set);
+    cluster_heights_ = cluster_set.heights;
+    cluster_context_ = cluster_set.context;
+    cluster_range_ = cluster_set.range;
   }
 
   std::string name() const override { return reference_ ? "reference" : "supervoxel"; }
@@ -134,6 +137,12 @@ class SupervoxelDetector final : public DetectorInterface {
     }
     if (patch_context_) {
       AppendPatchContextFeatures(patches, options_.classifier().patch_context_radius_m(), &features);
+    }
+    const Eigen::Vector3d camera = roi.T_work_camera.translation();
+    if (patch_range_) {
+      for (size_t i = 0; i < patches.size(); ++i) {
+        features[i].push_back(static_cast<float>((patches[i].centroid.cast<double>() - camera).norm()));
+      }
     }
     r.timings.patch_features_ms = lap.Lap();
 
@@ -192,6 +201,7 @@ class SupervoxelDetector final : public DetectorInterface {
         const auto f = ClusterContext(ctx, members, &scratch);
         d.features.insert(d.features.end(), f.begin(), f.end());
       }
+      if (cluster_range_) d.features.push_back(static_cast<float>((d.centroid - camera).norm()));
       return d;
     };
     std::vector<ClusterDescription> desc;
@@ -366,6 +376,8 @@ class SupervoxelDetector final : public DetectorInterface {
   double cluster_threshold_ = 0;
   bool cluster_heights_ = false;
   bool cluster_context_ = false;
+  bool patch_range_ = false;    // ... and the patch's range, last
+  bool cluster_range_ = false;  // the cluster SVM takes the cluster's range, last
 };
 
 class BaselineDetector final : public DetectorInterface {

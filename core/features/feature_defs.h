@@ -25,17 +25,59 @@ inline constexpr int kClusterContextFeatureCount = 3;
 // Table I's 16 (ClassifierOptions::patch_context_features;
 // PatchContextFeatures in patch_features.h).
 inline constexpr int kPatchContextFeatureCount = 5;
-constexpr int PatchFeatureCount(bool context) {
-  return kPatchFeatureCount + (context ? kPatchContextFeatureCount : 0);
+// Beyond the paper: the range of a patch or a cluster, metres from the
+// camera, appended last (ClassifierOptions::patch_range_feature and
+// cluster_range_feature).
+inline constexpr int kRangeFeatureCount = 1;
+constexpr int PatchFeatureCount(bool context, bool range = false) {
+  return kPatchFeatureCount + (context ? kPatchContextFeatureCount : 0) + (range ? kRangeFeatureCount : 0);
 }
-// The cluster feature count of a set: 9, 15 (heights), 12 (context) or 18.
+// The cluster feature count of a set: 9, 15 (heights), 12 (context) or 18,
+// each one more with the range.
 // The cluster features that are counts of patches (num_positive and the
 // four decision bins), which TrainingOptions::cluster_log_counts scales as
 // log(1 + n).
 inline constexpr int kClusterLog1pFeatures[] = {3, 5, 6, 7, 8};
-constexpr int ClusterFeatureCount(bool heights, bool context) {
+constexpr int ClusterFeatureCount(bool heights, bool context, bool range = false) {
   return kClusterFeatureCount + (heights ? kClusterHeightFeatureCount : 0) +
-         (context ? kClusterContextFeatureCount : 0);
+         (context ? kClusterContextFeatureCount : 0) + (range ? kRangeFeatureCount : 0);
+}
+
+// Which optional sets a patch SVM of `dims` inputs takes; false when no set
+// has that many. The counts are distinct: 16, 17, 21, 22.
+struct PatchFeatureSet {
+  bool context = false;
+  bool range = false;
+};
+constexpr bool PatchFeatureSetOf(int dims, PatchFeatureSet* set) {
+  for (int c = 0; c < 2; ++c) {
+    for (int r = 0; r < 2; ++r) {
+      if (PatchFeatureCount(c != 0, r != 0) == dims) {
+        *set = {c != 0, r != 0};
+        return true;
+      }
+    }
+  }
+  return false;
+}
+// The same for a cluster SVM: 9, 10, 12, 13, 15, 16, 18, 19.
+struct ClusterFeatureSet {
+  bool heights = false;
+  bool context = false;
+  bool range = false;
+};
+constexpr bool ClusterFeatureSetOf(int dims, ClusterFeatureSet* set) {
+  for (int h = 0; h < 2; ++h) {
+    for (int c = 0; c < 2; ++c) {
+      for (int r = 0; r < 2; ++r) {
+        if (ClusterFeatureCount(h != 0, c != 0, r != 0) == dims) {
+          *set = {h != 0, c != 0, r != 0};
+          return true;
+        }
+      }
+    }
+  }
+  return false;
 }
 
 }  // namespace floorwatch

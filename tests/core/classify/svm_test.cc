@@ -848,4 +848,58 @@ TEST(ModelSetTest, PatchSvmDimensionsMustMatchThePatchContextOption) {
 }
 
 }  // namespace
+TEST(ModelSetTest, RangeFeatureSizesMustMatchTheOptions) {
+  std::vector<std::vector<float>> p17, c10;
+  std::vector<int> y17, y10;
+  MakeBlobs(40, PatchFeatureCount(false, true), 3, &p17, &y17);
+  MakeBlobs(40, ClusterFeatureCount(false, false, true), 5, &c10, &y10);
+  ModelSet set;
+  set.patch = std::make_shared<SvmClassifier>(*SvmClassifier::Train(p17, y17, 1, 0.1));
+  set.cluster = std::make_shared<SvmClassifier>(*SvmClassifier::Train(c10, y10, 1, 0.1));
+  set.metadata_yaml =
+      "detector: {\"classifier\": {\"patch_range_feature\": true, \"cluster_range_feature\": true}}\n";
+  ScopedDir dir;
+  ASSERT_TRUE(SaveModelSet(set, dir.path()).ok());
+  auto loaded = LoadModelSet(dir.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  EXPECT_EQ(loaded->patch->dimensions(), 17);
+  EXPECT_EQ(loaded->cluster->dimensions(), 10);
+
+  // The cluster option missing: the 10-feature cluster SVM is refused, naming it.
+  std::ofstream(dir.file("metadata.yaml"))
+      << "feature_version: " << kFeatureVersion << "\n"
+      << "detector: {\"classifier\": {\"patch_range_feature\": true}}\n";
+  auto refused = LoadModelSet(dir.path());
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(std::string(refused.status().message()), ::testing::HasSubstr("cluster_range_feature"));
+
+  // The patch option missing: the 17-feature patch SVM is refused.
+  std::ofstream(dir.file("metadata.yaml")) << "feature_version: " << kFeatureVersion << "\n";
+  auto refused_patch = LoadModelSet(dir.path());
+  EXPECT_EQ(refused_patch.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(std::string(refused_patch.status().message()), ::testing::HasSubstr("patch_range_feature"));
+}
+
+TEST(FeatureDefsTest, EveryFeatureSetHasItsOwnSize) {
+  for (int dims = 0; dims < 40; ++dims) {
+    PatchFeatureSet p;
+    if (PatchFeatureSetOf(dims, &p)) {
+      EXPECT_EQ(PatchFeatureCount(p.context, p.range), dims);
+    }
+    ClusterFeatureSet c;
+    if (ClusterFeatureSetOf(dims, &c)) {
+      EXPECT_EQ(ClusterFeatureCount(c.heights, c.context, c.range), dims);
+    }
+  }
+  int patch_sets = 0, cluster_sets = 0;
+  PatchFeatureSet p;
+  ClusterFeatureSet c;
+  for (int dims = 0; dims < 40; ++dims) {
+    patch_sets += PatchFeatureSetOf(dims, &p);
+    cluster_sets += ClusterFeatureSetOf(dims, &c);
+  }
+  EXPECT_EQ(patch_sets, 4);    // no two sets share a size
+  EXPECT_EQ(cluster_sets, 8);
+}
+
 }  // namespace floorwatch

@@ -441,6 +441,56 @@ TEST(DetectorTest, PatchContextFeaturesFollowTheOptionAndThenThePatchModel) {
   EXPECT_EQ(by_model16->patch_features[0].size(), static_cast<size_t>(kPatchFeatureCount));
 }
 
+TEST(DetectorTest, RangeFeaturesAreTheDistanceFromTheCameraAppendedLast) {
+  const std::vector<Frame> frames = TrainingFrames();
+  ASSERT_TRUE(frames[0].T_map_camera.has_value());
+  const Eigen::Vector3d camera = frames[0].T_map_camera->translation();
+  DetectRequest req;
+  req.keep_features = true;
+  req.skip_cluster_svm = true;
+  v1::DetectorOptions ranged;
+  ranged.mutable_classifier()->set_patch_range_feature(true);
+  ranged.mutable_classifier()->set_cluster_range_feature(true);
+  // A patch SVM trained on Table I's 16, so that there are clusters to
+  // describe; the options then add the range to the clusters only.
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  auto bare = CreateSupervoxelDetector({}, {});
+  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
+  ModelSet models;
+  auto patch = SvmClassifier::Train(px, py, 1, 0.1);
+  ASSERT_TRUE(patch.ok());
+  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+  auto plain = CreateSupervoxelDetector({}, models)->Detect(frames[0], req);
+  auto more = CreateSupervoxelDetector(ranged, models)->Detect(frames[0], req);
+  ASSERT_TRUE(plain.ok() && more.ok());
+  ASSERT_FALSE(more->clusters.empty());
+  ASSERT_EQ(plain->cluster_features.size(), more->cluster_features.size());
+  for (size_t c = 0; c < more->cluster_features.size(); ++c) {
+    ASSERT_EQ(more->cluster_features[c].size(), static_cast<size_t>(ClusterFeatureCount(false, false, true)));
+    for (int k = 0; k < kClusterFeatureCount; ++k) {
+      EXPECT_EQ(more->cluster_features[c][k], plain->cluster_features[c][k]);
+    }
+    // Everything the sensor sees lies 0.5-4.5 m from it.
+    EXPECT_GT(more->cluster_features[c][kClusterFeatureCount], 0.5f);
+    EXPECT_LT(more->cluster_features[c][kClusterFeatureCount], 4.6f);
+  }
+  // The patch SVM (16 inputs) decides its own set: no range for the patches.
+  EXPECT_EQ(more->patch_features[0].size(), static_cast<size_t>(kPatchFeatureCount));
+
+  // Without a patch SVM the option decides: 17 features, the last the
+  // distance from the camera to the patch centroid.
+  auto patches = CreateSupervoxelDetector(ranged, {})->Detect(frames[0], req);
+  ASSERT_TRUE(patches.ok());
+  ASSERT_EQ(patches->patch_features.size(), patches->patches.size());
+  ASSERT_FALSE(patches->patches.empty());
+  for (size_t i = 0; i < patches->patches.size(); ++i) {
+    ASSERT_EQ(patches->patch_features[i].size(), static_cast<size_t>(PatchFeatureCount(false, true)));
+    const Eigen::Vector3d centroid = patches->patches[i].centroid.cast<double>();
+    EXPECT_NEAR(patches->patch_features[i][kPatchFeatureCount], (centroid - camera).norm(), 1e-4);
+  }
+}
+
 TEST(DetectorTest, ContextFeaturesFollowTheOptionAndThenTheClusterModel) {
   const std::vector<Frame> frames = TrainingFrames();
   auto bare = CreateSupervoxelDetector({}, {});

@@ -117,6 +117,30 @@ std::string ClearedNote(const std::string& merged_into, const std::string& resol
   return "";
 }
 
+// The next message of a server-streaming call. A message that does not
+// parse (protobuf refuses, among others, a string field that is not UTF-8)
+// makes Read return false just as the end of the stream does, and gRPC's
+// Finish then waits for the messages after it, which nobody reads: the
+// call would hang for good (found by tests/fuzz client_replies). A stream
+// that has ended answers every Read with false at once, so after a false
+// up to kMaxUnreadable more Reads tell the two apart: a message after the
+// false means the false was one that did not parse, counted in
+// *unreadable. (Only for streams whose server goes on writing without
+// being asked, as WatchAlerts does: on Patrol the next answer waits for
+// the next frame.)
+constexpr int kMaxUnreadable = 64;
+template <typename Reader, typename Message>
+bool ReadNext(Reader* reader, Message* m, int* unreadable) {
+  if (reader->Read(m)) return true;
+  for (int k = 1; k <= kMaxUnreadable; ++k) {
+    if (reader->Read(m)) {
+      *unreadable += k;
+      return true;
+    }
+  }
+  return false;
+}
+
 // ---------------------------------------------------------------- frames
 
 v1::SessionStart MakeStart(const std::string& robot, const std::string& site,
@@ -446,7 +470,15 @@ int RunWatch(const WatchArgs& a) {
     const bool reached = channel->GetState(false) == GRPC_CHANNEL_READY;
     v1::AlertEvent e;
     bool got_any = false;
-    while (reader->Read(&e)) {
+    int unreadable = 0;
+    while (ReadNext(reader.get(), &e, &unreadable)) {
+      if (unreadable > 0) {
+        std::cerr << absl::StrFormat(
+            "floorwatch watch: skipped %d message(s) from the server that are not valid alert "
+            "events (broken bytes, or a string field that is not UTF-8)\n",
+            unreadable);
+        unreadable = 0;
+      }
       got_any = true;
       backoff = 0.25;
       if (e.sequence() <= last) continue;  // at-least-once: drop a redelivery

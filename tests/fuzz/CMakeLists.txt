@@ -37,6 +37,13 @@ if(TARGET floorwatch_server)
 endif()
 if(TARGET floorwatch_server_testing)
   floorwatch_fuzz_target(patrol_stream DEPS floorwatch_server_testing floorwatch::server)
+  # The client's service commands, compiled in from client/ (the
+  # `floorwatch` program is an executable, not a library).
+  floorwatch_fuzz_target(client_replies DEPS floorwatch_server_testing floorwatch::client_connection
+                         floorwatch::server_convert floorwatch::io floorwatch::sim floorwatch::common
+                         CLI11::CLI11 absl::str_format)
+  target_sources(client_replies_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/client/service_commands.cc
+                 ${PROJECT_SOURCE_DIR}/client/patrol_png.cc)
 endif()
 
 # Writes the seed corpus of the frame targets (small synthetic frames as

@@ -13,6 +13,8 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <grpcpp/grpcpp.h>
+
 #include "absl/strings/str_cat.h"
 #include "core/features/feature_defs.h"
 #include "core/io/image_io.h"
@@ -204,6 +206,87 @@ void PatrolSeeds() {
                                              Record(1, U16Pair(50, 1500)) + Record(1, U16Pair(40, 1500)));
 }
 
+void ClientSeeds() {
+  namespace v1 = floorwatch::v1;
+  auto position = [](v1::Vector3* p, double x, double y) {
+    p->set_x(x);
+    p->set_y(y);
+  };
+  // stream: started, three frames (a detection, one the map rejects, an
+  // alert), the end of the patrol, then the site's alerts.
+  v1::PatrolResponse started;
+  started.mutable_started()->set_session_id("s-1");
+  started.mutable_started()->set_detector("supervoxel");
+  started.mutable_started()->set_max_fps(30);
+  std::string stream = Record(0, started.SerializeAsString());
+  for (int i = 0; i < 3; ++i) {
+    v1::PatrolResponse r;
+    v1::FrameResult* f = r.mutable_frame();
+    f->set_timestamp_s(0.1 * i);
+    v1::Detection* d = f->add_kept();
+    position(d->mutable_centroid(), 1.0 + 0.1 * i, 0.5);
+    d->set_score(0.8);
+    if (i == 1) {
+      v1::Detection* m = f->add_map_rejected();
+      position(m->mutable_centroid(), -1.0, 1.0);
+      m->set_map_reason("occupied");
+    }
+    if (i == 2) {
+      v1::AlertEvent* e = f->add_alerts();
+      e->set_type(v1::AlertEvent::CONFIRMED);
+      e->set_alert_id("alert-1");
+      e->set_sequence(1);
+      position(e->mutable_position(), 1.1, 0.5);
+      v1::ValidatedPerson* p = f->add_people();
+      p->set_alert_id("alert-1");
+      position(p->mutable_position(), 1.1, 0.5);
+      p->set_num_detections(3);
+    }
+    f->add_diagnostics("a server note");
+    stream += Record(0, r.SerializeAsString());
+  }
+  v1::ListAlertsResponse list;
+  v1::Alert* a = list.add_alerts();
+  a->set_alert_id("alert-1");
+  a->set_active(true);
+  position(a->mutable_position(), 1.1, 0.5);
+  a->set_num_detections(3);
+  list.set_last_sequence(1);
+  stream += Record(3, list.SerializeAsString());
+  Write("client_replies", "stream", Selected(0, stream));
+  // watch: two events, a redelivery, an UNAVAILABLE drop, then one more.
+  std::string watch;
+  for (uint64_t seq : {1, 2, 2}) {
+    v1::AlertEvent e;
+    e.set_type(seq == 1 ? v1::AlertEvent::CONFIRMED : v1::AlertEvent::CLEARED);
+    e.set_sequence(seq);
+    e.set_alert_id("alert-1");
+    e.set_site_id("home");
+    position(e.mutable_position(), 2.0, -0.5);
+    watch += Record(1, e.SerializeAsString());
+  }
+  watch += Record(5, std::string(1, static_cast<char>(grpc::StatusCode::UNAVAILABLE)) + "dropped");
+  Write("client_replies", "watch", Selected(1, watch));
+  // status: the server's info, then its alerts.
+  v1::ServerInfo info;
+  info.set_version("0.1.0");
+  info.set_serving(true);
+  info.set_max_fps(15);
+  v1::SiteInfo* site = info.add_sites();
+  site->set_site_id("home");
+  site->set_width(80);
+  site->set_height(80);
+  site->set_resolution_m(0.05);
+  info.mutable_counters()->set_alerts_unlogged(1);
+  Write("client_replies", "status", Selected(2, Record(2, info.SerializeAsString()) + Record(3, list.SerializeAsString())));
+  // resolve: the resolved alert and its event.
+  v1::ResolveAlertResponse resolved;
+  resolved.mutable_alert()->set_alert_id("alert-1");
+  resolved.mutable_alert()->set_resolved_by("fuzz");
+  resolved.mutable_event()->set_sequence(3);
+  Write("client_replies", "resolve", Selected(3, Record(4, resolved.SerializeAsString())));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -219,5 +302,6 @@ int main(int argc, char** argv) {
   ModelSeeds();
   OptionSeeds();
   PatrolSeeds();
+  ClientSeeds();
   return 0;
 }

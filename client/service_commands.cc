@@ -230,10 +230,28 @@ int RunStream(const StreamArgs& a) {
   v1::PatrolResponse resp;
   if (!stream->Write(req) || !stream->Read(&resp) || !resp.has_started()) {
     stream->WritesDone();
-    std::cerr << "floorwatch stream: " << StatusText(stream->Finish()) << "\n";
+    const grpc::Status status = stream->Finish();
+    std::cerr << "floorwatch stream: "
+              << (status.ok() ? std::string("the server did not answer the session start with "
+                                            "`started` (is it a floorwatch-server?)")
+                              : StatusText(status))
+              << "\n";
     return 1;
   }
-  const double max_fps = resp.started().max_fps();
+  // The server's frame-rate limit: 0 (none) or 0.001..10000 fps, a frame
+  // at least every 1000 s (its config allows up to 10000). Anything else
+  // (NaN, negative, a rate whose period overflows the clock; found by
+  // tests/fuzz client_replies) is not a limit this client can keep: it says
+  // so and sends as fast as the server answers, as --rate max does without
+  // a limit.
+  double max_fps = resp.started().max_fps();
+  if (max_fps != 0 && !(max_fps >= 0.001 && max_fps <= 10000)) {
+    std::cerr << absl::StrFormat(
+        "floorwatch stream: the server's max_fps %g is not a frame rate this client can keep "
+        "(0.001..10000); frames are sent as fast as it answers\n",
+        max_fps);
+    max_fps = 0;
+  }
   std::cerr << absl::StrFormat("session %s on site %s, detector %s, %zu frames\n",
                                resp.started().session_id(), site, resp.started().detector(),
                                seq->size());

@@ -16,6 +16,8 @@
 //   op % 6 == 4: a ResolveAlertResponse for ResolveAlert,
 //   op % 6 == 5: the status ending the next call: code = first byte % 17,
 //                the message the rest.
+// (A `started` reply's max_fps in [0.001, 1) is raised to 1, so that the
+// client's pacing stays within the time limit.)
 // Patrol answers each request with the next PatrolResponse and ends the
 // call with the next status (OK when none) once they run out; WatchAlerts
 // sends every queued event and ends with the next status (NOT_FOUND when
@@ -83,6 +85,11 @@ class ScriptedServer final : public v1::FallDetector::Service {
         if (g_script.patrol.empty()) return PopStatus(grpc::Status::OK);
         reply = Pop<v1::PatrolResponse>(&g_script.patrol);
       }
+      // A limit of 0.001-1 fps is one the client keeps by waiting 1-1000 s
+      // per frame, as it should; raised to 1 fps so that an input stays
+      // within the fuzzer's time limit. Other values reach the client.
+      const double fps = reply.started().max_fps();
+      if (reply.has_started() && fps >= 0.001 && fps < 1) reply.mutable_started()->set_max_fps(1);
       if (!stream->Write(reply)) break;
     }
     std::lock_guard<std::mutex> lock(g_mu);

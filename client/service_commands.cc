@@ -266,6 +266,9 @@ int RunStream(const StreamArgs& a) {
   const auto begin = Clock::now();
   const double t0 = seq->size() ? seq->frames()[0].timestamp : 0.0;
   auto next_send = Clock::now();
+  // The stream ended before the sequence did, by the server (a status) or by
+  // an answer that does not parse.
+  bool cut_short = false;
   g_stream_signal.store(0);
   std::signal(SIGINT, OnStreamSignal);
   std::signal(SIGTERM, OnStreamSignal);
@@ -288,7 +291,10 @@ int RunStream(const StreamArgs& a) {
     req.Clear();
     server::FrameToProto(*frame, req.mutable_frame());
     const auto sent = Clock::now();
-    if (!stream->Write(req) || !stream->Read(&resp)) break;
+    if (!stream->Write(req) || !stream->Read(&resp)) {
+      cut_short = true;
+      break;
+    }
     latencies.push_back(std::chrono::duration<double, std::milli>(Clock::now() - sent).count());
     last = resp.frame();
     if (frame->T_map_camera) picture.path.push_back(frame->T_map_camera->translation().head<2>());
@@ -406,6 +412,12 @@ int RunStream(const StreamArgs& a) {
   if (!status.ok()) {
     std::cerr << "floorwatch stream: " << StatusText(status) << "\n";
     return 1;
+  }
+  if (cut_short && interrupted == 0) {
+    std::cerr << absl::StrFormat(
+        "floorwatch stream: the stream ended after %zu of %zu frames with the server's OK: it "
+        "stopped answering, or sent an answer that is not a valid PatrolResponse\n",
+        latencies.size(), seq->size());
   }
   if (interrupted != 0) return 128 + interrupted;  // as the shell reports a signal
   return latencies.size() == seq->size() && !png_failed ? 0 : 1;

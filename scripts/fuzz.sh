@@ -18,7 +18,7 @@
 # docs/service.md, "Fuzzing", has the last campaign.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-all=(sequence_files map_files image pcd model_files frame_request options patrol_stream client_replies)
+all=(sequence_files map_files image pcd model_files frame_request options patrol_stream alert_requests client_replies)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 for t in "${targets[@]}"; do

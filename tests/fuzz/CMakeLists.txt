@@ -37,6 +37,7 @@ if(TARGET floorwatch_server)
 endif()
 if(TARGET floorwatch_server_testing)
   floorwatch_fuzz_target(patrol_stream DEPS floorwatch_server_testing floorwatch::server)
+  floorwatch_fuzz_target(alert_requests DEPS floorwatch_server_testing floorwatch::server)
   # The client's service commands, compiled in from client/ (the
   # `floorwatch` program is an executable, not a library).
   floorwatch_fuzz_target(client_replies DEPS floorwatch_server_testing floorwatch::client_connection

@@ -206,6 +206,38 @@ void PatrolSeeds() {
                                              Record(1, U16Pair(50, 1500)) + Record(1, U16Pair(40, 1500)));
 }
 
+void AlertRequestSeeds() {
+  namespace v1 = floorwatch::v1;
+  // Watch from the start, from a sequence far beyond the log, and one site.
+  v1::WatchAlertsRequest all;
+  v1::WatchAlertsRequest beyond;
+  beyond.set_after_sequence(1000000);
+  v1::WatchAlertsRequest home;
+  home.set_site_id("home");
+  Write("alert_requests", "watch", Record(0, all.SerializeAsString()) + Record(0, beyond.SerializeAsString()) +
+                                       Record(0, home.SerializeAsString()));
+  // List: everything, one site, an unknown site, the active ones, a window.
+  v1::ListAlertsRequest list;
+  std::string l = Record(1, list.SerializeAsString());
+  list.set_site_id("home");
+  l += Record(1, list.SerializeAsString());
+  list.set_site_id("nowhere");
+  l += Record(1, list.SerializeAsString());
+  list.Clear();
+  list.set_only_active(true);
+  l += Record(1, list.SerializeAsString());
+  list.Clear();
+  list.set_recent_s(60);
+  l += Record(1, list.SerializeAsString());
+  Write("alert_requests", "list", l);
+  // Resolve: an unknown id, then the first alert, then it again.
+  v1::ResolveAlertRequest unknown;
+  unknown.set_alert_id("home-1/0/1");
+  unknown.set_resolved_by("fuzz");
+  Write("alert_requests", "resolve", Record(2, unknown.SerializeAsString()) + Record(3, "carer") +
+                                         Record(3, "carer") + Record(0, all.SerializeAsString()));
+}
+
 void ClientSeeds() {
   namespace v1 = floorwatch::v1;
   auto position = [](v1::Vector3* p, double x, double y) {
@@ -302,6 +334,7 @@ int main(int argc, char** argv) {
   ModelSeeds();
   OptionSeeds();
   PatrolSeeds();
+  AlertRequestSeeds();
   ClientSeeds();
   return 0;
 }

@@ -116,7 +116,8 @@ make_data() {
 # cluster SVM on one negative per positive, so its sign stays the
 # decision rule.
 # This is the command of the shipped v38 (models/default/metadata.yaml),
-# kept as it is. For a new default, docs/results.md ("Latest round")
+# kept as it is. For a new default, docs/results.md ("Previous round:
+# bagging the patch SVM")
 # recommends fixing the cluster SVM's gamma at 2 (FLOORWATCH_TRAIN_ARGS=
 # "--cluster-log2g 1:1:1"): cross-validation on the training data cannot
 # tell 2 from 0.5, and the sets that got 0.5 lost 0.03 F0.5 through a noise

@@ -1,5 +1,6 @@
 #include "client/patrol_png.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/io/image_io.h"
@@ -21,9 +22,13 @@ void Put(RasterImage* img, int x, int y, uint8_t r, uint8_t g, uint8_t b) {
 absl::Status WritePatrolPng(const std::string& path, const OccupancyMap& map,
                             const PatrolPicture& picture, int scale) {
   RasterImage img = sim::PatrolPreview(map, picture.path, picture.truth, scale);
+  // Pixel of a map position. The positions come from a server's replies:
+  // NaN lands off the image, and anything far off it is held at 1e6 px so
+  // that the marks' offsets cannot overflow an int.
   auto to_px = [&](const Eigen::Vector2d& p, int* px, int* py) {
-    *px = static_cast<int>(std::lround((p.x() - map.origin_x) / map.resolution * scale));
-    *py = static_cast<int>(std::lround(img.height - (p.y() - map.origin_y) / map.resolution * scale));
+    auto clamp = [](double v) { return std::isnan(v) ? -1e6 : std::clamp(v, -1e6, 1e6); };
+    *px = static_cast<int>(std::lround(clamp((p.x() - map.origin_x) / map.resolution * scale)));
+    *py = static_cast<int>(std::lround(clamp(img.height - (p.y() - map.origin_y) / map.resolution * scale)));
   };
   int x, y;
   for (const auto& p : picture.rejected) {

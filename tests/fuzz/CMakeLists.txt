@@ -18,7 +18,9 @@ function(floorwatch_fuzz_target name)
     add_executable(${_target} ${name}_fuzz.cc replay_main.cc)
     add_test(NAME fuzz_corpus_${name}
              COMMAND ${_target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
-    set_tests_properties(fuzz_corpus_${name} PROPERTIES LABELS fuzz TIMEOUT 600)
+    # The whole corpus replays in seconds; a hang (the found inputs include
+    # one) fails within 2 minutes.
+    set_tests_properties(fuzz_corpus_${name} PROPERTIES LABELS fuzz TIMEOUT 120)
   endif()
   target_link_libraries(${_target} PRIVATE floorwatch_fuzz_util ${FW_DEPS})
   floorwatch_warnings(${_target})

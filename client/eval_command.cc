@@ -1,5 +1,5 @@
 // floorwatch eval --data DIR... [--models DIR] [--json FILE] [--report FILE.md]
-// [--pr-plot FILE.png] [--config FILE] [--fusion-config FILE] [--map-config FILE]: the paper's
+// [--pr-plot FILE.png] [--frames-log FILE.jsonl] [--config FILE] [--fusion-config FILE] [--map-config FILE]: the paper's
 // tables on labelled data.
 #include <iostream>
 
@@ -19,7 +19,7 @@ namespace {
 struct EvalArgs {
   std::vector<std::string> data;
   std::string models = kDefaultModelsDir;
-  std::string json, report, pr_plot, config, fusion_config, map_config;
+  std::string json, report, pr_plot, frames_log, config, fusion_config, map_config;
   int stride = 1;
   size_t max_frames = 0;
   int threads = 2;
@@ -39,6 +39,7 @@ int RunEval(const EvalArgs& a) {
   opts.max_frames_per_sequence = a.max_frames;
   opts.threads = a.threads;
   opts.reference_detector = a.reference;
+  opts.keep_frame_records = !a.frames_log.empty();
   if (!a.config.empty()) {
     const absl::Status s = MergeOptionsFromYamlFile(a.config, &opts.detector);
     if (!s.ok()) {
@@ -87,6 +88,7 @@ int RunEval(const EvalArgs& a) {
   };
   write(a.json, ReportJson(*report));
   write(a.report, ReportMarkdown(*report));
+  write(a.frames_log, FrameRecordsJsonl(*report));
   if (!a.pr_plot.empty()) {
     std::vector<PlotSeries> series;
     const std::array<uint8_t, 3> colours[] = {{20, 90, 220}, {220, 60, 30}, {20, 160, 60}, {150, 40, 170}};
@@ -117,6 +119,9 @@ void RegisterEvalCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--json", a->json, "Write the figures as JSON (the keys of ../shared/docs/reports.md)");
   sub->add_option("--report", a->report, "Write the tables as Markdown");
   sub->add_option("--pr-plot", a->pr_plot, "Write a precision-recall plot (PNG)");
+  sub->add_option("--frames-log", a->frames_log,
+                  "Write one JSON line per frame: each visible person, the single-view stage that lost "
+                  "them, and each false detection (README, \"Error analysis\")");
   sub->add_option("--config", a->config, "Detector options YAML");
   sub->add_option("--fusion-config", a->fusion_config,
                   "Multi-view FusionOptions YAML for Table V (default: the paper's values)");

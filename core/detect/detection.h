@@ -30,6 +30,7 @@ struct Detection {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // map frame (camera frame when no pose), m
   OrientedBox obb;                                      // same frame as centroid
   double score = 0.0;       // cluster-SVM decision value; > threshold = person
+  bool positive = false;    // the score passed the cluster's threshold (DetectionResult::clusters)
   int num_patches = 0;      // patches inside the cluster's extent
   int num_positive = 0;     // positive patches forming the cluster
   // Map verification (§III-B); true until a map check rejects it.

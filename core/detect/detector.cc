@@ -317,8 +317,9 @@ class SupervoxelDetector final : public DetectorInterface {
       d.num_patches = desc[c].num_patches;
       d.num_positive = desc[c].num_positive;
       d.score = scores[c];
+      d.positive = classify && d.score >= thresholds[c];
       r.clusters.push_back(d);
-      if (classify && d.score >= thresholds[c]) {
+      if (d.positive) {
         r.detections.push_back(d);
         positive_xy.push_back(centre.head<2>());
         positive_score.push_back(d.score);
@@ -442,8 +443,9 @@ class BaselineDetector final : public DetectorInterface {
       d.score = slack;
       d.num_patches = static_cast<int>(c.size());
       d.num_positive = static_cast<int>(c.size());
+      d.positive = slack > 0;
       r.clusters.push_back(d);
-      if (slack > 0) r.detections.push_back(d);
+      if (d.positive) r.detections.push_back(d);
       if (request.keep_features) {
         r.cluster_features.push_back({static_cast<float>(L), static_cast<float>(box.extents.z()),
                                       static_cast<float>(W), top, bottom,

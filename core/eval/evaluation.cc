@@ -29,6 +29,13 @@ struct Scored {
 struct FrameOutcome {
   std::vector<Eigen::Vector2d> people;   // visible people, map x, y
   std::vector<int> people_pixels;        // their visible pixels
+  std::vector<int> people_ids;
+  std::vector<PersonTrace> people_trace;  // where single view lost each
+  std::vector<int> sv_match;              // per single-view detection: person index or -1
+  std::vector<double> sv_person_share;    // per single-view detection
+  Eigen::Vector2d camera_xy = Eigen::Vector2d::Zero();
+  std::string sequence, source;
+  double timestamp = 0;
   std::vector<Detection> sv;             // single-view detections
   std::vector<Scored> sv_clusters;       // every classified cluster, for the PR sweep
   std::vector<Detection> baseline;
@@ -104,6 +111,66 @@ nlohmann::json MetricsJson(const CvMetrics& m, bool counts) {
 
 }  // namespace
 
+const char* SingleViewStageName(SingleViewStage stage) {
+  switch (stage) {
+    case SingleViewStage::kFound: return "found";
+    case SingleViewStage::kNoPatches: return "no_patches";
+    case SingleViewStage::kPatchSvm: return "patch_svm";
+    case SingleViewStage::kNeighbourFilter: return "neighbour_filter";
+    case SingleViewStage::kClustering: return "clustering";
+    case SingleViewStage::kClusterSvm: return "cluster_svm";
+    case SingleViewStage::kMatching: return "matching";
+  }
+  return "unknown";
+}
+
+PersonTrace TracePerson(const DetectionResult& result, int id, bool matched,
+                        double patch_positive_fraction) {
+  PersonTrace t;
+  bool in_cluster = false, in_positive_cluster = false;
+  int best = -1;  // the cluster of the best score
+  for (const PatchResult& p : result.patches) {
+    if (id == 0 || p.label != static_cast<uint32_t>(id) || p.label_fraction < patch_positive_fraction) continue;
+    ++t.patches;
+    t.positive += p.positive;
+    t.kept += p.kept;
+    if (p.cluster < 0 || p.cluster >= static_cast<int>(result.clusters.size())) continue;
+    const Detection& c = result.clusters[p.cluster];
+    in_cluster = true;
+    in_positive_cluster = in_positive_cluster || c.positive;
+    if (!t.best_cluster_score || c.score > *t.best_cluster_score ||
+        (c.score == *t.best_cluster_score && p.cluster < best)) {
+      t.best_cluster_score = c.score;
+      best = p.cluster;
+    }
+  }
+  if (best >= 0) {
+    int own = 0;
+    for (const PatchResult& p : result.patches) {
+      if (p.cluster != best) continue;
+      ++t.cluster_patches;
+      own += p.label == static_cast<uint32_t>(id) && p.label_fraction >= patch_positive_fraction;
+    }
+    t.cluster_own_share = t.cluster_patches > 0 ? static_cast<double>(own) / t.cluster_patches : 0.0;
+  }
+  if (matched) {
+    t.stage = SingleViewStage::kFound;
+  } else if (t.patches == 0) {
+    t.stage = SingleViewStage::kNoPatches;
+  } else if (t.positive == 0) {
+    t.stage = SingleViewStage::kPatchSvm;
+  } else if (t.kept == 0) {
+    t.stage = SingleViewStage::kNeighbourFilter;
+  } else if (!in_cluster) {
+    t.stage = SingleViewStage::kClustering;
+  } else if (!in_positive_cluster) {
+    t.stage = SingleViewStage::kClusterSvm;
+  } else {
+    t.stage = SingleViewStage::kMatching;
+  }
+  return t;
+}
+
 void RecordValidated(const std::vector<AlertEvent>& events, std::map<uint64_t, Eigen::Vector2d>* ever) {
   for (const AlertEvent& e : events) {
     if (e.type == AlertEventType::kCleared) {
@@ -162,10 +229,43 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
                 "people.txt lists people: eval scores against the labels (use `floorwatch detect` for "
                 "unlabelled data)"));
           }
-          o.people = VisiblePeopleXY(seq.sequence, frame, options.visibility, &o.people_pixels);
+          o.people = VisiblePeopleXY(seq.sequence, frame, options.visibility, &o.people_pixels,
+                                     &o.people_ids);
           auto r = sv[thread]->Detect(frame, request);
           if (!r.ok()) return Annotate(r.status(), frame.source);
           o.sv = r->detections;
+          MatchOneToOne(XY(o.sv), o.people, options.match_distance_m, &o.sv_match);
+          {
+            std::vector<bool> matched(o.people.size(), false);
+            for (int m : o.sv_match) {
+              if (m >= 0) matched[m] = true;
+            }
+            for (size_t p = 0; p < o.people.size(); ++p) {
+              o.people_trace.push_back(
+                  TracePerson(*r, o.people_ids[p], matched[p], options.patch_positive_fraction));
+            }
+          }
+          if (options.keep_frame_records) {
+            o.sequence = seq.sequence.info().name.empty() ? seq.sequence.dir() : seq.sequence.info().name;
+            o.source = frame.source;
+            o.timestamp = frame.timestamp;
+            if (frame.T_map_camera) o.camera_xy = frame.T_map_camera->translation().head<2>();
+            // Each detection's cluster (detections are copies of positive
+            // clusters) and the share of its patches that are a person's.
+            for (const Detection& d : o.sv) {
+              int cluster = -1;
+              for (size_t c = 0; c < r->clusters.size() && cluster < 0; ++c) {
+                if (r->clusters[c].positive && r->clusters[c].centroid == d.centroid) cluster = static_cast<int>(c);
+              }
+              int n = 0, person = 0;
+              for (const PatchResult& p : r->patches) {
+                if (cluster < 0 || p.cluster != cluster) continue;
+                ++n;
+                person += p.label != 0 && p.label_fraction >= options.patch_positive_fraction;
+              }
+              o.sv_person_share.push_back(n > 0 ? static_cast<double>(person) / n : 0.0);
+            }
+          }
           o.timings = r->timings;
           for (const Detection& c : r->clusters) o.sv_clusters.push_back({c.centroid.head<2>(), c.score});
           // Table II: patches by their labels, clusters by matching.
@@ -216,27 +316,76 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
       if (!o.people.empty()) ++dr.frames_with_people;
       ScoreFrame(XY(o.baseline), o.people, options.match_distance_m, &dr.baseline);
       ScoreFrame(XY(o.sv), o.people, options.match_distance_m, &dr.single_view);
-      {
-        std::vector<int> match;
-        MatchOneToOne(XY(o.sv), o.people, options.match_distance_m, &match);
-        std::vector<bool> found(o.people.size(), false);
-        for (int m : match) {
-          if (m >= 0) found[m] = true;
-        }
-        for (size_t p = 0; p < o.people.size() && p < o.people_pixels.size(); ++p) {
-          const int n = o.people_pixels[p];
-          const int b = n < 1000 ? 0 : n < 3000 ? 1 : n < 10000 ? 2 : 3;
-          ++dr.bucket_people[b];
-          dr.bucket_found[b] += found[p];
-        }
+      std::vector<bool> found(o.people.size(), false);
+      for (int m : o.sv_match) {
+        if (m >= 0) found[m] = true;
       }
-      std::vector<Detection> kept = o.sv;
-      if (verifiers[refs[i].sequence]) {
-        verifiers[refs[i].sequence]->VerifyAll(&kept);
-        kept.erase(std::remove_if(kept.begin(), kept.end(), [](const Detection& d) { return !d.map_ok; }),
-                   kept.end());
+      for (size_t p = 0; p < o.people.size() && p < o.people_pixels.size(); ++p) {
+        const int n = o.people_pixels[p];
+        const int b = n < 1000 ? 0 : n < 3000 ? 1 : n < 10000 ? 2 : 3;
+        ++dr.bucket_people[b];
+        dr.bucket_found[b] += found[p];
+      }
+      for (const PersonTrace& t : o.people_trace) ++dr.stage_people[static_cast<int>(t.stage)];
+      std::vector<Detection> verified = o.sv;
+      if (verifiers[refs[i].sequence]) verifiers[refs[i].sequence]->VerifyAll(&verified);
+      std::vector<Detection> kept;
+      for (const Detection& d : verified) {
+        if (d.map_ok) kept.push_back(d);
       }
       ScoreFrame(XY(kept), o.people, options.match_distance_m, &dr.single_view_map);
+      std::vector<int> map_match;
+      MatchOneToOne(XY(kept), o.people, options.match_distance_m, &map_match);
+      std::vector<bool> map_found(o.people.size(), false);
+      for (int m : map_match) {
+        if (m >= 0) map_found[m] = true;
+      }
+      for (size_t p = 0; p < o.people.size(); ++p) dr.map_rejected_people += found[p] && !map_found[p];
+      if (options.keep_frame_records) {
+        FrameRecord fr;
+        fr.dataset = dr.name;
+        fr.sequence = o.sequence;
+        fr.source = o.source;
+        fr.frame = refs[i].frame;
+        fr.timestamp = o.timestamp;
+        std::vector<int> base_match;
+        MatchOneToOne(XY(o.baseline), o.people, options.match_distance_m, &base_match);
+        std::vector<bool> base_found(o.people.size(), false);
+        for (int m : base_match) {
+          if (m >= 0) base_found[m] = true;
+        }
+        for (size_t p = 0; p < o.people.size(); ++p) {
+          PersonRecord pr;
+          pr.id = o.people_ids[p];
+          pr.xy = o.people[p];
+          pr.pixels = p < o.people_pixels.size() ? o.people_pixels[p] : 0;
+          pr.distance_m = (o.people[p] - o.camera_xy).norm();
+          pr.single_view = o.people_trace[p];
+          pr.baseline_found = base_found[p];
+          pr.map_found = map_found[p];
+          for (size_t d = 0; d < verified.size(); ++d) {
+            if (o.sv_match[d] == static_cast<int>(p) && !verified[d].map_ok) pr.map_reason = verified[d].map_reason;
+          }
+          fr.people.push_back(std::move(pr));
+        }
+        const std::vector<PersonLocation>& everyone = seqs[refs[i].sequence]->sequence.people();
+        for (size_t d = 0; d < verified.size(); ++d) {
+          if (o.sv_match[d] >= 0) continue;
+          FalseDetectionRecord f;
+          f.centroid = verified[d].centroid;
+          f.score = verified[d].score;
+          f.num_patches = verified[d].num_patches;
+          f.person_share = d < o.sv_person_share.size() ? o.sv_person_share[d] : 0.0;
+          for (const PersonLocation& q : everyone) {
+            const double dist = (Eigen::Vector2d(q.x, q.y) - f.centroid.head<2>()).norm();
+            if (f.nearest_person_m < 0 || dist < f.nearest_person_m) f.nearest_person_m = dist;
+          }
+          f.map_ok = verified[d].map_ok;
+          f.map_reason = verified[d].map_reason;
+          fr.false_detections.push_back(std::move(f));
+        }
+        report.frames.push_back(std::move(fr));
+      }
       if (o.patch_labelled) {
         report.has_patch_labels = true;
         report.patch.tp += o.patch.tp;
@@ -353,6 +502,12 @@ std::string ReportTables(const EvaluationReport& r) {
       absl::StrAppendFormat(&out, "  %s %d/%d", kBucket[b], d.bucket_found[b], d.bucket_people[b]);
     }
     absl::StrAppend(&out, "\n");
+    absl::StrAppend(&out, "  Visible people by the single-view stage that lost them:");
+    for (int k = 0; k < kSingleViewStages; ++k) {
+      absl::StrAppendFormat(&out, " %s %d", SingleViewStageName(static_cast<SingleViewStage>(k)),
+                            d.stage_people[k]);
+    }
+    absl::StrAppendFormat(&out, "; then map verification %d\n", d.map_rejected_people);
     absl::StrAppend(&out, "\n");
   }
   absl::StrAppend(&out, "Runtime of the single-view detector (one thread per frame)\n");
@@ -382,6 +537,12 @@ std::string ReportJson(const EvaluationReport& r) {
       dj["recall_by_visible_pixels"].push_back(
           {{"min_pixels", kLow[b]}, {"people", d.bucket_people[b]}, {"found", d.bucket_found[b]}});
     }
+    nlohmann::json stages = nlohmann::json::object();
+    for (int k = 0; k < kSingleViewStages; ++k) {
+      stages[SingleViewStageName(static_cast<SingleViewStage>(k))] = d.stage_people[k];
+    }
+    dj["single_view_stages"] = stages;
+    dj["map_rejected_people"] = d.map_rejected_people;
     dj["multi_view"] = nlohmann::json::array();
     for (const MultiViewRow& m : d.multi_view) {
       dj["multi_view"].push_back({{"sequence", m.sequence}, {"p", m.score.p}, {"tp", m.score.tp},
@@ -436,12 +597,72 @@ std::string ReportMarkdown(const EvaluationReport& r) {
       }
       absl::StrAppend(&out, "\n");
     }
+    absl::StrAppend(&out, "| Visible people | ");
+    for (int k = 0; k < kSingleViewStages; ++k) {
+      absl::StrAppend(&out, SingleViewStageName(static_cast<SingleViewStage>(k)), " | ");
+    }
+    absl::StrAppend(&out, "map rejected |\n|---|");
+    for (int k = 0; k <= kSingleViewStages; ++k) absl::StrAppend(&out, "---|");
+    absl::StrAppend(&out, "\n| single view | ");
+    for (int k = 0; k < kSingleViewStages; ++k) absl::StrAppend(&out, d.stage_people[k], " | ");
+    absl::StrAppend(&out, d.map_rejected_people, " |\n\n");
   }
   absl::StrAppend(&out, "### Runtime (single-view, one thread per frame)\n\n| Stage | median ms | mean ms | p99 ms |\n|---|---|---|---|\n");
   for (const StageStats& s : r.runtime) {
     absl::StrAppendFormat(&out, "| %s | %.2f | %.2f | %.2f |\n", s.stage, s.median_ms, s.mean_ms, s.p99_ms);
   }
   absl::StrAppendFormat(&out, "\n%.1f fps\n", r.fps);
+  return out;
+}
+
+std::string FrameRecordsJsonl(const EvaluationReport& r) {
+  std::string out;
+  auto round3 = [](double v) { return std::round(v * 1000.0) / 1000.0; };
+  for (const FrameRecord& f : r.frames) {
+    nlohmann::json j;
+    j["dataset"] = f.dataset;
+    j["sequence"] = f.sequence;
+    j["frame"] = f.frame;
+    j["source"] = f.source;
+    j["timestamp"] = f.timestamp;
+    j["people"] = nlohmann::json::array();
+    for (const PersonRecord& p : f.people) {
+      nlohmann::json pj = {{"id", p.id},
+                           {"x", round3(p.xy.x())},
+                           {"y", round3(p.xy.y())},
+                           {"pixels", p.pixels},
+                           {"distance_m", round3(p.distance_m)},
+                           {"single_view", SingleViewStageName(p.single_view.stage)},
+                           {"patches", p.single_view.patches},
+                           {"positive_patches", p.single_view.positive},
+                           {"kept_patches", p.single_view.kept},
+                           {"best_cluster_score", nullptr},
+                           {"baseline", p.baseline_found},
+                           {"single_view_map", p.map_found}};
+      if (p.single_view.best_cluster_score) {
+        pj["best_cluster_score"] = round3(*p.single_view.best_cluster_score);
+        pj["cluster_patches"] = p.single_view.cluster_patches;
+        pj["cluster_own_share"] = round3(p.single_view.cluster_own_share);
+      }
+      if (!p.map_reason.empty()) pj["map_reason"] = p.map_reason;
+      j["people"].push_back(pj);
+    }
+    j["false_detections"] = nlohmann::json::array();
+    for (const FalseDetectionRecord& d : f.false_detections) {
+      nlohmann::json dj = {{"x", round3(d.centroid.x())},
+                           {"y", round3(d.centroid.y())},
+                           {"z", round3(d.centroid.z())},
+                           {"score", round3(d.score)},
+                           {"patches", d.num_patches},
+                           {"person_share", round3(d.person_share)},
+                           {"nearest_person_m", nullptr},
+                           {"map_ok", d.map_ok}};
+      if (d.nearest_person_m >= 0) dj["nearest_person_m"] = round3(d.nearest_person_m);
+      if (!d.map_reason.empty()) dj["map_reason"] = d.map_reason;
+      j["false_detections"].push_back(dj);
+    }
+    out += j.dump() + "\n";
+  }
   return out;
 }
 

@@ -15,11 +15,13 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "core/classify/model_set.h"
+#include "core/detect/detection.h"
 #include "core/eval/frame_runner.h"
 #include "core/eval/matching.h"
 #include "core/fusion/fusion.h"
@@ -44,6 +46,70 @@ struct EvaluationOptions {
   // single-view rows instead of the fast pipeline: the same models, for
   // checking that the fast pre-processing keeps the accuracy.
   bool reference_detector = false;
+  // Keep a record of every frame (EvaluationReport::frames) for
+  // FrameRecordsJsonl: each visible person and where the single-view
+  // detector lost them, and each false detection.
+  bool keep_frame_records = false;
+};
+
+// Where the single-view detector lost a visible person, in the order of its
+// stages (TracePerson). The person's patches are those whose points are
+// mostly theirs (the training's patch_positive_fraction).
+enum class SingleViewStage {
+  kFound,            // a detection matched the person
+  kNoPatches,        // no patch is mostly the person: the crop, floor or outlier removal took them
+  kPatchSvm,         // patches, none positive
+  kNeighbourFilter,  // positive patches, none with enough positive neighbours
+  kClustering,       // kept patches, but in no cluster of min_cluster_patches
+  kClusterSvm,       // in clusters the cluster SVM rejected
+  kMatching,         // in a positive cluster, but no detection matched within 1 m (placed too far,
+                     // suppressed as the same body, or matched to someone else)
+};
+constexpr int kSingleViewStages = 7;
+const char* SingleViewStageName(SingleViewStage stage);
+
+struct PersonTrace {
+  SingleViewStage stage = SingleViewStage::kNoPatches;
+  int patches = 0;   // patches mostly of the person
+  int positive = 0;  // of them, positive
+  int kept = 0;      // of them, kept by the neighbour filter
+  std::optional<double> best_cluster_score;  // the highest cluster decision over their patches
+  // That cluster's patches, and the share of them that are mostly this person.
+  int cluster_patches = 0;
+  double cluster_own_share = 0;
+};
+
+// Traces person `id` through one frame's result (kept patches with labels,
+// DetectRequest::keep_patches); `matched` = a detection was matched to them.
+PersonTrace TracePerson(const DetectionResult& result, int id, bool matched,
+                        double patch_positive_fraction = 0.5);
+
+// One frame of floorwatch eval --frames-log.
+struct PersonRecord {
+  int id = 0;
+  Eigen::Vector2d xy = Eigen::Vector2d::Zero();  // people.txt, map frame
+  int pixels = 0;                                // valid in-range labelled pixels
+  double distance_m = 0;                         // on the floor, from the camera
+  PersonTrace single_view;
+  bool baseline_found = false;
+  bool map_found = false;         // single view + map verification found them
+  std::string map_reason;         // why map verification rejected their detection
+};
+struct FalseDetectionRecord {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double score = 0;
+  int num_patches = 0;
+  double person_share = 0;        // share of the cluster's patches that are mostly a person
+  double nearest_person_m = -1;   // to any person of people.txt, -1 when none
+  bool map_ok = true;
+  std::string map_reason;
+};
+struct FrameRecord {
+  std::string dataset, sequence, source;
+  size_t frame = 0;
+  double timestamp = 0;
+  std::vector<PersonRecord> people;
+  std::vector<FalseDetectionRecord> false_detections;  // single view, before map verification
 };
 
 struct PrPoint {
@@ -77,6 +143,11 @@ struct DatasetReport {
   static constexpr int kPixelBuckets = 4;
   int bucket_people[kPixelBuckets] = {0, 0, 0, 0};
   int bucket_found[kPixelBuckets] = {0, 0, 0, 0};
+  // Visible person-frames by the single-view stage that lost them
+  // (SingleViewStage order; [0] = found), and those found in single view
+  // that map verification then rejected.
+  int stage_people[kSingleViewStages] = {0, 0, 0, 0, 0, 0, 0};
+  int map_rejected_people = 0;
 };
 
 struct EvaluationReport {
@@ -86,6 +157,7 @@ struct EvaluationReport {
   CvMetrics patch, cluster;  // Table II over every dataset
   std::vector<StageStats> runtime;  // single-view stages over every frame
   double fps = 0;                   // 1000 / mean total ms, one thread per frame
+  std::vector<FrameRecord> frames;  // EvaluationOptions::keep_frame_records, in frame order
 };
 
 // FAILED_PRECONDITION when the models lack either SVM.
@@ -105,6 +177,8 @@ std::string ReportTables(const EvaluationReport& report);
 std::string ReportJson(const EvaluationReport& report);
 // Markdown with the tables, for docs/results.md.
 std::string ReportMarkdown(const EvaluationReport& report);
+// The frame records as JSON lines, one frame per line (docs/evaluation.md).
+std::string FrameRecordsJsonl(const EvaluationReport& report);
 
 }  // namespace floorwatch
 

@@ -82,15 +82,17 @@ absl::Status ForEachFrame(const std::vector<std::unique_ptr<OpenedSequence>>& se
 
 std::vector<Eigen::Vector2d> VisiblePeopleXY(const Sequence& seq, const Frame& frame,
                                              const VisibilityOptions& options,
-                                             std::vector<int>* pixels) {
+                                             std::vector<int>* pixels, std::vector<int>* ids) {
   std::vector<Eigen::Vector2d> xy;
   if (pixels) pixels->clear();
+  if (ids) ids->clear();
   const PointCloud cloud = FrameCloud(frame);
   for (const auto& [id, n] : VisiblePeopleWithPixels(cloud, options)) {
     for (const PersonLocation& p : seq.people()) {
       if (p.id != id) continue;
       xy.emplace_back(p.x, p.y);
       if (pixels) pixels->push_back(n);
+      if (ids) ids->push_back(id);
     }
   }
   return xy;

@@ -55,10 +55,12 @@ absl::Status ForEachFrame(const std::vector<std::unique_ptr<OpenedSequence>>& se
                           const ProgressFn& progress = nullptr, const std::string& stage = "frames");
 
 // The map-frame (x, y) of the people visible in a frame (labels, see
-// VisiblePeople) that people.txt locates.
+// VisiblePeople) that people.txt locates, with their visible pixels and
+// ids when asked for.
 std::vector<Eigen::Vector2d> VisiblePeopleXY(const Sequence& seq, const Frame& frame,
                                              const VisibilityOptions& options,
-                                             std::vector<int>* pixels = nullptr);
+                                             std::vector<int>* pixels = nullptr,
+                                             std::vector<int>* ids = nullptr);
 
 // The ground truth of a frame agrees with itself: every person its labels
 // show as visible has a people.txt entry, and people.txt's map-frame

@@ -87,12 +87,31 @@ expect_grid_error() {
 expect_grid_error --cluster-log2g 3:1:1
 expect_grid_error --cluster-log2c nan:1:1
 "$fw" eval --data "$work/test" --models "$work/models" --json "$work/eval.json" \
-  --report "$work/eval.md" --pr-plot "$work/pr.png" >"$work/eval.log" 2>&1 || { cat "$work/eval.log"; exit 1; }
-/usr/bin/python3 - "$work/eval.json" <<'PY'
+  --report "$work/eval.md" --pr-plot "$work/pr.png" --frames-log "$work/frames.jsonl" >"$work/eval.log" 2>&1 \
+  || { cat "$work/eval.log"; exit 1; }
+/usr/bin/python3 - "$work/eval.json" "$work/frames.jsonl" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
-assert "models" in j and len(j["datasets"]) == 1, j.keys()
+# The frames log: one line per frame; its people and false detections add
+# up to the single-view counts, its stages to single_view_stages.
+frames = [json.loads(l) for l in open(sys.argv[2])]
 d = j["datasets"][0]
+assert len(frames) == d["frames"], (len(frames), d["frames"])
+stages = {}
+for f in frames:
+    for p in f["people"]:
+        stages[p["single_view"]] = stages.get(p["single_view"], 0) + 1
+        assert p["pixels"] >= 200 and p["patches"] >= p["positive_patches"] >= p["kept_patches"] >= 0, p
+        assert p["single_view"] != "no_patches" or p["patches"] == 0, p
+        assert not p["single_view_map"] or p["single_view"] == "found", p
+sv = d["methods"]["single_view"]
+assert stages.get("found", 0) == sv["tp"], (stages, sv)
+assert sum(stages.values()) - stages.get("found", 0) == sv["fn"], (stages, sv)
+assert sum(len(f["false_detections"]) for f in frames) == sv["fp"], sv
+assert {k: v for k, v in d["single_view_stages"].items() if v} == stages, (d["single_view_stages"], stages)
+assert sum(p["single_view_map"] for f in frames for p in f["people"]) == d["methods"]["single_view_map"]["tp"]
+print("frames log:", stages, "false detections", sv["fp"])
+assert "models" in j and len(j["datasets"]) == 1, j.keys()
 assert d["frames"] == 24, d["frames"]
 for m in ("baseline", "single_view", "single_view_map"):
     r = d["methods"][m]

@@ -30,6 +30,7 @@ struct FrameOutcome {
   std::vector<Eigen::Vector2d> people;   // visible people, map x, y
   std::vector<int> people_pixels;        // their visible pixels
   std::vector<int> people_ids;
+  std::vector<ImageBox> people_boxes;     // only with keep_frame_records
   std::vector<PersonTrace> people_trace;  // where single view lost each
   std::vector<int> sv_match;              // per single-view detection: person index or -1
   std::vector<double> sv_person_share;    // per single-view detection
@@ -230,7 +231,8 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
                 "unlabelled data)"));
           }
           o.people = VisiblePeopleXY(seq.sequence, frame, options.visibility, &o.people_pixels,
-                                     &o.people_ids);
+                                     &o.people_ids,
+                                     options.keep_frame_records ? &o.people_boxes : nullptr);
           auto r = sv[thread]->Detect(frame, request);
           if (!r.ok()) return Annotate(r.status(), frame.source);
           o.sv = r->detections;
@@ -360,6 +362,7 @@ absl::StatusOr<EvaluationReport> Evaluate(const EvaluationOptions& options, cons
           pr.xy = o.people[p];
           pr.pixels = p < o.people_pixels.size() ? o.people_pixels[p] : 0;
           pr.distance_m = (o.people[p] - o.camera_xy).norm();
+          if (p < o.people_boxes.size()) pr.image_box = o.people_boxes[p];
           pr.single_view = o.people_trace[p];
           pr.baseline_found = base_found[p];
           pr.map_found = map_found[p];
@@ -632,6 +635,7 @@ std::string FrameRecordsJsonl(const EvaluationReport& r) {
                            {"y", round3(p.xy.y())},
                            {"pixels", p.pixels},
                            {"distance_m", round3(p.distance_m)},
+                           {"image_box", nullptr},
                            {"single_view", SingleViewStageName(p.single_view.stage)},
                            {"patches", p.single_view.patches},
                            {"positive_patches", p.single_view.positive},
@@ -645,6 +649,16 @@ std::string FrameRecordsJsonl(const EvaluationReport& r) {
         pj["cluster_own_share"] = round3(p.single_view.cluster_own_share);
       }
       if (!p.map_reason.empty()) pj["map_reason"] = p.map_reason;
+      const ImageBox& b = p.image_box;
+      if (b.u0 >= 0) {
+        pj["image_box"] = {b.u0, b.v0, b.u1, b.v1};
+        nlohmann::json edges = nlohmann::json::array();
+        if (b.left) edges.push_back("left");
+        if (b.right) edges.push_back("right");
+        if (b.top) edges.push_back("top");
+        if (b.bottom) edges.push_back("bottom");
+        pj["image_edges"] = edges;
+      }
       j["people"].push_back(pj);
     }
     j["false_detections"] = nlohmann::json::array();

@@ -90,6 +90,7 @@ struct PersonRecord {
   Eigen::Vector2d xy = Eigen::Vector2d::Zero();  // people.txt, map frame
   int pixels = 0;                                // valid in-range labelled pixels
   double distance_m = 0;                         // on the floor, from the camera
+  ImageBox image_box;                            // where the pixels lie, the image edges they touch
   PersonTrace single_view;
   bool baseline_found = false;
   bool map_found = false;         // single view + map verification found them

@@ -82,10 +82,12 @@ absl::Status ForEachFrame(const std::vector<std::unique_ptr<OpenedSequence>>& se
 
 std::vector<Eigen::Vector2d> VisiblePeopleXY(const Sequence& seq, const Frame& frame,
                                              const VisibilityOptions& options,
-                                             std::vector<int>* pixels, std::vector<int>* ids) {
+                                             std::vector<int>* pixels, std::vector<int>* ids,
+                                             std::vector<ImageBox>* boxes) {
   std::vector<Eigen::Vector2d> xy;
   if (pixels) pixels->clear();
   if (ids) ids->clear();
+  if (boxes) boxes->clear();
   const PointCloud cloud = FrameCloud(frame);
   for (const auto& [id, n] : VisiblePeopleWithPixels(cloud, options)) {
     for (const PersonLocation& p : seq.people()) {
@@ -93,6 +95,7 @@ std::vector<Eigen::Vector2d> VisiblePeopleXY(const Sequence& seq, const Frame& f
       xy.emplace_back(p.x, p.y);
       if (pixels) pixels->push_back(n);
       if (ids) ids->push_back(id);
+      if (boxes) boxes->push_back(PersonImageBox(cloud, id, options));
     }
   }
   return xy;

@@ -60,7 +60,8 @@ absl::Status ForEachFrame(const std::vector<std::unique_ptr<OpenedSequence>>& se
 std::vector<Eigen::Vector2d> VisiblePeopleXY(const Sequence& seq, const Frame& frame,
                                              const VisibilityOptions& options,
                                              std::vector<int>* pixels = nullptr,
-                                             std::vector<int>* ids = nullptr);
+                                             std::vector<int>* ids = nullptr,
+                                             std::vector<ImageBox>* boxes = nullptr);
 
 // The ground truth of a frame agrees with itself: every person its labels
 // show as visible has a people.txt entry, and people.txt's map-frame

@@ -85,6 +85,40 @@ std::vector<std::pair<int, int>> VisiblePeopleWithPixels(const PointCloud& cloud
   return ids;
 }
 
+ImageBox PersonImageBox(const PointCloud& cloud, int id, const VisibilityOptions& options, int margin) {
+  ImageBox b;
+  if (!cloud.has_labels() || !cloud.organised() || cloud.width <= 0 ||
+      static_cast<size_t>(cloud.width) * static_cast<size_t>(cloud.height) != cloud.points.size() ||
+      cloud.labels.size() != cloud.points.size() || id <= 0) {
+    return b;
+  }
+  const double min2 = options.min_range_m * options.min_range_m;
+  const double max2 = options.max_range_m * options.max_range_m;
+  for (size_t i = 0; i < cloud.points.size(); ++i) {
+    if (cloud.labels[i] != static_cast<uint32_t>(id)) continue;
+    const Eigen::Vector3f& p = cloud.points[i];
+    if (!IsFinite(p)) continue;
+    const double r2 = p.squaredNorm();
+    if (r2 < min2 || r2 > max2) continue;
+    const int u = static_cast<int>(i % cloud.width), v = static_cast<int>(i / cloud.width);
+    if (b.u0 < 0) {
+      b.u0 = b.u1 = u;
+      b.v0 = b.v1 = v;
+    }
+    b.u0 = std::min(b.u0, u);
+    b.u1 = std::max(b.u1, u);
+    b.v0 = std::min(b.v0, v);
+    b.v1 = std::max(b.v1, v);
+  }
+  if (b.u0 >= 0) {
+    b.left = b.u0 < margin;
+    b.right = b.u1 >= cloud.width - margin;
+    b.top = b.v0 < margin;
+    b.bottom = b.v1 >= cloud.height - margin;
+  }
+  return b;
+}
+
 void ScoreFrame(const std::vector<Eigen::Vector2d>& detections,
                 const std::vector<Eigen::Vector2d>& visible_people, double max_distance,
                 DetectionMetrics* metrics) {

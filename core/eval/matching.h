@@ -51,6 +51,17 @@ std::vector<int> VisiblePeople(const PointCloud& camera_cloud, const VisibilityO
 std::vector<std::pair<int, int>> VisiblePeopleWithPixels(const PointCloud& camera_cloud,
                                                          const VisibilityOptions& options = {});
 
+// Where a person's counted pixels (valid, in range) lie in an organised
+// cloud's image: columns u0..u1 and rows v0..v1, inclusive; and which of
+// the image's edges they touch (within `margin` pixels), for telling a
+// view cut by the image from a whole one.
+struct ImageBox {
+  int u0 = -1, v0 = -1, u1 = -1, v1 = -1;  // -1 when the cloud is not organised or has none
+  bool left = false, right = false, top = false, bottom = false;
+};
+ImageBox PersonImageBox(const PointCloud& camera_cloud, int id, const VisibilityOptions& options = {},
+                        int margin = 2);
+
 // Detection counts with accuracy, precision, recall and F0.5 (the paper's
 // formulas; see CvMetrics::Finish).
 using DetectionMetrics = CvMetrics;

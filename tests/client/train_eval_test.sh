@@ -104,6 +104,10 @@ for f in frames:
         assert p["pixels"] >= 200 and p["patches"] >= p["positive_patches"] >= p["kept_patches"] >= 0, p
         assert p["single_view"] != "no_patches" or p["patches"] == 0, p
         assert not p["single_view_map"] or p["single_view"] == "found", p
+        # The demo's frames are depth images: each person has an image box.
+        u0, v0, u1, v1 = p["image_box"]
+        assert 0 <= u0 <= u1 and 0 <= v0 <= v1, p
+        assert set(p["image_edges"]) <= {"left", "right", "top", "bottom"}, p
 sv = d["methods"]["single_view"]
 assert stages.get("found", 0) == sv["tp"], (stages, sv)
 assert sum(stages.values()) - stages.get("found", 0) == sv["fn"], (stages, sv)

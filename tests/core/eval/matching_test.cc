@@ -112,5 +112,46 @@ TEST(ScorePatrolTest, PeopleSeenCountsThoseVisibleInEnoughFrames) {
   EXPECT_EQ(s.tp_seen, 1);  // person 1
 }
 
+TEST(PersonImageBoxTest, TheCountedPixelsBoxAndTheEdgesItTouches) {
+  // A 10 x 6 image at 2 m; person 1 over columns 0..3, rows 2..5 (touching
+  // the left and bottom edges), person 2 in the middle, one of person 2's
+  // pixels out of range (not counted).
+  PointCloud c;
+  c.width = 10;
+  c.height = 6;
+  for (int v = 0; v < 6; ++v) {
+    for (int u = 0; u < 10; ++u) {
+      c.points.emplace_back(0.0f, 0.0f, 2.0f);
+      uint32_t label = 0;
+      if (u <= 3 && v >= 2) label = 1;
+      if (u >= 5 && u <= 6 && v >= 2 && v <= 3) label = 2;
+      c.labels.push_back(label);
+    }
+  }
+  c.points[3 * 10 + 6].z() = 9.0f;  // person 2 at (6, 3): beyond 4.5 m
+  ImageBox b = PersonImageBox(c, 1, {}, 1);
+  EXPECT_EQ(b.u0, 0);
+  EXPECT_EQ(b.u1, 3);
+  EXPECT_EQ(b.v0, 2);
+  EXPECT_EQ(b.v1, 5);
+  EXPECT_TRUE(b.left && b.bottom);
+  EXPECT_FALSE(b.right || b.top);
+  b = PersonImageBox(c, 2, {}, 1);
+  EXPECT_EQ(b.u0, 5);
+  EXPECT_EQ(b.u1, 6);
+  EXPECT_EQ(b.v0, 2);
+  EXPECT_EQ(b.v1, 3);
+  EXPECT_FALSE(b.left || b.right || b.top || b.bottom);
+  // Nobody, an unorganised cloud, or labels of the wrong size: no box.
+  EXPECT_EQ(PersonImageBox(c, 3).u0, -1);
+  PointCloud flat = c;
+  flat.height = 1;
+  flat.width = 60;
+  EXPECT_EQ(PersonImageBox(flat, 1).u0, -1);
+  PointCloud bad = c;
+  bad.labels.pop_back();
+  EXPECT_EQ(PersonImageBox(bad, 1).u0, -1);
+}
+
 }  // namespace
 }  // namespace floorwatch

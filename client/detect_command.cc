@@ -274,10 +274,11 @@ int RunDetect(const DetectArgs& a) {
                                                     }))
                     : std::string();
             cs.push_back(absl::StrFormat(
-                "{\"x\": %.4f, \"y\": %.4f, \"z\": %.4f, \"score\": %.4f, "
+                "{\"x\": %.4f, \"y\": %.4f, \"z\": %.4f, \"score\": %.4f, \"positive\": %s, "
                 "\"obb\": {\"w\": %.3f, \"d\": %.3f, \"h\": %.3f}, \"num_positive\": %d, "
                 "\"num_patches\": %d%s}",
-                c.centroid.x(), c.centroid.y(), c.centroid.z(), c.score, c.obb.extents.x(),
+                c.centroid.x(), c.centroid.y(), c.centroid.z(), c.score, c.positive ? "true" : "false",
+                c.obb.extents.x(),
                 c.obb.extents.y(), c.obb.extents.z(), c.num_positive, c.num_patches, features));
           }
           // The ground truth of the frame, where it has labels: each visible

@@ -287,6 +287,13 @@ for path, dims in ((sys.argv[1], 9), (sys.argv[2], 12)):
     assert any(f["visible_people"] for f in frames)
     for c in clusters:
         assert c["features"][3] == c["num_positive"], c
+        # The threshold in use is 0 (scores are printed to 4 decimals).
+        assert c["positive"] == (c["score"] >= 0) or abs(c["score"]) < 1e-3, c
+    # Every detection is a cluster that passed its threshold.
+    for f in frames:
+        for d in f["detections"]:
+            assert any(c["positive"] and abs(c["x"] - d["x"]) < 1e-3 and abs(c["y"] - d["y"]) < 1e-3
+                       for c in f["clusters"]), d
         if dims == 12:
             ctx = c["features"][9:]
             assert all(0 <= v <= 1 for v in ctx) and sum(ctx) <= 1 + 1e-4, ctx

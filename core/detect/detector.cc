@@ -98,12 +98,17 @@ class SupervoxelDetector final : public DetectorInterface {
     if (models.has_patch()) PatchFeatureSetOf(models.patch->dimensions(), &patch_set);
     patch_context_ = patch_set.context;
     patch_range_ = patch_set.range;
+    // The cut features are the one set the size cannot tell (options.proto):
+    // a loaded cluster SVM's own metadata says, not the caller.
+    const bool cut = models.has_cluster() ? models.detector_options.classifier().cluster_cut_features()
+                                          : c.cluster_cut_features();
     ClusterFeatureSet cluster_set{c.cluster_height_features(), c.cluster_context_features(),
-                                  c.cluster_range_feature()};
-    if (models.has_cluster()) ClusterFeatureSetOf(models.cluster->dimensions(), &cluster_set);
+                                  c.cluster_range_feature(), cut};
+    if (models.has_cluster()) ClusterFeatureSetOf(models.cluster->dimensions(), cut, &cluster_set);
     cluster_heights_ = cluster_set.heights;
     cluster_context_ = cluster_set.context;
     cluster_range_ = cluster_set.range;
+    cluster_cut_ = cluster_set.cut;
   }
 
   std::string name() const override { return reference_ ? "reference" : "supervoxel"; }
@@ -195,6 +200,16 @@ class SupervoxelDetector final : public DetectorInterface {
             "cluster context features need an organised cloud (a depth image); they are 0");
       }
     }
+    // The cut features: 0 unless the cloud is the depth image the ROI's
+    // pixel indices point into.
+    ClusterCutInput cut_in;
+    ClusterCutScratch cut_scratch;
+    if (cluster_cut_ && cloud.organised() && roi.pixel.size() == roi.points.size()) {
+      cut_in = {static_cast<int>(cloud.width), static_cast<int>(cloud.height), &roi.pixel, &patches,
+                co.cut_cluster_edge_px()};
+    } else if (cluster_cut_ && !clusters.empty()) {
+      r.diagnostics.push_back("cluster cut features need an organised cloud (a depth image); they are 0");
+    }
     auto describe = [&](const std::vector<int>& members) {
       ClusterDescription d = DescribeCluster(in, members);
       if (cluster_context_) {
@@ -202,6 +217,10 @@ class SupervoxelDetector final : public DetectorInterface {
         d.features.insert(d.features.end(), f.begin(), f.end());
       }
       if (cluster_range_) d.features.push_back(static_cast<float>((d.centroid - camera).norm()));
+      if (cluster_cut_) {
+        const auto f = ClusterCut(cut_in, members, &cut_scratch);
+        d.features.insert(d.features.end(), f.begin(), f.end());
+      }
       return d;
     };
     std::vector<ClusterDescription> desc;
@@ -379,6 +398,7 @@ class SupervoxelDetector final : public DetectorInterface {
   bool cluster_context_ = false;
   bool patch_range_ = false;    // ... and the patch's range, last
   bool cluster_range_ = false;  // the cluster SVM takes the cluster's range, last
+  bool cluster_cut_ = false;    // and the 2 cut features after everything (ClusterCut)
 };
 
 class BaselineDetector final : public DetectorInterface {

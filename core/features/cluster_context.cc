@@ -67,4 +67,41 @@ std::array<float, kClusterContextFeatureCount> ClusterContext(const ClusterConte
   return f;
 }
 
+const char* const kClusterCutFeatureNames[kClusterCutFeatureCount] = {"cut_bottom", "cut_side"};
+
+std::array<float, kClusterCutFeatureCount> ClusterCut(const ClusterCutInput& in,
+                                                      const std::vector<int>& members,
+                                                      ClusterCutScratch* scratch) {
+  std::array<float, kClusterCutFeatureCount> f{0.0f, 0.0f};
+  const int W = in.width, H = in.height;
+  if (W <= 1 || H <= 1 || in.pixel == nullptr || in.patches == nullptr) return f;
+  const long n = static_cast<long>(W) * H;
+  const int k = std::max(1, in.edge_px);
+  scratch->columns.assign(W, 0);
+  scratch->rows.assign(H, 0);
+  int u_min = W, u_max = -1, v_min = H, v_max = -1;
+  const auto& patches = *in.patches;
+  const auto& pixel = *in.pixel;
+  for (int m : members) {
+    for (int p : patches[m].points) {
+      const long pix = pixel[p];
+      if (pix < 0 || pix >= n) continue;
+      const int u = static_cast<int>(pix % W), v = static_cast<int>(pix / W);
+      u_min = std::min(u_min, u);
+      u_max = std::max(u_max, u);
+      v_min = std::min(v_min, v);
+      v_max = std::max(v_max, v);
+      if (v >= H - k) scratch->columns[u] = 1;
+      if (u < k || u >= W - k) scratch->rows[v] = 1;
+    }
+  }
+  if (u_max < 0) return f;
+  long bottom = 0, side = 0;
+  for (int u = u_min; u <= u_max; ++u) bottom += scratch->columns[u];
+  for (int v = v_min; v <= v_max; ++v) side += scratch->rows[v];
+  f[0] = static_cast<float>(bottom) / static_cast<float>(u_max - u_min + 1);
+  f[1] = static_cast<float>(side) / static_cast<float>(v_max - v_min + 1);
+  return f;
+}
+
 }  // namespace floorwatch

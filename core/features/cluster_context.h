@@ -64,6 +64,49 @@ std::array<float, kClusterContextFeatureCount> ClusterContext(const ClusterConte
                                                               const std::vector<int>& members,
                                                               ClusterContextScratch* scratch);
 
+// Beyond the paper: 2 cluster features of how far the image's edges cut the
+// cluster off (ClassifierOptions::cluster_cut_features), after all the
+// others:
+//
+//   ClusterCutInput in{cloud.width, cloud.height, &roi.pixel, &patches, 3};
+//   ClusterCutScratch scratch;             // reused across clusters / frames
+//   std::array<float, 2> f = ClusterCut(in, members, &scratch);
+//
+// Why: a body lying close to the robot is seen in part, the image's bottom
+// edge crossing it (the Kinect v2 at 1.16 m sees the floor from 2 m out),
+// and the part has the short box and few patches of a bag or a cushion; the
+// cluster SVM rejects such views most (docs/results.md: 59 % of the
+// well-seen views it rejects touch the bottom edge). Told that the view goes
+// on past the edge, it can weigh the box as a lower bound. The context's
+// border share above counts probes from every point, so a long cut of a
+// large cluster and a corner of a small one can give the same share; these
+// measure the cut against the cluster's extent in the image instead.
+//
+// Features, in order (0..1; both 0 when the cloud is not organised):
+//   0: cut_bottom - of the image columns the cluster spans (first to last
+//      column with one of its points), the share with a point of the
+//      cluster within edge_px rows of the bottom edge;
+//   1: cut_side - of the image rows it spans, the share with a point within
+//      edge_px columns of the left or the right edge.
+extern const char* const kClusterCutFeatureNames[kClusterCutFeatureCount];
+
+struct ClusterCutInput {
+  int width = 0;                            // the depth image's size; the
+  int height = 0;                           // ROI's pixel indices are into it
+  const std::vector<int>* pixel = nullptr;  // per ROI point: v * width + u
+  const std::vector<Patch>* patches = nullptr;  // point indices into the ROI
+  int edge_px = 3;                          // ClassifierOptions::cut_cluster_edge_px
+};
+
+// Scratch memory: a mark per image column and per row, kept between calls.
+struct ClusterCutScratch {
+  std::vector<unsigned char> columns, rows;
+};
+
+std::array<float, kClusterCutFeatureCount> ClusterCut(const ClusterCutInput& in,
+                                                      const std::vector<int>& members,
+                                                      ClusterCutScratch* scratch);
+
 }  // namespace floorwatch
 
 #endif  // FLOORWATCH_CORE_FEATURES_CLUSTER_CONTEXT_H_

@@ -29,18 +29,23 @@ inline constexpr int kPatchContextFeatureCount = 5;
 // camera, appended last (ClassifierOptions::patch_range_feature and
 // cluster_range_feature).
 inline constexpr int kRangeFeatureCount = 1;
+// Beyond the paper: 2 cluster features of how far the image's edges cut the
+// cluster off, after all the others, the range included
+// (ClassifierOptions::cluster_cut_features; ClusterCut in cluster_context.h).
+inline constexpr int kClusterCutFeatureCount = 2;
 constexpr int PatchFeatureCount(bool context, bool range = false) {
   return kPatchFeatureCount + (context ? kPatchContextFeatureCount : 0) + (range ? kRangeFeatureCount : 0);
 }
-// The cluster feature count of a set: 9, 15 (heights), 12 (context) or 18,
-// each one more with the range.
 // The cluster features that are counts of patches (num_positive and the
 // four decision bins), which TrainingOptions::cluster_log_counts scales as
 // log(1 + n).
 inline constexpr int kClusterLog1pFeatures[] = {3, 5, 6, 7, 8};
-constexpr int ClusterFeatureCount(bool heights, bool context, bool range = false) {
+// The cluster feature count of a set: 9, 15 (heights), 12 (context) or 18,
+// each one more with the range and two more with the cut.
+constexpr int ClusterFeatureCount(bool heights, bool context, bool range = false, bool cut = false) {
   return kClusterFeatureCount + (heights ? kClusterHeightFeatureCount : 0) +
-         (context ? kClusterContextFeatureCount : 0) + (range ? kRangeFeatureCount : 0);
+         (context ? kClusterContextFeatureCount : 0) + (range ? kRangeFeatureCount : 0) +
+         (cut ? kClusterCutFeatureCount : 0);
 }
 
 // Which optional sets a patch SVM of `dims` inputs takes; false when no set
@@ -60,18 +65,23 @@ constexpr bool PatchFeatureSetOf(int dims, PatchFeatureSet* set) {
   }
   return false;
 }
-// The same for a cluster SVM: 9, 10, 12, 13, 15, 16, 18, 19.
+// The same for a cluster SVM, given whether it takes the cut features:
+// without them 9, 10, 12, 13, 15, 16, 18, 19; with them 2 more each. The
+// size alone cannot say whether the cut is in (9 + 1 + 2 = 12 = 9 + 3), so
+// the models' metadata says (`detector.classifier.cluster_cut_features`,
+// which LoadModelSet checks against the size).
 struct ClusterFeatureSet {
   bool heights = false;
   bool context = false;
   bool range = false;
+  bool cut = false;
 };
-constexpr bool ClusterFeatureSetOf(int dims, ClusterFeatureSet* set) {
+constexpr bool ClusterFeatureSetOf(int dims, bool cut, ClusterFeatureSet* set) {
   for (int h = 0; h < 2; ++h) {
     for (int c = 0; c < 2; ++c) {
       for (int r = 0; r < 2; ++r) {
-        if (ClusterFeatureCount(h != 0, c != 0, r != 0) == dims) {
-          *set = {h != 0, c != 0, r != 0};
+        if (ClusterFeatureCount(h != 0, c != 0, r != 0, cut) == dims) {
+          *set = {h != 0, c != 0, r != 0, cut};
           return true;
         }
       }

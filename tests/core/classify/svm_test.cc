@@ -886,20 +886,68 @@ TEST(FeatureDefsTest, EveryFeatureSetHasItsOwnSize) {
     if (PatchFeatureSetOf(dims, &p)) {
       EXPECT_EQ(PatchFeatureCount(p.context, p.range), dims);
     }
-    ClusterFeatureSet c;
-    if (ClusterFeatureSetOf(dims, &c)) {
-      EXPECT_EQ(ClusterFeatureCount(c.heights, c.context, c.range), dims);
+    for (bool cut : {false, true}) {
+      ClusterFeatureSet c;
+      if (ClusterFeatureSetOf(dims, cut, &c)) {
+        EXPECT_EQ(c.cut, cut);
+        EXPECT_EQ(ClusterFeatureCount(c.heights, c.context, c.range, c.cut), dims);
+      }
     }
   }
-  int patch_sets = 0, cluster_sets = 0;
+  int patch_sets = 0, cluster_sets = 0, cut_sets = 0;
   PatchFeatureSet p;
   ClusterFeatureSet c;
   for (int dims = 0; dims < 40; ++dims) {
     patch_sets += PatchFeatureSetOf(dims, &p);
-    cluster_sets += ClusterFeatureSetOf(dims, &c);
+    cluster_sets += ClusterFeatureSetOf(dims, false, &c);
+    cut_sets += ClusterFeatureSetOf(dims, true, &c);
   }
   EXPECT_EQ(patch_sets, 4);    // no two sets share a size
-  EXPECT_EQ(cluster_sets, 8);
+  EXPECT_EQ(cluster_sets, 8);  // ... once it is known whether the cut is in
+  EXPECT_EQ(cut_sets, 8);
+  // Which is why the metadata must say: 12 is the context set and the range
+  // with the cut.
+  ASSERT_TRUE(ClusterFeatureSetOf(12, false, &c));
+  EXPECT_TRUE(c.context);
+  EXPECT_FALSE(c.range);
+  ASSERT_TRUE(ClusterFeatureSetOf(12, true, &c));
+  EXPECT_FALSE(c.context);
+  EXPECT_TRUE(c.range);
+  EXPECT_FALSE(ClusterFeatureSetOf(9, true, &c));
+}
+
+TEST(ModelSetTest, CutFeatureSizeMustMatchTheOptions) {
+  std::vector<std::vector<float>> p16, c11;
+  std::vector<int> y16, y11;
+  MakeBlobs(40, kPatchFeatureCount, 3, &p16, &y16);
+  MakeBlobs(40, ClusterFeatureCount(false, false, false, true), 5, &c11, &y11);
+  ModelSet set;
+  set.patch = std::make_shared<SvmClassifier>(*SvmClassifier::Train(p16, y16, 1, 0.1));
+  set.cluster = std::make_shared<SvmClassifier>(*SvmClassifier::Train(c11, y11, 1, 0.1));
+  set.metadata_yaml = "detector: {\"classifier\": {\"cluster_cut_features\": true}}\n";
+  ScopedDir dir;
+  ASSERT_TRUE(SaveModelSet(set, dir.path()).ok());
+  auto loaded = LoadModelSet(dir.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  EXPECT_EQ(loaded->cluster->dimensions(), 11);
+  EXPECT_TRUE(loaded->detector_options.classifier().cluster_cut_features());
+
+  // Without the option an 11-feature cluster SVM is no set: refused, naming it.
+  std::ofstream(dir.file("metadata.yaml")) << "feature_version: " << kFeatureVersion << "\n";
+  auto refused = LoadModelSet(dir.path());
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(std::string(refused.status().message()), ::testing::HasSubstr("cluster_cut_features: false"));
+
+  // The option on a 9-feature cluster SVM is refused too.
+  std::vector<std::vector<float>> c9;
+  std::vector<int> y9;
+  MakeBlobs(40, kClusterFeatureCount, 5, &c9, &y9);
+  set.cluster = std::make_shared<SvmClassifier>(*SvmClassifier::Train(c9, y9, 1, 0.1));
+  ScopedDir nine;
+  ASSERT_TRUE(SaveModelSet(set, nine.path()).ok());
+  auto refused_nine = LoadModelSet(nine.path());
+  EXPECT_EQ(refused_nine.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(std::string(refused_nine.status().message()), ::testing::HasSubstr("cluster_cut_features: true"));
 }
 
 }  // namespace floorwatch

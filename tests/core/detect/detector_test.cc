@@ -491,6 +491,93 @@ TEST(DetectorTest, RangeFeaturesAreTheDistanceFromTheCameraAppendedLast) {
   }
 }
 
+TEST(DetectorTest, CutFeaturesComeLastAndTheModelsMetadataDecides) {
+  const std::vector<Frame> frames = TrainingFrames();
+  DetectRequest req;
+  req.keep_features = true;
+  req.skip_cluster_svm = true;
+  auto bare = CreateSupervoxelDetector({}, {});
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
+  ModelSet models;
+  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
+  ASSERT_TRUE(patch.ok());
+  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+
+  v1::DetectorOptions cut;
+  cut.mutable_classifier()->set_cluster_cut_features(true);
+  v1::DetectorOptions ranged_cut = cut;
+  ranged_cut.mutable_classifier()->set_cluster_range_feature(true);
+  std::vector<std::vector<float>> cx;
+  std::vector<int> cy;
+  float most_cut = 0.0f;
+  for (const Frame& f : frames) {
+    auto plain = CreateSupervoxelDetector({}, models)->Detect(f, req);
+    auto more = CreateSupervoxelDetector(ranged_cut, models)->Detect(f, req);
+    ASSERT_TRUE(plain.ok() && more.ok());
+    ASSERT_EQ(plain->cluster_features.size(), more->cluster_features.size());
+    for (size_t c = 0; c < more->cluster_features.size(); ++c) {
+      const std::vector<float>& g = more->cluster_features[c];
+      // 9, the range, then the 2 cut features.
+      ASSERT_EQ(g.size(), static_cast<size_t>(ClusterFeatureCount(false, false, true, true)));
+      for (int k = 0; k < kClusterFeatureCount; ++k) EXPECT_EQ(g[k], plain->cluster_features[c][k]);
+      EXPECT_GT(g[kClusterFeatureCount], 0.5f);  // the range, metres
+      for (int k = kClusterFeatureCount + 1; k < static_cast<int>(g.size()); ++k) {
+        EXPECT_GE(g[k], 0.0f);
+        EXPECT_LE(g[k], 1.0f);
+      }
+      most_cut = std::max(most_cut, g[kClusterFeatureCount + 1]);
+      cx.push_back(g);
+      cy.push_back(c % 2 == 0 ? 1 : -1);
+    }
+  }
+  // The level camera at 1.16 m sees the floor from 2 m out: the body lying
+  // at 2 m goes on past the bottom edge.
+  EXPECT_GT(most_cut, 0.0f);
+  ASSERT_GE(cx.size(), 2u);
+  cy[0] = 1;
+  cy[1] = -1;
+
+  // A 12-feature cluster SVM is the context set by its size; with the
+  // models' metadata saying cut it is the range and the cut, even when the
+  // caller's options say no cut.
+  auto cluster = SvmClassifier::Train(cx, cy, 1, 0.1);
+  ASSERT_TRUE(cluster.ok());
+  models.cluster = std::make_shared<SvmClassifier>(*std::move(cluster));
+  models.detector_options = ranged_cut;
+  v1::DetectorOptions caller;
+  caller.mutable_classifier()->set_cluster_cut_features(false);
+  DetectRequest classify;
+  classify.keep_features = true;
+  auto r = CreateSupervoxelDetector(caller, models)->Detect(frames[0], classify);
+  ASSERT_TRUE(r.ok()) << r.status();
+  ASSERT_FALSE(r->cluster_features.empty());
+  EXPECT_EQ(r->cluster_features[0].size(), cx[0].size());
+  EXPECT_GT(r->cluster_features[0][kClusterFeatureCount], 0.5f);  // the range, not a context share
+
+  // The cut on an unorganised cloud: 0, with a diagnostic.
+  Frame flat = frames[0];
+  PointCloud points = FrameCloud(frames[0]);
+  points.width = static_cast<int>(points.points.size());
+  points.height = 1;
+  flat.cloud = std::move(points);
+  flat.depth.reset();
+  flat.labels.reset();
+  models.cluster.reset();
+  models.detector_options.Clear();
+  auto unorganised = CreateSupervoxelDetector(cut, models)->Detect(flat, req);
+  ASSERT_TRUE(unorganised.ok()) << unorganised.status();
+  ASSERT_FALSE(unorganised->cluster_features.empty());
+  for (const auto& g : unorganised->cluster_features) {
+    ASSERT_EQ(g.size(), static_cast<size_t>(ClusterFeatureCount(false, false, false, true)));
+    EXPECT_EQ(g[kClusterFeatureCount] + g[kClusterFeatureCount + 1], 0.0f);
+  }
+  bool told = false;
+  for (const auto& d : unorganised->diagnostics) told = told || d.find("cut features") != std::string::npos;
+  EXPECT_TRUE(told);
+}
+
 TEST(DetectorTest, ContextFeaturesFollowTheOptionAndThenTheClusterModel) {
   const std::vector<Frame> frames = TrainingFrames();
   auto bare = CreateSupervoxelDetector({}, {});

@@ -1,6 +1,7 @@
 // The cluster context features (core/features/cluster_context.h) on small
 // constructed depth images: a block seen in the open, beside a nearer
-// surface, at the image border and beside pixels without a return.
+// surface, at the image border and beside pixels without a return; and the
+// cut features of blocks the image's edges cut off.
 #include "core/features/cluster_context.h"
 
 #include <cmath>
@@ -139,6 +140,72 @@ TEST(ClusterContextTest, ScratchIsReusedAcrossClustersWithoutLeaking) {
   const auto fb = ClusterContext(in, {0}, &scratch);
   EXPECT_GT(fa[0], 0.0f);
   EXPECT_EQ(fb[0] + fb[1] + fb[2], 0.0f);
+}
+
+std::array<float, 2> Cut(const Block& b, int edge_px = 3, int width = kW, int height = kH) {
+  ClusterCutInput in{width, height, &b.pixel, &b.patches, edge_px};
+  ClusterCutScratch scratch;
+  return ClusterCut(in, {0}, &scratch);
+}
+
+TEST(ClusterCutTest, BlockInTheOpenIsNotCut) {
+  const auto f = Cut(Block(30, 50, 30, 50));
+  EXPECT_EQ(f[0], 0.0f);
+  EXPECT_EQ(f[1], 0.0f);
+  // Ending 3 rows above the bottom (rows 54-56): not within the 3 bottom rows.
+  EXPECT_EQ(Cut(Block(30, 50, 40, kH - 3))[0], 0.0f);
+}
+
+TEST(ClusterCutTest, BottomEdgeAcrossTheWholeBlockOrAPartOfIt) {
+  // A block down to the last row: every one of its 20 columns is cut.
+  const auto whole = Cut(Block(30, 50, 40, kH));
+  EXPECT_FLOAT_EQ(whole[0], 1.0f);
+  EXPECT_EQ(whole[1], 0.0f);
+  // An L: a 40-column bar at rows 40-44 and a 10-column leg down to the
+  // edge; 10 of the 40 columns it spans are cut.
+  Block l(20, 60, 40, 45);
+  const Block leg(20, 30, 45, kH);
+  for (int p : leg.pixel) {
+    l.patches[0].points.push_back(static_cast<int>(l.pixel.size()));
+    l.pixel.push_back(p);
+  }
+  EXPECT_FLOAT_EQ(Cut(l)[0], 10.0f / 40.0f);
+  // edge_px widens the band: the bar's rows 40-44 are within 20 rows.
+  EXPECT_FLOAT_EQ(Cut(l, 20)[0], 1.0f);
+}
+
+TEST(ClusterCutTest, SideEdgesCountRowsOfTheSpan) {
+  // Rows 10-49 spanned; the left edge reached in rows 10-19 only.
+  Block b(0, 5, 10, 20);
+  const Block rest(20, 25, 20, 50);
+  for (int p : rest.pixel) {
+    b.patches[0].points.push_back(static_cast<int>(b.pixel.size()));
+    b.pixel.push_back(p);
+  }
+  const auto f = Cut(b);
+  EXPECT_EQ(f[0], 0.0f);
+  EXPECT_FLOAT_EQ(f[1], 10.0f / 40.0f);
+  // The right edge as well.
+  EXPECT_FLOAT_EQ(Cut(Block(kW - 2, kW, 10, 30))[1], 1.0f);
+  // The bottom right corner is both.
+  const auto corner = Cut(Block(kW - 10, kW, kH - 10, kH));
+  EXPECT_FLOAT_EQ(corner[0], 1.0f);
+  EXPECT_FLOAT_EQ(corner[1], 1.0f);
+}
+
+TEST(ClusterCutTest, NoImageOrPixelsOutsideItGiveZeros) {
+  const Block b(30, 50, 40, kH);
+  // An unorganised cloud (height 1) has no edges to cut.
+  EXPECT_EQ(Cut(b, 3, kW * kH, 1)[0], 0.0f);
+  // Pixel indices beyond the image are skipped, not read.
+  Block bad(30, 50, 40, kH);
+  for (int& p : bad.pixel) p += kW * kH;
+  const auto f = Cut(bad);
+  EXPECT_EQ(f[0] + f[1], 0.0f);
+  // An empty cluster.
+  Block none(0, 0, 0, 0);
+  const auto g = Cut(none);
+  EXPECT_EQ(g[0] + g[1], 0.0f);
 }
 
 }  // namespace

@@ -119,9 +119,14 @@ make_data() {
 # kept as it is. For a new default, docs/results.md ("Previous round:
 # bagging the patch SVM")
 # recommends fixing the cluster SVM's gamma at 2 (FLOORWATCH_TRAIN_ARGS=
-# "--cluster-log2g 1:1:1"): cross-validation on the training data cannot
+# "--cluster-log2g 1:1:1 --cluster-log2c -1:-1:1"): cross-validation on the training data cannot
 # tell 2 from 0.5, and the sets that got 0.5 lost 0.03 F0.5 through a noise
-# model no training config uses. `--patch-bags N` (bagging) is opt-in.
+# model no training config uses. Its C likewise ("--cluster-log2c -1:-1:1",
+# v38's 0.5): with more training scenes the grid chose 0.03, the smallest
+# within its tolerance, and lost 0.015 on the held-out folders against the
+# same data at 0.5 (docs/results.md, the round of "the cluster SVM's C held
+# with more scenes", v68 and v72).
+# `--patch-bags N` (bagging) is opt-in.
 train() {
   local args=()
   for d in "${train_dirs[@]}"; do args+=(--data "$data/train/$d"); done

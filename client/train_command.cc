@@ -40,6 +40,7 @@ struct TrainArgs {
   bool patch_quantile_scaling = false;
   bool cluster_quantile_scaling = false;
   int crossfit_folds = 3;
+  int cluster_patrol_stride = 1;
   int group_frames = 150;
   double select_tolerance = 0.01;
   double cluster_select_tolerance = std::numeric_limits<double>::quiet_NaN();  // NaN = as select_tolerance
@@ -102,6 +103,7 @@ int RunTrain(const TrainArgs& a, const std::string& command_line) {
   opts.patch_quantile_scaling = a.patch_quantile_scaling;
   opts.cluster_quantile_scaling = a.cluster_quantile_scaling;
   opts.crossfit_folds = a.crossfit_folds;
+  opts.cluster_patrol_stride = a.cluster_patrol_stride;
   opts.cv_group_frames = a.group_frames;
   opts.grid.select_tolerance = a.select_tolerance;
   if (!std::isnan(a.cluster_select_tolerance)) opts.cluster_select_tolerance = a.cluster_select_tolerance;
@@ -204,6 +206,10 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--crossfit-folds", a->crossfit_folds,
                   "Folds of frame groups for the patch SVMs that make the cluster samples (1 = none)")
       ->check(CLI::Range(1, 20));
+  sub->add_option("--cluster-patrol-stride", a->cluster_patrol_stride,
+                  "Cluster SVM samples from every k-th frame of each patrol sequence only (static "
+                  "sequences and the patch SVM use every frame; 1 = all)")
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--group-frames", a->group_frames,
                   "Frames of one sequence per cross-validation group")
       ->check(CLI::PositiveNumber);
@@ -254,6 +260,9 @@ void RegisterTrainCommand(CLI::App& app, int* exit_code) {
     if (a->cluster_quantile_scaling) cmd += " --cluster-quantile-scaling";
     if (!a->config.empty()) cmd += " --config " + a->config;
     if (a->crossfit_folds != 3) cmd += " --crossfit-folds " + std::to_string(a->crossfit_folds);
+    if (a->cluster_patrol_stride != 1) {
+      cmd += " --cluster-patrol-stride " + std::to_string(a->cluster_patrol_stride);
+    }
     if (a->group_frames != 150) cmd += " --group-frames " + std::to_string(a->group_frames);
     if (a->ungrouped) cmd += " --ungrouped";
     if (a->select_tolerance != 0.01) cmd += " --select-tolerance " + std::to_string(a->select_tolerance);

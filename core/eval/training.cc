@@ -611,13 +611,21 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
     for (size_t k = 0; k < distinct.size(); ++k) fold_of_group[distinct[k]] = static_cast<int>(k % folds);
   }
   SampleSet cluster_samples;
+  // Frame numbers, not positions in `refs`: with --stride the kept frames
+  // are those that are multiples of both.
+  const int stride_patrol = std::max(1, options.cluster_patrol_stride);
   const std::vector<double> offsets =
       options.cluster_decision_offsets.empty() ? std::vector<double>{0.0} : options.cluster_decision_offsets;
   for (int f = 0; f < folds; ++f) {
     std::shared_ptr<SvmClassifier> fold_model = patch_model;
     std::vector<FrameRef> fold_refs;
     for (size_t i = 0; i < refs.size(); ++i) {
-      if (fold_of_group[groups[i]] == f) fold_refs.push_back(refs[i]);
+      if (fold_of_group[groups[i]] != f) continue;
+      const bool patrol = seqs[refs[i].sequence]->sequence.info().kind == SequenceKind::kPatrol;
+      if (patrol && stride_patrol > 1 && refs[i].frame % static_cast<size_t>(stride_patrol) != 0) {
+        continue;
+      }
+      fold_refs.push_back(refs[i]);
     }
     if (fold_refs.empty()) continue;
     if (folds > 1) {
@@ -730,6 +738,9 @@ absl::StatusOr<TrainingReport> TrainModels(const TrainingOptions& options, Model
   if (options.cluster_log_counts) absl::StrAppend(&meta, "cluster_log_counts: true\n");
   if (options.patch_quantile_scaling) absl::StrAppend(&meta, "patch_quantile_scaling: true\n");
   if (options.cluster_quantile_scaling) absl::StrAppend(&meta, "cluster_quantile_scaling: true\n");
+  if (options.cluster_patrol_stride > 1) {
+    absl::StrAppendFormat(&meta, "cluster_patrol_stride: %d\n", options.cluster_patrol_stride);
+  }
   if (options.cluster_part_samples_tolerance_m > 0) {
     absl::StrAppendFormat(&meta, "cluster_part_samples_tolerance_m: %.3g\n",
                           options.cluster_part_samples_tolerance_m);

@@ -181,6 +181,15 @@ struct TrainingOptions {
   // block of furniture with many weak positive patches is not a person,
   // rather than relying on the patch SVM's calibration.
   std::vector<double> cluster_decision_offsets = {0.0};
+  // Beyond the paper, opt-in: the cluster samples of a patrol sequence come
+  // from every k-th of its frames only (the patch samples from all). A
+  // static sequence is a new scene and view in every frame; a patrol at
+  // 15 Hz shows one scene's bodies and clutter again and again in nearly
+  // the same view, so without this the cluster SVM's samples are most of
+  // them repeats of a few scenes' clusters and it learns those scenes'
+  // clutter. 1 = every frame (the paper's clusters of Part 2 frames; the
+  // paper used about 15 % of them).
+  int cluster_patrol_stride = 1;
   // Beyond the paper, opt-in: the cluster SVM is also trained on the parts
   // the rejected-cluster split (ClassifierOptions::
   // rejected_split_tolerance_m) makes at this tolerance, metres, so that it

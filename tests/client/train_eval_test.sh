@@ -394,6 +394,28 @@ print("patch bags: 3 members, %d support vectors against %d" % (sv, one_sv))
 PY
 "$fw" detect "$work/test" --models "$work/models-bag" >/dev/null \
   || { echo "detect with bagged models failed"; exit 1; }
+# --cluster-patrol-stride 3: the cluster SVM's samples come from every third
+# frame of the patrol only, the patch SVM's from every frame, so the patch
+# samples are the same as without it and the cluster samples fewer; the
+# metadata and the command say so.
+"$fw" train --data "$work/train" --data "$work/train-patrols" --out "$work/models-ps" --no-search \
+  --threads 2 --config "$work/detector.yaml" --cluster-patrol-stride 3 >"$work/train-ps.log" 2>&1 \
+  || { cat "$work/train-ps.log"; exit 1; }
+/usr/bin/python3 - "$work/models-ps" "$work/models" <<'PY'
+import re, sys
+def counts(folder):
+    m = open(folder + "/metadata.yaml").read()
+    patch = m[m.index("\npatch:"):m.index("\ncluster:")]
+    cluster = m[m.index("\ncluster:"):]
+    n = lambda sec: int(re.search(r"\n  samples: (\d+)", sec).group(1))
+    return m, n(patch), n(cluster)
+meta, patch, cluster = counts(sys.argv[1])
+_, patch_all, cluster_all = counts(sys.argv[2])
+assert "--cluster-patrol-stride 3" in meta and "\ncluster_patrol_stride: 3\n" in meta
+assert patch == patch_all, (patch, patch_all)
+assert 0 < cluster < cluster_all, (cluster, cluster_all)
+print("cluster patrol stride 3: %d cluster samples against %d, patch samples %d both" % (cluster, cluster_all, patch))
+PY
 # fuse: the ground-truth labels of the demo patrol as detections confirm the
 # person in view within 1 m; with n^ raised out of reach the cluster stays
 # pending, and --verbose reports it with its looks (every frame that
@@ -466,6 +488,8 @@ expect_error "not a finite number" "$fw" train --data "$work/train" --out "$work
 expect_error "not in range" "$fw" bench "$seq_dir" --reference-frames 0 --models "$work/models"
 expect_error "not in range" "$fw" train --data "$work/train" --out "$work/bag-models" --patch-bags 0
 [ ! -e "$work/bag-models" ] || { echo "train wrote models for --patch-bags 0"; exit 1; }
+expect_error "not in range" "$fw" train --data "$work/train" --out "$work/ps-models" --cluster-patrol-stride 0
+[ ! -e "$work/ps-models" ] || { echo "train wrote models for --cluster-patrol-stride 0"; exit 1; }
 expect_error "not in range" "$fw" fuse "$seq_dir" --method labels --label-min-points -5
 expect_error "not a finite number" "$fw" watch --give-up -1
 expect_error "not a finite number" "$fw" status --health --timeout nan

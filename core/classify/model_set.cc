@@ -120,24 +120,27 @@ absl::StatusOr<ModelSet> LoadModelSet(const std::string& dir) {
     if (!cluster.ok()) return cluster.status();
     // Table II's 9 features, 15 with the height profile, 12 with the
     // context, 18 with both, one more with the range, two more with the
-    // cut; the models' metadata (detector options) must say the same.
+    // cut, seven more with the spread; the models' metadata (detector
+    // options) must say the same.
     const auto& co = set.detector_options.classifier();
     const bool heights = co.cluster_height_features();
     const bool context = co.cluster_context_features();
     const bool range = co.cluster_range_feature();
     const bool cut = co.cluster_cut_features();
-    const int expected = ClusterFeatureCount(heights, context, range, cut);
+    const bool spread = co.cluster_spread_features();
+    const int expected = ClusterFeatureCount(heights, context, range, cut, spread);
     if (cluster->dimensions() != expected) {
       return absl::FailedPreconditionError(absl::StrCat(
           dir, "/cluster.svm has ", cluster->dimensions(), " features, but its metadata.yaml says ",
           expected, " (detector.classifier.cluster_height_features: ", heights ? "true" : "false",
           ", cluster_context_features: ", context ? "true" : "false",
           ", cluster_range_feature: ", range ? "true" : "false",
-          ", cluster_cut_features: ", cut ? "true" : "false", "); this build knows ",
+          ", cluster_cut_features: ", cut ? "true" : "false",
+          ", cluster_spread_features: ", spread ? "true" : "false", "); this build knows ",
           ClusterFeatureCount(false, false), " (the paper's), ", ClusterFeatureCount(true, false),
           " (with the height profile), ", ClusterFeatureCount(false, true), " (with the context), ",
-          ClusterFeatureCount(true, true), " (both), one more of each with the range and two more "
-          "with the cut"));
+          ClusterFeatureCount(true, true), " (both), one more of each with the range, two more "
+          "with the cut and seven more with the spread"));
     }
     set.cluster = std::make_shared<const SvmClassifier>(*std::move(cluster));
   }

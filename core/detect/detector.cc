@@ -102,13 +102,20 @@ class SupervoxelDetector final : public DetectorInterface {
     // a loaded cluster SVM's own metadata says, not the caller.
     const bool cut = models.has_cluster() ? models.detector_options.classifier().cluster_cut_features()
                                           : c.cluster_cut_features();
+    // So is the spread.
+    const bool spread = models.has_cluster()
+                            ? models.detector_options.classifier().cluster_spread_features()
+                            : c.cluster_spread_features();
     ClusterFeatureSet cluster_set{c.cluster_height_features(), c.cluster_context_features(),
-                                  c.cluster_range_feature(), cut};
-    if (models.has_cluster()) ClusterFeatureSetOf(models.cluster->dimensions(), cut, &cluster_set);
+                                  c.cluster_range_feature(), cut, spread};
+    if (models.has_cluster()) {
+      ClusterFeatureSetOf(models.cluster->dimensions(), cut, spread, &cluster_set);
+    }
     cluster_heights_ = cluster_set.heights;
     cluster_context_ = cluster_set.context;
     cluster_range_ = cluster_set.range;
     cluster_cut_ = cluster_set.cut;
+    cluster_spread_ = cluster_set.spread;
   }
 
   std::string name() const override { return reference_ ? "reference" : "supervoxel"; }
@@ -219,6 +226,10 @@ class SupervoxelDetector final : public DetectorInterface {
       if (cluster_range_) d.features.push_back(static_cast<float>((d.centroid - camera).norm()));
       if (cluster_cut_) {
         const auto f = ClusterCut(cut_in, members, &cut_scratch);
+        d.features.insert(d.features.end(), f.begin(), f.end());
+      }
+      if (cluster_spread_) {
+        const auto f = ClusterSpread(features, members);
         d.features.insert(d.features.end(), f.begin(), f.end());
       }
       return d;
@@ -399,6 +410,7 @@ class SupervoxelDetector final : public DetectorInterface {
   bool patch_range_ = false;    // ... and the patch's range, last
   bool cluster_range_ = false;  // the cluster SVM takes the cluster's range, last
   bool cluster_cut_ = false;    // and the 2 cut features after everything (ClusterCut)
+  bool cluster_spread_ = false; // and the 7 spread features after those (ClusterSpread)
 };
 
 class BaselineDetector final : public DetectorInterface {

@@ -82,4 +82,24 @@ ClusterDescription DescribeCluster(const ClusterFeatureInput& in, const std::vec
   return c;
 }
 
+std::vector<float> ClusterSpread(const std::vector<std::vector<float>>& patch_features,
+                                 const std::vector<int>& members) {
+  std::vector<float> out(kClusterSpreadFeatureCount, 0.0f);
+  if (members.empty()) return out;
+  const double n = static_cast<double>(members.size());
+  for (int k = 0; k < kClusterSpreadFeatureCount; ++k) {
+    const int f = kClusterSpreadSources[k];
+    double sum = 0.0;
+    for (int m : members) sum += patch_features[m][f];
+    const double mean = sum / n;
+    double ss = 0.0;
+    for (int m : members) {
+      const double d = patch_features[m][f] - mean;
+      ss += d * d;
+    }
+    out[k] = static_cast<float>(std::sqrt(ss / n));
+  }
+  return out;
+}
+
 }  // namespace floorwatch

@@ -77,6 +77,17 @@ struct ClusterDescription {
 
 ClusterDescription DescribeCluster(const ClusterFeatureInput& in, const std::vector<int>& members);
 
+// The spread features (beyond the paper, ClassifierOptions::
+// cluster_spread_features): for each Table I feature in
+// kClusterSpreadSources, in that order, the standard deviation (over n, not
+// n - 1) of its values over the member patches; kClusterSpreadFeatureCount
+// values, 0 for a single member. `patch_features` holds each patch's
+// features with Table I's 16 first (the patch SVM's input).
+//
+//   std::vector<float> s = ClusterSpread(features, members);  // s.size() == 7
+std::vector<float> ClusterSpread(const std::vector<std::vector<float>>& patch_features,
+                                 const std::vector<int>& members);
+
 }  // namespace floorwatch
 
 #endif  // FLOORWATCH_CORE_FEATURES_CLUSTER_FEATURES_H_

@@ -33,6 +33,13 @@ inline constexpr int kRangeFeatureCount = 1;
 // cluster off, after all the others, the range included
 // (ClassifierOptions::cluster_cut_features; ClusterCut in cluster_context.h).
 inline constexpr int kClusterCutFeatureCount = 2;
+// Beyond the paper: 7 cluster features of how the member patches differ,
+// the standard deviation over the members of the Table I features listed in
+// kClusterSpreadSources, after all the others, the cut included
+// (ClassifierOptions::cluster_spread_features; ClusterSpread in
+// cluster_features.h).
+inline constexpr int kClusterSpreadFeatureCount = 7;
+inline constexpr int kClusterSpreadSources[kClusterSpreadFeatureCount] = {3, 5, 6, 7, 8, 9, 13};
 constexpr int PatchFeatureCount(bool context, bool range = false) {
   return kPatchFeatureCount + (context ? kPatchContextFeatureCount : 0) + (range ? kRangeFeatureCount : 0);
 }
@@ -41,11 +48,13 @@ constexpr int PatchFeatureCount(bool context, bool range = false) {
 // log(1 + n).
 inline constexpr int kClusterLog1pFeatures[] = {3, 5, 6, 7, 8};
 // The cluster feature count of a set: 9, 15 (heights), 12 (context) or 18,
-// each one more with the range and two more with the cut.
-constexpr int ClusterFeatureCount(bool heights, bool context, bool range = false, bool cut = false) {
+// each one more with the range, two more with the cut and seven more with
+// the spread.
+constexpr int ClusterFeatureCount(bool heights, bool context, bool range = false, bool cut = false,
+                                  bool spread = false) {
   return kClusterFeatureCount + (heights ? kClusterHeightFeatureCount : 0) +
          (context ? kClusterContextFeatureCount : 0) + (range ? kRangeFeatureCount : 0) +
-         (cut ? kClusterCutFeatureCount : 0);
+         (cut ? kClusterCutFeatureCount : 0) + (spread ? kClusterSpreadFeatureCount : 0);
 }
 
 // Which optional sets a patch SVM of `dims` inputs takes; false when no set
@@ -65,29 +74,35 @@ constexpr bool PatchFeatureSetOf(int dims, PatchFeatureSet* set) {
   }
   return false;
 }
-// The same for a cluster SVM, given whether it takes the cut features:
-// without them 9, 10, 12, 13, 15, 16, 18, 19; with them 2 more each. The
-// size alone cannot say whether the cut is in (9 + 1 + 2 = 12 = 9 + 3), so
-// the models' metadata says (`detector.classifier.cluster_cut_features`,
+// The same for a cluster SVM, given whether it takes the cut features and
+// the spread features: without them 9, 10, 12, 13, 15, 16, 18, 19; with the
+// cut 2 more each, with the spread 7 more. The size alone cannot say
+// whether the cut or the spread is in (9 + 1 + 2 = 12 = 9 + 3, 9 + 7 =
+// 9 + 6 + 1), so the models' metadata says
+// (`detector.classifier.cluster_cut_features`, `cluster_spread_features`,
 // which LoadModelSet checks against the size).
 struct ClusterFeatureSet {
   bool heights = false;
   bool context = false;
   bool range = false;
   bool cut = false;
+  bool spread = false;
 };
-constexpr bool ClusterFeatureSetOf(int dims, bool cut, ClusterFeatureSet* set) {
+constexpr bool ClusterFeatureSetOf(int dims, bool cut, bool spread, ClusterFeatureSet* set) {
   for (int h = 0; h < 2; ++h) {
     for (int c = 0; c < 2; ++c) {
       for (int r = 0; r < 2; ++r) {
-        if (ClusterFeatureCount(h != 0, c != 0, r != 0, cut) == dims) {
-          *set = {h != 0, c != 0, r != 0, cut};
+        if (ClusterFeatureCount(h != 0, c != 0, r != 0, cut, spread) == dims) {
+          *set = {h != 0, c != 0, r != 0, cut, spread};
           return true;
         }
       }
     }
   }
   return false;
+}
+constexpr bool ClusterFeatureSetOf(int dims, bool cut, ClusterFeatureSet* set) {
+  return ClusterFeatureSetOf(dims, cut, false, set);
 }
 
 }  // namespace floorwatch

@@ -264,10 +264,11 @@ rm -rf "$work/unlabelled" "$work/other-site"
 # cluster SVM's input (9 for the paper's set), the frame's visible people.
 "$fw" detect "$work/test" --models "$work/models" --patches --json "$work/patches.jsonl" >/dev/null \
   || { echo "detect --patches failed"; exit 1; }
-# Trained with the cluster context and cut features, the models record the
-# options, their cluster SVM takes 9 + 3 + 2 = 14 (a size only the metadata
-# can resolve: no set without the cut has it) and detect computes 14.
-printf 'classifier: {min_positive_neighbours: 5, cluster_context_features: true, cluster_cut_features: true}\n' \
+# Trained with the cluster context, cut and spread features, the models
+# record the options, their cluster SVM takes 9 + 3 + 2 + 7 = 21 (a size only
+# the metadata can resolve: 9 + 6 + 3 + 1 + 2 is 21 too) and detect computes
+# 21, the last 7 the spread of the members' patch features.
+printf 'classifier: {min_positive_neighbours: 5, cluster_context_features: true, cluster_cut_features: true, cluster_spread_features: true}\n' \
   > "$work/context.yaml"
 "$fw" train --data "$work/train" --data "$work/train-patrols" --out "$work/models-context" --no-search \
   --threads 2 --config "$work/context.yaml" >"$work/train-context.log" 2>&1 \
@@ -276,11 +277,13 @@ grep -q '"cluster_context_features":true' "$work/models-context/metadata.yaml" \
   || { echo "metadata lacks cluster_context_features"; exit 1; }
 grep -q '"cluster_cut_features":true' "$work/models-context/metadata.yaml" \
   || { echo "metadata lacks cluster_cut_features"; exit 1; }
+grep -q '"cluster_spread_features":true' "$work/models-context/metadata.yaml" \
+  || { echo "metadata lacks cluster_spread_features"; exit 1; }
 "$fw" detect "$work/test" --models "$work/models-context" --patches --json "$work/patches-context.jsonl" \
   >/dev/null || { echo "detect --patches with context models failed"; exit 1; }
 /usr/bin/python3 - "$work/patches.jsonl" "$work/patches-context.jsonl" <<'PY'
 import json, sys
-for path, dims in ((sys.argv[1], 9), (sys.argv[2], 14)):
+for path, dims in ((sys.argv[1], 9), (sys.argv[2], 21)):
     frames = [json.loads(l) for l in open(path)]
     assert len(frames) == 24, len(frames)
     patches = [p for f in frames for p in f["patches"]]
@@ -298,10 +301,26 @@ for path, dims in ((sys.argv[1], 9), (sys.argv[2], 14)):
         for d in f["detections"]:
             assert any(c["positive"] and abs(c["x"] - d["x"]) < 1e-3 and abs(c["y"] - d["y"]) < 1e-3
                        for c in f["clusters"]), d
-        if dims == 14:
-            ctx, cut = c["features"][9:12], c["features"][12:]
+        if dims == 21:
+            ctx, cut = c["features"][9:12], c["features"][12:14]
             assert all(0 <= v <= 1 for v in ctx) and sum(ctx) <= 1 + 1e-4, ctx
             assert all(0 <= v <= 1 for v in cut), cut
+    if dims == 21:
+        # The spread: each source feature's standard deviation over the
+        # cluster's member patches (population, over n).
+        spread_seen = 0
+        for f in frames:
+            for ci, c in enumerate(f["clusters"]):
+                members = [p["features"] for p in f["patches"] if p["cluster"] == ci]
+                assert len(members) == c["num_positive"], (len(members), c["num_positive"])
+                for k, src in enumerate((3, 5, 6, 7, 8, 9, 13)):
+                    v = [m[src] for m in members]
+                    mean = sum(v) / len(v)
+                    sd = (sum((x - mean) ** 2 for x in v) / len(v)) ** 0.5
+                    got = c["features"][14 + k]
+                    assert abs(got - sd) <= 1e-3 * max(1.0, sd), (k, got, sd)
+                    spread_seen += got > 0
+        assert spread_seen > 0
 print("detect --patches writes the patch and cluster features")
 PY
 # Trained with the patch context and the share in points, the models record

@@ -887,10 +887,13 @@ TEST(FeatureDefsTest, EveryFeatureSetHasItsOwnSize) {
       EXPECT_EQ(PatchFeatureCount(p.context, p.range), dims);
     }
     for (bool cut : {false, true}) {
-      ClusterFeatureSet c;
-      if (ClusterFeatureSetOf(dims, cut, &c)) {
-        EXPECT_EQ(c.cut, cut);
-        EXPECT_EQ(ClusterFeatureCount(c.heights, c.context, c.range, c.cut), dims);
+      for (bool spread : {false, true}) {
+        ClusterFeatureSet c;
+        if (ClusterFeatureSetOf(dims, cut, spread, &c)) {
+          EXPECT_EQ(c.cut, cut);
+          EXPECT_EQ(c.spread, spread);
+          EXPECT_EQ(ClusterFeatureCount(c.heights, c.context, c.range, c.cut, c.spread), dims);
+        }
       }
     }
   }
@@ -914,6 +917,14 @@ TEST(FeatureDefsTest, EveryFeatureSetHasItsOwnSize) {
   EXPECT_FALSE(c.context);
   EXPECT_TRUE(c.range);
   EXPECT_FALSE(ClusterFeatureSetOf(9, true, &c));
+  // And 16 is the height profile and the range, or the spread.
+  ASSERT_TRUE(ClusterFeatureSetOf(16, false, false, &c));
+  EXPECT_TRUE(c.heights && c.range && !c.spread);
+  ASSERT_TRUE(ClusterFeatureSetOf(16, false, true, &c));
+  EXPECT_TRUE(!c.heights && !c.range && c.spread);
+  int spread_sets = 0;
+  for (int dims = 0; dims < 50; ++dims) spread_sets += ClusterFeatureSetOf(dims, true, true, &c);
+  EXPECT_EQ(spread_sets, 8);
 }
 
 TEST(ModelSetTest, CutFeatureSizeMustMatchTheOptions) {
@@ -948,6 +959,43 @@ TEST(ModelSetTest, CutFeatureSizeMustMatchTheOptions) {
   auto refused_nine = LoadModelSet(nine.path());
   EXPECT_EQ(refused_nine.status().code(), absl::StatusCode::kFailedPrecondition);
   EXPECT_THAT(std::string(refused_nine.status().message()), ::testing::HasSubstr("cluster_cut_features: true"));
+}
+
+TEST(ModelSetTest, SpreadFeatureSizeMustMatchTheOptions) {
+  std::vector<std::vector<float>> p16, c16;
+  std::vector<int> y16, yc;
+  MakeBlobs(40, kPatchFeatureCount, 3, &p16, &y16);
+  MakeBlobs(40, ClusterFeatureCount(false, false, false, false, true), 5, &c16, &yc);
+  ModelSet set;
+  set.patch = std::make_shared<SvmClassifier>(*SvmClassifier::Train(p16, y16, 1, 0.1));
+  set.cluster = std::make_shared<SvmClassifier>(*SvmClassifier::Train(c16, yc, 1, 0.1));
+  set.metadata_yaml = "detector: {\"classifier\": {\"cluster_spread_features\": true}}\n";
+  ScopedDir dir;
+  ASSERT_TRUE(SaveModelSet(set, dir.path()).ok());
+  auto loaded = LoadModelSet(dir.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  EXPECT_EQ(loaded->cluster->dimensions(), 16);
+  EXPECT_TRUE(loaded->detector_options.classifier().cluster_spread_features());
+
+  // The same 16 without the option are the heights and the range: the
+  // metadata must say so, else refused, naming the spread.
+  std::ofstream(dir.file("metadata.yaml")) << "feature_version: " << kFeatureVersion << "\n";
+  auto refused = LoadModelSet(dir.path());
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(std::string(refused.status().message()),
+              ::testing::HasSubstr("cluster_spread_features: false"));
+
+  // The option on a 9-feature cluster SVM is refused too.
+  std::vector<std::vector<float>> c9;
+  std::vector<int> y9;
+  MakeBlobs(40, kClusterFeatureCount, 5, &c9, &y9);
+  set.cluster = std::make_shared<SvmClassifier>(*SvmClassifier::Train(c9, y9, 1, 0.1));
+  ScopedDir nine;
+  ASSERT_TRUE(SaveModelSet(set, nine.path()).ok());
+  auto refused_nine = LoadModelSet(nine.path());
+  EXPECT_EQ(refused_nine.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(std::string(refused_nine.status().message()),
+              ::testing::HasSubstr("cluster_spread_features: true"));
 }
 
 }  // namespace floorwatch

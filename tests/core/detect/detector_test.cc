@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/features/cluster_features.h"
 #include "core/features/feature_defs.h"
 #include "core/io/sequence.h"
 #include "tests/core/detect/synthetic_scene.h"
@@ -489,6 +490,78 @@ TEST(DetectorTest, RangeFeaturesAreTheDistanceFromTheCameraAppendedLast) {
     const Eigen::Vector3d centroid = patches->patches[i].centroid.cast<double>();
     EXPECT_NEAR(patches->patch_features[i][kPatchFeatureCount], (centroid - camera).norm(), 1e-4);
   }
+}
+
+TEST(DetectorTest, SpreadFeaturesComeLastAndTheModelsMetadataDecides) {
+  const std::vector<Frame> frames = TrainingFrames();
+  DetectRequest req;
+  req.keep_features = true;
+  req.skip_cluster_svm = true;
+  auto bare = CreateSupervoxelDetector({}, {});
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
+  ModelSet models;
+  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
+  ASSERT_TRUE(patch.ok());
+  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+
+  v1::DetectorOptions spread;
+  spread.mutable_classifier()->set_cluster_spread_features(true);
+  std::vector<std::vector<float>> cx;
+  std::vector<int> cy;
+  float largest = 0.0f;
+  for (const Frame& f : frames) {
+    auto plain = CreateSupervoxelDetector({}, models)->Detect(f, req);
+    auto more = CreateSupervoxelDetector(spread, models)->Detect(f, req);
+    ASSERT_TRUE(plain.ok() && more.ok());
+    ASSERT_EQ(plain->cluster_features.size(), more->cluster_features.size());
+    ASSERT_EQ(more->patch_features.size(), more->patches.size());
+    for (size_t c = 0; c < more->cluster_features.size(); ++c) {
+      const std::vector<float>& g = more->cluster_features[c];
+      // Table II's 9, then the 7 spread features of the cluster's members.
+      ASSERT_EQ(g.size(), static_cast<size_t>(ClusterFeatureCount(false, false, false, false, true)));
+      for (int k = 0; k < kClusterFeatureCount; ++k) EXPECT_EQ(g[k], plain->cluster_features[c][k]);
+      std::vector<int> members;
+      for (size_t i = 0; i < more->patches.size(); ++i) {
+        if (more->patches[i].cluster == static_cast<int>(c)) members.push_back(static_cast<int>(i));
+      }
+      ASSERT_EQ(static_cast<int>(members.size()), more->clusters[c].num_positive);
+      const std::vector<float> expected = ClusterSpread(more->patch_features, members);
+      for (int k = 0; k < kClusterSpreadFeatureCount; ++k) {
+        EXPECT_FLOAT_EQ(g[kClusterFeatureCount + k], expected[k]);
+        largest = std::max(largest, g[kClusterFeatureCount + k]);
+      }
+      cx.push_back(g);
+      cy.push_back(c % 2 == 0 ? 1 : -1);
+    }
+  }
+  EXPECT_GT(largest, 0.0f);  // real clusters' patches differ
+  ASSERT_GE(cx.size(), 2u);
+  cy[0] = 1;
+  cy[1] = -1;
+
+  // A 16-feature cluster SVM is the height profile and the range by its
+  // size; with the models' metadata saying spread it is the spread, even
+  // when the caller's options say no spread.
+  auto cluster = SvmClassifier::Train(cx, cy, 1, 0.1);
+  ASSERT_TRUE(cluster.ok());
+  models.cluster = std::make_shared<SvmClassifier>(*std::move(cluster));
+  models.detector_options = spread;
+  DetectRequest classify;
+  classify.keep_features = true;
+  auto r = CreateSupervoxelDetector({}, models)->Detect(frames[0], classify);
+  ASSERT_TRUE(r.ok()) << r.status();
+  ASSERT_FALSE(r->cluster_features.empty());
+  for (const auto& g : r->cluster_features) {
+    ASSERT_EQ(g.size(), cx[0].size());
+  }
+  std::vector<int> members;
+  for (size_t i = 0; i < r->patches.size(); ++i) {
+    if (r->patches[i].cluster == 0) members.push_back(static_cast<int>(i));
+  }
+  const std::vector<float> expected = ClusterSpread(r->patch_features, members);
+  EXPECT_FLOAT_EQ(r->cluster_features[0][kClusterFeatureCount], expected[0]);  // not a mean height
 }
 
 TEST(DetectorTest, CutFeaturesComeLastAndTheModelsMetadataDecides) {

@@ -333,5 +333,32 @@ TEST(ClusterFeaturesTest, HeightProfileOfTheMembersPoints) {
   EXPECT_EQ(DescribeCluster(in, {0}).features.size(), static_cast<size_t>(kClusterFeatureCount));
 }
 
+TEST(ClusterFeaturesTest, SpreadIsTheStandardDeviationOverTheMembers) {
+  // Three patches of 16 features; feature k of patch i is i * (k + 1), and
+  // patch 2 is not a member.
+  std::vector<std::vector<float>> f(3, std::vector<float>(kPatchFeatureCount));
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < kPatchFeatureCount; ++k) f[i][k] = static_cast<float>(i * (k + 1));
+  }
+  f[2].push_back(99.0f);  // a longer input (context features after Table I's) is fine
+  const std::vector<float> s = ClusterSpread(f, {0, 1});
+  ASSERT_EQ(s.size(), static_cast<size_t>(kClusterSpreadFeatureCount));
+  // Members 0 and 1: values 0 and k + 1, population standard deviation
+  // (k + 1) / 2, for k = 3, 5, 6, 7, 8, 9, 13 in that order.
+  const float expected[] = {2.0f, 3.0f, 3.5f, 4.0f, 4.5f, 5.0f, 7.0f};
+  for (int j = 0; j < kClusterSpreadFeatureCount; ++j) {
+    EXPECT_FLOAT_EQ(s[j], expected[j]) << j;
+    EXPECT_EQ(kClusterSpreadSources[j] + 1, 2 * expected[j]);
+  }
+  // All three: values 0, k + 1, 2 (k + 1): sqrt(2/3) (k + 1).
+  const std::vector<float> t = ClusterSpread(f, {0, 1, 2});
+  EXPECT_NEAR(t[0], std::sqrt(2.0 / 3.0) * 4.0, 1e-5);
+  // One member, or alike members: no spread.
+  for (float v : ClusterSpread(f, {1})) EXPECT_EQ(v, 0.0f);
+  std::vector<std::vector<float>> same(4, f[1]);
+  for (float v : ClusterSpread(same, {0, 1, 2, 3})) EXPECT_NEAR(v, 0.0f, 1e-6);
+  for (float v : ClusterSpread(f, {})) EXPECT_EQ(v, 0.0f);
+}
+
 }  // namespace
 }  // namespace floorwatch

@@ -130,6 +130,14 @@ struct Furniture {
   double seat_depth = 0.45;
   // Extra objects of other materials (glass fronts, screens), local frame.
   std::vector<SceneObject> parts;
+  // What DressFurniture may put on it, and where (local frame).
+  enum class Dress { kNone, kSofa, kBed, kShelf, kTop } dress = Dress::kNone;
+  double seat_height = 0.0;     // kSofa: top of the seat; kBed: top of the mattress
+  double back_thickness = 0.0;  // kSofa
+  double arm_thickness = 0.0;   // kSofa
+  double top_height = 0.0;      // kTop: the surface things are put on
+  std::vector<double> shelf_levels;  // kShelf: tops of the boards below 1.2 m
+  double shelf_gap = 0.0;            // kShelf: clear height above a board
 };
 
 void Legs(ObjectBuilder* b, double w, double d, double h, double t) {
@@ -156,6 +164,10 @@ Furniture MakeTable(Rng* rng, bool coffee, const char* name = "table") {
   }
   if (coffee && rng->Bernoulli(0.4)) b.Box({0, 0, 0.12}, {f.width * 0.9, f.depth * 0.9, 0.02});
   f.object = b.Place(0, 0, 0);
+  if (coffee) {
+    f.dress = Furniture::Dress::kTop;
+    f.top_height = h;
+  }
   return f;
 }
 
@@ -198,6 +210,10 @@ Furniture MakeSofa(Rng* rng, bool armchair) {
   const double arm_h = rng->Uniform(0.55, 0.7);
   for (int s : {-1, 1}) b.Box({s * (f.width / 2 - arm_t / 2), back_t / 2, arm_h / 2}, {arm_t, f.depth - back_t, arm_h});
   f.object = b.Place(0, 0, 0);
+  f.dress = Furniture::Dress::kSofa;
+  f.seat_height = seat_h;
+  f.back_thickness = back_t;
+  f.arm_thickness = arm_t;
   return f;
 }
 
@@ -216,6 +232,8 @@ Furniture MakeBed(Rng* rng) {
   b.Box({0, -f.depth / 2 + 0.03, 0.5}, {f.width, 0.06, rng->Uniform(0.8, 1.1)});
   if (rng->Bernoulli(0.6)) b.Ellipsoid({0, -f.depth / 2 + 0.3, base1 + mat + 0.06}, {f.width * 0.35, 0.2, 0.07}, 0);
   f.object = b.Place(0, 0, 0);
+  f.dress = Furniture::Dress::kBed;
+  f.seat_height = base1 + mat;
   return f;
 }
 
@@ -235,8 +253,11 @@ Furniture MakeShelf(Rng* rng, bool glass, bool metal) {
     b.Box({f.width / 2 - t / 2, 0, h / 2}, {t, f.depth, h});
     b.Box({0, -f.depth / 2 + t / 2, h / 2}, {f.width, t, h});
     const int n = std::max(2, static_cast<int>(h / 0.38));
+    f.dress = Furniture::Dress::kShelf;
+    f.shelf_gap = (h - 0.05) / n - t;
     for (int i = 0; i <= n; ++i) {
       const double z = std::min(h - t / 2, 0.05 + i * (h - 0.05) / n);
+      if (i < n && z < 1.2) f.shelf_levels.push_back(z + t / 2);
       b.Box({0, 0, z}, {f.width, f.depth, t});
       if (i < n && rng->Bernoulli(0.7)) {  // books / boxes on the shelf
         const double bw = rng->Uniform(0.2, f.width - 0.1);
@@ -263,6 +284,10 @@ Furniture MakeBox(Rng* rng, const char* name, double w0, double w1, double d0, d
   ObjectBuilder b(name, ObjectKind::kFurniture, m);
   b.Box({0, 0, h / 2}, {f.width, f.depth, h});
   f.object = b.Place(0, 0, 0);
+  if (std::strcmp(name, "nightstand") == 0 || std::strcmp(name, "tv_stand") == 0) {
+    f.dress = Furniture::Dress::kTop;
+    f.top_height = h;
+  }
   return f;
 }
 
@@ -317,6 +342,229 @@ Furniture MakePlanter(Rng* rng) {
 
 // An office chair in `b`'s local frame, seat front facing +y: five-star base
 // on casters, gas column, seat, back. Returns the seat depth.
+// ---------------------------------------------------------------------------
+// Dressing furniture (scene.furniture_dressing_probability): what people
+// leave on it. Every item is a part of its own (own material, own relief via
+// AssignRelief: the soft ones are named as soft things), without a footprint
+// (it lies within the furniture's, or hangs a few centimetres over its edge),
+// in the furniture's local frame.
+
+// A mesh moved to `c`, turned by `yaw` about z after tilting it by `tilt_x`
+// about x and `tilt_y` about y.
+TriangleMesh PlacedMesh(TriangleMesh m, const Vec3& c, double yaw, double tilt_x = 0.0, double tilt_y = 0.0) {
+  m.Transform(Eigen::Translation3f(c.cast<float>()) *
+              Eigen::AngleAxisf(static_cast<float>(yaw), Eigen::Vector3f::UnitZ()) *
+              Eigen::AngleAxisf(static_cast<float>(tilt_x), Eigen::Vector3f::UnitX()) *
+              Eigen::AngleAxisf(static_cast<float>(tilt_y), Eigen::Vector3f::UnitY()));
+  return m;
+}
+
+TriangleMesh BoxMesh(const Vec3& c, const Vec3& size, double yaw = 0.0, double tilt_x = 0.0, double tilt_y = 0.0) {
+  return PlacedMesh(sim::MakeBox(size.cast<float>()), c, yaw, tilt_x, tilt_y);
+}
+
+TriangleMesh EllipsoidMesh(const Vec3& c, const Vec3& radii, double yaw = 0.0, double tilt_x = 0.0) {
+  return PlacedMesh(MakeEllipsoid(radii.cast<float>(), 8, 14), c, yaw, tilt_x);
+}
+
+// Upright cylinder standing on z = base.z().
+TriangleMesh CylinderMesh(const Vec3& base, double r, double h) {
+  return PlacedMesh(MakeCylinder(static_cast<float>(r), static_cast<float>(h), 14), base + Vec3(0, 0, h / 2), 0.0);
+}
+
+SceneObject DressingPart(const char* name, Material m, const TriangleMesh& mesh) {
+  SceneObject o;
+  o.name = name;
+  o.kind = ObjectKind::kFurniture;
+  o.material = m;
+  o.mesh = mesh;
+  o.dressing = true;
+  return o;
+}
+
+// Small things on a surface at height z inside the rectangle x0..x1, y0..y1
+// (mugs, vases, books, boxes, bowls), at most `max_h` tall.
+void ThingsOnTop(Rng* d, double x0, double x1, double y0, double y1, double z, double max_h, int n, TriangleMesh* out) {
+  if (x1 - x0 < 0.1 || y1 - y0 < 0.1) return;
+  for (int i = 0; i < n; ++i) {
+    const double x = d->Uniform(x0 + 0.05, x1 - 0.05), y = d->Uniform(y0 + 0.05, y1 - 0.05);
+    switch (d->UniformInt(0, 3)) {
+      case 0:  // mug, vase, bottle
+        out->Append(CylinderMesh({x, y, z}, d->Uniform(0.03, 0.08), std::min(max_h, d->Uniform(0.08, 0.35))));
+        break;
+      case 1:  // a stack of books or magazines
+        out->Append(BoxMesh({x, y, z + 0.03}, {d->Uniform(0.15, 0.3), d->Uniform(0.12, 0.25), 0.06},
+                            d->Uniform(-M_PI, M_PI)));
+        break;
+      case 2:  // a box, a lamp's base, a speaker
+        {
+          const double h = std::min(max_h, d->Uniform(0.08, 0.3));
+          out->Append(BoxMesh({x, y, z + h / 2}, {d->Uniform(0.08, 0.25), d->Uniform(0.08, 0.2), h},
+                              d->Uniform(-M_PI, M_PI)));
+        }
+        break;
+      default:  // a bowl
+        out->Append(EllipsoidMesh({x, y, z}, {d->Uniform(0.08, 0.15), d->Uniform(0.08, 0.15), d->Uniform(0.04, 0.08)}));
+        break;
+    }
+  }
+}
+
+void DressFurniture(double probability, Furniture* f) {
+  using D = Furniture::Dress;
+  if (probability <= 0.0 || f->dress == D::kNone) return;
+  Rng d(static_cast<uint64_t>(f->width * 1e9) ^ static_cast<uint64_t>(f->depth * 1e12) ^ 0xd7e55ed0f5e5ull);
+  if (!d.Bernoulli(probability)) return;
+  const double w = f->width, dp = f->depth;
+  // A centre in [lo, hi] for something of half-size r that keeps it inside.
+  auto within = [&](double lo, double hi, double r) { return hi - lo <= 2 * r ? (lo + hi) / 2 : d.Uniform(lo + r, hi - r); };
+  auto soft = [&](const char* name, const TriangleMesh& m) {
+    if (!m.triangles.empty()) f->parts.push_back(DressingPart(name, PickMaterial(&d, 0.3), m));
+  };
+  switch (f->dress) {
+    case D::kSofa: {
+      const double x0 = -w / 2 + f->arm_thickness, x1 = w / 2 - f->arm_thickness;
+      const double y0 = -dp / 2 + f->back_thickness, y1 = dp / 2;
+      double top = f->seat_height;
+      if (d.Bernoulli(0.6)) {  // loose seat cushions, each sagging its own way
+        const int n = (x1 - x0) < 1.0 ? 1 : d.UniformInt(2, 3);
+        const double cw = (x1 - x0) / n;
+        const double t = d.Uniform(0.06, 0.12);
+        TriangleMesh m;
+        for (int i = 0; i < n; ++i) {
+          m.Append(BoxMesh({x0 + (i + 0.5) * cw, (y0 + y1) / 2, top + t / 2 - d.Uniform(0.0, 0.03)},
+                           {cw - 0.015, y1 - y0 - 0.03, t}, d.Uniform(-0.03, 0.03), d.Uniform(-0.08, 0.08),
+                           d.Uniform(-0.05, 0.05)));
+        }
+        soft("cushions", m);
+        top += t;
+      }
+      {  // throw pillows leaning against the back and the arms
+        TriangleMesh m;
+        const int n = d.UniformInt(0, (x1 - x0) < 1.0 ? 1 : 3);
+        for (int i = 0; i < n; ++i) {
+          const Vec3 r(d.Uniform(0.16, 0.25), d.Uniform(0.05, 0.09), d.Uniform(0.14, 0.22));
+          const double x = d.Uniform(x0 + r.x(), std::max(x0 + r.x(), x1 - r.x()));
+          m.Append(EllipsoidMesh({x, y0 + r.y() + 0.03, top + r.z() * 0.85}, r, d.Uniform(-0.4, 0.4),
+                                 d.Uniform(0.15, 0.5)));  // the top leaning back (towards -y)
+        }
+        if (n > 0) f->parts.push_back(DressingPart("throw_pillow", PickMaterial(&d, 0.3), m));
+      }
+      if (d.Bernoulli(0.35)) {  // a blanket over the seat and down its front
+        const double bw = std::min(x1 - x0, d.Uniform(0.5, 1.3));
+        const double bx = d.Uniform(x0 + bw / 2, std::max(x0 + bw / 2, x1 - bw / 2));
+        const double seat_part = (y1 - y0) * d.Uniform(0.4, 0.9);
+        const double hang = d.Uniform(0.1, std::max(0.12, top - 0.05));
+        TriangleMesh m;
+        m.Append(BoxMesh({bx, y1 - seat_part / 2, top + 0.012}, {bw, seat_part, 0.025}, d.Uniform(-0.1, 0.1)));
+        m.Append(BoxMesh({bx, y1 + 0.015, top - hang / 2}, {bw, 0.025, hang}, 0.0, d.Uniform(-0.15, 0.15)));
+        soft("blanket", m);
+      }
+      if (d.Bernoulli(0.3)) {  // a bag or clothes left on the seat
+        const Vec3 r(d.Uniform(0.15, 0.3), d.Uniform(0.1, 0.2), d.Uniform(0.06, 0.14));
+        soft("clothes_pile", EllipsoidMesh({d.Uniform(x0 + 0.15, std::max(x0 + 0.15, x1 - 0.15)), (y0 + y1) / 2 + 0.05,
+                                            top + r.z() * 0.7},
+                                           r, d.Uniform(-M_PI, M_PI)));
+      }
+      break;
+    }
+    case D::kBed: {
+      const double top = f->seat_height;
+      if (d.Bernoulli(0.75)) {  // a rumpled duvet, often hanging over the sides
+        const double len = dp * d.Uniform(0.55, 0.85);
+        const double t = d.Uniform(0.03, 0.08);
+        const double yc = dp / 2 - len / 2;
+        TriangleMesh m;
+        m.Append(BoxMesh({0, yc, top + t / 2}, {w + 0.04, len, t}, d.Uniform(-0.04, 0.04)));
+        const int rumples = d.UniformInt(2, 6);
+        for (int i = 0; i < rumples; ++i) {
+          const Vec3 r(d.Uniform(0.12, 0.4), d.Uniform(0.1, 0.3), d.Uniform(0.03, 0.09));
+          const double reach = std::hypot(r.x(), r.y());  // any yaw
+          m.Append(EllipsoidMesh({within(-w / 2, w / 2, reach), within(yc - len / 2, yc + len / 2, reach), top + t * 0.6},
+                                 r, d.Uniform(-M_PI, M_PI)));
+        }
+        for (int s : {-1, 1}) {
+          if (!d.Bernoulli(0.5)) continue;
+          const double hang = d.Uniform(0.1, std::max(0.12, top - 0.08));
+          m.Append(BoxMesh({s * (w / 2 + 0.025), yc, top + t / 2 - hang / 2}, {0.025, len, hang + t}, 0.0,
+                           0.0, s * d.Uniform(0.0, 0.15)));
+        }
+        soft("blanket", m);
+      }
+      {  // pillows at the head
+        TriangleMesh m;
+        const int n = d.UniformInt(0, w > 1.2 ? 3 : 2);
+        for (int i = 0; i < n; ++i) {
+          m.Append(EllipsoidMesh({d.Uniform(-w / 2 + 0.3, w / 2 - 0.3), -dp / 2 + d.Uniform(0.2, 0.45), top + 0.07},
+                                 {d.Uniform(0.25, 0.35), d.Uniform(0.15, 0.22), d.Uniform(0.05, 0.1)},
+                                 d.Uniform(-0.3, 0.3), d.Uniform(0.0, 0.4)));
+        }
+        if (n > 0) f->parts.push_back(DressingPart("throw_pillow", PickMaterial(&d, 0.3), m));
+      }
+      if (d.Bernoulli(0.35)) {  // clothes or a bag on the bed
+        const Vec3 r(d.Uniform(0.15, 0.35), d.Uniform(0.12, 0.25), d.Uniform(0.05, 0.15));
+        soft("clothes_pile", EllipsoidMesh({within(-w / 2, w / 2, r.x()), within(-dp / 2 + 0.3, dp / 2, r.x()), top + 0.05},
+                                           r, d.Uniform(-M_PI, M_PI)));
+      }
+      break;
+    }
+    case D::kShelf: {
+      // Rows of books, boxes, bins and baskets of many sizes, set back by
+      // different amounts; some books leaning.
+      TriangleMesh books, things;
+      const double t = 0.03;
+      for (double z : f->shelf_levels) {
+        if (!d.Bernoulli(0.85)) continue;
+        double x = -w / 2 + t + d.Uniform(0.0, 0.1);
+        while (x < w / 2 - t - 0.04) {
+          const double iw = std::min(w / 2 - t - x, d.Uniform(0.04, 0.35));
+          const double ih = std::min(f->shelf_gap - 0.02, d.Uniform(0.1, 0.32));
+          const double id = dp * d.Uniform(0.45, 0.95);
+          const double y = -dp / 2 + t + id / 2 + d.Uniform(0.0, std::max(0.0, dp - t - id - 0.01));
+          if (ih > 0.04) {
+            switch (d.UniformInt(0, 3)) {
+              case 0:
+              case 1:  // a row of books
+                books.Append(BoxMesh({x + iw / 2, y, z + ih / 2}, {iw, id, ih}));
+                break;
+              case 2: {  // a book or two leaning, resting on the board, inside the sides
+                const double bw = std::min(iw, 0.05), a = d.Uniform(0.15, 0.45);
+                const double hx = (bw * std::cos(a) + ih * std::sin(a)) / 2;
+                const double hz = (bw * std::sin(a) + ih * std::cos(a)) / 2;
+                const double cx = std::clamp(x + iw / 2, -w / 2 + t + hx, std::max(-w / 2 + t + hx, w / 2 - t - hx));
+                books.Append(BoxMesh({cx, y, z + hz}, {bw, id, ih}, 0.0, 0.0, d.Bernoulli(0.5) ? a : -a));
+                break;
+              }
+              default:  // a box, a bin or a basket
+                if (d.Bernoulli(0.5)) {
+                  things.Append(BoxMesh({x + iw / 2, y, z + ih * 0.4}, {iw, id, ih * 0.8}, d.Uniform(-0.15, 0.15)));
+                } else {
+                  const double r = std::min(iw / 2, std::min(id / 2, d.Uniform(0.04, 0.14)));
+                  things.Append(CylinderMesh({x + iw / 2, -dp / 2 + t + r + 0.01, z}, r, ih * d.Uniform(0.5, 1.0)));
+                }
+                break;
+            }
+          }
+          x += iw + d.Uniform(0.0, 0.2);
+        }
+      }
+      if (!books.triangles.empty()) f->parts.push_back(DressingPart("books", PickMaterial(&d, 0.3, 0.05), books));
+      if (!things.triangles.empty()) f->parts.push_back(DressingPart("shelf_things", PickMaterial(&d, 0.3, 0.2), things));
+      break;
+    }
+    case D::kTop: {
+      TriangleMesh m;
+      // A TV stand's TV stands at y = 0: things go in front of it.
+      const bool tv = f->object.name == "tv_stand";
+      ThingsOnTop(&d, -w / 2, w / 2, tv ? 0.05 : -dp / 2, dp / 2, f->top_height, 0.35, d.UniformInt(1, 4), &m);
+      if (!m.triangles.empty()) f->parts.push_back(DressingPart("tabletop_items", PickMaterial(&d, 0.3, 0.2), m));
+      break;
+    }
+    case D::kNone:
+      break;
+  }
+}
+
 double OfficeChair(ObjectBuilder* b, Rng* rng) {
   const double arm = rng->Uniform(0.28, 0.34), sh = rng->Uniform(0.42, 0.52);
   const double a0 = rng->Uniform(0.0, 2 * M_PI / 5);
@@ -677,7 +925,12 @@ struct Builder {
   std::vector<std::pair<Vec2, double>> seats;  // seat centre (map) and facing yaw, seat depth in .second? no: yaw
   std::vector<double> seat_depths;
 
-  Builder(const v1::SimOptions& o, const BodyModel& b, uint64_t seed) : opt(o), body(b), rng(seed) {}
+  // The relief of the things DressFurniture adds is drawn from a stream of
+  // its own, so turning the dressing on changes no other draw of a scene.
+  Rng dressing_rng;
+
+  Builder(const v1::SimOptions& o, const BodyModel& b, uint64_t seed)
+      : opt(o), body(b), rng(seed), dressing_rng(DeriveSeed(seed, "furniture-dressing")) {}
   // StaysConnected's obstacle grid of the first drive_objects_ objects.
   OccupancyMap drive_;
   size_t drive_objects_ = 0;
@@ -738,6 +991,7 @@ struct Builder {
   }
 
   bool PlaceAt(Furniture f, double x, double y, double yaw, double margin, bool front_anchor) {
+    DressFurniture(opt.scene().furniture_dressing_probability(), &f);
     SceneObject o = f.object;
     o = ObjectBuilderPlace(std::move(o), x, y, yaw);
     if (!layout->Fits(o, margin)) return false;
@@ -1486,22 +1740,23 @@ struct Builder {
       if (o.kind == ObjectKind::kStructure || o.material == Material::kGlass) continue;
       static const char* kSoft[] = {"sofa", "armchair", "bed", "cushions", "clothes_pile", "duffel_bag", "office_chair",
                                     "pet_bed", "blanket", "laundry", "bean_bag", "dog", "fallen_person",
-                                    "sitting_person", "standing_person"};
+                                    "sitting_person", "standing_person", "throw_pillow"};
       bool soft = false;
       for (const char* n : kSoft) soft = soft || o.name == n;
-      const double a = rng.Uniform(so.min_relief_mm(), so.max_relief_mm()) * (soft ? 2.0 : 1.0);
+      Rng& r = o.dressing ? dressing_rng : rng;
+      const double a = r.Uniform(so.min_relief_mm(), so.max_relief_mm()) * (soft ? 2.0 : 1.0);
       o.relief.amplitude_m = static_cast<float>(1e-3 * a);
       o.relief.wavelength_m =
-          static_cast<float>(rng.Uniform(so.min_relief_wavelength_m(), so.max_relief_wavelength_m()));
+          static_cast<float>(r.Uniform(so.min_relief_wavelength_m(), so.max_relief_wavelength_m()));
       // Sag of soft things (seat cushions, draped cloth, folds of clothes):
       // broad dents and bulges; half as deep on clothed bodies, whose own
       // shape is already curved.
       if (soft && so.max_sag_mm() > 0) {
         const bool body = o.kind == ObjectKind::kFallenPerson || o.kind == ObjectKind::kUprightPerson;
-        const double sag = rng.Uniform(so.min_sag_mm(), so.max_sag_mm()) * (body ? 0.5 : 1.0);
+        const double sag = r.Uniform(so.min_sag_mm(), so.max_sag_mm()) * (body ? 0.5 : 1.0);
         o.relief.sag_amplitude_m = static_cast<float>(1e-3 * sag);
         o.relief.sag_wavelength_m =
-            static_cast<float>(rng.Uniform(so.min_sag_wavelength_m(), so.max_sag_wavelength_m()));
+            static_cast<float>(r.Uniform(so.min_sag_wavelength_m(), so.max_sag_wavelength_m()));
       }
     }
   }

@@ -67,6 +67,7 @@ struct SceneObject {
   uint16_t label = 0;
   SurfaceRelief relief;  // static bumps (mesh.h); none by default
   bool tipped = false;   // floor clutter lying on its side or leaning
+  bool dressing = false; // put on furniture by scene.furniture_dressing_probability
   TriangleMesh mesh;
   std::vector<Footprint> footprints;
 };

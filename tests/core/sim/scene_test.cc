@@ -371,6 +371,81 @@ TEST(SceneTest, SoftThingsSagAndHardOnesDoNot) {
             absl::StatusCode::kInvalidArgument);
 }
 
+// scene.furniture_dressing_probability puts things on sofas, beds, shelves
+// and tables: each is its own object on (or hanging just over) a piece of
+// furniture, the soft ones with soft relief, and the rest of the scene is
+// what it is without them.
+TEST(SceneTest, FurnitureDressingAddsThingsOnFurnitureAndChangesNothingElse) {
+  const v1::SimOptions plain = SmallOptions();
+  v1::SimOptions dressed = plain;
+  dressed.mutable_scene()->set_furniture_dressing_probability(1.0);
+  std::set<std::string> names;
+  int items = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    for (EnvironmentKind kind : {EnvironmentKind::kApartment, EnvironmentKind::kLabB}) {
+      Rng r1(seed), r2(seed);
+      auto a = BuildScene(kind, plain, Body(), {RandomFallenSpec(plain, &r1)}, seed);
+      auto b = BuildScene(kind, dressed, Body(), {RandomFallenSpec(dressed, &r2)}, seed);
+      ASSERT_TRUE(a.ok() && b.ok());
+      std::vector<const SceneObject*> rest;
+      for (const auto& o : b->objects) {
+        if (!o.dressing) {
+          rest.push_back(&o);
+          continue;
+        }
+        ++items;
+        names.insert(o.name);
+        EXPECT_EQ(o.kind, ObjectKind::kFurniture);
+        EXPECT_EQ(o.label, 0);
+        EXPECT_TRUE(o.footprints.empty()) << o.name;  // not in the map, no obstacle for placement
+        // On a sofa, bed, shelf or table: inside one's box grown by 0.1 m
+        // sideways, and up to 0.5 m above it.
+        const Eigen::AlignedBox3f box = o.mesh.Bounds();
+        EXPECT_GE(box.min().z(), -1e-3f) << o.name;
+        bool on = false;
+        for (const auto& f : b->objects) {
+          if (f.dressing || f.kind != ObjectKind::kFurniture) continue;
+          Eigen::AlignedBox3f g = f.mesh.Bounds();
+          g.min() -= Eigen::Vector3f(0.1f, 0.1f, 0.0f);
+          g.max() += Eigen::Vector3f(0.1f, 0.1f, 0.5f);
+          on = on || g.contains(box);
+        }
+        if (!on) {  // say what it overlaps
+          for (const auto& f : b->objects) {
+            const Eigen::AlignedBox3f g = f.mesh.Bounds();
+            if (g.intersects(box)) {
+              std::cerr << "  overlaps " << f.name << " " << g.min().transpose() << " / " << g.max().transpose() << "\n";
+            }
+          }
+        }
+        EXPECT_TRUE(on) << o.name << " is not on any furniture: " << box.min().transpose() << " / " << box.max().transpose();
+        EXPECT_GT(o.relief.amplitude_m, 0.0f) << o.name;
+        const bool soft = o.name == "cushions" || o.name == "throw_pillow" || o.name == "blanket" ||
+                          o.name == "clothes_pile";
+        EXPECT_EQ(o.relief.sag_amplitude_m > 0.0f, soft) << o.name;
+      }
+      // Everything else (layout, relief, people) is the plain scene's.
+      ASSERT_EQ(rest.size(), a->objects.size()) << "seed " << seed;
+      for (size_t i = 0; i < rest.size(); ++i) {
+        EXPECT_EQ(rest[i]->name, a->objects[i].name);
+        EXPECT_EQ(rest[i]->mesh.vertices.size(), a->objects[i].mesh.vertices.size());
+        EXPECT_TRUE(rest[i]->mesh.Bounds().isApprox(a->objects[i].mesh.Bounds())) << rest[i]->name;
+        EXPECT_EQ(rest[i]->relief.amplitude_m, a->objects[i].relief.amplitude_m) << rest[i]->name;
+        EXPECT_FALSE(a->objects[i].dressing);
+      }
+      ASSERT_EQ(a->people.size(), b->people.size());
+      for (size_t i = 0; i < a->people.size(); ++i) {
+        EXPECT_EQ(a->people[i].x, b->people[i].x);
+        EXPECT_EQ(a->people[i].y, b->people[i].y);
+      }
+    }
+  }
+  EXPECT_GT(items, 30);
+  for (const char* n : {"cushions", "throw_pillow", "blanket", "books", "tabletop_items"}) {
+    EXPECT_TRUE(names.count(n)) << n << " never appeared";
+  }
+}
+
 // Some clutter lies tipped over: it rests on the floor, its footprints
 // still cover its mesh, and without tipping every piece stands upright.
 TEST(SceneTest, SomeClutterIsTippedOverAndStillRestsOnTheFloor) {
@@ -749,6 +824,8 @@ TEST_F(SequenceTest, NonFiniteNumbersProbabilitiesAboveOneAndHugeCountsAreInvali
            {"sensor.rocking_still_fraction",
             [](v1::SimOptions* o) { o->mutable_sensor()->set_rocking_still_fraction(5); }},
            {"noise.dropout_probability", [](v1::SimOptions* o) { o->mutable_noise()->set_dropout_probability(-0.1); }},
+           {"scene.furniture_dressing_probability",
+            [](v1::SimOptions* o) { o->mutable_scene()->set_furniture_dressing_probability(1.5); }},
            {"scene.fallen_clearance_m", [](v1::SimOptions* o) { o->mutable_scene()->set_fallen_clearance_m(1000); }},
            {"subjects", [](v1::SimOptions* o) { o->mutable_static_frames()->set_subjects(2000000000); }},
            {"static_frames.frame_interval_s",

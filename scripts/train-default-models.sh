@@ -102,6 +102,14 @@ make_data() {
   lane=$!
   sim "$data/test/apartments-sensor" apartments 2011 --sequences 6 --frames 600 --config "$cfg/test-sensor.yaml"
   wait "$lane"
+  sim "$data/val/lab-a-dressed" lab-a 1001 --sequences 1 --frames 450 --config "$cfg/test-dressed.yaml" &
+  lane=$!
+  sim "$data/val/apartments-dressed" apartments 1011 --sequences 2 --frames 300 --config "$cfg/test-dressed.yaml"
+  wait "$lane"
+  sim "$data/test/lab-b-dressed" lab-b 2001 --sequences 8 --frames 450 --config "$cfg/test-dressed.yaml" &
+  lane=$!
+  sim "$data/test/apartments-dressed" apartments 2011 --sequences 6 --frames 600 --config "$cfg/test-dressed.yaml"
+  wait "$lane"
 }
 
 # The training recipe (docs/results.md, "v21"): detector options of their
@@ -192,6 +200,12 @@ evaluate() {
   "$fw" eval --models "$out/models" --data "$data/test/lab-b-sensor" --data "$data/test/apartments-sensor" \
     --json "$out/eval-sensor.json" --report "$out/eval-sensor.md" >/dev/null
   echo "test split through the held-out noise model: $out/eval-sensor.md"
+  "$fw" eval --models "$out/models" --data "$data/val/lab-a-dressed" --data "$data/val/apartments-dressed" \
+    --report "$out/val-dressed.md" >/dev/null
+  echo "validation in furnished rooms: $out/val-dressed.md"
+  "$fw" eval --models "$out/models" --data "$data/test/lab-b-dressed" --data "$data/test/apartments-dressed" \
+    --json "$out/eval-dressed.json" --report "$out/eval-dressed.md" >/dev/null
+  echo "test split in furnished rooms: $out/eval-dressed.md"
   local real="$here/../shared/data/real/pcl-real-negatives"
   if [ -d "$real" ]; then
     "$fw" detect "$real" --models "$out/models" --json "$out/real-negatives.jsonl" | tail -n 1 |

@@ -9,6 +9,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/common/timer.h"
+#include "core/geometry/types.h"
 #include "server/convert.h"
 #include "server/handlers/handlers.h"
 
@@ -240,9 +241,11 @@ class PatrolReactor final : public grpc::ServerBidiReactor<grpc::ByteBuffer, grp
       Reject(grpc::StatusCode::INVALID_ARGUMENT, absl::StrCat("start.", k.status().message()));
       return;
     }
+    // The range every frame is checked against (ValidateDepthScale), checked
+    // here so that a session that could take no frame is refused at its start.
     const double scale = start.depth_scale() == 0 ? 0.001 : start.depth_scale();
-    if (!std::isfinite(scale) || scale <= 0) {
-      Reject(grpc::StatusCode::INVALID_ARGUMENT, "start.depth_scale must be positive");
+    if (absl::Status s = ValidateDepthScale(scale); !s.ok()) {
+      Reject(grpc::StatusCode::INVALID_ARGUMENT, absl::StrCat("start.", s.message()));
       return;
     }
     // The smallest frame of these intrinsics (a 16-bit depth image and the

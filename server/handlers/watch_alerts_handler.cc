@@ -20,6 +20,14 @@ class WatchAlertsReactor final : public grpc::ServerWriteReactor<v1::AlertEvent>
                      const v1::WatchAlertsRequest* request)
       : state_(state), last_sent_(request->after_sequence()), site_id_(request->site_id()) {
     grpc::Status auth = state_->CheckAuth(ctx);
+    // A new subscription while the server drains is refused at once, as new
+    // Patrol and DetectFrame calls are: the log is durable, so the
+    // subscriber resumes from the same after_sequence on the next server and
+    // misses nothing. Subscribers already following get what is logged, then
+    // UNAVAILABLE (PumpLocked).
+    if (auth.ok() && state_->draining.load()) {
+      auth = grpc::Status(grpc::StatusCode::UNAVAILABLE, "server is shutting down");
+    }
     if (auth.ok() && !site_id_.empty() && state_->sites.count(site_id_) == 0) {
       auth = grpc::Status(grpc::StatusCode::NOT_FOUND,
                           "site_id: unknown site/map id " + QuoteId(site_id_));

@@ -1098,6 +1098,34 @@ TEST_F(ServiceTest, SiteIdsHaveTheRobotIdsBounds) {
   }
 }
 
+// A depth scale is checked at `start` against the range every frame is
+// checked against: a session that could take no frame is refused before the
+// robot sends one (it once started and failed at the first frame).
+TEST_F(ServiceTest, DepthScaleOutsideItsRangeIsInvalidArgumentAtStart) {
+  StartServer(config_);
+  for (double bad : {5.0, 1e-7, -0.001, std::numeric_limits<double>::quiet_NaN(),
+                     std::numeric_limits<double>::infinity()}) {
+    v1::SessionStart start = TestStart();
+    start.set_depth_scale(bad);
+    std::vector<v1::PatrolResponse> responses;
+    grpc::Status s = RunPatrol(&start, {}, &responses);
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << bad << ": " << s.error_message();
+    EXPECT_NE(s.error_message().find("start.depth_scale"), std::string::npos) << s.error_message();
+    EXPECT_TRUE(responses.empty()) << bad << ": the session was started";
+  }
+  // The range's ends and 0 (= 0.001) start.
+  for (double good : {1.0, 1e-6, 0.0}) {
+    v1::SessionStart start = TestStart();
+    start.set_depth_scale(good);
+    std::vector<v1::PatrolResponse> responses;
+    grpc::Status s = RunPatrol(&start, {}, &responses);
+    EXPECT_TRUE(s.ok()) << good << ": " << s.error_message();
+    ASSERT_EQ(responses.size(), 1u) << good;
+    EXPECT_TRUE(responses[0].has_started()) << good;
+  }
+  ExpectStillServing();
+}
+
 TEST_F(ServiceTest, IntrinsicsWhoseFrameCannotFitIsResourceExhausted) {
   config_.set_max_frame_bytes(4096);
   StartServer(config_);
@@ -1108,6 +1136,25 @@ TEST_F(ServiceTest, IntrinsicsWhoseFrameCannotFitIsResourceExhausted) {
   EXPECT_EQ(s.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << s.error_message();
   EXPECT_NE(s.error_message().find("max_frame_bytes"), std::string::npos) << s.error_message();
   ExpectStillServing();
+}
+
+TEST_F(ServiceTest, ListAlertsWithANegativeOrNonFiniteWindowIsInvalidArgument) {
+  StartServer(config_);
+  for (double bad : {-1.0, std::numeric_limits<double>::quiet_NaN(),
+                     std::numeric_limits<double>::infinity()}) {
+    grpc::ClientContext ctx;
+    v1::ListAlertsRequest req;
+    req.set_recent_s(bad);
+    v1::ListAlertsResponse resp;
+    grpc::Status s = stub_->ListAlerts(&ctx, req, &resp);
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << bad << ": " << s.error_message();
+    EXPECT_NE(s.error_message().find("recent_s"), std::string::npos) << s.error_message();
+  }
+  grpc::ClientContext ctx;
+  v1::ListAlertsRequest req;
+  req.set_recent_s(60);
+  v1::ListAlertsResponse resp;
+  EXPECT_TRUE(stub_->ListAlerts(&ctx, req, &resp).ok());
 }
 
 TEST_F(ServiceTest, ListAlertsOfAnUnknownSiteIsNotFound) {
@@ -1272,6 +1319,34 @@ TEST_F(ServiceTest, ShutdownEndsAStreamWaitingForItsClientWithUnavailable) {
   grpc::Status s = stream->Finish();
   EXPECT_EQ(s.error_code(), grpc::StatusCode::UNAVAILABLE) << s.error_message();
   EXPECT_NE(s.error_message().find("shutting down"), std::string::npos) << s.error_message();
+}
+
+// A subscription opened while the server drains is refused at once, even
+// with events in the log after its sequence: it resumes from that sequence
+// on the next server (the log is durable), as Patrol and DetectFrame callers
+// retry. ListAlerts still answers during the drain.
+TEST_F(ServiceTest, WatchAlertsOpenedDuringADrainIsUnavailable) {
+  StartServer(config_);
+  const v1::SessionStart start = TestStart();
+  std::vector<v1::PatrolRequest> frames;
+  for (int i = 0; i < 25; ++i) frames.push_back(TestFrame(100.0 + 0.1 * i, 2000));
+  ASSERT_TRUE(RunPatrol(&start, frames).ok());
+  ASSERT_GE(Info().counters().alerts_logged(), 1u);  // events to replay
+
+  server_->service()->BeginDrain();
+  grpc::ClientContext watch_ctx;  // a deadline, so that a stream left open fails the test
+  watch_ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
+  auto reader = stub_->WatchAlerts(&watch_ctx, v1::WatchAlertsRequest());
+  v1::AlertEvent event;
+  EXPECT_FALSE(reader->Read(&event)) << "an event was sent during the drain";
+  grpc::Status s = reader->Finish();
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::UNAVAILABLE) << s.error_message();
+  EXPECT_NE(s.error_message().find("shutting down"), std::string::npos) << s.error_message();
+
+  grpc::ClientContext list_ctx;
+  v1::ListAlertsResponse list;
+  EXPECT_TRUE(stub_->ListAlerts(&list_ctx, v1::ListAlertsRequest(), &list).ok());
+  EXPECT_EQ(list.alerts_size(), 1);
 }
 
 TEST_F(ServiceTest, ShutdownLetsTheInFlightFrameFinish) {

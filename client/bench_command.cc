@@ -7,6 +7,13 @@
 // full-resolution cloud -> SupervoxelClustering -> same classifiers) and the
 // speed-up. JSON per ../shared/docs/reports.md.
 //
+// --reference-frames M (default 0 = every run of --frames): the reference is
+// slow, so it may run on the first M frames only; the speed-up always
+// compares the same frames (`speedup_frames` in the JSON). With the default
+// it equals pipeline fps / reference fps, as reports.md defines it; with a
+// smaller M the pipeline's fps is of all its runs and the speed-up of the
+// first M.
+//
 // --filter-agreement: on the reference frames, also runs the fast
 // pre-processing twice, once with the window outlier filter and once with
 // pcl::StatisticalOutlierRemoval on the same crop and floor removal, and
@@ -42,7 +49,7 @@ struct BenchArgs {
   std::string models = kDefaultModelsDir;
   std::string config;
   int frames = 100;
-  int reference_frames = 20;
+  int reference_frames = 0;  // 0 = all of `frames`
   bool filter_agreement = false;
 };
 
@@ -248,7 +255,7 @@ int RunBench(const BenchArgs& a) {
     return 1;
   }
   const int n = std::max<int>(a.frames, 1);
-  const int nref = std::min(a.reference_frames, n);
+  const int nref = a.reference_frames == 0 ? n : std::min(a.reference_frames, n);
   auto fast = CreateSupervoxelDetector(options, models);
   auto ref = CreateReferenceDetector(options, models);
   const double load_before = LoadAverage();
@@ -315,9 +322,9 @@ int RunBench(const BenchArgs& a) {
     out << absl::StrFormat(
         "{\"frames\": %d, \"width\": %d, \"height\": %d, \"threads\": 1, \"models\": \"%s\", "
         "\"pipeline\": %s, \"reference\": %s, \"speedup\": %.3f, \"cpu_speedup\": %.3f, "
-        "\"load_average\": [%.2f, %.2f]%s}\n",
+        "\"speedup_frames\": %d, \"load_average\": [%.2f, %.2f]%s}\n",
         ps.frames, width, height, models.has_patch() ? a.models : "", StagesJson(ps),
-        StagesJson(rs), speedup, cpu_speedup, load_before, load_after,
+        StagesJson(rs), speedup, cpu_speedup, nref, load_before, load_after,
         a.filter_agreement ? ", \"filter_agreement\": " + AgreementJson(agreement) : "");
     if (!out) {
       std::cerr << "floorwatch bench: cannot write " << a.json << "\n";
@@ -337,8 +344,9 @@ void RegisterBenchCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--frames", args->frames, "Frames to run (cycled if the sequence is shorter)")
       ->check(CLI::Range(1, 1000000));
   sub->add_option("--reference-frames", args->reference_frames,
-                  "Frames for the (slow) reference, at most --frames")
-      ->check(CLI::Range(1, 1000000));
+                  "Frames for the (slow) reference, the first of --frames (default 0 = all: the "
+                  "speed-up is then pipeline fps / reference fps)")
+      ->check(CLI::Range(0, 1000000));
   sub->add_option("--models", args->models, "Models folder (default models/default)");
   sub->add_option("--config", args->config, "YAML DetectorOptions");
   sub->add_flag("--filter-agreement", args->filter_agreement,

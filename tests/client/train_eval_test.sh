@@ -159,6 +159,7 @@ for side in ("pipeline", "reference"):
               "cluster_features", "cluster_svm"):
         assert j[side]["stages"][s]["median_ms"] >= 0, (side, s)
 assert j["speedup"] > 0, j["speedup"]
+assert j["speedup_frames"] == 2, j["speedup_frames"]
 g = j["filter_agreement"]
 assert g["frames"] == 2, g
 kept = 0
@@ -173,6 +174,19 @@ assert kept > 0, g
 assert g["near"]["person_both"] + g["far"]["person_both"] > 0, g
 print("bench ok: speed-up %.1f, filter agreement near %.3f far %.3f" %
       (j["speedup"], g["near"]["agreement"], g["far"]["agreement"]))
+PY
+# By default the reference runs on every frame the fast build runs, so the
+# speed-up is reports.md's pipeline fps / reference fps.
+"$fw" bench "$work/test" --models "$work/models" --frames 3 --json "$work/bench-all.json" \
+  >"$work/bench-all.log" 2>&1 || { cat "$work/bench-all.log"; exit 1; }
+/usr/bin/python3 - "$work/bench-all.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["speedup_frames"] == 3 and j["reference"]["frames"] == 3, j
+ratio = j["pipeline"]["fps"] / j["reference"]["fps"]
+assert abs(j["speedup"] - ratio) <= 0.02 * ratio, (j["speedup"], ratio)
+print("bench default: speed-up %.2f = %.2f fps / %.2f fps" %
+      (j["speedup"], j["pipeline"]["fps"], j["reference"]["fps"]))
 PY
 # The agreement is measured with the pre-processing the detector runs: a
 # setting recorded with the models (metadata `detector:`) applies as if
@@ -504,7 +518,7 @@ grep -q '"multi_view"' "$work/eval-ratio.json" || { echo "eval --fusion-config w
 expect_error "not a finite number" "$fw" train --data "$work/train" --out "$work/nan-models" --neg-ratio nan
 expect_error "not a finite number" "$fw" train --data "$work/train" --out "$work/nan-models" --cluster-offsets 0,nan
 [ ! -e "$work/nan-models" ] || { echo "train wrote models for --neg-ratio nan"; exit 1; }
-expect_error "not in range" "$fw" bench "$seq_dir" --reference-frames 0 --models "$work/models"
+expect_error "not in range" "$fw" bench "$seq_dir" --reference-frames -1 --models "$work/models"
 expect_error "not in range" "$fw" train --data "$work/train" --out "$work/bag-models" --patch-bags 0
 [ ! -e "$work/bag-models" ] || { echo "train wrote models for --patch-bags 0"; exit 1; }
 expect_error "not in range" "$fw" train --data "$work/train" --out "$work/ps-models" --cluster-patrol-stride 0

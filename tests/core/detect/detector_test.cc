@@ -35,6 +35,24 @@ void CollectSamples(DetectorInterface* det, const Frame& f, std::vector<std::vec
   }
 }
 
+// A ModelSet with only a patch SVM (as training has it when it collects the
+// cluster SVM's samples), trained on the patches the bare detector makes of
+// `frames`; `positives` gets the number of positive patch samples. Call as
+// ASSERT_NO_FATAL_FAILURE(TrainPatchSvm(...)).
+void TrainPatchSvm(const std::vector<Frame>& frames, ModelSet* models, double c = 62.5,
+                   double gamma = 0.51, int* positives = nullptr) {
+  auto bare = CreateSupervoxelDetector({}, {});
+  std::vector<std::vector<float>> px;
+  std::vector<int> py;
+  for (const Frame& f : frames) {
+    ASSERT_NO_FATAL_FAILURE(CollectSamples(bare.get(), f, &px, &py));
+  }
+  if (positives != nullptr) *positives = static_cast<int>(std::count(py.begin(), py.end(), 1));
+  auto patch = SvmClassifier::Train(px, py, c, gamma);
+  ASSERT_TRUE(patch.ok()) << patch.status();
+  models->patch = std::make_shared<SvmClassifier>(*std::move(patch));
+}
+
 std::vector<Frame> TrainingFrames() {
   std::vector<Frame> frames;
   for (int k = 0; k < 4; ++k) {
@@ -229,15 +247,10 @@ TEST(DetectorTest, NoPoseFindsTheFloorAndReportsInTheCameraFrame) {
 
 TEST(DetectorTest, TrainedOnSyntheticFramesFindsTheLyingPerson) {
   const std::vector<Frame> frames = TrainingFrames();
-  auto bare = CreateSupervoxelDetector({}, {});
-  std::vector<std::vector<float>> px;
-  std::vector<int> py;
-  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
-  ASSERT_GT(std::count(py.begin(), py.end(), 1), 10);
   ModelSet models;
-  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
-  ASSERT_TRUE(patch.ok());
-  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+  int positives = 0;
+  ASSERT_NO_FATAL_FAILURE(TrainPatchSvm(frames, &models, 62.5, 0.51, &positives));
+  ASSERT_GT(positives, 10);
 
   // Clusters with the patch SVM only: positive when a person is within 1 m.
   auto stage2 = CreateSupervoxelDetector({}, models);
@@ -337,14 +350,8 @@ TEST(DetectorTest, TrainedOnSyntheticFramesFindsTheLyingPerson) {
 
 TEST(DetectorTest, HeightFeaturesFollowTheOptionAndThenTheClusterModel) {
   const std::vector<Frame> frames = TrainingFrames();
-  auto bare = CreateSupervoxelDetector({}, {});
-  std::vector<std::vector<float>> px;
-  std::vector<int> py;
-  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
   ModelSet models;
-  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
-  ASSERT_TRUE(patch.ok());
-  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+  ASSERT_NO_FATAL_FAILURE(TrainPatchSvm(frames, &models));
 
   // Patch SVM only (as training collects cluster samples): the option says.
   v1::DetectorOptions heights;
@@ -454,14 +461,8 @@ TEST(DetectorTest, RangeFeaturesAreTheDistanceFromTheCameraAppendedLast) {
   ranged.mutable_classifier()->set_cluster_range_feature(true);
   // A patch SVM trained on Table I's 16, so that there are clusters to
   // describe; the options then add the range to the clusters only.
-  std::vector<std::vector<float>> px;
-  std::vector<int> py;
-  auto bare = CreateSupervoxelDetector({}, {});
-  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
   ModelSet models;
-  auto patch = SvmClassifier::Train(px, py, 1, 0.1);
-  ASSERT_TRUE(patch.ok());
-  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+  ASSERT_NO_FATAL_FAILURE(TrainPatchSvm(frames, &models, 1, 0.1));
   auto plain = CreateSupervoxelDetector({}, models)->Detect(frames[0], req);
   auto more = CreateSupervoxelDetector(ranged, models)->Detect(frames[0], req);
   ASSERT_TRUE(plain.ok() && more.ok());
@@ -497,14 +498,8 @@ TEST(DetectorTest, SpreadFeaturesComeLastAndTheModelsMetadataDecides) {
   DetectRequest req;
   req.keep_features = true;
   req.skip_cluster_svm = true;
-  auto bare = CreateSupervoxelDetector({}, {});
-  std::vector<std::vector<float>> px;
-  std::vector<int> py;
-  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
   ModelSet models;
-  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
-  ASSERT_TRUE(patch.ok());
-  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+  ASSERT_NO_FATAL_FAILURE(TrainPatchSvm(frames, &models));
 
   v1::DetectorOptions spread;
   spread.mutable_classifier()->set_cluster_spread_features(true);
@@ -569,14 +564,8 @@ TEST(DetectorTest, CutFeaturesComeLastAndTheModelsMetadataDecides) {
   DetectRequest req;
   req.keep_features = true;
   req.skip_cluster_svm = true;
-  auto bare = CreateSupervoxelDetector({}, {});
-  std::vector<std::vector<float>> px;
-  std::vector<int> py;
-  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
   ModelSet models;
-  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
-  ASSERT_TRUE(patch.ok());
-  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+  ASSERT_NO_FATAL_FAILURE(TrainPatchSvm(frames, &models));
 
   v1::DetectorOptions cut;
   cut.mutable_classifier()->set_cluster_cut_features(true);
@@ -653,14 +642,8 @@ TEST(DetectorTest, CutFeaturesComeLastAndTheModelsMetadataDecides) {
 
 TEST(DetectorTest, ContextFeaturesFollowTheOptionAndThenTheClusterModel) {
   const std::vector<Frame> frames = TrainingFrames();
-  auto bare = CreateSupervoxelDetector({}, {});
-  std::vector<std::vector<float>> px;
-  std::vector<int> py;
-  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
   ModelSet models;
-  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
-  ASSERT_TRUE(patch.ok());
-  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+  ASSERT_NO_FATAL_FAILURE(TrainPatchSvm(frames, &models));
 
   v1::DetectorOptions both;
   both.mutable_classifier()->set_cluster_height_features(true);
@@ -719,14 +702,8 @@ TEST(DetectorTest, ContextFeaturesFollowTheOptionAndThenTheClusterModel) {
 
 TEST(DetectorTest, DetectionCentreFollowsTheOption) {
   const std::vector<Frame> frames = TrainingFrames();
-  auto bare = CreateSupervoxelDetector({}, {});
-  std::vector<std::vector<float>> px;
-  std::vector<int> py;
-  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
   ModelSet models;
-  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
-  ASSERT_TRUE(patch.ok());
-  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+  ASSERT_NO_FATAL_FAILURE(TrainPatchSvm(frames, &models));
   DetectRequest req;
   req.keep_patches = true;
   auto run = [&](v1::ClassifierOptions::DetectionCentre how) {
@@ -774,14 +751,8 @@ TEST(DetectorTest, DetectionCentreFollowsTheOption) {
 // at 0.25 m it falls into the two bodies, which it accepts.
 TEST(DetectorTest, ARejectedClusterSplitAgainFindsThePeopleInIt) {
   const std::vector<Frame> frames = TrainingFrames();
-  auto bare = CreateSupervoxelDetector({}, {});
-  std::vector<std::vector<float>> px;
-  std::vector<int> py;
-  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
   ModelSet models;
-  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
-  ASSERT_TRUE(patch.ok());
-  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+  ASSERT_NO_FATAL_FAILURE(TrainPatchSvm(frames, &models));
 
   v1::DetectorOptions paper;
   paper.mutable_classifier()->set_max_cluster_length_m(0);
@@ -871,14 +842,8 @@ TEST(DetectorTest, ARejectedClusterSplitAgainFindsThePeopleInIt) {
 // at the lowered threshold.
 TEST(DetectorTest, AClusterTheBottomEdgeCutsPassesAtTheLoweredThreshold) {
   const std::vector<Frame> frames = TrainingFrames();
-  auto bare = CreateSupervoxelDetector({}, {});
-  std::vector<std::vector<float>> px;
-  std::vector<int> py;
-  for (const Frame& f : frames) CollectSamples(bare.get(), f, &px, &py);
   ModelSet models;
-  auto patch = SvmClassifier::Train(px, py, 62.5, 0.51);
-  ASSERT_TRUE(patch.ok());
-  models.patch = std::make_shared<SvmClassifier>(*std::move(patch));
+  ASSERT_NO_FATAL_FAILURE(TrainPatchSvm(frames, &models));
   // Any cluster SVM: the test sets the thresholds from its scores.
   DetectRequest req;
   req.keep_features = true;

@@ -15,7 +15,8 @@ call is made with Python grpcio (generic calls, no generated stubs).
 
 buf: every `buf curl` line of the "### The same with buf curl" block is run
 as written with the buf CLI (from $FLOORWATCH_BUF, PATH or
-out/tools/node_modules/.bin); exit 77 (ctest: skipped) when there is none.
+out/tools/node_modules/.bin); exit 77 (ctest: skipped) when there is none,
+exit 1 when FLOORWATCH_REQUIRE_BUF=1 (as CI sets it).
 
 Both replace the address 127.0.0.1:50051 and the site lab_b by the test
 server's, and write the doc's here-documents (frame.json, patrol.json) into
@@ -51,9 +52,13 @@ def find_buf():
 
 
 if MODE == "buf" and find_buf() is None:
-    print("buf not found ($FLOORWATCH_BUF, PATH, out/tools/node_modules/.bin): skipped; "
+    # CI installs buf (.ci/run) and sets FLOORWATCH_REQUIRE_BUF=1, so there a
+    # missing buf fails instead of passing as skipped.
+    required = os.environ.get("FLOORWATCH_REQUIRE_BUF") == "1"
+    print("buf not found ($FLOORWATCH_BUF, PATH, out/tools/node_modules/.bin): "
+          + ("FLOORWATCH_REQUIRE_BUF=1, failing" if required else "skipped") + "; "
           "npm install --prefix out/tools @bufbuild/buf@1.75.0")
-    sys.exit(77)
+    sys.exit(1 if required else 77)
 
 testlib.generate_stubs(PROTO_DIR, OUT_DIR)
 import grpc  # noqa: E402

@@ -28,6 +28,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <iterator>
 #include <map>
@@ -272,8 +273,25 @@ int RunStream(const StreamArgs& a) {
   g_stream_signal.store(0);
   std::signal(SIGINT, OnStreamSignal);
   std::signal(SIGTERM, OnStreamSignal);
+  // The next frame is read, decoded and put into its request on a second
+  // thread while the server works on the current one, so the stream's rate
+  // is the server's round trip, not the round trip plus the file's decoding
+  // (the demo patrol, 512x424 PNGs: docs/service.md, "stream").
+  struct Prepared {
+    absl::StatusOr<Frame> frame;
+    v1::PatrolRequest request;
+  };
+  const auto prepare = [&seq](size_t j) {
+    Prepared p{seq->LoadFrame(j), {}};
+    if (p.frame.ok()) server::FrameToProto(*p.frame, p.request.mutable_frame());
+    return p;
+  };
+  std::future<Prepared> next;
+  if (seq->size() > 0) next = std::async(std::launch::async, prepare, 0);
   for (size_t i = 0; i < seq->size() && g_stream_signal.load() == 0; ++i) {
-    auto frame = seq->LoadFrame(i);
+    Prepared current = next.get();
+    if (i + 1 < seq->size()) next = std::async(std::launch::async, prepare, i + 1);
+    const absl::StatusOr<Frame>& frame = current.frame;
     if (!frame.ok()) {
       std::cerr << "\nfloorwatch stream: " << frame.status().message() << "\n";
       break;
@@ -288,10 +306,8 @@ int RunStream(const StreamArgs& a) {
                                      std::chrono::duration<double>(1.0 / max_fps));
     }
     if (g_stream_signal.load() != 0) break;
-    req.Clear();
-    server::FrameToProto(*frame, req.mutable_frame());
     const auto sent = Clock::now();
-    if (!stream->Write(req) || !stream->Read(&resp)) {
+    if (!stream->Write(current.request) || !stream->Read(&resp)) {
       cut_short = true;
       break;
     }

@@ -148,6 +148,35 @@ TEST(ServiceCommandsTest, StreamPrintsDetectionsAndValidatedPeopleThenStatus) {
   EXPECT_NE(status.find("ACTIVE"), std::string::npos) << status;
 }
 
+// `stream` reads each next frame while the server works on the current one;
+// a frame that cannot be read still ends the patrol at that frame: the ones
+// before it are all streamed and answered, the file is named, and the exit
+// status is 1 (not every frame was sent).
+TEST(ServiceCommandsTest, StreamStopsAtAFrameThatCannotBeReadAfterStreamingTheOnesBefore) {
+  TempDir dir;
+  ServerProcess server(dir.path(), 0);
+  const int port = server.WaitPort();
+  ASSERT_GT(port, 0);
+  const std::string seq = WriteSequence(dir.file("seq"), 10, 10.0, 2000);
+  ASSERT_FALSE(seq.empty());
+  {
+    std::ofstream broken(seq + "/depth/000006.png", std::ios::binary | std::ios::trunc);
+    broken << "not a PNG";
+  }
+  std::string out;
+  const std::string addr = "127.0.0.1:" + std::to_string(port);
+  EXPECT_EQ(RunCommand(Floorwatch() + " stream " + seq + " --server " + addr +
+                           " --rate max --quiet 2>&1",
+                       &out),
+            1)
+      << out;
+  EXPECT_NE(out.find("000006.png"), std::string::npos) << out;
+  EXPECT_NE(out.find("streamed 6/10 frames"), std::string::npos) << out;
+  std::string status;
+  ASSERT_EQ(RunCommand(Floorwatch() + " status --server " + addr, &status), 0) << status;
+  EXPECT_NE(status.find("6 processed"), std::string::npos) << status;
+}
+
 // The server's notes reach the user: the same recording streamed again is
 // a resend of every frame (not fused again), which `stream` showed only as
 // "0 alert events". Each kind of note is printed once, when it first comes,

@@ -39,3 +39,18 @@ function(floorwatch_cc_test)
   gtest_discover_tests(${FW_NAME} DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "${FW_LABELS}" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
+
+# floorwatch_cc_benchmark(NAME name SRCS ... DEPS ...)
+# A Google Benchmark program beside the hot code it measures (Ceres'
+# *_benchmark.cc). ctest runs each once, briefly, to show it builds and runs
+# (label `benchmark`; no figure is checked: speed is read off its output,
+# docs/performance.md).
+function(floorwatch_cc_benchmark)
+  cmake_parse_arguments(FW "" "NAME" "SRCS;DEPS" ${ARGN})
+  add_executable(${FW_NAME} ${FW_SRCS})
+  target_link_libraries(${FW_NAME} PRIVATE ${FW_DEPS} benchmark::benchmark)
+  target_include_directories(${FW_NAME} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  floorwatch_warnings(${FW_NAME})
+  add_test(NAME ${FW_NAME} COMMAND ${FW_NAME} --benchmark_min_time=0.01)
+  set_tests_properties(${FW_NAME} PROPERTIES LABELS benchmark TIMEOUT 120)
+endfunction()

@@ -5,3 +5,9 @@ floorwatch_cc_library(
   DEPS floorwatch::features floorwatch::common floorwatch::options_proto floorwatch_libsvm yaml-cpp Eigen3::Eigen absl::status absl::statusor
        absl::strings absl::str_format
 )
+
+floorwatch_cc_benchmark(
+  NAME rbf_kernel_benchmark
+  SRCS rbf_kernel_benchmark.cc
+  DEPS floorwatch::classify
+)

@@ -5,3 +5,9 @@ floorwatch_cc_library(
   DEPS floorwatch::geometry floorwatch::options_proto floorwatch_pcl Eigen3::Eigen
        absl::status absl::statusor absl::strings absl::str_format
 )
+
+floorwatch_cc_benchmark(
+  NAME k_smallest_benchmark
+  SRCS k_smallest_benchmark.cc
+  DEPS floorwatch::preprocess
+)

@@ -80,6 +80,32 @@ void WindowDistances(const float* x_plane, const float* y_plane, const float* z_
 // Number and sum of the values below t (the pass above; exposed for tests).
 void CountAndSumBelow(const float* values, int padded, float t, int* count, float* sum);
 
+// CountBand and WindowDistances, the filter's two hottest passes, have an
+// AVX2 path besides the SSE2 one, taken when the CPU has AVX2 (decided once
+// at load time; FLOORWATCH_SIMD=sse2 in the environment keeps the SSE2 path,
+// e.g. to measure both). The build's own flags stay Debian's (SSE2 only):
+// only these functions are compiled for AVX2. Both paths add in the same
+// order, so they return the same bits on any input (k_smallest_test); the
+// detector's output does not depend on the CPU. Measured in
+// k_smallest_benchmark and docs/performance.md.
+bool KSmallestUsesAvx2();
+
+namespace internal {  // both paths, for tests and benchmarks
+void CountBandSse2(const float* values, int padded, float t, float below, float above,
+                   int* count, float* sum, int* count_below, int* count_above);
+void WindowDistancesSse2(const float* x_plane, const float* y_plane, const float* z_plane,
+                         std::ptrdiff_t row_stride, int rows, int lanes, const uint32_t* lane_ok,
+                         float x, float y, float z, float* out, int* count, float* sum);
+#if defined(__x86_64__) && defined(__GNUC__)
+// Only to be called when KSmallestUsesAvx2() (or the CPU has AVX2).
+void CountBandAvx2(const float* values, int padded, float t, float below, float above,
+                   int* count, float* sum, int* count_below, int* count_above);
+void WindowDistancesAvx2(const float* x_plane, const float* y_plane, const float* z_plane,
+                         std::ptrdiff_t row_stride, int rows, int lanes, const uint32_t* lane_ok,
+                         float x, float y, float z, float* out, int* count, float* sum);
+#endif
+}  // namespace internal
+
 }  // namespace floorwatch
 
 #endif  // FLOORWATCH_CORE_PREPROCESS_K_SMALLEST_H_

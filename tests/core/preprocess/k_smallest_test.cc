@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <random>
 #include <tuple>
@@ -125,6 +127,77 @@ TEST(CountBandTest, CountsBelowEachOfTheThreeThresholds) {
   EXPECT_EQ(ca, 5);  // and both 1.0
   EXPECT_FLOAT_EQ(s, 1.48f);
 }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+bool CpuHasAvx2() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+}
+
+uint32_t Bits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return u;
+}
+
+// The AVX2 path adds in the SSE2 path's order: the same counts and the same
+// bits of the sum on every length (multiples of 4 and of 8), with values
+// near each threshold, ties, zeros and "no value".
+TEST(CountBandTest, TheAvx2AndSse2PathsGiveTheSameBits) {
+  if (!CpuHasAvx2()) GTEST_SKIP() << "this CPU has no AVX2";
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<float> u(0.0f, 0.1f);
+  for (int padded = 4; padded <= 132; padded += 4) {
+    for (int trial = 0; trial < 50; ++trial) {
+      std::vector<float> v(padded);
+      for (float& x : v) x = u(rng);
+      v[rng() % padded] = kNoValue;
+      v[rng() % padded] = 0.0f;
+      v[rng() % padded] = v[rng() % padded];
+      const float t = v[rng() % padded];
+      int c1, b1, a1, c2, b2, a2;
+      float s1, s2;
+      internal::CountBandSse2(v.data(), padded, t, 0.98f * t, 1.02f * t, &c1, &s1, &b1, &a1);
+      internal::CountBandAvx2(v.data(), padded, t, 0.98f * t, 1.02f * t, &c2, &s2, &b2, &a2);
+      ASSERT_EQ(c1, c2) << padded;
+      ASSERT_EQ(b1, b2) << padded;
+      ASSERT_EQ(a1, a2) << padded;
+      ASSERT_EQ(Bits(s1), Bits(s2)) << padded << ": " << s1 << " against " << s2;
+    }
+  }
+}
+
+// The same for the window distances: every output value, the count and the
+// sum's bits, on windows 4 to 20 lanes wide with holes (NaN), far points and
+// masked lanes.
+TEST(WindowDistancesTest, TheAvx2AndSse2PathsGiveTheSameBits) {
+  if (!CpuHasAvx2()) GTEST_SKIP() << "this CPU has no AVX2";
+  std::mt19937 rng(22);
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f), u01(0.0f, 1.0f);
+  const int stride = 24, rows = 11;
+  std::vector<float> X(stride * rows), Y(stride * rows), Z(stride * rows);
+  for (int lanes = 4; lanes <= 20; lanes += 4) {
+    for (int trial = 0; trial < 50; ++trial) {
+      for (size_t i = 0; i < X.size(); ++i) {
+        X[i] = u(rng), Y[i] = u(rng), Z[i] = u01(rng) < 0.1f ? std::nanf("") : u(rng);
+        if (u01(rng) < 0.02f) X[i] = 1e7f;  // beyond kMaxSquare
+      }
+      std::vector<uint32_t> ok(rows * lanes);
+      for (uint32_t& m : ok) m = u01(rng) < 0.9f ? ~0u : 0u;
+      std::vector<float> o1(rows * lanes), o2(rows * lanes);
+      int c1, c2;
+      float s1, s2;
+      internal::WindowDistancesSse2(X.data(), Y.data(), Z.data(), stride, rows, lanes, ok.data(),
+                                    0.1f, -0.2f, 0.3f, o1.data(), &c1, &s1);
+      internal::WindowDistancesAvx2(X.data(), Y.data(), Z.data(), stride, rows, lanes, ok.data(),
+                                    0.1f, -0.2f, 0.3f, o2.data(), &c2, &s2);
+      ASSERT_EQ(c1, c2) << lanes;
+      ASSERT_EQ(Bits(s1), Bits(s2)) << lanes << ": " << s1 << " against " << s2;
+      for (size_t i = 0; i < o1.size(); ++i) ASSERT_EQ(Bits(o1[i]), Bits(o2[i])) << lanes << " at " << i;
+    }
+  }
+}
+#endif
 
 // The bound: the result is never above the exact sum, and below it by at
 // most slack * band / (1 - band) * v_k (v_k: the k-th smallest value), as

@@ -3,10 +3,21 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
+
+#include <string>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+// An AVX2 path, chosen at run time (the build keeps Debian's flags, SSE2 on
+// x86-64), as in core/preprocess/k_smallest.cc.
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
+#define FLOORWATCH_HAVE_AVX2_PATH 1
+#include <immintrin.h>
+#else
+#define FLOORWATCH_HAVE_AVX2_PATH 0
 #endif
 
 namespace floorwatch {
@@ -66,17 +77,48 @@ inline __m128 Exp4(__m128 x) {
 }
 #endif
 
+#if FLOORWATCH_HAVE_AVX2_PATH
+// Exp4's operations, 8 lanes at a time (no FMA: the same roundings, so the
+// same bits).
+__attribute__((target("avx2"))) inline __m256 Exp8(__m256 x) {
+  x = _mm256_min_ps(_mm256_setzero_ps(), _mm256_max_ps(_mm256_set1_ps(kLo), x));
+  const __m256i ki = _mm256_cvtps_epi32(_mm256_mul_ps(x, _mm256_set1_ps(kLog2e)));
+  const __m256 k = _mm256_cvtepi32_ps(ki);
+  const __m256 r = _mm256_sub_ps(_mm256_sub_ps(x, _mm256_mul_ps(k, _mm256_set1_ps(kLn2Hi))),
+                                 _mm256_mul_ps(k, _mm256_set1_ps(kLn2Lo)));
+  __m256 p = _mm256_set1_ps(kP0);
+  p = _mm256_add_ps(_mm256_mul_ps(p, r), _mm256_set1_ps(kP1));
+  p = _mm256_add_ps(_mm256_mul_ps(p, r), _mm256_set1_ps(kP2));
+  p = _mm256_add_ps(_mm256_mul_ps(p, r), _mm256_set1_ps(kP3));
+  p = _mm256_add_ps(_mm256_mul_ps(p, r), _mm256_set1_ps(kP4));
+  p = _mm256_add_ps(_mm256_mul_ps(p, r), _mm256_set1_ps(kP5));
+  const __m256 y = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(p, r), r), r),
+                                 _mm256_set1_ps(1.0f));
+  const __m256 scale = _mm256_castsi256_ps(
+      _mm256_slli_epi32(_mm256_add_epi32(ki, _mm256_set1_epi32(127)), 23));
+  return _mm256_mul_ps(y, scale);
+}
+#endif
+
+bool Avx2Available() {
+#if FLOORWATCH_HAVE_AVX2_PATH
+  const char* simd = std::getenv("FLOORWATCH_SIMD");
+  if (simd != nullptr && std::string(simd) == "sse2") return false;
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
+#endif
+}
+// Decided once, when the library is loaded (before that, the SSE2 path:
+// the same bits).
+const bool kUseAvx2 = Avx2Available();
+
 }  // namespace
 
-void ExpNonPositive(float* v, int n) {
-  int j = 0;
-#if defined(__SSE2__)
-  for (; j + 4 <= n; j += 4) _mm_storeu_ps(v + j, Exp4(_mm_loadu_ps(v + j)));
-#endif
-  for (; j < n; ++j) v[j] = ExpScalar(v[j]);
-}
+namespace internal {
 
-void RbfFromDots(float* dots, const float* sv_norms, int n, float x_norm, float gamma) {
+void RbfFromDotsSse2(float* dots, const float* sv_norms, int n, float x_norm, float gamma) {
   int j = 0;
 #if defined(__SSE2__)
   const __m128 xn = _mm_set1_ps(x_norm);
@@ -95,6 +137,47 @@ void RbfFromDots(float* dots, const float* sv_norms, int n, float x_norm, float 
     const float d2 = (dots[j] * -2.0f + sv_norms[j]) + x_norm;
     dots[j] = ExpScalar(std::max(d2, 0.0f) * -gamma);
   }
+}
+
+#if FLOORWATCH_HAVE_AVX2_PATH
+__attribute__((target("avx2"))) void RbfFromDotsAvx2(float* dots, const float* sv_norms, int n,
+                                                     float x_norm, float gamma) {
+  const __m256 xn = _mm256_set1_ps(x_norm);
+  const __m256 mg = _mm256_set1_ps(-gamma);
+  const __m256 m2 = _mm256_set1_ps(-2.0f);
+  const __m256 zero = _mm256_setzero_ps();
+  int j = 0;
+  for (; j + 8 <= n; j += 8) {
+    const __m256 d2 = _mm256_add_ps(
+        _mm256_add_ps(_mm256_mul_ps(_mm256_loadu_ps(dots + j), m2), _mm256_loadu_ps(sv_norms + j)),
+        xn);
+    _mm256_storeu_ps(dots + j, Exp8(_mm256_mul_ps(_mm256_max_ps(zero, d2), mg)));
+  }
+  // The rest (< 8) as the SSE2 path does them.
+  RbfFromDotsSse2(dots + j, sv_norms + j, n - j, x_norm, gamma);
+}
+#endif
+
+}  // namespace internal
+
+bool RbfKernelUsesAvx2() { return kUseAvx2; }
+
+void ExpNonPositive(float* v, int n) {
+  int j = 0;
+#if defined(__SSE2__)
+  for (; j + 4 <= n; j += 4) _mm_storeu_ps(v + j, Exp4(_mm_loadu_ps(v + j)));
+#endif
+  for (; j < n; ++j) v[j] = ExpScalar(v[j]);
+}
+
+void RbfFromDots(float* dots, const float* sv_norms, int n, float x_norm, float gamma) {
+#if FLOORWATCH_HAVE_AVX2_PATH
+  if (kUseAvx2) {
+    internal::RbfFromDotsAvx2(dots, sv_norms, n, x_norm, gamma);
+    return;
+  }
+#endif
+  internal::RbfFromDotsSse2(dots, sv_norms, n, x_norm, gamma);
 }
 
 }  // namespace floorwatch

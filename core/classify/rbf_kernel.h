@@ -30,6 +30,22 @@ void ExpNonPositive(float* v, int n);
 // SvmClassifier::Train and Load require); a NaN dot product gives NaN.
 void RbfFromDots(float* dots, const float* sv_norms, int n, float x_norm, float gamma);
 
+// RbfFromDots has an AVX2 path (8 lanes) besides the SSE2 one, taken when
+// the CPU has AVX2 (decided once at load time; FLOORWATCH_SIMD=sse2 in the
+// environment keeps the SSE2 path). Only these functions are compiled for
+// AVX2 (the build's flags stay Debian's), with the same operations in the
+// same order and no FMA: every value has the same bits on either path
+// (rbf_kernel_test), so the SVM's decisions do not depend on the CPU.
+bool RbfKernelUsesAvx2();
+
+namespace internal {  // both paths, for tests and benchmarks
+void RbfFromDotsSse2(float* dots, const float* sv_norms, int n, float x_norm, float gamma);
+#if defined(__x86_64__) && defined(__GNUC__)
+// Only to be called when the CPU has AVX2.
+void RbfFromDotsAvx2(float* dots, const float* sv_norms, int n, float x_norm, float gamma);
+#endif
+}  // namespace internal
+
 }  // namespace floorwatch
 
 #endif  // FLOORWATCH_CORE_CLASSIFY_RBF_KERNEL_H_

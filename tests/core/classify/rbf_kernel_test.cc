@@ -1,6 +1,8 @@
 #include "core/classify/rbf_kernel.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -117,3 +119,39 @@ TEST(RbfFromDotsTest, EqualsTheKernelFromTheVectors) {
 
 }  // namespace
 }  // namespace floorwatch
+
+#if defined(__x86_64__) && defined(__GNUC__)
+namespace floorwatch {
+namespace {
+
+// The AVX2 path computes every value with the SSE2 path's operations in
+// their order: the same bits for every length (lanes of 8, of 4 and the
+// scalar tail), over dot products that give arguments from 0 to far below
+// -87, with NaN dots and zero distances.
+TEST(RbfFromDotsTest, TheAvx2AndSse2PathsGiveTheSameBits) {
+  __builtin_cpu_init();
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this CPU has no AVX2";
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), norm(0.0f, 16.0f);
+  for (int n = 0; n <= 70; ++n) {
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<float> dots(n), norms(n);
+      for (int j = 0; j < n; ++j) dots[j] = 8.0f * u(rng), norms[j] = norm(rng);
+      if (n > 0) dots[rng() % n] = std::nanf("");
+      const float x_norm = norm(rng), gamma = std::ldexp(1.0f, static_cast<int>(rng() % 8) - 3);
+      std::vector<float> a = dots, b = dots;
+      internal::RbfFromDotsSse2(a.data(), norms.data(), n, x_norm, gamma);
+      internal::RbfFromDotsAvx2(b.data(), norms.data(), n, x_norm, gamma);
+      for (int j = 0; j < n; ++j) {
+        uint32_t ba, bb;
+        std::memcpy(&ba, &a[j], 4);
+        std::memcpy(&bb, &b[j], 4);
+        ASSERT_EQ(ba, bb) << "n " << n << " at " << j << ": " << a[j] << " against " << b[j];
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace floorwatch
+#endif

@@ -34,10 +34,12 @@
 #include "client/commands.h"
 #include "core/common/percentile.h"
 #include "core/classify/model_set.h"
+#include "core/classify/rbf_kernel.h"
 #include "core/common/options_io.h"
 #include "core/common/timer.h"
 #include "core/detect/detector.h"
 #include "core/io/sequence.h"
+#include "core/preprocess/k_smallest.h"
 #include "core/preprocess/preprocess.h"
 
 namespace floorwatch::cli {
@@ -259,9 +261,15 @@ int RunBench(const BenchArgs& a) {
   auto fast = CreateSupervoxelDetector(options, models);
   auto ref = CreateReferenceDetector(options, models);
   const double load_before = LoadAverage();
+  // The hot passes' SIMD path (k_smallest.h, rbf_kernel.h): both follow the
+  // same rule (the CPU, FLOORWATCH_SIMD), and give the same results.
+  const std::string simd = KSmallestUsesAvx2() == RbfKernelUsesAvx2()
+                               ? (KSmallestUsesAvx2() ? "avx2" : "sse2")
+                               : "mixed";
   std::cout << absl::StrFormat(
-      "bench: %d distinct frames %dx%d, %d runs (reference %d), 1 thread, load average %.2f\n",
-      frames.size(), width, height, n, nref, load_before);
+      "bench: %d distinct frames %dx%d, %d runs (reference %d), 1 thread, %s paths, load "
+      "average %.2f\n",
+      frames.size(), width, height, n, nref, simd, load_before);
   const RunStats ps = Run(fast.get(), frames, n);
   const RunStats rs = Run(ref.get(), frames, nref);
   // A benchmark of runs that failed measures nothing.
@@ -322,9 +330,9 @@ int RunBench(const BenchArgs& a) {
     out << absl::StrFormat(
         "{\"frames\": %d, \"width\": %d, \"height\": %d, \"threads\": 1, \"models\": \"%s\", "
         "\"pipeline\": %s, \"reference\": %s, \"speedup\": %.3f, \"cpu_speedup\": %.3f, "
-        "\"speedup_frames\": %d, \"load_average\": [%.2f, %.2f]%s}\n",
+        "\"speedup_frames\": %d, \"simd\": \"%s\", \"load_average\": [%.2f, %.2f]%s}\n",
         ps.frames, width, height, models.has_patch() ? a.models : "", StagesJson(ps),
-        StagesJson(rs), speedup, cpu_speedup, nref, load_before, load_after,
+        StagesJson(rs), speedup, cpu_speedup, nref, simd, load_before, load_after,
         a.filter_agreement ? ", \"filter_agreement\": " + AgreementJson(agreement) : "");
     if (!out) {
       std::cerr << "floorwatch bench: cannot write " << a.json << "\n";

@@ -185,9 +185,16 @@ j = json.load(open(sys.argv[1]))
 assert j["speedup_frames"] == 3 and j["reference"]["frames"] == 3, j
 ratio = j["pipeline"]["fps"] / j["reference"]["fps"]
 assert abs(j["speedup"] - ratio) <= 0.02 * ratio, (j["speedup"], ratio)
-print("bench default: speed-up %.2f = %.2f fps / %.2f fps" %
-      (j["speedup"], j["pipeline"]["fps"], j["reference"]["fps"]))
+assert j["simd"] in ("avx2", "sse2"), j["simd"]
+print("bench default: speed-up %.2f = %.2f fps / %.2f fps (%s)" %
+      (j["speedup"], j["pipeline"]["fps"], j["reference"]["fps"], j["simd"]))
 PY
+# FLOORWATCH_SIMD=sse2 keeps the SSE2 paths, and the JSON says which ran.
+FLOORWATCH_SIMD=sse2 "$fw" bench "$work/test" --models "$work/models" --frames 1 \
+  --json "$work/bench-sse2.json" >"$work/bench-sse2.log" 2>&1 || { cat "$work/bench-sse2.log"; exit 1; }
+/usr/bin/python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert j["simd"] == "sse2", j["simd"]' \
+  "$work/bench-sse2.json"
+grep -q "sse2 paths" "$work/bench-sse2.log" || { cat "$work/bench-sse2.log"; exit 1; }
 # The agreement is measured with the pre-processing the detector runs: a
 # setting recorded with the models (metadata `detector:`) applies as if
 # given by --config, and it changes the figures.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <cstdlib>
 #include <string>
 
@@ -229,8 +228,8 @@ namespace internal {
 // (0 + 1) + (2 + 3). Two sums, not one, also halve the chain of dependent
 // additions that bounded the pass (CountBand 30 -> 22 ns a window in
 // k_smallest_benchmark).
-void CountBandSse2(const float* values, int padded, float t, float below, float above,
-                   int* count, float* sum, int* count_below, int* count_above) {
+void CountBandSse2(const float* values, int padded, float t, float below, float above, int* count,
+                   float* sum, int* count_below, int* count_above) {
 #if defined(__SSE2__)
   const __m128 tt = _mm_set1_ps(t), tb = _mm_set1_ps(below), ta = _mm_set1_ps(above);
   __m128i c = _mm_setzero_si128(), cb = _mm_setzero_si128(), ca = _mm_setzero_si128();
@@ -276,9 +275,9 @@ void CountBandSse2(const float* values, int padded, float t, float below, float 
 }
 
 #if FLOORWATCH_HAVE_AVX2_PATH
-__attribute__((target("avx2"))) inline void BandStepAvx2(__m256 v, __m256 tt, __m256 tb,
-                                                        __m256 ta, __m256i* c, __m256i* cb,
-                                                        __m256i* ca, __m256* s) {
+__attribute__((target("avx2"))) inline void BandStepAvx2(__m256 v, __m256 tt, __m256 tb, __m256 ta,
+                                                         __m256i* c, __m256i* cb, __m256i* ca,
+                                                         __m256* s) {
   const __m256 lt = _mm256_cmp_ps(v, tt, _CMP_LT_OQ);
   *c = _mm256_sub_epi32(*c, _mm256_castps_si256(lt));
   *cb = _mm256_sub_epi32(*cb, _mm256_castps_si256(_mm256_cmp_ps(v, tb, _CMP_LT_OQ)));
@@ -287,14 +286,14 @@ __attribute__((target("avx2"))) inline void BandStepAvx2(__m256 v, __m256 tt, __
 }
 
 __attribute__((target("avx2"))) void CountBandAvx2(const float* values, int padded, float t,
-                                                   float below, float above, int* count,
-                                                   float* sum, int* count_below,
-                                                   int* count_above) {
+                                                   float below, float above, int* count, float* sum,
+                                                   int* count_below, int* count_above) {
   const __m256 tt = _mm256_set1_ps(t), tb = _mm256_set1_ps(below), ta = _mm256_set1_ps(above);
   __m256i c = _mm256_setzero_si256(), cb = _mm256_setzero_si256(), ca = _mm256_setzero_si256();
   __m256 s = _mm256_setzero_ps();
   int i = 0;
-  for (; i + 8 <= padded; i += 8) BandStepAvx2(_mm256_loadu_ps(values + i), tt, tb, ta, &c, &cb, &ca, &s);
+  for (; i + 8 <= padded; i += 8)
+    BandStepAvx2(_mm256_loadu_ps(values + i), tt, tb, ta, &c, &cb, &ca, &s);
   // The last 4 values go into the low half, NaN into the high half: no
   // comparison holds for NaN, so the counts get nothing and the sums + 0.
   if (i < padded) {
@@ -412,7 +411,8 @@ void WindowDistancesSse2(const float* x_plane, const float* y_plane, const float
     const __m128 dx = _mm_sub_ps(_mm_loadu_ps(x_plane + o), px);
     const __m128 dy = _mm_sub_ps(_mm_loadu_ps(y_plane + o), py);
     const __m128 dz = _mm_sub_ps(_mm_loadu_ps(z_plane + o), pz);
-    const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+    const __m128 d2 =
+        _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
     const __m128 use = _mm_loadu_ps(reinterpret_cast<const float*>(lane_ok + at));
     const __m128 ok = _mm_and_ps(_mm_cmplt_ps(d2, limit), use);  // false for NaN
     const __m128 d = _mm_and_ps(ok, _mm_sqrt_ps(_mm_and_ps(ok, d2)));
@@ -453,10 +453,12 @@ void WindowDistancesSse2(const float* x_plane, const float* y_plane, const float
 }
 
 #if FLOORWATCH_HAVE_AVX2_PATH
-__attribute__((target("avx2"))) void WindowDistancesAvx2(
-    const float* x_plane, const float* y_plane, const float* z_plane, std::ptrdiff_t row_stride,
-    int rows, int lanes, const uint32_t* lane_ok, float x, float y, float z, float* out,
-    int* count, float* sum) {
+__attribute__((target("avx2"))) void WindowDistancesAvx2(const float* x_plane, const float* y_plane,
+                                                         const float* z_plane,
+                                                         std::ptrdiff_t row_stride, int rows,
+                                                         int lanes, const uint32_t* lane_ok,
+                                                         float x, float y, float z, float* out,
+                                                         int* count, float* sum) {
   const __m256 px = _mm256_set1_ps(x), py = _mm256_set1_ps(y), pz = _mm256_set1_ps(z);
   const __m256 limit = _mm256_set1_ps(kMaxSquare), none = _mm256_set1_ps(kNoValue);
   const __m128 px4 = _mm_set1_ps(x), py4 = _mm_set1_ps(y), pz4 = _mm_set1_ps(z);
@@ -484,7 +486,8 @@ __attribute__((target("avx2"))) void WindowDistancesAvx2(
       const __m128 dx = _mm_sub_ps(_mm_loadu_ps(x_plane + o + i), px4);
       const __m128 dy = _mm_sub_ps(_mm_loadu_ps(y_plane + o + i), py4);
       const __m128 dz = _mm_sub_ps(_mm_loadu_ps(z_plane + o + i), pz4);
-      const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+      const __m128 d2 =
+          _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
       const __m128 use = _mm_loadu_ps(reinterpret_cast<const float*>(lane_ok + j * lanes + i));
       const __m128 ok = _mm_and_ps(_mm_cmplt_ps(d2, limit4), use);
       const __m128 d = _mm_and_ps(ok, _mm_sqrt_ps(_mm_and_ps(ok, d2)));
@@ -523,8 +526,8 @@ void WindowDistances(const float* x_plane, const float* y_plane, const float* z_
                      float x, float y, float z, float* out, int* count, float* sum) {
 #if FLOORWATCH_HAVE_AVX2_PATH
   if (kUseAvx2) {
-    internal::WindowDistancesAvx2(x_plane, y_plane, z_plane, row_stride, rows, lanes, lane_ok, x,
-                                  y, z, out, count, sum);
+    internal::WindowDistancesAvx2(x_plane, y_plane, z_plane, row_stride, rows, lanes, lane_ok, x, y,
+                                  z, out, count, sum);
     return;
   }
 #endif

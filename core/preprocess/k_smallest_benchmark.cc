@@ -11,12 +11,11 @@
 // factor near 1 (the previous pixel's, as the filter passes it on).
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/preprocess/k_smallest.h"
 #include "core/preprocess/preprocess.h"
@@ -30,8 +29,8 @@ constexpr int kWindows = 1024;
 struct Windows {
   std::vector<float> values;  // kWindows x kPadded
   std::vector<int> valid;
-  std::vector<float> kth;     // each window's k-th smallest value
-  std::vector<float> guess;   // a trial near it
+  std::vector<float> kth;    // each window's k-th smallest value
+  std::vector<float> guess;  // a trial near it
 };
 
 const Windows& SurfaceWindows() {
@@ -110,9 +109,8 @@ void BM_SumOfKSmallestWithin(benchmark::State& state) {
   int n = 0;
   for (auto _ : state) {
     float t;
-    benchmark::DoNotOptimize(SumOfKSmallestWithin(&w.values[n * kPadded], kPadded, w.valid[n],
-                                                  kK, /*slack=*/2, /*band=*/0.02f, w.guess[n],
-                                                  &t));
+    benchmark::DoNotOptimize(SumOfKSmallestWithin(&w.values[n * kPadded], kPadded, w.valid[n], kK,
+                                                  /*slack=*/2, /*band=*/0.02f, w.guess[n], &t));
     n = (n + 1) % kWindows;
   }
 }
@@ -134,7 +132,8 @@ void BM_WindowDistances(benchmark::State& state) {
   }
   std::vector<uint32_t> lane_ok(kSide * kLanes, 0);
   for (int j = 0; j < kSide; ++j) {
-    for (int i = 0; i < kSide; ++i) lane_ok[j * kLanes + i] = (i == kRadius && j == kRadius) ? 0 : ~0u;
+    for (int i = 0; i < kSide; ++i)
+      lane_ok[j * kLanes + i] = (i == kRadius && j == kRadius) ? 0 : ~0u;
   }
   std::vector<float> out(kSide * kLanes);
   int u = kRadius;
@@ -167,8 +166,8 @@ void BM_WindowOutlierFilter(benchmark::State& state) {
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const float ry = (v - cy) / fx, rx = (u - cx) / fx;
-      float z = 4.0f;                             // the wall
-      if (ry > 0) z = std::min(z, cam_h / ry);    // the floor
+      float z = 4.0f;                                                   // the wall
+      if (ry > 0) z = std::min(z, cam_h / ry);                          // the floor
       if (rx > 0.1f && rx < 0.4f && ry > 0.05f) z = std::min(z, 2.0f);  // a box
       if (u01(rng) < 0.03f) z = 0.5f + 4.0f * u01(rng);                 // flying pixels
       if (z > 4.5f) continue;

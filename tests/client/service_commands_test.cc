@@ -165,10 +165,10 @@ TEST(ServiceCommandsTest, StreamStopsAtAFrameThatCannotBeReadAfterStreamingTheOn
   }
   std::string out;
   const std::string addr = "127.0.0.1:" + std::to_string(port);
-  EXPECT_EQ(RunCommand(Floorwatch() + " stream " + seq + " --server " + addr +
-                           " --rate max --quiet 2>&1",
-                       &out),
-            1)
+  EXPECT_EQ(
+      RunCommand(Floorwatch() + " stream " + seq + " --server " + addr + " --rate max --quiet 2>&1",
+                 &out),
+      1)
       << out;
   EXPECT_NE(out.find("000006.png"), std::string::npos) << out;
   EXPECT_NE(out.find("streamed 6/10 frames"), std::string::npos) << out;

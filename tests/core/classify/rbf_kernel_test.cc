@@ -1,12 +1,12 @@
 #include "core/classify/rbf_kernel.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace floorwatch {
 namespace {

@@ -1,5 +1,7 @@
 #include "core/preprocess/k_smallest.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -8,8 +10,6 @@
 #include <random>
 #include <tuple>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/preprocess/preprocess.h"
 
@@ -193,7 +193,8 @@ TEST(WindowDistancesTest, TheAvx2AndSse2PathsGiveTheSameBits) {
                                     0.1f, -0.2f, 0.3f, o2.data(), &c2, &s2);
       ASSERT_EQ(c1, c2) << lanes;
       ASSERT_EQ(Bits(s1), Bits(s2)) << lanes << ": " << s1 << " against " << s2;
-      for (size_t i = 0; i < o1.size(); ++i) ASSERT_EQ(Bits(o1[i]), Bits(o2[i])) << lanes << " at " << i;
+      for (size_t i = 0; i < o1.size(); ++i)
+        ASSERT_EQ(Bits(o1[i]), Bits(o2[i])) << lanes << " at " << i;
     }
   }
 }

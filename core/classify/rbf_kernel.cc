@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
-#include <string>
+
+#include "core/common/cpu_features.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -99,19 +99,9 @@ __attribute__((target("avx2"))) inline __m256 Exp8(__m256 x) {
 }
 #endif
 
-bool Avx2Available() {
-#if FLOORWATCH_HAVE_AVX2_PATH
-  const char* simd = std::getenv("FLOORWATCH_SIMD");
-  if (simd != nullptr && std::string(simd) == "sse2") return false;
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2");
-#else
-  return false;
-#endif
-}
-// Decided once, when the library is loaded (before that, the SSE2 path:
-// the same bits).
-const bool kUseAvx2 = Avx2Available();
+// Decided once, when the library is loaded (core/common/cpu_features.h;
+// before that, the SSE2 path: the same bits).
+const bool kUseAvx2 = Avx2Enabled();
 
 }  // namespace
 

@@ -2,7 +2,7 @@ floorwatch_cc_library(
   NAME preprocess
   HDRS preprocess.h k_smallest.h
   SRCS preprocess.cc k_smallest.cc
-  DEPS floorwatch::geometry floorwatch::options_proto floorwatch_pcl Eigen3::Eigen
+  DEPS floorwatch::common floorwatch::geometry floorwatch::options_proto floorwatch_pcl Eigen3::Eigen
        absl::status absl::statusor absl::strings absl::str_format
 )
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <string>
+
+#include "core/common/cpu_features.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -19,13 +19,9 @@
 
 namespace floorwatch {
 
-namespace internal {
-bool Avx2Available();
-}  // namespace internal
-
 namespace {
-// Decided once, when the library is loaded.
-const bool kUseAvx2 = internal::Avx2Available();
+// Decided once, when the library is loaded (core/common/cpu_features.h).
+const bool kUseAvx2 = Avx2Enabled();
 }  // namespace
 
 void CountAndSumBelow(const float* values, int padded, float t, int* count, float* sum) {
@@ -508,16 +504,6 @@ __attribute__((target("avx2"))) void WindowDistancesAvx2(const float* x_plane, c
 }
 #endif
 
-bool Avx2Available() {
-#if FLOORWATCH_HAVE_AVX2_PATH
-  const char* simd = std::getenv("FLOORWATCH_SIMD");
-  if (simd != nullptr && std::string(simd) == "sse2") return false;
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2");
-#else
-  return false;
-#endif
-}
 
 }  // namespace internal
 

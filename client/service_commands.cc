@@ -286,11 +286,14 @@ int RunStream(const StreamArgs& a) {
     if (p.frame.ok()) server::FrameToProto(*p.frame, p.request.mutable_frame());
     return p;
   };
+  // async | deferred: where no thread can be started, libstdc++ runs the
+  // load at get() instead of throwing.
+  constexpr auto kPolicy = std::launch::async | std::launch::deferred;
   std::future<Prepared> next;
-  if (seq->size() > 0) next = std::async(std::launch::async, prepare, 0);
+  if (seq->size() > 0) next = std::async(kPolicy, prepare, 0);
   for (size_t i = 0; i < seq->size() && g_stream_signal.load() == 0; ++i) {
     Prepared current = next.get();
-    if (i + 1 < seq->size()) next = std::async(std::launch::async, prepare, i + 1);
+    if (current.frame.ok() && i + 1 < seq->size()) next = std::async(kPolicy, prepare, i + 1);
     const absl::StatusOr<Frame>& frame = current.frame;
     if (!frame.ok()) {
       std::cerr << "\nfloorwatch stream: " << frame.status().message() << "\n";

@@ -11,3 +11,7 @@ floorwatch_cc_benchmark(
   SRCS rbf_kernel_benchmark.cc
   DEPS floorwatch::classify
 )
+
+# The SSE2 and AVX2 paths must round alike (the same bits, rbf_kernel.h):
+# no fused multiply-adds, even in a build whose flags would allow them.
+set_source_files_properties(rbf_kernel.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -40,7 +40,7 @@ bool RbfKernelUsesAvx2();
 
 namespace internal {  // both paths, for tests and benchmarks
 void RbfFromDotsSse2(float* dots, const float* sv_norms, int n, float x_norm, float gamma);
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
 // Only to be called when the CPU has AVX2.
 void RbfFromDotsAvx2(float* dots, const float* sv_norms, int n, float x_norm, float gamma);
 #endif

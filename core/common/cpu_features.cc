@@ -6,7 +6,7 @@
 namespace floorwatch {
 
 bool Avx2Enabled() {
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)  // as where the paths are built
   static const bool enabled = [] {
     const char* simd = std::getenv("FLOORWATCH_SIMD");
     if (simd != nullptr && std::strcmp(simd, "sse2") == 0) return false;

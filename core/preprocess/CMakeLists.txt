@@ -11,3 +11,7 @@ floorwatch_cc_benchmark(
   SRCS k_smallest_benchmark.cc
   DEPS floorwatch::preprocess
 )
+
+# The SSE2 and AVX2 paths must round alike (the same bits, k_smallest.h):
+# no fused multiply-adds, even in a build whose flags would allow them.
+set_source_files_properties(k_smallest.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

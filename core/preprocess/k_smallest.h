@@ -96,7 +96,7 @@ void CountBandSse2(const float* values, int padded, float t, float below, float 
 void WindowDistancesSse2(const float* x_plane, const float* y_plane, const float* z_plane,
                          std::ptrdiff_t row_stride, int rows, int lanes, const uint32_t* lane_ok,
                          float x, float y, float z, float* out, int* count, float* sum);
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
 // Only to be called when KSmallestUsesAvx2() (or the CPU has AVX2).
 void CountBandAvx2(const float* values, int padded, float t, float below, float above, int* count,
                    float* sum, int* count_below, int* count_above);

@@ -4,9 +4,10 @@
 //
 //   build/core/preprocess/k_smallest_benchmark [--benchmark_filter=CountBand]
 //
-// Inputs are like the detector's: the 120 window distances (11 x 11 window,
-// padded to 124) of points on a surface 1-4 m away seen at 365 px focal
-// length, tilted away from the camera by up to 70 degrees, with 2 mm noise;
+// Inputs are like the detector's: the 120 window distances of points on a
+// surface 1-4 m away, laid out as the filter lays them out (11 rows of 12
+// lanes = 132 values, the 12th lane and the centre "no value"), seen at
+// 365 px focal length, tilted away from the camera by up to 70 degrees, with 2 mm noise;
 // the trial thresholds are each window's own k-th distance scaled by a
 // factor near 1 (the previous pixel's, as the filter passes it on).
 #include <benchmark/benchmark.h>
@@ -23,7 +24,8 @@
 namespace floorwatch {
 namespace {
 
-constexpr int kRadius = 5, kSide = 2 * kRadius + 1, kLanes = 12, kPadded = 124, kK = 50;
+constexpr int kRadius = 5, kSide = 2 * kRadius + 1, kLanes = 12, kPadded = kSide * kLanes,
+              kK = 50;
 constexpr int kWindows = 1024;
 
 struct Windows {
@@ -41,21 +43,21 @@ const Windows& SurfaceWindows() {
     std::normal_distribution<float> noise(0.0f, 0.002f);
     for (int n = 0; n < kWindows; ++n) {
       const float z = range(rng), pitch = z / 365.0f, stretch = 1.0f / std::cos(tilt(rng));
-      std::vector<float> v;
+      std::vector<float> v(kPadded, kNoValue), sorted;
       for (int dv = -kRadius; dv <= kRadius; ++dv) {
         for (int du = -kRadius; du <= kRadius; ++du) {
           if (du == 0 && dv == 0) continue;
           if (u01(rng) < 0.05f) continue;  // no return there
           const float dx = du * pitch, dy = dv * pitch * stretch, dz = noise(rng);
-          v.push_back(std::sqrt(dx * dx + dy * dy + dz * dz));
+          const float d = std::sqrt(dx * dx + dy * dy + dz * dz);
+          v[(dv + kRadius) * kLanes + du + kRadius] = d;
+          sorted.push_back(d);
         }
       }
-      std::vector<float> sorted = v;
       std::sort(sorted.begin(), sorted.end());
       out.kth.push_back(sorted[kK - 1]);
       out.guess.push_back(sorted[kK - 1] * (0.97f + 0.06f * u01(rng)));
-      out.valid.push_back(static_cast<int>(v.size()));
-      v.resize(kPadded, kNoValue);
+      out.valid.push_back(static_cast<int>(sorted.size()));
       out.values.insert(out.values.end(), v.begin(), v.end());
     }
     return out;

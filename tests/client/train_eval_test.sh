@@ -185,7 +185,13 @@ j = json.load(open(sys.argv[1]))
 assert j["speedup_frames"] == 3 and j["reference"]["frames"] == 3, j
 ratio = j["pipeline"]["fps"] / j["reference"]["fps"]
 assert abs(j["speedup"] - ratio) <= 0.02 * ratio, (j["speedup"], ratio)
-assert j["simd"] in ("avx2", "sse2"), j["simd"]
+# The AVX2 paths run exactly where the CPU has AVX2 (x86-64 builds).
+import platform
+if platform.machine() == "x86_64":
+    has_avx2 = " avx2" in open("/proc/cpuinfo").read().replace("\t", " ")
+    assert j["simd"] == ("avx2" if has_avx2 else "sse2"), (j["simd"], has_avx2)
+else:
+    assert j["simd"] == "sse2", j["simd"]
 print("bench default: speed-up %.2f = %.2f fps / %.2f fps (%s)" %
       (j["speedup"], j["pipeline"]["fps"], j["reference"]["fps"], j["simd"]))
 PY

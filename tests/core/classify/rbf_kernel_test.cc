@@ -120,7 +120,7 @@ TEST(RbfFromDotsTest, EqualsTheKernelFromTheVectors) {
 }  // namespace
 }  // namespace floorwatch
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
 namespace floorwatch {
 namespace {
 

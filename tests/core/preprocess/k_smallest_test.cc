@@ -128,7 +128,7 @@ TEST(CountBandTest, CountsBelowEachOfTheThreeThresholds) {
   EXPECT_FLOAT_EQ(s, 1.48f);
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
 bool CpuHasAvx2() {
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2");
